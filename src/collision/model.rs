@@ -1,0 +1,287 @@
+//! The collision model: one body per URDF collision element, the environment, and the
+//! list of body pairs that must be tested.
+
+use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
+use parry3d_f64::shape::SharedShape;
+
+use super::{AllowedPairs, CollisionError};
+use crate::robot::{Geometry, Robot};
+
+/// One collision shape attached to a robot link.
+#[derive(Clone)]
+pub(crate) struct Body {
+    /// Robot link index.
+    pub link: usize,
+    /// Pose of the shape in the link frame.
+    pub pose_link_shape: Isometry3<f64>,
+    pub shape: SharedShape,
+    /// Radius of a sphere about the shape origin that contains the shape.
+    pub radius: f64,
+}
+
+/// A fixed obstacle of the environment, in the robot's root frame.
+#[derive(Clone)]
+pub struct EnvObject {
+    pub name: String,
+    pub pose_root_shape: Isometry3<f64>,
+    pub(crate) shape: SharedShape,
+    pub(crate) radius: f64,
+}
+
+impl std::fmt::Debug for EnvObject {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("EnvObject")
+            .field("name", &self.name)
+            .field("pose_root_shape", &self.pose_root_shape)
+            .finish()
+    }
+}
+
+impl EnvObject {
+    /// A box with the given centre pose and full edge lengths.
+    pub fn cuboid(
+        name: &str,
+        pose_root_centre: Isometry3<f64>,
+        size: Vector3<f64>,
+    ) -> Result<EnvObject, CollisionError> {
+        if !size.iter().all(|v| v.is_finite() && *v > 0.0) {
+            return Err(CollisionError::BadEnvironment {
+                name: name.to_string(),
+                what: format!(
+                    "box size must be positive and finite, got [{}, {}, {}]",
+                    size.x, size.y, size.z
+                ),
+            });
+        }
+        if !pose_root_centre.translation.vector.iter().all(|v| v.is_finite()) {
+            return Err(CollisionError::BadEnvironment {
+                name: name.to_string(),
+                what: "box centre must be finite".into(),
+            });
+        }
+        let half = size / 2.0;
+        Ok(EnvObject {
+            name: name.to_string(),
+            pose_root_shape: pose_root_centre,
+            shape: SharedShape::cuboid(half.x, half.y, half.z),
+            radius: half.norm(),
+        })
+    }
+
+    /// A table: a solid box from the floor (z = 0) up to `top_z`, centred at
+    /// (`centre_x`, `centre_y`), `size_x` by `size_y`, turned by `yaw` about z.
+    pub fn table(
+        name: &str,
+        centre_x: f64,
+        centre_y: f64,
+        top_z: f64,
+        size_x: f64,
+        size_y: f64,
+        yaw: f64,
+    ) -> Result<EnvObject, CollisionError> {
+        if !(top_z.is_finite() && top_z > 0.0) {
+            return Err(CollisionError::BadEnvironment {
+                name: name.to_string(),
+                what: format!("table top height must be positive and finite, got {top_z}"),
+            });
+        }
+        EnvObject::cuboid(
+            name,
+            Isometry3::from_parts(
+                Translation3::new(centre_x, centre_y, top_z / 2.0),
+                UnitQuaternion::from_euler_angles(0.0, 0.0, yaw),
+            ),
+            Vector3::new(size_x, size_y, top_z),
+        )
+    }
+}
+
+/// Pairs of (robot link, environment object) that a task step allows to touch, e.g. the
+/// gripper finger that slides on the table while grasping.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct Exceptions {
+    /// (link index, environment object index).
+    pub ignore: Vec<(usize, usize)>,
+}
+
+impl Exceptions {
+    /// No exceptions.
+    pub fn none() -> Exceptions {
+        Exceptions::default()
+    }
+
+    /// Adds the exception `link` may touch `object` (both by name).
+    pub fn allow(
+        mut self,
+        model: &CollisionModel,
+        link: &str,
+        object: &str,
+    ) -> Result<Exceptions, CollisionError> {
+        let l = model
+            .link_names
+            .iter()
+            .position(|n| n == link)
+            .ok_or_else(|| CollisionError::UnknownLink2 {
+                name: link.to_string(),
+            })?;
+        let o = model
+            .env
+            .iter()
+            .position(|e| e.name == object)
+            .ok_or_else(|| CollisionError::UnknownObject {
+                name: object.to_string(),
+            })?;
+        self.ignore.push((l, o));
+        Ok(self)
+    }
+
+    pub(crate) fn ignores(&self, link: usize, object: usize) -> bool {
+        self.ignore.iter().any(|&(l, o)| l == link && o == object)
+    }
+}
+
+/// Collision geometry of a robot and its environment. Immutable and shared between
+/// threads; queries take a per-thread [`super::CollisionScratch`].
+#[derive(Clone)]
+pub struct CollisionModel {
+    pub(crate) bodies: Vec<Body>,
+    pub(crate) link_names: Vec<String>,
+    /// allowed[a * n + b]: links a and b never count as colliding.
+    pub(crate) allowed: Vec<bool>,
+    pub(crate) n_links: usize,
+    /// Body index pairs tested for self-collision.
+    pub(crate) self_pairs: Vec<(usize, usize)>,
+    pub(crate) env: Vec<EnvObject>,
+}
+
+impl std::fmt::Debug for CollisionModel {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("CollisionModel")
+            .field("bodies", &self.bodies.len())
+            .field("self_pairs", &self.self_pairs.len())
+            .field("env", &self.env)
+            .finish()
+    }
+}
+
+fn shape_of(geometry: &Geometry, link: &str) -> Result<(SharedShape, Isometry3<f64>, f64), CollisionError> {
+    Ok(match geometry {
+        Geometry::Box { size } => {
+            let h = size / 2.0;
+            (SharedShape::cuboid(h.x, h.y, h.z), Isometry3::identity(), h.norm())
+        }
+        // parry's cylinder runs along its local y axis, URDF's along z: turn y onto z.
+        Geometry::Cylinder { radius, length } => (
+            SharedShape::cylinder(length / 2.0, *radius),
+            Isometry3::rotation(Vector3::x() * std::f64::consts::FRAC_PI_2),
+            (radius * radius + length * length / 4.0).sqrt(),
+        ),
+        Geometry::Capsule { radius, length } => (
+            SharedShape::capsule_z(length / 2.0, *radius),
+            Isometry3::identity(),
+            radius + length / 2.0,
+        ),
+        Geometry::Sphere { radius } => (SharedShape::ball(*radius), Isometry3::identity(), *radius),
+        Geometry::Mesh { filename } => {
+            return Err(CollisionError::Mesh {
+                link: link.to_string(),
+                filename: filename.clone(),
+            })
+        }
+    })
+}
+
+impl CollisionModel {
+    /// Builds the model from the robot's collision elements, the extra allowed pairs and
+    /// the environment objects.
+    ///
+    /// Adjacent links never count as colliding: a link and its parent, and a link and its
+    /// nearest ancestor that has collision geometry (links without geometry, such as
+    /// CloPeMa's `link_7` flange and `tip_link`, are skipped; so `r1_gripper` and
+    /// `r1_link_6`, which touch across the T joint, are adjacent).
+    pub fn new(
+        robot: &Robot,
+        allowed: &AllowedPairs,
+        env: Vec<EnvObject>,
+    ) -> Result<CollisionModel, CollisionError> {
+        let n = robot.links().len();
+        let mut bodies = Vec::new();
+        for (l, link) in robot.links().iter().enumerate() {
+            for element in &link.collision {
+                let (shape, fix, radius) = shape_of(&element.geometry, &link.name)?;
+                let pose = element.origin * fix;
+                let radius = radius + 0.0;
+                bodies.push(Body {
+                    link: l,
+                    pose_link_shape: pose,
+                    shape,
+                    radius,
+                });
+            }
+        }
+        let has_geometry: Vec<bool> = robot.links().iter().map(|l| !l.collision.is_empty()).collect();
+        let mut allow = vec![false; n * n];
+        let mut set = |a: usize, b: usize| {
+            allow[a * n + b] = true;
+            allow[b * n + a] = true;
+        };
+        for l in 0..n {
+            set(l, l);
+            if let Some(p) = robot.parent_link(l) {
+                set(l, p);
+                let mut a = Some(p);
+                while let Some(x) = a {
+                    if has_geometry[x] {
+                        set(l, x);
+                        break;
+                    }
+                    a = robot.parent_link(x);
+                }
+            }
+        }
+        for &(a, b, _) in &allowed.pairs {
+            set(a, b);
+        }
+        let mut self_pairs = Vec::new();
+        for i in 0..bodies.len() {
+            for j in i + 1..bodies.len() {
+                if !allow[bodies[i].link * n + bodies[j].link] {
+                    self_pairs.push((i, j));
+                }
+            }
+        }
+        Ok(CollisionModel {
+            bodies,
+            link_names: robot.links().iter().map(|l| l.name.clone()).collect(),
+            allowed: allow,
+            n_links: n,
+            self_pairs,
+            env,
+        })
+    }
+
+    /// Whether links `a` and `b` (indices) never count as colliding.
+    pub fn is_allowed(&self, a: usize, b: usize) -> bool {
+        self.allowed[a * self.n_links + b]
+    }
+
+    /// Number of body pairs tested for self-collision.
+    pub fn self_pair_count(&self) -> usize {
+        self.self_pairs.len()
+    }
+
+    /// The environment objects.
+    pub fn environment(&self) -> &[EnvObject] {
+        &self.env
+    }
+
+    /// Index of the environment object called `name`.
+    pub fn object_index(&self, name: &str) -> Option<usize> {
+        self.env.iter().position(|e| e.name == name)
+    }
+
+    /// Name of robot link `l`.
+    pub fn link_name(&self, l: usize) -> &str {
+        &self.link_names[l]
+    }
+}

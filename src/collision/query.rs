@@ -1,0 +1,230 @@
+//! Queries: is a state free, which pairs collide, how far apart, and straight segments.
+
+use nalgebra::{Isometry3, Vector3};
+use parry3d_f64::math::Pose;
+use parry3d_f64::query;
+
+use super::model::{CollisionModel, Exceptions};
+use crate::robot::{FkData, Robot, RobotError};
+
+/// Per-thread scratch of the collision queries (world poses of the bodies).
+#[derive(Debug, Clone)]
+pub struct CollisionScratch {
+    world: Vec<Isometry3<f64>>,
+}
+
+/// The smallest distance between two bodies that count, and which.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Clearance {
+    /// Metres; 0 when some pair touches or overlaps.
+    pub distance: f64,
+    /// Names of the two (link or environment object) bodies.
+    pub between: (String, String),
+}
+
+/// Outcome of a straight-segment check in joint space.
+#[derive(Debug, Clone, PartialEq)]
+pub enum SegmentCheck {
+    /// Every state at the resolution is free; `states` were checked.
+    Free { states: usize },
+    /// The first colliding state, at fraction `t` of the segment, and its pairs.
+    Collides {
+        t: f64,
+        pairs: Vec<(String, String)>,
+    },
+}
+
+fn to_pose(iso: &Isometry3<f64>) -> Pose {
+    (*iso).into()
+}
+
+impl CollisionModel {
+    /// Scratch sized for this model.
+    pub fn scratch(&self) -> CollisionScratch {
+        CollisionScratch {
+            world: vec![Isometry3::identity(); self.bodies.len()],
+        }
+    }
+
+    fn update(&self, fk: &FkData, s: &mut CollisionScratch) {
+        if s.world.len() != self.bodies.len() {
+            s.world.resize(self.bodies.len(), Isometry3::identity());
+        }
+        for (w, b) in s.world.iter_mut().zip(&self.bodies) {
+            *w = fk.poses[b.link] * b.pose_link_shape;
+        }
+    }
+
+    fn centre(iso: &Isometry3<f64>) -> Vector3<f64> {
+        iso.translation.vector
+    }
+
+    fn self_hit(&self, s: &CollisionScratch, i: usize, j: usize) -> bool {
+        let (a, b) = (&self.bodies[i], &self.bodies[j]);
+        let (wa, wb) = (&s.world[i], &s.world[j]);
+        let r = a.radius + b.radius;
+        if (Self::centre(wa) - Self::centre(wb)).norm_squared() > r * r {
+            return false;
+        }
+        query::intersection_test(&to_pose(wa), a.shape.as_ref(), &to_pose(wb), b.shape.as_ref())
+            .map(|x| x.intersecting)
+            .unwrap_or(true)
+    }
+
+    fn env_hit(&self, s: &CollisionScratch, i: usize, o: usize) -> bool {
+        let (a, e) = (&self.bodies[i], &self.env[o]);
+        let wa = &s.world[i];
+        let r = a.radius + e.radius;
+        if (Self::centre(wa) - e.pose_root_shape.translation.vector).norm_squared() > r * r {
+            return false;
+        }
+        query::intersection_test(
+            &to_pose(wa),
+            a.shape.as_ref(),
+            &to_pose(&e.pose_root_shape),
+            e.shape.as_ref(),
+        )
+        .map(|x| x.intersecting)
+        .unwrap_or(true)
+    }
+
+    /// Whether the state whose kinematics `fk` holds is free of collision: no body pair
+    /// that counts (not adjacent, not allowed) overlaps, and no robot body overlaps an
+    /// environment object unless `ex` allows that pair. Stops at the first hit.
+    pub fn is_free(&self, fk: &FkData, ex: &Exceptions, s: &mut CollisionScratch) -> bool {
+        self.update(fk, s);
+        for o in 0..self.env.len() {
+            for i in 0..self.bodies.len() {
+                if !ex.ignores(self.bodies[i].link, o) && self.env_hit(s, i, o) {
+                    return false;
+                }
+            }
+        }
+        !self.self_pairs.iter().any(|&(i, j)| self.self_hit(s, i, j))
+    }
+
+    /// Every colliding pair of the state, by name (link names and environment object
+    /// names), each pair once.
+    pub fn colliding_pairs(
+        &self,
+        fk: &FkData,
+        ex: &Exceptions,
+        s: &mut CollisionScratch,
+    ) -> Vec<(String, String)> {
+        self.update(fk, s);
+        let mut out: Vec<(String, String)> = Vec::new();
+        let mut push = |a: &str, b: &str| {
+            let p = (a.to_string(), b.to_string());
+            if !out.contains(&p) {
+                out.push(p);
+            }
+        };
+        for &(i, j) in &self.self_pairs {
+            if self.self_hit(s, i, j) {
+                push(
+                    &self.link_names[self.bodies[i].link],
+                    &self.link_names[self.bodies[j].link],
+                );
+            }
+        }
+        for o in 0..self.env.len() {
+            for i in 0..self.bodies.len() {
+                if !ex.ignores(self.bodies[i].link, o) && self.env_hit(s, i, o) {
+                    push(&self.link_names[self.bodies[i].link], &self.env[o].name);
+                }
+            }
+        }
+        out
+    }
+
+    /// The smallest distance between any two bodies that count (0 when colliding), using
+    /// the bounding spheres to skip pairs that cannot beat the best so far.
+    pub fn clearance(&self, fk: &FkData, ex: &Exceptions, s: &mut CollisionScratch) -> Clearance {
+        self.update(fk, s);
+        let mut best = f64::INFINITY;
+        let mut between = (String::new(), String::new());
+        for &(i, j) in &self.self_pairs {
+            let (a, b) = (&self.bodies[i], &self.bodies[j]);
+            let lower = (Self::centre(&s.world[i]) - Self::centre(&s.world[j])).norm() - a.radius - b.radius;
+            if lower >= best {
+                continue;
+            }
+            let d = query::distance(&to_pose(&s.world[i]), a.shape.as_ref(), &to_pose(&s.world[j]), b.shape.as_ref())
+                .map(|d| d.distance)
+                .unwrap_or(0.0);
+            if d < best {
+                best = d;
+                between = (self.link_names[a.link].clone(), self.link_names[b.link].clone());
+            }
+        }
+        for (o, e) in self.env.iter().enumerate() {
+            for (i, a) in self.bodies.iter().enumerate() {
+                if ex.ignores(a.link, o) {
+                    continue;
+                }
+                let lower = (Self::centre(&s.world[i]) - e.pose_root_shape.translation.vector).norm() - a.radius - e.radius;
+                if lower >= best {
+                    continue;
+                }
+                let d = query::distance(&to_pose(&s.world[i]), a.shape.as_ref(), &to_pose(&e.pose_root_shape), e.shape.as_ref())
+                    .map(|d| d.distance)
+                    .unwrap_or(0.0);
+                if d < best {
+                    best = d;
+                    between = (self.link_names[a.link].clone(), e.name.clone());
+                }
+            }
+        }
+        Clearance {
+            distance: best.max(0.0),
+            between,
+        }
+    }
+
+    /// Checks the straight joint-space segment from `q0` to `q1`: the states at
+    /// `t = k / n`, `k = 0..=n`, with `n` the smallest count such that no joint moves more
+    /// than `resolution` (rad or m) between checked states. `fk` is scratch.
+    #[allow(clippy::too_many_arguments)]
+    pub fn check_segment(
+        &self,
+        robot: &Robot,
+        q0: &[f64],
+        q1: &[f64],
+        resolution: f64,
+        ex: &Exceptions,
+        fk: &mut FkData,
+        s: &mut CollisionScratch,
+    ) -> Result<SegmentCheck, RobotError> {
+        if q0.len() != robot.dof() || q1.len() != robot.dof() {
+            return Err(RobotError::JointCount {
+                expected: robot.dof(),
+                got: if q0.len() != robot.dof() { q0.len() } else { q1.len() },
+            });
+        }
+        let span = q0
+            .iter()
+            .zip(q1)
+            .map(|(a, b)| (b - a).abs())
+            .fold(0.0, f64::max);
+        let n = if resolution > 0.0 && span.is_finite() {
+            ((span / resolution).ceil() as usize).max(1)
+        } else {
+            1
+        };
+        let mut q = vec![0.0; q0.len()];
+        for k in 0..=n {
+            let t = k as f64 / n as f64;
+            for ((qi, a), b) in q.iter_mut().zip(q0).zip(q1) {
+                *qi = a + (b - a) * t;
+            }
+            robot.forward_kinematics(&q, fk)?;
+            if !self.is_free(fk, ex, s) {
+                return Ok(SegmentCheck::Collides {
+                    t,
+                    pairs: self.colliding_pairs(fk, ex, s),
+                });
+            }
+        }
+        Ok(SegmentCheck::Free { states: n + 1 })
+    }
+}

@@ -1,0 +1,8 @@
+//! fold-plan: plans robotic garment folds for a (dual-arm) robot as paths on the manifold
+//! of a closed kinematic chain (robot + garment path + virtual relaxation joints).
+//!
+//! Modules follow the data flow of `docs/` (DESIGN): [`robot`] (URDF, kinematics),
+//! [`collision`] (parry3d shapes, state and segment checks).
+
+pub mod collision;
+pub mod robot;

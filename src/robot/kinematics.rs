@@ -1,0 +1,111 @@
+//! Forward kinematics and geometric Jacobians.
+
+use nalgebra::{DMatrix, Isometry3, Translation3, UnitQuaternion};
+
+use super::model::{FrameId, JointKind, Robot};
+use super::RobotError;
+
+/// Per-thread scratch of forward kinematics: the pose of every link in the root frame
+/// for the configuration last passed to [`Robot::forward_kinematics`].
+#[derive(Debug, Clone)]
+pub struct FkData {
+    /// `poses[l]` is `pose_root_link` of link `l` (topological order, as [`Robot::links`]).
+    pub poses: Vec<Isometry3<f64>>,
+}
+
+impl FkData {
+    /// Scratch sized for `robot`, all poses at identity.
+    pub fn new(robot: &Robot) -> FkData {
+        FkData {
+            poses: vec![Isometry3::identity(); robot.links.len()],
+        }
+    }
+
+    /// The pose of `frame` in the root frame (base_link for CloPeMa).
+    pub fn pose(&self, frame: FrameId) -> &Isometry3<f64> {
+        &self.poses[frame.0]
+    }
+}
+
+impl Robot {
+    /// Forward kinematics of every link in one pass: fills `data.poses` with the pose of
+    /// each link in the root frame for configuration `q` (length [`Robot::dof`], in
+    /// configuration order). Only the length is checked here (hot path); check user input
+    /// with [`Robot::check_configuration`].
+    pub fn forward_kinematics(&self, q: &[f64], data: &mut FkData) -> Result<(), RobotError> {
+        if q.len() != self.dof() {
+            return Err(RobotError::JointCount {
+                expected: self.dof(),
+                got: q.len(),
+            });
+        }
+        if data.poses.len() != self.links.len() {
+            data.poses.resize(self.links.len(), Isometry3::identity());
+        }
+        data.poses[0] = Isometry3::identity();
+        // Links are in topological order and joints in the order of their child links,
+        // so joint i moves link i + 1 and its parent pose is already known.
+        for joint in &self.joints {
+            let parent = data.poses[joint.parent];
+            let mut pose = parent * joint.origin;
+            match (joint.kind, joint.active) {
+                (JointKind::Revolute | JointKind::Continuous, Some(a)) => {
+                    pose.rotation *= UnitQuaternion::from_axis_angle(&joint.axis, q[a]);
+                }
+                (JointKind::Prismatic, Some(a)) => {
+                    pose *= Translation3::from(joint.axis.into_inner() * q[a]);
+                }
+                _ => {}
+            }
+            data.poses[joint.child] = pose;
+        }
+        Ok(())
+    }
+
+    /// Allocating convenience: the pose of `frame` for configuration `q`.
+    pub fn frame_pose(&self, q: &[f64], frame: FrameId) -> Result<Isometry3<f64>, RobotError> {
+        let mut data = FkData::new(self);
+        self.forward_kinematics(q, &mut data)?;
+        Ok(*data.pose(frame))
+    }
+
+    /// Geometric Jacobian of `frame` with respect to the active joints, in the root frame,
+    /// evaluated at the configuration whose kinematics `data` holds.
+    ///
+    /// `out` is 6 x dof (for CloPeMa 6 x 13): rows 0..3 the linear velocity of the frame
+    /// origin, rows 3..6 the angular velocity, both in root coordinates; column `i` is
+    /// joint `i` of the configuration. Joints that do not move the frame give zero columns
+    /// (for `r1_ee`, the seven r2 columns).
+    pub fn frame_jacobian(
+        &self,
+        data: &FkData,
+        frame: FrameId,
+        out: &mut DMatrix<f64>,
+    ) -> Result<(), RobotError> {
+        if out.nrows() != 6 || out.ncols() != self.dof() {
+            return Err(RobotError::JacobianShape {
+                rows: out.nrows(),
+                cols: out.ncols(),
+                expected: self.dof(),
+            });
+        }
+        out.fill(0.0);
+        let p_frame = data.poses[frame.0].translation.vector;
+        for &(a, j) in &self.chain[frame.0] {
+            let joint = &self.joints[j];
+            let child = &data.poses[joint.child];
+            let z = child.rotation * joint.axis.into_inner();
+            match joint.kind {
+                JointKind::Prismatic => {
+                    out.fixed_view_mut::<3, 1>(0, a).copy_from(&z);
+                }
+                _ => {
+                    let lin = z.cross(&(p_frame - child.translation.vector));
+                    out.fixed_view_mut::<3, 1>(0, a).copy_from(&lin);
+                    out.fixed_view_mut::<3, 1>(3, a).copy_from(&z);
+                }
+            }
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,217 @@
+use std::collections::HashMap;
+
+use nalgebra::{Isometry3, Unit, Vector3};
+
+use super::RobotError;
+
+/// How a joint moves its child link relative to its parent.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum JointKind {
+    /// Rotation about `axis` within `[lower, upper]`.
+    Revolute,
+    /// Rotation about `axis` without limits (`lower = -inf`, `upper = +inf`).
+    Continuous,
+    /// Translation along `axis` within `[lower, upper]`.
+    Prismatic,
+    /// No motion; the child is rigidly attached.
+    Fixed,
+}
+
+/// One joint of the tree. `origin` is the pose of the joint frame in the parent link frame
+/// (URDF `<origin>`); the child link frame equals the joint frame moved by the joint value.
+#[derive(Debug, Clone)]
+pub struct Joint {
+    pub name: String,
+    pub kind: JointKind,
+    /// Index into [`Robot::links`].
+    pub parent: usize,
+    /// Index into [`Robot::links`].
+    pub child: usize,
+    pub origin: Isometry3<f64>,
+    /// Unit axis in the joint frame (URDF `<axis>`, default +x as in the URDF spec).
+    pub axis: Unit<Vector3<f64>>,
+    /// Position limits in rad or m (`-inf`/`+inf` for continuous joints).
+    pub lower: f64,
+    pub upper: f64,
+    /// Velocity limit in rad/s or m/s (`+inf` when the URDF gives none).
+    pub velocity: f64,
+    /// Position of this joint in the configuration vector, `None` for fixed joints.
+    pub active: Option<usize>,
+}
+
+/// A collision primitive of a link, in the link frame. Sizes in metres.
+#[derive(Debug, Clone)]
+pub enum Geometry {
+    /// Full edge lengths (URDF `<box size>`).
+    Box { size: Vector3<f64> },
+    /// Along the local z axis (URDF convention).
+    Cylinder { radius: f64, length: f64 },
+    /// Along the local z axis; `length` is the distance between the cap centres.
+    Capsule { radius: f64, length: f64 },
+    Sphere { radius: f64 },
+    /// Kept as given; the collision model decides whether it can use it.
+    Mesh { filename: String },
+}
+
+/// One URDF `<collision>` element.
+#[derive(Debug, Clone)]
+pub struct CollisionElement {
+    pub name: Option<String>,
+    /// Pose of the geometry in the link frame.
+    pub origin: Isometry3<f64>,
+    pub geometry: Geometry,
+}
+
+/// One link (rigid body, and a frame that can be looked up by name).
+#[derive(Debug, Clone)]
+pub struct Link {
+    pub name: String,
+    /// The joint whose child this link is, `None` for the root.
+    pub parent_joint: Option<usize>,
+    pub collision: Vec<CollisionElement>,
+}
+
+/// A frame of the robot, addressed by index (every link is a frame).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct FrameId(pub usize);
+
+/// The immutable kinematic model of a robot (a tree of links and joints).
+///
+/// Links are stored in topological order (every parent before its children), so forward
+/// kinematics is one pass over them. Active (non-fixed) joints are numbered in the order
+/// the URDF lists them; that is the order of configuration vectors (for CloPeMa: ext_axis,
+/// r1_joint_s..t, r2_joint_s..t).
+#[derive(Debug, Clone)]
+pub struct Robot {
+    pub(crate) name: String,
+    pub(crate) links: Vec<Link>,
+    pub(crate) joints: Vec<Joint>,
+    /// Joint indices of the active joints, in configuration order.
+    pub(crate) active: Vec<usize>,
+    pub(crate) link_index: HashMap<String, usize>,
+    /// Per link: the active joints (configuration indices) on the path from the root,
+    /// root first, and the joint index of each.
+    pub(crate) chain: Vec<Vec<(usize, usize)>>,
+}
+
+impl Robot {
+    /// The URDF robot name.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// Number of active joints (the length of a configuration vector). CloPeMa: 13.
+    pub fn dof(&self) -> usize {
+        self.active.len()
+    }
+
+    /// All links, in topological order.
+    pub fn links(&self) -> &[Link] {
+        &self.links
+    }
+
+    /// All joints, fixed ones included, in topological order of their child links.
+    pub fn joints(&self) -> &[Joint] {
+        &self.joints
+    }
+
+    /// The active joints in configuration order.
+    pub fn active_joints(&self) -> impl ExactSizeIterator<Item = &Joint> + '_ {
+        self.active.iter().map(move |&j| &self.joints[j])
+    }
+
+    /// Names of the active joints in configuration order.
+    pub fn joint_names(&self) -> Vec<&str> {
+        self.active_joints().map(|j| j.name.as_str()).collect()
+    }
+
+    /// Configuration index of the active joint called `name`.
+    pub fn joint_index(&self, name: &str) -> Result<usize, RobotError> {
+        self.active
+            .iter()
+            .position(|&j| self.joints[j].name == name)
+            .ok_or_else(|| RobotError::UnknownJoint {
+                name: name.to_string(),
+            })
+    }
+
+    /// The frame (link) called `name`.
+    pub fn frame(&self, name: &str) -> Result<FrameId, RobotError> {
+        self.link_index
+            .get(name)
+            .map(|&i| FrameId(i))
+            .ok_or_else(|| RobotError::UnknownFrame {
+                name: name.to_string(),
+                known: self.frame_names().join(", "),
+            })
+    }
+
+    /// Name of a frame.
+    pub fn frame_name(&self, frame: FrameId) -> &str {
+        &self.links[frame.0].name
+    }
+
+    /// Names of all frames (links), in topological order.
+    pub fn frame_names(&self) -> Vec<&str> {
+        self.links.iter().map(|l| l.name.as_str()).collect()
+    }
+
+    /// Lower position limits in configuration order.
+    pub fn lower_limits(&self) -> Vec<f64> {
+        self.active_joints().map(|j| j.lower).collect()
+    }
+
+    /// Upper position limits in configuration order.
+    pub fn upper_limits(&self) -> Vec<f64> {
+        self.active_joints().map(|j| j.upper).collect()
+    }
+
+    /// Velocity limits in configuration order.
+    pub fn velocity_limits(&self) -> Vec<f64> {
+        self.active_joints().map(|j| j.velocity).collect()
+    }
+
+    /// Configuration indices of the active joints that move `frame`, root first.
+    pub fn chain_of(&self, frame: FrameId) -> impl Iterator<Item = usize> + '_ {
+        self.chain[frame.0].iter().map(|&(q, _)| q)
+    }
+
+    /// Checks a configuration given by a user: the right length, finite values, within
+    /// limits. The kinematics themselves only check the length.
+    pub fn check_configuration(&self, q: &[f64]) -> Result<(), RobotError> {
+        if q.len() != self.dof() {
+            return Err(RobotError::JointCount {
+                expected: self.dof(),
+                got: q.len(),
+            });
+        }
+        for (joint, &value) in self.active_joints().zip(q) {
+            if !value.is_finite() {
+                return Err(RobotError::NonFinite {
+                    joint: joint.name.clone(),
+                    value,
+                });
+            }
+            if value < joint.lower || value > joint.upper {
+                return Err(RobotError::OutOfLimits {
+                    joint: joint.name.clone(),
+                    value,
+                    lower: joint.lower,
+                    upper: joint.upper,
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// Whether link `a` is the parent or child of link `b` across one joint.
+    pub fn are_adjacent(&self, a: usize, b: usize) -> bool {
+        let parent_of = |l: usize| self.links[l].parent_joint.map(|j| self.joints[j].parent);
+        parent_of(a) == Some(b) || parent_of(b) == Some(a)
+    }
+
+    /// The parent link of link `l`, `None` for the root.
+    pub fn parent_link(&self, l: usize) -> Option<usize> {
+        self.links[l].parent_joint.map(|j| self.joints[j].parent)
+    }
+}
