@@ -57,7 +57,7 @@
   <joint name="ext_axis" type="revolute">
     <parent link="r750_base"/>
     <child link="r750"/>
-    <origin xyz="0 0 0.51" rpy="0 0 -1.57079633"/>
+    <origin xyz="0 0 0.51" rpy="0 0 -1.5707963267948966"/>
     <axis xyz="0 0 1"/>
     <limit lower="-2.0071" upper="2.0071" velocity="2.845" effort="1000"/>
   </joint>
@@ -83,21 +83,21 @@
   </link>
   <link name="r1_link_3">
     <visual>
-      <origin xyz="0 -0.3 -0.125" rpy="1.57079633 0 0"/>
+      <origin xyz="0 -0.3 -0.125" rpy="1.5707963267948966 0 0"/>
       <geometry><box size="0.175 0.175 0.8"/></geometry>
     </visual>
     <collision>
-      <origin xyz="0 -0.3 -0.125" rpy="1.57079633 0 0"/>
+      <origin xyz="0 -0.3 -0.125" rpy="1.5707963267948966 0 0"/>
       <geometry><box size="0.175 0.175 0.8"/></geometry>
     </collision>
   </link>
   <link name="r1_link_4">
     <visual>
-      <origin xyz="0.115 -0.005 0.0225" rpy="-1.57079633 0 -1.57079633"/>
+      <origin xyz="0.115 -0.005 0.0225" rpy="-1.5707963267948966 0 -1.5707963267948966"/>
       <geometry><box size="0.35 0.36 0.39"/></geometry>
     </visual>
     <collision>
-      <origin xyz="0.115 -0.005 0.0225" rpy="-1.57079633 0 -1.57079633"/>
+      <origin xyz="0.115 -0.005 0.0225" rpy="-1.5707963267948966 0 -1.5707963267948966"/>
       <geometry><box size="0.35 0.36 0.39"/></geometry>
     </collision>
   </link>
@@ -156,21 +156,21 @@
   </link>
   <link name="r2_link_3">
     <visual>
-      <origin xyz="0 -0.3 -0.125" rpy="1.57079633 0 0"/>
+      <origin xyz="0 -0.3 -0.125" rpy="1.5707963267948966 0 0"/>
       <geometry><box size="0.175 0.175 0.8"/></geometry>
     </visual>
     <collision>
-      <origin xyz="0 -0.3 -0.125" rpy="1.57079633 0 0"/>
+      <origin xyz="0 -0.3 -0.125" rpy="1.5707963267948966 0 0"/>
       <geometry><box size="0.175 0.175 0.8"/></geometry>
     </collision>
   </link>
   <link name="r2_link_4">
     <visual>
-      <origin xyz="0.115 -0.005 0.0225" rpy="-1.57079633 0 -1.57079633"/>
+      <origin xyz="0.115 -0.005 0.0225" rpy="-1.5707963267948966 0 -1.5707963267948966"/>
       <geometry><box size="0.35 0.36 0.39"/></geometry>
     </visual>
     <collision>
-      <origin xyz="0.115 -0.005 0.0225" rpy="-1.57079633 0 -1.57079633"/>
+      <origin xyz="0.115 -0.005 0.0225" rpy="-1.5707963267948966 0 -1.5707963267948966"/>
       <geometry><box size="0.35 0.36 0.39"/></geometry>
     </collision>
   </link>
@@ -227,35 +227,35 @@
   <joint name="r1_joint_l" type="revolute">
     <parent link="r1_link_2"/>
     <child link="r1_link_3"/>
-    <origin xyz="0.15 0 0.45" rpy="-1.57079633 0 0"/>
+    <origin xyz="0.15 0 0.45" rpy="-1.5707963267948966 0 0"/>
     <axis xyz="0 0 1"/>
     <limit lower="-1.5708" upper="2.7053" velocity="3.491" effort="1000"/>
   </joint>
   <joint name="r1_joint_u" type="revolute">
     <parent link="r1_link_3"/>
     <child link="r1_link_4"/>
-    <origin xyz="0 -0.614 0" rpy="3.14159265 0 -1.57079633"/>
+    <origin xyz="0 -0.614 0" rpy="3.141592653589793 0 -1.5707963267948966"/>
     <axis xyz="0 0 1"/>
     <limit lower="-1.3963" upper="1.6057" velocity="3.84" effort="1000"/>
   </joint>
   <joint name="r1_joint_r" type="revolute">
     <parent link="r1_link_4"/>
     <child link="r1_link_5"/>
-    <origin xyz="0.2 0 0" rpy="-1.57079633 0 0"/>
+    <origin xyz="0.2 0 0" rpy="-1.5707963267948966 0 0"/>
     <axis xyz="0 0 1"/>
     <limit lower="-2.618" upper="2.618" velocity="7.156" effort="1000"/>
   </joint>
   <joint name="r1_joint_b" type="revolute">
     <parent link="r1_link_5"/>
     <child link="r1_link_6"/>
-    <origin xyz="0 0 -0.64" rpy="1.57079633 0 0"/>
+    <origin xyz="0 0 -0.64" rpy="1.5707963267948966 0 0"/>
     <axis xyz="0 0 1"/>
     <limit lower="-0.7854" upper="3.1416" velocity="7.156" effort="1000"/>
   </joint>
   <joint name="r1_joint_t" type="revolute">
     <parent link="r1_link_6"/>
     <child link="r1_link_7"/>
-    <origin xyz="0 -0.03 0" rpy="1.57079633 0 -1.57079633"/>
+    <origin xyz="0 -0.03 0" rpy="1.5707963267948966 0 -1.5707963267948966"/>
     <axis xyz="0 0 1"/>
     <limit lower="-3.4732" upper="3.4732" velocity="10.647" effort="1000"/>
   </joint>
@@ -267,7 +267,7 @@
   <joint name="r1_joint_gripper" type="fixed">
     <parent link="r1_tip_link"/>
     <child link="r1_gripper"/>
-    <origin xyz="0 0 0.04775" rpy="0 0 3.14159265"/>
+    <origin xyz="0 0 0.04775" rpy="0 0 3.141592653589793"/>
   </joint>
   <joint name="r1_joint_ee" type="fixed">
     <parent link="r1_gripper"/>
@@ -284,35 +284,35 @@
   <joint name="r2_joint_l" type="revolute">
     <parent link="r2_link_2"/>
     <child link="r2_link_3"/>
-    <origin xyz="0.15 0 0.45" rpy="-1.57079633 0 0"/>
+    <origin xyz="0.15 0 0.45" rpy="-1.5707963267948966 0 0"/>
     <axis xyz="0 0 1"/>
     <limit lower="-1.5708" upper="2.7053" velocity="3.491" effort="1000"/>
   </joint>
   <joint name="r2_joint_u" type="revolute">
     <parent link="r2_link_3"/>
     <child link="r2_link_4"/>
-    <origin xyz="0 -0.614 0" rpy="3.14159265 0 -1.57079633"/>
+    <origin xyz="0 -0.614 0" rpy="3.141592653589793 0 -1.5707963267948966"/>
     <axis xyz="0 0 1"/>
     <limit lower="-1.3963" upper="1.6057" velocity="3.84" effort="1000"/>
   </joint>
   <joint name="r2_joint_r" type="revolute">
     <parent link="r2_link_4"/>
     <child link="r2_link_5"/>
-    <origin xyz="0.2 0 0" rpy="-1.57079633 0 0"/>
+    <origin xyz="0.2 0 0" rpy="-1.5707963267948966 0 0"/>
     <axis xyz="0 0 1"/>
     <limit lower="-2.618" upper="2.618" velocity="7.156" effort="1000"/>
   </joint>
   <joint name="r2_joint_b" type="revolute">
     <parent link="r2_link_5"/>
     <child link="r2_link_6"/>
-    <origin xyz="0 0 -0.64" rpy="1.57079633 0 0"/>
+    <origin xyz="0 0 -0.64" rpy="1.5707963267948966 0 0"/>
     <axis xyz="0 0 1"/>
     <limit lower="-0.7854" upper="3.1416" velocity="7.156" effort="1000"/>
   </joint>
   <joint name="r2_joint_t" type="revolute">
     <parent link="r2_link_6"/>
     <child link="r2_link_7"/>
-    <origin xyz="0 -0.03 0" rpy="1.57079633 0 -1.57079633"/>
+    <origin xyz="0 -0.03 0" rpy="1.5707963267948966 0 -1.5707963267948966"/>
     <axis xyz="0 0 1"/>
     <limit lower="-3.4732" upper="3.4732" velocity="10.647" effort="1000"/>
   </joint>
@@ -324,7 +324,7 @@
   <joint name="r2_joint_gripper" type="fixed">
     <parent link="r2_tip_link"/>
     <child link="r2_gripper"/>
-    <origin xyz="0 0 0.04775" rpy="0 0 3.14159265"/>
+    <origin xyz="0 0 0.04775" rpy="0 0 3.141592653589793"/>
   </joint>
   <joint name="r2_joint_ee" type="fixed">
     <parent link="r2_gripper"/>

@@ -1,0 +1,234 @@
+//! Collision verdicts on known poses of CloPeMa, adjacency, exceptions, segments and
+//! clearance (against a brute-force distance over all pairs).
+
+mod common;
+
+use fold_plan::collision::{AllowedPairs, CollisionModel, EnvObject, Exceptions, SegmentCheck};
+use fold_plan::robot::{FkData, Robot};
+
+/// The folding table of the default towel problem (ROBOT-DATA.md): top at z = 0.777,
+/// near edge 0.75 m in front of the torso axis (towards -y), 2.4 m along x, 0.9 m deep.
+fn table() -> EnvObject {
+    EnvObject::table("table", 0.0, -1.2, 0.777, 2.4, 0.9, 0.0).unwrap()
+}
+
+fn setup() -> (Robot, CollisionModel) {
+    let robot = common::clopema();
+    let allowed = AllowedPairs::from_file(common::ALLOWED, &robot).unwrap();
+    let model = CollisionModel::new(&robot, &allowed, vec![table()]).unwrap();
+    (robot, model)
+}
+
+fn pairs_at(robot: &Robot, model: &CollisionModel, q: &[f64], ex: &Exceptions) -> Vec<(String, String)> {
+    let mut fk = FkData::new(robot);
+    robot.forward_kinematics(q, &mut fk).unwrap();
+    model.colliding_pairs(&fk, ex, &mut model.scratch())
+}
+
+fn has(pairs: &[(String, String)], a: &str, b: &str) -> bool {
+    pairs.iter().any(|(x, y)| (x == a && y == b) || (x == b && y == a))
+}
+
+#[test]
+fn all_zero_pose_is_free() {
+    let (robot, model) = setup();
+    let q = vec![0.0; 13];
+    assert!(pairs_at(&robot, &model, &q, &Exceptions::none()).is_empty());
+    let mut fk = FkData::new(&robot);
+    robot.forward_kinematics(&q, &mut fk).unwrap();
+    assert!(model.is_free(&fk, &Exceptions::none(), &mut model.scratch()));
+}
+
+// Known colliding poses (found by a seeded search for configurations in which exactly
+// this pair overlaps; the verdict is what is tested, with the pair named).
+const FOREARM_INTO_PEDESTAL: [f64; 13] =
+    [0.0, -0.7, 1.3, -1.0, -0.6, -0.7, 1.0, 1.4, -0.4, 0.5, -0.1, 0.4, 0.4];
+const GRIPPER_THROUGH_TABLE: [f64; 13] =
+    [0.0, 0.4, 1.4, 0.5, -1.2, 0.9, 0.9, 1.3, -0.8, -1.3, 0.5, 0.9, 0.7];
+const FOREARMS_CROSSED: [f64; 13] =
+    [0.0, 1.2, 0.6, 0.4, 0.1, -0.4, -0.6, -0.7, -0.5, -0.1, 0.1, 1.5, 1.1];
+
+#[test]
+fn forearm_into_pedestal_is_reported() {
+    let (robot, model) = setup();
+    let p = pairs_at(&robot, &model, &FOREARM_INTO_PEDESTAL, &Exceptions::none());
+    assert!(has(&p, "r750_base", "r1_link_5"), "{p:?}");
+}
+
+#[test]
+fn gripper_through_table_is_reported_unless_excepted() {
+    let (robot, model) = setup();
+    let p = pairs_at(&robot, &model, &GRIPPER_THROUGH_TABLE, &Exceptions::none());
+    assert!(has(&p, "r1_gripper", "table"), "{p:?}");
+    // The grasp step lets the finger touch the table: the same state is then free.
+    let ex = Exceptions::none().allow(&model, "r1_gripper", "table").unwrap();
+    let p = pairs_at(&robot, &model, &GRIPPER_THROUGH_TABLE, &ex);
+    assert!(!has(&p, "r1_gripper", "table"), "{p:?}");
+    // ... but only that pair: the other gripper is not excepted.
+    let ex2 = Exceptions::none().allow(&model, "r2_gripper", "table").unwrap();
+    let p = pairs_at(&robot, &model, &GRIPPER_THROUGH_TABLE, &ex2);
+    assert!(has(&p, "r1_gripper", "table"), "{p:?}");
+}
+
+#[test]
+fn crossed_forearms_are_reported() {
+    let (robot, model) = setup();
+    let p = pairs_at(&robot, &model, &FOREARMS_CROSSED, &Exceptions::none());
+    assert!(has(&p, "r1_link_5", "r2_link_5"), "{p:?}");
+}
+
+#[test]
+fn adjacent_links_never_count() {
+    let (robot, model) = setup();
+    let mut fk = FkData::new(&robot);
+    let mut s = model.scratch();
+    let mut colliding = 0;
+    for q in common::random_configs(&robot, 3000, 21) {
+        robot.forward_kinematics(&q, &mut fk).unwrap();
+        let pairs = model.colliding_pairs(&fk, &Exceptions::none(), &mut s);
+        colliding += !pairs.is_empty() as usize;
+        for (a, b) in &pairs {
+            let (Ok(fa), Ok(fb)) = (robot.frame(a), robot.frame(b)) else { continue };
+            assert!(!robot.are_adjacent(fa.0, fb.0), "adjacent pair reported: {a} {b}");
+        }
+        // is_free agrees with the full report.
+        assert_eq!(model.is_free(&fk, &Exceptions::none(), &mut s), pairs.is_empty());
+    }
+    assert!(colliding > 100, "random states do collide ({colliding})");
+    // Parent-child and gripper-wrist pairs are allowed.
+    let id = |n: &str| robot.frame(n).unwrap().0;
+    assert!(model.is_allowed(id("r1_link_5"), id("r1_link_6")));
+    assert!(model.is_allowed(id("r1_link_6"), id("r1_gripper")));
+    assert!(!model.is_allowed(id("r1_link_4"), id("r1_link_6")));
+}
+
+#[test]
+fn allowed_pairs_file_errors() {
+    let robot = common::clopema();
+    let e = AllowedPairs::from_toml_str("[[allow]]\na = \"r1_link_1\"\nb = \"nope\"\nwhy = \"x\"\n", "f.toml", &robot)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("f.toml") && e.contains("'nope'"), "{e}");
+    let e = AllowedPairs::from_toml_str("[[allow]]\na = \"r1_link_1\"\nb = \"r1_link_3\"\nwhy = \" \"\n", "f.toml", &robot)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("gives no reason"), "{e}");
+    let e = AllowedPairs::from_toml_str("[[allow]]\na = \"r1_link_1\"\nb = \"r1_link_3\"\nwhy = \"x\"\nextra = 1\n", "f.toml", &robot)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("extra"), "{e}");
+    // An allowed pair is then never reported.
+    let ok = AllowedPairs::from_toml_str(
+        "[[allow]]\na = \"r750_base\"\nb = \"r1_link_5\"\nwhy = \"test\"\n",
+        "f.toml",
+        &robot,
+    )
+    .unwrap();
+    let model = CollisionModel::new(&robot, &ok, vec![table()]).unwrap();
+    let p = pairs_at(&robot, &model, &FOREARM_INTO_PEDESTAL, &Exceptions::none());
+    assert!(!has(&p, "r750_base", "r1_link_5"), "{p:?}");
+}
+
+#[test]
+fn segment_check_finds_a_collision_between_free_endpoints() {
+    let (robot, model) = setup();
+    let mut fk = FkData::new(&robot);
+    let mut s = model.scratch();
+    let ex = Exceptions::none();
+    // Zero (free) to the pedestal pose (colliding at the end).
+    let zero = vec![0.0; 13];
+    match model
+        .check_segment(&robot, &zero, &FOREARM_INTO_PEDESTAL, 0.01, &ex, &mut fk, &mut s)
+        .unwrap()
+    {
+        SegmentCheck::Collides { t, pairs } => {
+            assert!(t > 0.0 && t <= 1.0);
+            assert!(!pairs.is_empty());
+        }
+        other => panic!("expected a collision, got {other:?}"),
+    }
+    // Free endpoints, colliding middle: r1 swings its forearm down (U joint) from a free
+    // raised pose to a free lowered pose through the folded-in collision with its own base;
+    // found by scanning two-joint poses, the segment check must see the middle.
+    let (l, u) = (robot.joint_index("r1_joint_l").unwrap(), robot.joint_index("r1_joint_u").unwrap());
+    let mut found = None;
+    'outer: for a in [-1.2, -0.8, -0.4, 0.4, 0.8, 1.2, 1.6, 2.0, 2.4] {
+        for b in [-1.2, -0.6, 0.6, 1.2, 1.5] {
+            for c in [-1.2, -0.6, 0.6, 1.2, 1.5] {
+                let mut q0 = zero.clone();
+                q0[l] = a;
+                q0[u] = b;
+                let mut q1 = q0.clone();
+                q1[u] = c;
+                if !pairs_at(&robot, &model, &q0, &ex).is_empty() || !pairs_at(&robot, &model, &q1, &ex).is_empty() {
+                    continue;
+                }
+                if let SegmentCheck::Collides { t, .. } =
+                    model.check_segment(&robot, &q0, &q1, 0.01, &ex, &mut fk, &mut s).unwrap()
+                {
+                    found = Some((q0, q1, t));
+                    break 'outer;
+                }
+            }
+        }
+    }
+    let (q0, q1, t) = found.expect("a segment with free endpoints through a collision");
+    assert!(t > 0.0 && t < 1.0, "t = {t}");
+    // A coarse resolution (one step) misses it: the resolution is what finds it.
+    assert!(matches!(
+        model.check_segment(&robot, &q0, &q1, 10.0, &ex, &mut fk, &mut s).unwrap(),
+        SegmentCheck::Free { states: 2 }
+    ));
+    let r = model.check_segment(&robot, &zero, &zero, 0.01, &ex, &mut fk, &mut s).unwrap();
+    assert_eq!(r, SegmentCheck::Free { states: 2 });
+    // Resolution: states are no more than 0.01 rad apart.
+    let mut q1 = zero.clone();
+    q1[1] = 0.5;
+    match model.check_segment(&robot, &zero, &q1, 0.01, &ex, &mut fk, &mut s).unwrap() {
+        SegmentCheck::Free { states } => assert_eq!(states, 51),
+        other => panic!("{other:?}"),
+    }
+}
+
+#[test]
+fn clearance_equals_brute_force_minimum() {
+    use parry3d_f64::query::distance;
+    use parry3d_f64::shape::Cuboid;
+    let (robot, model) = setup();
+    let mut fk = FkData::new(&robot);
+    let mut s = model.scratch();
+    // Independent brute force: boxes rebuilt from the URDF, every non-adjacent pair and
+    // every link against the table, no pruning.
+    let mut boxes = Vec::new();
+    for (l, link) in robot.links().iter().enumerate() {
+        for c in &link.collision {
+            if let fold_plan::robot::Geometry::Box { size } = c.geometry {
+                boxes.push((l, c.origin, Cuboid::new((size / 2.0).into())));
+            }
+        }
+    }
+    let table_box = Cuboid::new(nalgebra::Vector3::new(1.2, 0.45, 0.777 / 2.0).into());
+    let table_pose = nalgebra::Isometry3::translation(0.0, -1.2, 0.777 / 2.0);
+    let mut checked = 0;
+    for q in common::random_configs(&robot, 300, 8) {
+        robot.forward_kinematics(&q, &mut fk).unwrap();
+        let c = model.clearance(&fk, &Exceptions::none(), &mut s);
+        let mut best = f64::INFINITY;
+        for (i, (la, pa, ba)) in boxes.iter().enumerate() {
+            let wa = fk.poses[*la] * pa;
+            let d = distance(&wa.into(), ba, &table_pose.into(), &table_box).unwrap().distance;
+            best = best.min(d);
+            for (lb, pb, bb) in &boxes[i + 1..] {
+                if model.is_allowed(*la, *lb) {
+                    continue;
+                }
+                let wb = fk.poses[*lb] * pb;
+                best = best.min(distance(&wa.into(), ba, &wb.into(), bb).unwrap().distance);
+            }
+        }
+        assert!((c.distance - best).abs() < 1e-9, "clearance {} vs brute force {best}", c.distance);
+        assert_eq!(c.distance == 0.0, !model.is_free(&fk, &Exceptions::none(), &mut s));
+        checked += (best > 0.0) as usize;
+    }
+    assert!(checked > 20);
+}
