@@ -19,14 +19,21 @@ fn setup() -> (Robot, CollisionModel) {
     (robot, model)
 }
 
-fn pairs_at(robot: &Robot, model: &CollisionModel, q: &[f64], ex: &Exceptions) -> Vec<(String, String)> {
+fn pairs_at(
+    robot: &Robot,
+    model: &CollisionModel,
+    q: &[f64],
+    ex: &Exceptions,
+) -> Vec<(String, String)> {
     let mut fk = FkData::new(robot);
     robot.forward_kinematics(q, &mut fk).unwrap();
     model.colliding_pairs(&fk, ex, &mut model.scratch())
 }
 
 fn has(pairs: &[(String, String)], a: &str, b: &str) -> bool {
-    pairs.iter().any(|(x, y)| (x == a && y == b) || (x == b && y == a))
+    pairs
+        .iter()
+        .any(|(x, y)| (x == a && y == b) || (x == b && y == a))
 }
 
 #[test]
@@ -41,12 +48,15 @@ fn all_zero_pose_is_free() {
 
 // Known colliding poses (found by a seeded search for configurations in which exactly
 // this pair overlaps; the verdict is what is tested, with the pair named).
-const FOREARM_INTO_PEDESTAL: [f64; 13] =
-    [0.0, -0.7, 1.3, -1.0, -0.6, -0.7, 1.0, 1.4, -0.4, 0.5, -0.1, 0.4, 0.4];
-const GRIPPER_THROUGH_TABLE: [f64; 13] =
-    [0.0, 0.4, 1.4, 0.5, -1.2, 0.9, 0.9, 1.3, -0.8, -1.3, 0.5, 0.9, 0.7];
-const FOREARMS_CROSSED: [f64; 13] =
-    [0.0, 1.2, 0.6, 0.4, 0.1, -0.4, -0.6, -0.7, -0.5, -0.1, 0.1, 1.5, 1.1];
+const FOREARM_INTO_PEDESTAL: [f64; 13] = [
+    0.0, -0.7, 1.3, -1.0, -0.6, -0.7, 1.0, 1.4, -0.4, 0.5, -0.1, 0.4, 0.4,
+];
+const GRIPPER_THROUGH_TABLE: [f64; 13] = [
+    0.0, 0.4, 1.4, 0.5, -1.2, 0.9, 0.9, 1.3, -0.8, -1.3, 0.5, 0.9, 0.7,
+];
+const FOREARMS_CROSSED: [f64; 13] = [
+    0.0, 1.2, 0.6, 0.4, 0.1, -0.4, -0.6, -0.7, -0.5, -0.1, 0.1, 1.5, 1.1,
+];
 
 #[test]
 fn forearm_into_pedestal_is_reported() {
@@ -61,11 +71,15 @@ fn gripper_through_table_is_reported_unless_excepted() {
     let p = pairs_at(&robot, &model, &GRIPPER_THROUGH_TABLE, &Exceptions::none());
     assert!(has(&p, "r1_gripper", "table"), "{p:?}");
     // The grasp step lets the finger touch the table: the same state is then free.
-    let ex = Exceptions::none().allow(&model, "r1_gripper", "table").unwrap();
+    let ex = Exceptions::none()
+        .allow(&model, "r1_gripper", "table")
+        .unwrap();
     let p = pairs_at(&robot, &model, &GRIPPER_THROUGH_TABLE, &ex);
     assert!(!has(&p, "r1_gripper", "table"), "{p:?}");
     // ... but only that pair: the other gripper is not excepted.
-    let ex2 = Exceptions::none().allow(&model, "r2_gripper", "table").unwrap();
+    let ex2 = Exceptions::none()
+        .allow(&model, "r2_gripper", "table")
+        .unwrap();
     let p = pairs_at(&robot, &model, &GRIPPER_THROUGH_TABLE, &ex2);
     assert!(has(&p, "r1_gripper", "table"), "{p:?}");
 }
@@ -88,11 +102,19 @@ fn adjacent_links_never_count() {
         let pairs = model.colliding_pairs(&fk, &Exceptions::none(), &mut s);
         colliding += !pairs.is_empty() as usize;
         for (a, b) in &pairs {
-            let (Ok(fa), Ok(fb)) = (robot.frame(a), robot.frame(b)) else { continue };
-            assert!(!robot.are_adjacent(fa.0, fb.0), "adjacent pair reported: {a} {b}");
+            let (Ok(fa), Ok(fb)) = (robot.frame(a), robot.frame(b)) else {
+                continue;
+            };
+            assert!(
+                !robot.are_adjacent(fa.0, fb.0),
+                "adjacent pair reported: {a} {b}"
+            );
         }
         // is_free agrees with the full report.
-        assert_eq!(model.is_free(&fk, &Exceptions::none(), &mut s), pairs.is_empty());
+        assert_eq!(
+            model.is_free(&fk, &Exceptions::none(), &mut s),
+            pairs.is_empty()
+        );
     }
     assert!(colliding > 100, "random states do collide ({colliding})");
     // Parent-child and gripper-wrist pairs are allowed.
@@ -105,17 +127,29 @@ fn adjacent_links_never_count() {
 #[test]
 fn allowed_pairs_file_errors() {
     let robot = common::clopema();
-    let e = AllowedPairs::from_toml_str("[[allow]]\na = \"r1_link_1\"\nb = \"nope\"\nwhy = \"x\"\n", "f.toml", &robot)
-        .unwrap_err()
-        .to_string();
+    let e = AllowedPairs::from_toml_str(
+        "[[allow]]\na = \"r1_link_1\"\nb = \"nope\"\nwhy = \"x\"\n",
+        "f.toml",
+        &robot,
+    )
+    .unwrap_err()
+    .to_string();
     assert!(e.contains("f.toml") && e.contains("'nope'"), "{e}");
-    let e = AllowedPairs::from_toml_str("[[allow]]\na = \"r1_link_1\"\nb = \"r1_link_3\"\nwhy = \" \"\n", "f.toml", &robot)
-        .unwrap_err()
-        .to_string();
+    let e = AllowedPairs::from_toml_str(
+        "[[allow]]\na = \"r1_link_1\"\nb = \"r1_link_3\"\nwhy = \" \"\n",
+        "f.toml",
+        &robot,
+    )
+    .unwrap_err()
+    .to_string();
     assert!(e.contains("gives no reason"), "{e}");
-    let e = AllowedPairs::from_toml_str("[[allow]]\na = \"r1_link_1\"\nb = \"r1_link_3\"\nwhy = \"x\"\nextra = 1\n", "f.toml", &robot)
-        .unwrap_err()
-        .to_string();
+    let e = AllowedPairs::from_toml_str(
+        "[[allow]]\na = \"r1_link_1\"\nb = \"r1_link_3\"\nwhy = \"x\"\nextra = 1\n",
+        "f.toml",
+        &robot,
+    )
+    .unwrap_err()
+    .to_string();
     assert!(e.contains("extra"), "{e}");
     // An allowed pair is then never reported.
     let ok = AllowedPairs::from_toml_str(
@@ -138,7 +172,15 @@ fn segment_check_finds_a_collision_between_free_endpoints() {
     // Zero (free) to the pedestal pose (colliding at the end).
     let zero = vec![0.0; 13];
     match model
-        .check_segment(&robot, &zero, &FOREARM_INTO_PEDESTAL, 0.01, &ex, &mut fk, &mut s)
+        .check_segment(
+            &robot,
+            &zero,
+            &FOREARM_INTO_PEDESTAL,
+            0.01,
+            &ex,
+            &mut fk,
+            &mut s,
+        )
         .unwrap()
     {
         SegmentCheck::Collides { t, pairs } => {
@@ -150,7 +192,10 @@ fn segment_check_finds_a_collision_between_free_endpoints() {
     // Free endpoints, colliding middle: r1 swings its forearm down (U joint) from a free
     // raised pose to a free lowered pose through the folded-in collision with its own base;
     // found by scanning two-joint poses, the segment check must see the middle.
-    let (l, u) = (robot.joint_index("r1_joint_l").unwrap(), robot.joint_index("r1_joint_u").unwrap());
+    let (l, u) = (
+        robot.joint_index("r1_joint_l").unwrap(),
+        robot.joint_index("r1_joint_u").unwrap(),
+    );
     let mut found = None;
     'outer: for a in [-1.2, -0.8, -0.4, 0.4, 0.8, 1.2, 1.6, 2.0, 2.4] {
         for b in [-1.2, -0.6, 0.6, 1.2, 1.5] {
@@ -160,11 +205,14 @@ fn segment_check_finds_a_collision_between_free_endpoints() {
                 q0[u] = b;
                 let mut q1 = q0.clone();
                 q1[u] = c;
-                if !pairs_at(&robot, &model, &q0, &ex).is_empty() || !pairs_at(&robot, &model, &q1, &ex).is_empty() {
+                if !pairs_at(&robot, &model, &q0, &ex).is_empty()
+                    || !pairs_at(&robot, &model, &q1, &ex).is_empty()
+                {
                     continue;
                 }
-                if let SegmentCheck::Collides { t, .. } =
-                    model.check_segment(&robot, &q0, &q1, 0.01, &ex, &mut fk, &mut s).unwrap()
+                if let SegmentCheck::Collides { t, .. } = model
+                    .check_segment(&robot, &q0, &q1, 0.01, &ex, &mut fk, &mut s)
+                    .unwrap()
                 {
                     found = Some((q0, q1, t));
                     break 'outer;
@@ -176,15 +224,22 @@ fn segment_check_finds_a_collision_between_free_endpoints() {
     assert!(t > 0.0 && t < 1.0, "t = {t}");
     // A coarse resolution (one step) misses it: the resolution is what finds it.
     assert!(matches!(
-        model.check_segment(&robot, &q0, &q1, 10.0, &ex, &mut fk, &mut s).unwrap(),
+        model
+            .check_segment(&robot, &q0, &q1, 10.0, &ex, &mut fk, &mut s)
+            .unwrap(),
         SegmentCheck::Free { states: 2 }
     ));
-    let r = model.check_segment(&robot, &zero, &zero, 0.01, &ex, &mut fk, &mut s).unwrap();
+    let r = model
+        .check_segment(&robot, &zero, &zero, 0.01, &ex, &mut fk, &mut s)
+        .unwrap();
     assert_eq!(r, SegmentCheck::Free { states: 2 });
     // Resolution: states are no more than 0.01 rad apart.
     let mut q1 = zero.clone();
     q1[1] = 0.5;
-    match model.check_segment(&robot, &zero, &q1, 0.01, &ex, &mut fk, &mut s).unwrap() {
+    match model
+        .check_segment(&robot, &zero, &q1, 0.01, &ex, &mut fk, &mut s)
+        .unwrap()
+    {
         SegmentCheck::Free { states } => assert_eq!(states, 51),
         other => panic!("{other:?}"),
     }
@@ -216,7 +271,9 @@ fn clearance_equals_brute_force_minimum() {
         let mut best = f64::INFINITY;
         for (i, (la, pa, ba)) in boxes.iter().enumerate() {
             let wa = fk.poses[*la] * pa;
-            let d = distance(&wa.into(), ba, &table_pose.into(), &table_box).unwrap().distance;
+            let d = distance(&wa.into(), ba, &table_pose.into(), &table_box)
+                .unwrap()
+                .distance;
             best = best.min(d);
             for (lb, pb, bb) in &boxes[i + 1..] {
                 if model.is_allowed(*la, *lb) {
@@ -226,8 +283,15 @@ fn clearance_equals_brute_force_minimum() {
                 best = best.min(distance(&wa.into(), ba, &wb.into(), bb).unwrap().distance);
             }
         }
-        assert!((c.distance - best).abs() < 1e-9, "clearance {} vs brute force {best}", c.distance);
-        assert_eq!(c.distance == 0.0, !model.is_free(&fk, &Exceptions::none(), &mut s));
+        assert!(
+            (c.distance - best).abs() < 1e-9,
+            "clearance {} vs brute force {best}",
+            c.distance
+        );
+        assert_eq!(
+            c.distance == 0.0,
+            !model.is_free(&fk, &Exceptions::none(), &mut s)
+        );
         checked += (best > 0.0) as usize;
     }
     assert!(checked > 20);

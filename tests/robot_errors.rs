@@ -17,25 +17,41 @@ fn revolute(name: &str, parent: &str, child: &str) -> String {
 }
 
 fn err_of(text: &str) -> String {
-    Robot::from_urdf_str(text, "test.urdf").unwrap_err().to_string()
+    Robot::from_urdf_str(text, "test.urdf")
+        .unwrap_err()
+        .to_string()
 }
 
 #[test]
 fn missing_file_names_the_path() {
-    let e = Robot::from_urdf_file("robots/does-not-exist.urdf").unwrap_err().to_string();
-    assert!(e.contains("robots/does-not-exist.urdf") && e.contains("cannot read"), "{e}");
+    let e = Robot::from_urdf_file("robots/does-not-exist.urdf")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("robots/does-not-exist.urdf") && e.contains("cannot read"),
+        "{e}"
+    );
 }
 
 #[test]
 fn malformed_xml_names_the_file() {
     let e = err_of("<robot name=\"t\"><link name=\"a\"></robot>");
-    assert!(e.contains("test.urdf") && e.contains("not valid URDF XML"), "{e}");
+    assert!(
+        e.contains("test.urdf") && e.contains("not valid URDF XML"),
+        "{e}"
+    );
 }
 
 #[test]
 fn joint_naming_a_missing_link() {
-    let e = err_of(&urdf(&format!("<link name=\"a\"/>{}", revolute("j1", "a", "ghost"))));
-    assert!(e.contains("'j1'") && e.contains("child link 'ghost'"), "{e}");
+    let e = err_of(&urdf(&format!(
+        "<link name=\"a\"/>{}",
+        revolute("j1", "a", "ghost")
+    )));
+    assert!(
+        e.contains("'j1'") && e.contains("child link 'ghost'"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -45,7 +61,10 @@ fn link_with_two_parents() {
         revolute("j1", "a", "c"),
         revolute("j2", "b", "c")
     )));
-    assert!(e.contains("'c'") && e.contains("two parents") && e.contains("j1") && e.contains("j2"), "{e}");
+    assert!(
+        e.contains("'c'") && e.contains("two parents") && e.contains("j1") && e.contains("j2"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -72,7 +91,10 @@ fn unsupported_joint_types() {
         let e = err_of(&urdf(&format!(
             "<link name=\"a\"/><link name=\"b\"/><joint name=\"free\" type=\"{kind}\"><parent link=\"a\"/><child link=\"b\"/></joint>"
         )));
-        assert!(e.contains("'free'") && e.contains(kind) && e.contains("expected revolute"), "{e}");
+        assert!(
+            e.contains("'free'") && e.contains(kind) && e.contains("expected revolute"),
+            "{e}"
+        );
     }
     let e = err_of(&urdf(&format!(
         "<link name=\"a\"/><link name=\"b\"/><link name=\"c\"/>{}\
@@ -101,7 +123,12 @@ fn prismatic_and_continuous_joints_work() {
     );
     let robot = Robot::from_urdf_str(&text, "t").unwrap();
     assert_eq!(robot.dof(), 2);
-    let pose = robot.frame_pose(&[0.5, std::f64::consts::FRAC_PI_2], robot.frame("c").unwrap()).unwrap();
+    let pose = robot
+        .frame_pose(
+            &[0.5, std::f64::consts::FRAC_PI_2],
+            robot.frame("c").unwrap(),
+        )
+        .unwrap();
     assert!((pose.translation.vector - nalgebra::Vector3::new(1.0, 0.0, 0.5)).norm() < 1e-12);
     assert!(robot.upper_limits()[1].is_infinite());
 }
@@ -117,15 +144,24 @@ fn unknown_frame_lists_the_known_ones() {
 fn wrong_joint_count_and_nan_values() {
     let robot = common::clopema();
     let mut fk = FkData::new(&robot);
-    let e = robot.forward_kinematics(&[0.0; 12], &mut fk).unwrap_err().to_string();
+    let e = robot
+        .forward_kinematics(&[0.0; 12], &mut fk)
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("expected 13") && e.contains("got 12"), "{e}");
     let mut q = vec![0.0; 13];
     q[4] = f64::NAN;
     let e = robot.check_configuration(&q).unwrap_err().to_string();
-    assert!(e.contains("r1_joint_r") && e.contains("not a finite number"), "{e}");
+    assert!(
+        e.contains("r1_joint_r") && e.contains("not a finite number"),
+        "{e}"
+    );
     q[4] = 9.0;
     let e = robot.check_configuration(&q).unwrap_err().to_string();
-    assert!(e.contains("r1_joint_r") && e.contains("outside its limits"), "{e}");
+    assert!(
+        e.contains("r1_joint_r") && e.contains("outside its limits"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -137,7 +173,10 @@ fn mesh_collision_geometry_is_refused_by_the_collision_model() {
     let e = CollisionModel::new(&robot, &AllowedPairs::none(), vec![])
         .unwrap_err()
         .to_string();
-    assert!(e.contains("'a'") && e.contains("arm.stl") && e.contains("not supported"), "{e}");
+    assert!(
+        e.contains("'a'") && e.contains("arm.stl") && e.contains("not supported"),
+        "{e}"
+    );
 }
 
 #[test]

@@ -71,7 +71,10 @@ fn compare(robot: &Robot, fk: &FkData, frame: &str, expected: &Matrix4<f64>) {
         .norm();
     let angle = sin.atan2((rel.trace() - 1.0) / 2.0);
     assert!(dp < 1e-9, "{frame}: position differs from DH by {dp:e} m");
-    assert!(angle < 1e-9, "{frame}: orientation differs from DH by {angle:e} rad");
+    assert!(
+        angle < 1e-9,
+        "{frame}: orientation differs from DH by {angle:e} rad"
+    );
 }
 
 #[test]
@@ -97,16 +100,32 @@ fn zero_pose_facts_of_robot_data() {
     robot.forward_kinematics(&q, &mut fk).unwrap();
     for arm in ["r1", "r2"] {
         let l1 = *fk.pose(robot.frame(&format!("{arm}_link_1")).unwrap());
-        let local = |name: &str| l1.inverse() * fk.pose(robot.frame(&format!("{arm}_{name}")).unwrap());
+        let local =
+            |name: &str| l1.inverse() * fk.pose(robot.frame(&format!("{arm}_{name}")).unwrap());
         let close = |v: Vector3<f64>, e: [f64; 3], what: &str| {
-            assert!((v - Vector3::from(e)).norm() < 1e-9, "{arm} {what}: {v:?} != {e:?}");
+            assert!(
+                (v - Vector3::from(e)).norm() < 1e-9,
+                "{arm} {what}: {v:?} != {e:?}"
+            );
         };
         // L axis (joint_l frame = link_3 origin), B axis (link_6), flange (tip_link).
-        close(local("link_3").translation.vector, [0.15, 0.0, 0.45], "L axis");
-        close(local("link_6").translation.vector, [0.79, 0.0, 1.264], "B axis");
+        close(
+            local("link_3").translation.vector,
+            [0.15, 0.0, 0.45],
+            "L axis",
+        );
+        close(
+            local("link_6").translation.vector,
+            [0.79, 0.0, 1.264],
+            "B axis",
+        );
         let flange = local("tip_link");
         close(flange.translation.vector, [0.82, 0.0, 1.064], "flange");
-        close(flange.rotation * Vector3::z(), [0.0, 0.0, -1.0], "flange pointing down");
+        close(
+            flange.rotation * Vector3::z(),
+            [0.0, 0.0, -1.0],
+            "flange pointing down",
+        );
         // Upper arm vertical: L axis to U axis along link_1 z.
         let u = local("link_4").translation.vector - local("link_3").translation.vector;
         close(u, [0.0, 0.0, 0.614], "upper arm vertical");
@@ -114,8 +133,14 @@ fn zero_pose_facts_of_robot_data() {
     // At ext_axis = 0 the robot faces base -y; r1 is the right arm (on -x when facing -y).
     let r1 = fk.pose(robot.frame("r1_ee").unwrap()).translation.vector;
     let r2 = fk.pose(robot.frame("r2_ee").unwrap()).translation.vector;
-    assert!(r1.y < -0.5 && r2.y < -0.5, "arms reach towards -y: {r1:?} {r2:?}");
-    assert!(r1.x < 0.0 && r2.x > 0.0, "r1 is the right arm: {r1:?} {r2:?}");
+    assert!(
+        r1.y < -0.5 && r2.y < -0.5,
+        "arms reach towards -y: {r1:?} {r2:?}"
+    );
+    assert!(
+        r1.x < 0.0 && r2.x > 0.0,
+        "r1 is the right arm: {r1:?} {r2:?}"
+    );
 }
 
 #[test]
@@ -125,7 +150,10 @@ fn reach_to_the_wrist_is_1434_5_mm() {
     // forearm with the upper arm; search U on a fine grid with the other joints at zero.
     let robot = common::clopema();
     let mut fk = FkData::new(&robot);
-    let (l, b) = (robot.frame("r1_link_3").unwrap(), robot.frame("r1_link_6").unwrap());
+    let (l, b) = (
+        robot.frame("r1_link_3").unwrap(),
+        robot.frame("r1_link_6").unwrap(),
+    );
     let u = robot.joint_index("r1_joint_u").unwrap();
     let (lo, hi) = (robot.lower_limits()[u], robot.upper_limits()[u]);
     let mut q = vec![0.0; robot.dof()];
@@ -156,7 +184,10 @@ fn joint_order_limits_and_frames() {
     let hi = robot.upper_limits();
     let v = robot.velocity_limits();
     assert_eq!((lo[0], hi[0], v[0]), (-2.0071, 2.0071, 2.845));
-    assert_eq!((lo[2], hi[2], v[2]), (-1.5708, 2.7053, 3.491));
+    // The L limit is -1.5708 as written in the URDF (ROBOT-DATA.md), not exactly -pi/2.
+    #[allow(clippy::approx_constant)]
+    let l_lower = -1.5708;
+    assert_eq!((lo[2], hi[2], v[2]), (l_lower, 2.7053, 3.491));
     assert_eq!((lo[12], hi[12], v[12]), (-3.4732, 3.4732, 10.647));
     for f in ["base_link", "r1_ee", "r2_ee", "r1_tip_link", "r2_gripper"] {
         assert!(robot.frame(f).is_ok(), "frame {f}");

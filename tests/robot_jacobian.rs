@@ -47,7 +47,9 @@ fn torso_column_moves_both_arms_and_arm_columns_only_their_own() {
     let mut j = DMatrix::zeros(6, robot.dof());
     let q = common::random_configs(&robot, 1, 5).remove(0);
     robot.forward_kinematics(&q, &mut fk).unwrap();
-    robot.frame_jacobian(&fk, robot.frame("r1_ee").unwrap(), &mut j).unwrap();
+    robot
+        .frame_jacobian(&fk, robot.frame("r1_ee").unwrap(), &mut j)
+        .unwrap();
     assert!(j.column(0).norm() > 0.1, "torso column of r1_ee");
     for c in 1..7 {
         assert!(j.column(c).norm() > 1e-3, "r1 column {c}");

@@ -36,7 +36,10 @@ impl AllowedPairs {
     }
 
     /// Reads a TOML file of `[[allow]] a = "link" b = "link" why = "..."` entries.
-    pub fn from_file(path: impl AsRef<Path>, robot: &Robot) -> Result<AllowedPairs, CollisionError> {
+    pub fn from_file(
+        path: impl AsRef<Path>,
+        robot: &Robot,
+    ) -> Result<AllowedPairs, CollisionError> {
         let path = path.as_ref();
         let text = std::fs::read_to_string(path).map_err(|source| CollisionError::Io {
             path: path.to_path_buf(),

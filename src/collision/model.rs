@@ -53,7 +53,12 @@ impl EnvObject {
                 ),
             });
         }
-        if !pose_root_centre.translation.vector.iter().all(|v| v.is_finite()) {
+        if !pose_root_centre
+            .translation
+            .vector
+            .iter()
+            .all(|v| v.is_finite())
+        {
             return Err(CollisionError::BadEnvironment {
                 name: name.to_string(),
                 what: "box centre must be finite".into(),
@@ -164,11 +169,18 @@ impl std::fmt::Debug for CollisionModel {
     }
 }
 
-fn shape_of(geometry: &Geometry, link: &str) -> Result<(SharedShape, Isometry3<f64>, f64), CollisionError> {
+fn shape_of(
+    geometry: &Geometry,
+    link: &str,
+) -> Result<(SharedShape, Isometry3<f64>, f64), CollisionError> {
     Ok(match geometry {
         Geometry::Box { size } => {
             let h = size / 2.0;
-            (SharedShape::cuboid(h.x, h.y, h.z), Isometry3::identity(), h.norm())
+            (
+                SharedShape::cuboid(h.x, h.y, h.z),
+                Isometry3::identity(),
+                h.norm(),
+            )
         }
         // parry's cylinder runs along its local y axis, URDF's along z: turn y onto z.
         Geometry::Cylinder { radius, length } => (
@@ -219,7 +231,11 @@ impl CollisionModel {
                 });
             }
         }
-        let has_geometry: Vec<bool> = robot.links().iter().map(|l| !l.collision.is_empty()).collect();
+        let has_geometry: Vec<bool> = robot
+            .links()
+            .iter()
+            .map(|l| !l.collision.is_empty())
+            .collect();
         let mut allow = vec![false; n * n];
         let mut set = |a: usize, b: usize| {
             allow[a * n + b] = true;

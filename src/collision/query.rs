@@ -66,9 +66,14 @@ impl CollisionModel {
         if (Self::centre(wa) - Self::centre(wb)).norm_squared() > r * r {
             return false;
         }
-        query::intersection_test(&to_pose(wa), a.shape.as_ref(), &to_pose(wb), b.shape.as_ref())
-            .map(|x| x.intersecting)
-            .unwrap_or(true)
+        query::intersection_test(
+            &to_pose(wa),
+            a.shape.as_ref(),
+            &to_pose(wb),
+            b.shape.as_ref(),
+        )
+        .map(|x| x.intersecting)
+        .unwrap_or(true)
     }
 
     fn env_hit(&self, s: &CollisionScratch, i: usize, o: usize) -> bool {
@@ -145,16 +150,26 @@ impl CollisionModel {
         let mut between = (String::new(), String::new());
         for &(i, j) in &self.self_pairs {
             let (a, b) = (&self.bodies[i], &self.bodies[j]);
-            let lower = (Self::centre(&s.world[i]) - Self::centre(&s.world[j])).norm() - a.radius - b.radius;
+            let lower = (Self::centre(&s.world[i]) - Self::centre(&s.world[j])).norm()
+                - a.radius
+                - b.radius;
             if lower >= best {
                 continue;
             }
-            let d = query::distance(&to_pose(&s.world[i]), a.shape.as_ref(), &to_pose(&s.world[j]), b.shape.as_ref())
-                .map(|d| d.distance)
-                .unwrap_or(0.0);
+            let d = query::distance(
+                &to_pose(&s.world[i]),
+                a.shape.as_ref(),
+                &to_pose(&s.world[j]),
+                b.shape.as_ref(),
+            )
+            .map(|d| d.distance)
+            .unwrap_or(0.0);
             if d < best {
                 best = d;
-                between = (self.link_names[a.link].clone(), self.link_names[b.link].clone());
+                between = (
+                    self.link_names[a.link].clone(),
+                    self.link_names[b.link].clone(),
+                );
             }
         }
         for (o, e) in self.env.iter().enumerate() {
@@ -162,13 +177,21 @@ impl CollisionModel {
                 if ex.ignores(a.link, o) {
                     continue;
                 }
-                let lower = (Self::centre(&s.world[i]) - e.pose_root_shape.translation.vector).norm() - a.radius - e.radius;
+                let lower = (Self::centre(&s.world[i]) - e.pose_root_shape.translation.vector)
+                    .norm()
+                    - a.radius
+                    - e.radius;
                 if lower >= best {
                     continue;
                 }
-                let d = query::distance(&to_pose(&s.world[i]), a.shape.as_ref(), &to_pose(&e.pose_root_shape), e.shape.as_ref())
-                    .map(|d| d.distance)
-                    .unwrap_or(0.0);
+                let d = query::distance(
+                    &to_pose(&s.world[i]),
+                    a.shape.as_ref(),
+                    &to_pose(&e.pose_root_shape),
+                    e.shape.as_ref(),
+                )
+                .map(|d| d.distance)
+                .unwrap_or(0.0);
                 if d < best {
                     best = d;
                     between = (self.link_names[a.link].clone(), e.name.clone());
@@ -198,7 +221,11 @@ impl CollisionModel {
         if q0.len() != robot.dof() || q1.len() != robot.dof() {
             return Err(RobotError::JointCount {
                 expected: robot.dof(),
-                got: if q0.len() != robot.dof() { q0.len() } else { q1.len() },
+                got: if q0.len() != robot.dof() {
+                    q0.len()
+                } else {
+                    q1.len()
+                },
             });
         }
         let span = q0

@@ -34,7 +34,9 @@ pub enum RobotError {
     },
     #[error("URDF {origin}: the links form a cycle through '{link}'; a URDF must be a tree")]
     Cycle { origin: String, link: String },
-    #[error("URDF {origin}: {count} root links ({names}); expected exactly one link without a parent")]
+    #[error(
+        "URDF {origin}: {count} root links ({names}); expected exactly one link without a parent"
+    )]
     Roots {
         origin: String,
         count: usize,
@@ -48,7 +50,9 @@ pub enum RobotError {
         joint: String,
         kind: String,
     },
-    #[error("URDF {origin}: joint '{joint}' is a mimic joint of '{of}'; mimic joints are not supported")]
+    #[error(
+        "URDF {origin}: joint '{joint}' is a mimic joint of '{of}'; mimic joints are not supported"
+    )]
     Mimic {
         origin: String,
         joint: String,

@@ -42,7 +42,11 @@ fn iso(pose: &urdf_rs::Pose) -> Isometry3<f64> {
 }
 
 fn finite_pose(pose: &urdf_rs::Pose) -> bool {
-    pose.xyz.0.iter().chain(pose.rpy.0.iter()).all(|v| v.is_finite())
+    pose.xyz
+        .0
+        .iter()
+        .chain(pose.rpy.0.iter())
+        .all(|v| v.is_finite())
 }
 
 fn build(urdf: &urdf_rs::Robot, origin: &str) -> Result<Robot, RobotError> {
@@ -282,7 +286,7 @@ fn convert_joint(
             },
         ),
         JointKind::Revolute | JointKind::Prismatic => {
-            if lim.lower.is_nan() || lim.upper.is_nan() || !(lim.lower < lim.upper) {
+            if lim.lower.is_nan() || lim.upper.is_nan() || lim.lower >= lim.upper {
                 return Err(bad(format!(
                     "a {} joint needs a <limit> with lower < upper (got lower = {}, upper = {})",
                     if kind == JointKind::Revolute {

@@ -43,14 +43,26 @@ pub struct Joint {
 #[derive(Debug, Clone)]
 pub enum Geometry {
     /// Full edge lengths (URDF `<box size>`).
-    Box { size: Vector3<f64> },
+    Box {
+        size: Vector3<f64>,
+    },
     /// Along the local z axis (URDF convention).
-    Cylinder { radius: f64, length: f64 },
+    Cylinder {
+        radius: f64,
+        length: f64,
+    },
     /// Along the local z axis; `length` is the distance between the cap centres.
-    Capsule { radius: f64, length: f64 },
-    Sphere { radius: f64 },
+    Capsule {
+        radius: f64,
+        length: f64,
+    },
+    Sphere {
+        radius: f64,
+    },
     /// Kept as given; the collision model decides whether it can use it.
-    Mesh { filename: String },
+    Mesh {
+        filename: String,
+    },
 }
 
 /// One URDF `<collision>` element.
