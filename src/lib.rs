@@ -5,4 +5,7 @@
 //! [`collision`] (parry3d shapes, state and segment checks).
 
 pub mod collision;
+pub mod garment;
+pub mod manifold;
 pub mod robot;
+pub mod task;

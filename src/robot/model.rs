@@ -226,4 +226,29 @@ impl Robot {
     pub fn parent_link(&self, l: usize) -> Option<usize> {
         self.links[l].parent_joint.map(|j| self.joints[j].parent)
     }
+
+    /// An upper bound on how far `frame` can be from the link the first active joint of
+    /// its chain moves (its anchor, whose origin that joint cannot move): the sum of the
+    /// joint-origin offsets from the anchor to the frame, plus the travel of prismatic
+    /// joints. `None` if the chain has no active joint or an unbounded prismatic joint.
+    /// CloPeMa `r1_ee`: anchor `r750`, bound 2.80 m.
+    pub fn reach_bound(&self, frame: FrameId) -> Option<(FrameId, f64)> {
+        let &(_, first) = self.chain[frame.0].first()?;
+        let anchor = self.joints[first].child;
+        let mut bound = 0.0;
+        let mut link = frame.0;
+        while link != anchor {
+            let j = &self.joints[self.links[link].parent_joint?];
+            bound += j.origin.translation.vector.norm();
+            if j.kind == JointKind::Prismatic {
+                let travel = j.lower.abs().max(j.upper.abs());
+                if !travel.is_finite() {
+                    return None;
+                }
+                bound += travel;
+            }
+            link = j.parent;
+        }
+        Some((FrameId(anchor), bound))
+    }
 }

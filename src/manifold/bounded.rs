@@ -1,0 +1,252 @@
+//! Newton projection that keeps every coordinate inside box bounds (an active-set
+//! projected Newton method): coordinates at a bound whose step would leave the box are
+//! frozen for that iteration, the minimum-norm step is taken in the others, and the
+//! result is clipped to the box. Used where a projection must respect joint limits, e.g.
+//! when sampling start and goal states of a closed chain (inverse kinematics with limits).
+
+use nalgebra::{DMatrix, DVector};
+
+use super::{Constraint, ProjectOutcome, ProjectStop};
+
+/// Values this close outside a range count as inside (rounding of locked coordinates).
+pub const RANGE_SLACK: f64 = 1e-9;
+
+/// Options of [`project_bounded`].
+#[derive(Debug, Clone)]
+pub struct BoundedOptions {
+    pub tolerance: f64,
+    pub max_iterations: usize,
+    /// Largest |dx|_inf per iteration.
+    pub max_step: f64,
+}
+
+impl Default for BoundedOptions {
+    fn default() -> Self {
+        BoundedOptions {
+            tolerance: 1e-9,
+            max_iterations: 100,
+            max_step: 0.3,
+        }
+    }
+}
+
+/// Projects `x` onto {F = 0} inside `[lower, upper]` (both of length ambient_dim).
+pub fn project_bounded(
+    c: &dyn Constraint,
+    x: &mut [f64],
+    lower: &[f64],
+    upper: &[f64],
+    opts: &BoundedOptions,
+) -> ProjectOutcome {
+    let (n, m) = (c.ambient_dim(), c.codim());
+    let mut f = vec![0.0; m];
+    let mut j = DMatrix::zeros(m, n);
+    for (v, (lo, hi)) in x.iter_mut().zip(lower.iter().zip(upper)) {
+        *v = v.clamp(*lo, *hi);
+    }
+    let mut iterations = 0;
+    loop {
+        c.eval(x, &mut f);
+        let residual = f.iter().map(|v| v * v).sum::<f64>().sqrt();
+        if !residual.is_finite() {
+            return ProjectOutcome {
+                reason: ProjectStop::NonFinite,
+                iterations,
+                residual,
+            };
+        }
+        if residual <= opts.tolerance {
+            return ProjectOutcome {
+                reason: ProjectStop::Converged,
+                iterations,
+                residual,
+            };
+        }
+        if iterations >= opts.max_iterations {
+            return ProjectOutcome {
+                reason: ProjectStop::IterationLimit,
+                iterations,
+                residual,
+            };
+        }
+        iterations += 1;
+        c.jacobian(x, &mut j);
+        let fv = DVector::from_column_slice(&f);
+        let mut frozen = vec![false; n];
+        let mut dx = DVector::zeros(n);
+        for _ in 0..=n {
+            let mut jf = j.clone();
+            for (col, &fr) in frozen.iter().enumerate() {
+                if fr {
+                    jf.column_mut(col).fill(0.0);
+                }
+            }
+            let jjt = &jf * jf.transpose();
+            let scale = jjt.diagonal().max().max(1e-300);
+            let damped = jjt + DMatrix::identity(m, m) * (1e-12 * scale);
+            let Some(chol) = damped.cholesky() else {
+                return ProjectOutcome {
+                    reason: ProjectStop::Singular,
+                    iterations,
+                    residual,
+                };
+            };
+            dx = -(jf.transpose() * chol.solve(&fv));
+            let mut changed = false;
+            for i in 0..n {
+                if frozen[i] {
+                    continue;
+                }
+                let at_lo = x[i] <= lower[i] + 1e-12 && dx[i] < 0.0;
+                let at_hi = x[i] >= upper[i] - 1e-12 && dx[i] > 0.0;
+                if at_lo || at_hi {
+                    frozen[i] = true;
+                    changed = true;
+                }
+            }
+            if !changed {
+                break;
+            }
+        }
+        let big = dx.amax();
+        if !big.is_finite() {
+            return ProjectOutcome {
+                reason: ProjectStop::NonFinite,
+                iterations,
+                residual,
+            };
+        }
+        if big < 1e-15 {
+            // Every useful direction is blocked by a bound.
+            return ProjectOutcome {
+                reason: ProjectStop::OutOfRange,
+                iterations,
+                residual,
+            };
+        }
+        let s = if big > opts.max_step {
+            opts.max_step / big
+        } else {
+            1.0
+        };
+        for i in 0..n {
+            x[i] = (x[i] + s * dx[i]).clamp(lower[i], upper[i]);
+        }
+    }
+}
+
+/// Projects `x` onto {F = 0} with a secondary objective in the null space of J that pulls
+/// every bounded coordinate towards the middle of its range (gradient redundancy
+/// resolution). Stops when ||F|| <= tolerance and every coordinate lies in its range;
+/// a result on the manifold but out of range after the iteration limit is `OutOfRange`.
+pub fn project_centred(
+    c: &dyn Constraint,
+    x: &mut [f64],
+    lower: &[f64],
+    upper: &[f64],
+    opts: &BoundedOptions,
+) -> ProjectOutcome {
+    let (n, m) = (c.ambient_dim(), c.codim());
+    let mut f = vec![0.0; m];
+    let mut j = DMatrix::zeros(m, n);
+    let mut iterations = 0;
+    let in_range = |x: &[f64]| {
+        x.iter()
+            .zip(lower.iter().zip(upper))
+            .all(|(v, (lo, hi))| *v >= *lo - RANGE_SLACK && *v <= *hi + RANGE_SLACK)
+    };
+    loop {
+        c.eval(x, &mut f);
+        let residual = f.iter().map(|v| v * v).sum::<f64>().sqrt();
+        if !residual.is_finite() {
+            return ProjectOutcome {
+                reason: ProjectStop::NonFinite,
+                iterations,
+                residual,
+            };
+        }
+        let on = residual <= opts.tolerance;
+        if on && in_range(x) {
+            return ProjectOutcome {
+                reason: ProjectStop::Converged,
+                iterations,
+                residual,
+            };
+        }
+        if iterations >= opts.max_iterations {
+            let reason = if on {
+                ProjectStop::OutOfRange
+            } else {
+                ProjectStop::IterationLimit
+            };
+            return ProjectOutcome {
+                reason,
+                iterations,
+                residual,
+            };
+        }
+        iterations += 1;
+        c.jacobian(x, &mut j);
+        let jjt = &j * j.transpose();
+        let scale = jjt.diagonal().max().max(1e-300);
+        let Some(chol) = (jjt + DMatrix::identity(m, m) * (1e-12 * scale)).cholesky() else {
+            return ProjectOutcome {
+                reason: ProjectStop::Singular,
+                iterations,
+                residual,
+            };
+        };
+        // Off the manifold: a Newton step. On it but out of range: a step in the null space
+        // of J that pulls bounded coordinates towards mid-range; the next iterations
+        // correct the second-order drift with Newton again.
+        let dx = if !on {
+            let fv = DVector::from_column_slice(&f);
+            -(j.transpose() * chol.solve(&fv))
+        } else {
+            let mut g = DVector::zeros(n);
+            for i in 0..n {
+                let (lo, hi) = (lower[i], upper[i]);
+                if lo.is_finite() && hi.is_finite() && hi > lo {
+                    let mid = 0.5 * (lo + hi);
+                    let half = 0.5 * (hi - lo);
+                    let u = (x[i] - mid) / half;
+                    let w = if u.abs() > 0.9 {
+                        u - 0.9 * u.signum()
+                    } else {
+                        0.0
+                    };
+                    g[i] = -w * half;
+                }
+            }
+            &g - j.transpose() * chol.solve(&(&j * &g))
+        };
+        let big = dx.amax();
+        if !big.is_finite() {
+            return ProjectOutcome {
+                reason: ProjectStop::NonFinite,
+                iterations,
+                residual,
+            };
+        }
+        if big < 1e-14 {
+            let reason = if on {
+                ProjectStop::OutOfRange
+            } else {
+                ProjectStop::Singular
+            };
+            return ProjectOutcome {
+                reason,
+                iterations,
+                residual,
+            };
+        }
+        let s = if big > opts.max_step {
+            opts.max_step / big
+        } else {
+            1.0
+        };
+        for i in 0..n {
+            x[i] += s * dx[i];
+        }
+    }
+}

@@ -1,0 +1,349 @@
+//! A tangent chart of the manifold (Jaillet and Porta 2013, section III).
+//!
+//! A chart C_c is centred at x_c on the manifold with an orthonormal tangent basis
+//! Phi_c (n x k, the null space of J(x_c); sphere: 3 x 2). Tangent coordinates u
+//! (k entries) map to the tangent plane by phi(u) = x_c + Phi_c u and to the
+//! manifold by psi(u), the point x with F(x) = 0 and Phi_c^T (x - x_c) = u
+//! (projection along the normal space of the chart, eq. 3 of the paper).
+//! psi_inverse(x) = Phi_c^T (x - x_c). The chart's domain is bounded by the
+//! half-spaces that separate it from its neighbours (the polytope P_c).
+use super::constraint::Constraint;
+use super::error::ChartError;
+use super::linalg::lu_solve;
+use super::project::{ProjectOptions, ProjectOutcome, ProjectStop};
+use nalgebra::DMatrix;
+
+/// Half-space { u : normal . u <= offset } of a chart, separating it from a
+/// neighbour whose centre has tangent coordinates `normal` (offset = |normal|^2 / 2:
+/// the bisector in tangent coordinates).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Halfspace {
+    /// Index of the neighbouring chart in the atlas arena.
+    pub neighbour: usize,
+    /// psi_inverse of the neighbour's centre (k entries).
+    pub normal: Vec<f64>,
+    /// |normal|^2 / 2.
+    pub offset: f64,
+}
+
+/// A tangent chart; see the module doc.
+#[derive(Debug, Clone)]
+pub struct Chart {
+    centre: Vec<f64>,
+    basis: DMatrix<f64>,
+    halfspaces: Vec<Halfspace>,
+}
+
+/// Buffers for [`Chart::psi`] (n = ambient, m = codim of the constraint).
+pub struct ChartScratch {
+    n: usize,
+    m: usize,
+    f: Vec<f64>,
+    jac: DMatrix<f64>,
+    a: Vec<f64>,
+    b: Vec<f64>,
+}
+
+impl ChartScratch {
+    /// Buffers for ambient dimension n and codimension m.
+    pub fn new(n: usize, m: usize) -> Self {
+        Self {
+            n,
+            m,
+            f: vec![0.0; m],
+            jac: DMatrix::zeros(m, n),
+            a: vec![0.0; n * n],
+            b: vec![0.0; n],
+        }
+    }
+}
+
+fn norm(v: &[f64]) -> f64 {
+    v.iter().map(|a| a * a).sum::<f64>().sqrt()
+}
+
+/// Orthonormal basis of the null space of J (m x n): the last n - m columns of
+/// Q in the QR factorisation of [J^T | I] (n x (m + n)). Also returns the
+/// smallest |R_ii| over the first m columns (rank test). Result: n x (n - m).
+pub fn tangent_basis(jac: &DMatrix<f64>) -> (DMatrix<f64>, f64) {
+    let (m, n) = (jac.nrows(), jac.ncols());
+    let mut aug = DMatrix::zeros(n, m + n);
+    aug.view_mut((0, 0), (n, m)).copy_from(&jac.transpose());
+    for i in 0..n {
+        aug[(i, m + i)] = 1.0;
+    }
+    let qr = aug.qr();
+    let r = qr.r();
+    let mut pivot = f64::INFINITY;
+    for i in 0..m.min(n) {
+        pivot = pivot.min(r[(i, i)].abs());
+    }
+    let q = qr.q();
+    (q.columns(m, n - m).into_owned(), pivot)
+}
+
+impl Chart {
+    /// Creates a chart centred at `centre` (which must satisfy ||F|| <= `tolerance`).
+    pub fn new(c: &dyn Constraint, centre: &[f64], tolerance: f64) -> Result<Chart, ChartError> {
+        let (n, m) = (c.ambient_dim(), c.codim());
+        if m >= n {
+            return Err(ChartError::NoTangentSpace {
+                ambient: n,
+                codim: m,
+            });
+        }
+        let mut f = vec![0.0; m];
+        c.eval(centre, &mut f);
+        let residual = norm(&f);
+        if !(residual <= tolerance) {
+            return Err(ChartError::OffManifold { residual });
+        }
+        let mut jac = DMatrix::zeros(m, n);
+        c.jacobian(centre, &mut jac);
+        let scale = jac.amax().max(1e-300);
+        let (basis, pivot) = tangent_basis(&jac);
+        if !(pivot > 1e-10 * scale) {
+            return Err(ChartError::Singular { pivot });
+        }
+        Ok(Chart {
+            centre: centre.to_vec(),
+            basis,
+            halfspaces: Vec::new(),
+        })
+    }
+
+    /// Centre x_c (n entries).
+    pub fn centre(&self) -> &[f64] {
+        &self.centre
+    }
+
+    /// Tangent basis Phi_c (n x k, orthonormal columns).
+    pub fn basis(&self) -> &DMatrix<f64> {
+        &self.basis
+    }
+
+    /// Manifold dimension k.
+    pub fn dim(&self) -> usize {
+        self.basis.ncols()
+    }
+
+    /// The half-spaces bounding this chart's polytope.
+    pub fn halfspaces(&self) -> &[Halfspace] {
+        &self.halfspaces
+    }
+
+    /// phi(u) = x_c + Phi_c u (the tangent-plane point), into `out` (n).
+    pub fn phi(&self, u: &[f64], out: &mut [f64]) {
+        let n = self.centre.len();
+        out[..n].copy_from_slice(&self.centre);
+        for (j, &uj) in u.iter().enumerate() {
+            let col = self.basis.column(j);
+            for i in 0..n {
+                out[i] += col[i] * uj;
+            }
+        }
+    }
+
+    /// psi_inverse(x) = Phi_c^T (x - x_c), into `u` (k).
+    pub fn psi_inverse(&self, x: &[f64], u: &mut [f64]) {
+        for (j, uj) in u.iter_mut().enumerate() {
+            let col = self.basis.column(j);
+            let mut s = 0.0;
+            for i in 0..self.centre.len() {
+                s += col[i] * (x[i] - self.centre[i]);
+            }
+            *uj = s;
+        }
+    }
+
+    /// psi(u): Newton on the square system [F(x); Phi_c^T (x - x_c) - u] = 0,
+    /// starting at phi(u), into `x` (n). Converged when ||F|| and the tangent
+    /// residual are both <= `opts.tolerance`.
+    pub fn psi(
+        &self,
+        c: &dyn Constraint,
+        u: &[f64],
+        x: &mut [f64],
+        opts: &ProjectOptions,
+        s: &mut ChartScratch,
+    ) -> ProjectOutcome {
+        let (n, m) = (s.n, s.m);
+        let k = n - m;
+        self.phi(u, x);
+        let mut iterations = 0;
+        loop {
+            c.eval(x, &mut s.f);
+            let rf = norm(&s.f);
+            let mut rt2 = 0.0;
+            for j in 0..k {
+                let col = self.basis.column(j);
+                let mut t = -u[j];
+                for i in 0..n {
+                    t += col[i] * (x[i] - self.centre[i]);
+                }
+                s.b[m + j] = -t;
+                rt2 += t * t;
+            }
+            if !rf.is_finite() || !rt2.is_finite() {
+                return ProjectOutcome {
+                    reason: ProjectStop::NonFinite,
+                    iterations,
+                    residual: rf,
+                };
+            }
+            if rf <= opts.tolerance && rt2.sqrt() <= opts.tolerance {
+                return ProjectOutcome {
+                    reason: ProjectStop::Converged,
+                    iterations,
+                    residual: rf,
+                };
+            }
+            if iterations >= opts.max_iterations {
+                return ProjectOutcome {
+                    reason: ProjectStop::IterationLimit,
+                    iterations,
+                    residual: rf,
+                };
+            }
+            iterations += 1;
+            c.jacobian(x, &mut s.jac);
+            for r in 0..m {
+                s.b[r] = -s.f[r];
+                for col in 0..n {
+                    s.a[r * n + col] = s.jac[(r, col)];
+                }
+            }
+            for j in 0..k {
+                let bc = self.basis.column(j);
+                for col in 0..n {
+                    s.a[(m + j) * n + col] = bc[col];
+                }
+            }
+            if !lu_solve(n, &mut s.a, &mut s.b) {
+                return ProjectOutcome {
+                    reason: ProjectStop::Singular,
+                    iterations,
+                    residual: rf,
+                };
+            }
+            let step = norm(&s.b);
+            if !step.is_finite() {
+                return ProjectOutcome {
+                    reason: ProjectStop::NonFinite,
+                    iterations,
+                    residual: rf,
+                };
+            }
+            let scale = if step > opts.max_step {
+                opts.max_step / step
+            } else {
+                1.0
+            };
+            for i in 0..n {
+                x[i] += scale * s.b[i];
+            }
+        }
+    }
+
+    /// True if `u` satisfies every half-space of the chart.
+    pub fn in_polytope(&self, u: &[f64]) -> bool {
+        self.halfspaces.iter().all(|h| {
+            let d: f64 = h.normal.iter().zip(u).map(|(a, b)| a * b).sum();
+            d <= h.offset
+        })
+    }
+
+    /// Adds the half-space separating this chart from the chart `neighbour`
+    /// centred at `other_centre` (the bisector of the two centres in this chart's
+    /// tangent coordinates). Ignored if already present.
+    pub fn add_halfspace(&mut self, neighbour: usize, other_centre: &[f64]) {
+        if self.halfspaces.iter().any(|h| h.neighbour == neighbour) {
+            return;
+        }
+        let mut normal = vec![0.0; self.dim()];
+        self.psi_inverse(other_centre, &mut normal);
+        let offset = 0.5 * normal.iter().map(|a| a * a).sum::<f64>();
+        if offset <= 0.0 {
+            return;
+        }
+        self.halfspaces.push(Halfspace {
+            neighbour,
+            normal,
+            offset,
+        });
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::manifold::constraint::tests::Sphere;
+
+    fn xyz(v: [f64; 3]) -> Vec<f64> {
+        let r = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+        v.iter().map(|a| a / r).collect()
+    }
+
+    #[test]
+    fn basis_is_orthonormal_and_tangent() {
+        let x = xyz([0.2, -0.4, 0.9]);
+        let chart = Chart::new(&Sphere, &x, 1e-12).unwrap();
+        let b = chart.basis();
+        assert_eq!(b.shape(), (3, 2));
+        let gram = b.transpose() * b;
+        assert!((gram - DMatrix::<f64>::identity(2, 2)).norm() < 1e-12);
+        let mut j = DMatrix::zeros(1, 3);
+        Sphere.jacobian(&x, &mut j);
+        assert!((j * b).norm() < 1e-12);
+    }
+
+    #[test]
+    fn psi_inverts_psi_inverse_near_centre() {
+        let x = xyz([0.2, -0.4, 0.9]);
+        let chart = Chart::new(&Sphere, &x, 1e-12).unwrap();
+        let opts = ProjectOptions {
+            tolerance: 1e-12,
+            ..Default::default()
+        };
+        let mut s = ChartScratch::new(3, 1);
+        for d in [[0.05, 0.0, 0.0], [0.0, -0.1, 0.02], [0.1, 0.1, -0.1]] {
+            let y = xyz([0.2 + d[0], -0.4 + d[1], 0.9 + d[2]]);
+            let mut u = [0.0; 2];
+            chart.psi_inverse(&y, &mut u);
+            let mut z = [0.0; 3];
+            let out = chart.psi(&Sphere, &u, &mut z, &opts, &mut s);
+            assert!(out.converged(), "{out:?}");
+            for i in 0..3 {
+                assert!((z[i] - y[i]).abs() < 1e-10, "{z:?} vs {y:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn singular_and_off_manifold_centres_are_refused() {
+        assert!(matches!(
+            Chart::new(&Sphere, &[0.0, 0.0, 1.5], 1e-4),
+            Err(ChartError::OffManifold { .. })
+        ));
+        let c = crate::manifold::WithLocks::new(&Sphere, &[(0, 1.0)]);
+        assert!(matches!(
+            Chart::new(&c, &[1.0, 0.0, 0.0], 1e-4),
+            Err(ChartError::Singular { .. })
+        ));
+    }
+
+    #[test]
+    fn halfspace_is_the_bisector() {
+        let a = xyz([0.0, 0.0, 1.0]);
+        let b = xyz([0.2, 0.0, 1.0]);
+        let mut ca = Chart::new(&Sphere, &a, 1e-12).unwrap();
+        ca.add_halfspace(1, &b);
+        let mut ub = [0.0; 2];
+        ca.psi_inverse(&b, &mut ub);
+        let half: Vec<f64> = ub.iter().map(|v| 0.49 * v).collect();
+        let beyond: Vec<f64> = ub.iter().map(|v| 0.51 * v).collect();
+        assert!(ca.in_polytope(&half));
+        assert!(!ca.in_polytope(&beyond));
+        assert!(ca.in_polytope(&[-ub[0], -ub[1]]));
+    }
+}

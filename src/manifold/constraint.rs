@@ -1,0 +1,184 @@
+//! The implicit constraint F: R^n -> R^m whose zero set is the manifold.
+use nalgebra::DMatrix;
+use std::sync::Mutex;
+
+/// An implicit constraint F(x) = 0 with F: R^n -> R^m (n = ambient, m = codim).
+///
+/// The manifold {x : F(x) = 0} has dimension k = n - m where J has full row rank.
+/// Example: the unit sphere in R^3 is n = 3, m = 1, k = 2, J is 1 x 3; the fold task
+/// for CloPeMa with two grippers is n = 19, m = 12, k = 7, J is 12 x 19.
+pub trait Constraint: Send + Sync {
+    /// Ambient dimension n (length of a state).
+    fn ambient_dim(&self) -> usize;
+    /// Number of scalar equations m.
+    fn codim(&self) -> usize;
+    /// Manifold dimension k = n - m.
+    fn manifold_dim(&self) -> usize {
+        self.ambient_dim() - self.codim()
+    }
+    /// F(x) into `out` (`out.len() == codim`).
+    fn eval(&self, x: &[f64], out: &mut [f64]);
+    /// J(x) = dF/dx into `out`, an m x n matrix pre-sized by the caller
+    /// (sphere: 1 x 3). Constraints without an analytic Jacobian call
+    /// [`fd_jacobian_into`].
+    fn jacobian(&self, x: &[f64], out: &mut DMatrix<f64>);
+}
+
+/// Relative finite-difference step used by [`fd_jacobian_into`].
+pub const FD_STEP: f64 = 1e-6;
+
+/// Central finite-difference Jacobian, in place: `out` is m x n; `xbuf` (n),
+/// `fplus` and `fminus` (m) are caller-owned scratch, so nothing is allocated.
+///
+/// Column j is (F(x + h e_j) - F(x - h e_j)) / 2h with h = FD_STEP * max(1, |x_j|).
+pub fn fd_jacobian_into<E: Fn(&[f64], &mut [f64]) + ?Sized>(
+    eval: &E,
+    x: &[f64],
+    out: &mut DMatrix<f64>,
+    xbuf: &mut [f64],
+    fplus: &mut [f64],
+    fminus: &mut [f64],
+) {
+    let n = x.len();
+    let m = fplus.len();
+    debug_assert_eq!(out.nrows(), m);
+    debug_assert_eq!(out.ncols(), n);
+    xbuf[..n].copy_from_slice(x);
+    for j in 0..n {
+        let h = FD_STEP * x[j].abs().max(1.0);
+        xbuf[j] = x[j] + h;
+        eval(&xbuf[..n], fplus);
+        xbuf[j] = x[j] - h;
+        eval(&xbuf[..n], fminus);
+        xbuf[j] = x[j];
+        let inv = 0.5 / h;
+        for i in 0..m {
+            out[(i, j)] = (fplus[i] - fminus[i]) * inv;
+        }
+    }
+}
+
+/// Central finite-difference Jacobian of `c` at `x` (allocating convenience;
+/// `out` is codim x ambient and pre-sized).
+pub fn fd_jacobian(c: &dyn Constraint, x: &[f64], out: &mut DMatrix<f64>) {
+    let n = c.ambient_dim();
+    let m = c.codim();
+    let mut xbuf = vec![0.0; n];
+    let mut fp = vec![0.0; m];
+    let mut fm = vec![0.0; m];
+    let eval = |y: &[f64], o: &mut [f64]| c.eval(y, o);
+    fd_jacobian_into(&eval, x, out, &mut xbuf, &mut fp, &mut fm);
+}
+
+/// A constraint augmented with locked coordinates: x[i] - v_i = 0 for each lock.
+///
+/// Locks are how the planner holds a coordinate constant (the azimuth during the
+/// fold): they become extra rows e_i^T of the Jacobian, so the tangent space has
+/// no component along a locked axis and Newton projection restores a locked value
+/// exactly in one step (the equation is linear). Dimensions: m + l rows, n columns.
+pub struct WithLocks<'a> {
+    inner: &'a dyn Constraint,
+    locks: Vec<(usize, f64)>,
+    // Scratch for the inner Jacobian (m x n); the trait takes &self.
+    scratch: Mutex<DMatrix<f64>>,
+}
+
+impl<'a> WithLocks<'a> {
+    /// Wraps `inner` with the given (index, value) locks.
+    pub fn new(inner: &'a dyn Constraint, locks: &[(usize, f64)]) -> Self {
+        let (m, n) = (inner.codim(), inner.ambient_dim());
+        Self {
+            inner,
+            locks: locks.to_vec(),
+            scratch: Mutex::new(DMatrix::zeros(m, n)),
+        }
+    }
+
+    /// The wrapped constraint.
+    pub fn inner(&self) -> &dyn Constraint {
+        self.inner
+    }
+}
+
+impl Constraint for WithLocks<'_> {
+    fn ambient_dim(&self) -> usize {
+        self.inner.ambient_dim()
+    }
+    fn codim(&self) -> usize {
+        self.inner.codim() + self.locks.len()
+    }
+    fn eval(&self, x: &[f64], out: &mut [f64]) {
+        let m = self.inner.codim();
+        self.inner.eval(x, &mut out[..m]);
+        for (r, &(i, v)) in self.locks.iter().enumerate() {
+            out[m + r] = x[i] - v;
+        }
+    }
+    fn jacobian(&self, x: &[f64], out: &mut DMatrix<f64>) {
+        let m = self.inner.codim();
+        if self.locks.is_empty() {
+            self.inner.jacobian(x, out);
+            return;
+        }
+        let mut s = self.scratch.lock().unwrap_or_else(|e| e.into_inner());
+        self.inner.jacobian(x, &mut s);
+        out.fill(0.0);
+        out.view_mut((0, 0), (m, x.len())).copy_from(&*s);
+        for (r, &(i, _)) in self.locks.iter().enumerate() {
+            out[(m + r, i)] = 1.0;
+        }
+    }
+}
+
+#[cfg(test)]
+pub(crate) mod tests {
+    use super::*;
+
+    /// Unit sphere in R^3 with its analytic Jacobian (test fixture).
+    pub struct Sphere;
+    impl Constraint for Sphere {
+        fn ambient_dim(&self) -> usize {
+            3
+        }
+        fn codim(&self) -> usize {
+            1
+        }
+        fn eval(&self, x: &[f64], out: &mut [f64]) {
+            out[0] = (x[0] * x[0] + x[1] * x[1] + x[2] * x[2]).sqrt() - 1.0;
+        }
+        fn jacobian(&self, x: &[f64], out: &mut DMatrix<f64>) {
+            let r = (x[0] * x[0] + x[1] * x[1] + x[2] * x[2]).sqrt();
+            for j in 0..3 {
+                out[(0, j)] = x[j] / r;
+            }
+        }
+    }
+
+    #[test]
+    fn fd_matches_analytic_on_sphere() {
+        let x = [0.3, -0.5, 0.8];
+        let mut ja = DMatrix::zeros(1, 3);
+        let mut jf = DMatrix::zeros(1, 3);
+        Sphere.jacobian(&x, &mut ja);
+        fd_jacobian(&Sphere, &x, &mut jf);
+        assert!((ja - jf).norm() < 1e-8);
+    }
+
+    #[test]
+    fn locks_add_unit_rows() {
+        let c = WithLocks::new(&Sphere, &[(2, 0.5)]);
+        assert_eq!(c.codim(), 2);
+        assert_eq!(c.manifold_dim(), 1);
+        let x = [0.3, -0.5, 0.8];
+        let mut f = [0.0; 2];
+        c.eval(&x, &mut f);
+        assert!((f[1] - 0.3).abs() < 1e-15);
+        let mut j = DMatrix::zeros(2, 3);
+        c.jacobian(&x, &mut j);
+        assert_eq!(j[(1, 2)], 1.0);
+        assert_eq!(j[(1, 0)], 0.0);
+        let mut jf = DMatrix::zeros(2, 3);
+        fd_jacobian(&c, &x, &mut jf);
+        assert!((j - jf).norm() < 1e-8);
+    }
+}

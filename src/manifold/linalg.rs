@@ -1,0 +1,188 @@
+//! Small in-place dense kernels used in the inner loops (no allocation).
+
+/// Householder QR of A (n x m, column-major in `a`, n >= m), in place.
+///
+/// On return the Householder vectors v_j are stored in `a[j.., j]`, `beta[j]` is
+/// 2 / ||v_j||^2 (0 for an identity reflector), `rdiag[j]` is R_jj and `a[j, c]`
+/// for c > j is R_jc; A = H_0 H_1 ... H_{m-1} R. Returns the smallest |R_jj|.
+pub(crate) fn householder_qr(
+    n: usize,
+    m: usize,
+    a: &mut [f64],
+    beta: &mut [f64],
+    rdiag: &mut [f64],
+) -> f64 {
+    let mut min_pivot = f64::INFINITY;
+    for j in 0..m {
+        let col = j * n;
+        let mut norm2 = 0.0;
+        for r in j..n {
+            norm2 += a[col + r] * a[col + r];
+        }
+        let norm = norm2.sqrt();
+        if norm == 0.0 {
+            beta[j] = 0.0;
+            rdiag[j] = 0.0;
+            min_pivot = 0.0;
+            continue;
+        }
+        let alpha = if a[col + j] > 0.0 { -norm } else { norm };
+        a[col + j] -= alpha;
+        let mut v2 = 0.0;
+        for r in j..n {
+            v2 += a[col + r] * a[col + r];
+        }
+        let b = if v2 > 0.0 { 2.0 / v2 } else { 0.0 };
+        beta[j] = b;
+        rdiag[j] = alpha;
+        min_pivot = min_pivot.min(alpha.abs());
+        for c in (j + 1)..m {
+            let cc = c * n;
+            let mut s = 0.0;
+            for r in j..n {
+                s += a[col + r] * a[cc + r];
+            }
+            s *= b;
+            for r in j..n {
+                a[cc + r] -= s * a[col + r];
+            }
+        }
+    }
+    min_pivot
+}
+
+/// Minimum-norm solution of A^T z = b from the factors of [`householder_qr`]:
+/// solves R^T w = b, then z = Q [w; 0]. `b` has m entries, `z` has n.
+pub(crate) fn min_norm_solve(
+    n: usize,
+    m: usize,
+    a: &[f64],
+    beta: &[f64],
+    rdiag: &[f64],
+    b: &[f64],
+    z: &mut [f64],
+) {
+    for i in 0..m {
+        let mut s = b[i];
+        for j in 0..i {
+            // R[j][i] stored at a[i * n + j]
+            s -= a[i * n + j] * z[j];
+        }
+        z[i] = s / rdiag[i];
+    }
+    for zi in z.iter_mut().take(n).skip(m) {
+        *zi = 0.0;
+    }
+    for j in (0..m).rev() {
+        if beta[j] == 0.0 {
+            continue;
+        }
+        let col = j * n;
+        let mut s = 0.0;
+        for r in j..n {
+            s += a[col + r] * z[r];
+        }
+        s *= beta[j];
+        for r in j..n {
+            z[r] -= s * a[col + r];
+        }
+    }
+}
+
+/// Solves the square system A x = b in place by LU with partial pivoting.
+/// `a` is n x n row-major (destroyed), `b` becomes x. Returns false if singular.
+pub(crate) fn lu_solve(n: usize, a: &mut [f64], b: &mut [f64]) -> bool {
+    for k in 0..n {
+        let mut p = k;
+        let mut best = a[k * n + k].abs();
+        for r in (k + 1)..n {
+            let v = a[r * n + k].abs();
+            if v > best {
+                best = v;
+                p = r;
+            }
+        }
+        if !(best > 1e-300) || !best.is_finite() {
+            return false;
+        }
+        if p != k {
+            for c in 0..n {
+                a.swap(k * n + c, p * n + c);
+            }
+            b.swap(k, p);
+        }
+        let piv = a[k * n + k];
+        for r in (k + 1)..n {
+            let f = a[r * n + k] / piv;
+            if f == 0.0 {
+                continue;
+            }
+            a[r * n + k] = 0.0;
+            for c in (k + 1)..n {
+                a[r * n + c] -= f * a[k * n + c];
+            }
+            b[r] -= f * b[k];
+        }
+    }
+    for k in (0..n).rev() {
+        let mut s = b[k];
+        for c in (k + 1)..n {
+            s -= a[k * n + c] * b[c];
+        }
+        b[k] = s / a[k * n + k];
+    }
+    true
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn min_norm_solution_of_wide_system() {
+        // J = [[1, 2, 0, 1], [0, 1, 1, -1]] (2 x 4); A = J^T column-major (4 x 2).
+        let j = [[1.0, 2.0, 0.0, 1.0], [0.0, 1.0, 1.0, -1.0]];
+        let (n, m) = (4, 2);
+        let mut a = vec![0.0; n * m];
+        for c in 0..m {
+            for r in 0..n {
+                a[c * n + r] = j[c][r];
+            }
+        }
+        let mut beta = vec![0.0; m];
+        let mut rd = vec![0.0; m];
+        assert!(householder_qr(n, m, &mut a, &mut beta, &mut rd) > 1e-6);
+        let b = [1.0, 2.0];
+        let mut z = vec![0.0; n];
+        min_norm_solve(n, m, &a, &beta, &rd, &b, &mut z);
+        for c in 0..m {
+            let s: f64 = (0..n).map(|r| j[c][r] * z[r]).sum();
+            assert!((s - b[c]).abs() < 1e-12);
+        }
+        // Minimum norm: z lies in the row space of J, i.e. z = J^T y.
+        // Check orthogonality to a null vector of J: v = (2, -1, 1, 0)... J v = (0, 0).
+        let v = [-2.0, 1.0, -1.0, 0.0];
+        let jv: Vec<f64> = (0..m)
+            .map(|c| (0..n).map(|r| j[c][r] * v[r]).sum())
+            .collect();
+        assert!(jv.iter().all(|x: &f64| x.abs() < 1e-12));
+        let dot: f64 = (0..n).map(|r| z[r] * v[r]).sum();
+        assert!(dot.abs() < 1e-12);
+    }
+
+    #[test]
+    fn lu_solves_square_system() {
+        let mut a = vec![0.0, 2.0, 1.0, 1.0, 1.0, 0.0, 3.0, 0.0, 1.0];
+        let a0 = a.clone();
+        let mut b = vec![3.0, 2.0, 4.0];
+        let b0 = b.clone();
+        assert!(lu_solve(3, &mut a, &mut b));
+        for r in 0..3 {
+            let s: f64 = (0..3).map(|c| a0[r * 3 + c] * b[c]).sum();
+            assert!((s - b0[r]).abs() < 1e-12);
+        }
+        let mut s = vec![1.0, 2.0, 2.0, 4.0];
+        let mut rhs = vec![1.0, 1.0];
+        assert!(!lu_solve(2, &mut s, &mut rhs));
+    }
+}

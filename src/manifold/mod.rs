@@ -1,0 +1,24 @@
+//! Implicit manifolds {x : F(x) = 0}: the [`Constraint`] trait, Newton
+//! projection, tangent charts and the atlas that collects them.
+//!
+//! After Jaillet and Porta, "Path planning under kinematic constraints by rapidly
+//! exploring manifolds", IEEE T-RO 29(1), 2013, and Kingston, Moll and Kavraki,
+//! "Exploring implicit spaces for constrained sampling-based planning", IJRR 2019.
+pub mod atlas;
+pub mod bounded;
+pub mod chart;
+pub mod constraint;
+pub mod error;
+pub mod index;
+mod linalg;
+pub mod params;
+pub mod project;
+
+pub use atlas::Atlas;
+pub use bounded::{project_bounded, project_centred, BoundedOptions};
+pub use chart::{Chart, ChartScratch, Halfspace};
+pub use constraint::{fd_jacobian, fd_jacobian_into, Constraint, WithLocks};
+pub use error::{ChartError, ParamsError};
+pub use index::PointIndex;
+pub use params::AtlasParams;
+pub use project::{project, ProjectOptions, ProjectOutcome, ProjectScratch, ProjectStop};

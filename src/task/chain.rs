@@ -1,0 +1,141 @@
+//! The task side of the closure (FOLD-TASK.md 2): the pose each gripper's tool frame must
+//! have, and its derivatives with respect to the virtual joints.
+//!
+//!     T_task = T_world_fold * T_corner * T_path(d_f, p) * Ry(epsilon) * Rz(alpha) * T_align
+//!
+//! Fold frame: origin on the folding line at the garment's centre line, on the table top;
+//! x along the folding direction, y along the folding line, z up. The path frame has its
+//! origin at the tool centre point and turns with the held garment about the fold y axis
+//! by beta = pi - phi(p), where phi is the path angle (the outward tangent of the held
+//! edge at the gripper: pi while the garment lies flat, 0 once it is laid over).
+
+use nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion, Vector3};
+
+use crate::garment::FoldPath;
+
+/// The constant geometry of one gripper's chain.
+#[derive(Debug, Clone)]
+pub struct GripperChain {
+    /// Offset of the held corner along the folding line (fold y), m.
+    pub corner_y: f64,
+}
+
+/// Shared constant geometry of the task chain.
+#[derive(Debug, Clone)]
+pub struct TaskGeometry {
+    /// Fold frame in base_link.
+    pub pose_world_fold: Isometry3<f64>,
+    /// Tool frame relative to the path frame (T_align).
+    pub rot_path_tool: Rotation3<f64>,
+    /// Finger tip depth under the garment past its edge, m.
+    pub grasp_depth: f64,
+    /// Start of the grasp slide outside the edge, m.
+    pub approach_gap: f64,
+}
+
+/// Task pose of one gripper and its derivatives (all in base_link).
+#[derive(Debug, Clone)]
+pub struct TaskPose {
+    pub position: Vector3<f64>,
+    pub rotation: Matrix3<f64>,
+    /// d position / d p, d position / d d_f.
+    pub dpos_dp: Vector3<f64>,
+    pub dpos_ddf: Vector3<f64>,
+    /// Angular velocity of the task frame per unit p, epsilon, alpha.
+    pub w_p: Vector3<f64>,
+    pub w_elevation: Vector3<f64>,
+    pub w_azimuth: Vector3<f64>,
+    /// Height of the tool centre point above the table top, m.
+    pub height: f64,
+}
+
+impl TaskGeometry {
+    /// Tool centre point in the fold plane (x, z) and its derivatives for progress values
+    /// (d_f, p): the held point sits `grasp_depth` inside the edge along the garment; during
+    /// the grasp slide it approaches from `approach_gap` outside the edge.
+    fn tcp(
+        &self,
+        path: &dyn FoldPath,
+        d_f: f64,
+        p: f64,
+    ) -> ([f64; 2], [f64; 2], [f64; 2], f64, f64) {
+        let e = path.pose(p);
+        let de = path.derivative(p);
+        let g = self.grasp_depth;
+        let slide = self.approach_gap + g;
+        let (s, c) = e.angle.sin_cos();
+        // Outward tangent t = (cos phi, sin phi); the held point is at edge - g t.
+        let x = e.x - g * c - (1.0 - d_f) * slide;
+        let z = e.z - g * s;
+        let dx_dp = de.x + g * s * de.angle;
+        let dz_dp = de.z - g * c * de.angle;
+        ([x, z], [dx_dp, dz_dp], [slide, 0.0], e.angle, de.angle)
+    }
+
+    /// The task pose of a gripper at (d_f, p, elevation, azimuth).
+    pub fn pose(
+        &self,
+        path: &dyn FoldPath,
+        chain: &GripperChain,
+        d_f: f64,
+        p: f64,
+        elevation: f64,
+        azimuth: f64,
+    ) -> TaskPose {
+        let ([x, z], [dx, dz], [sx, _], phi, dphi) = self.tcp(path, d_f, p);
+        let r_wf = self.pose_world_fold.rotation.to_rotation_matrix();
+        let o = self.pose_world_fold.translation.vector;
+        let position = o + r_wf * Vector3::new(x, chain.corner_y, z);
+        let beta = std::f64::consts::PI - phi;
+        let r_turn = Rotation3::from_axis_angle(&Vector3::y_axis(), beta + elevation);
+        let r_az = Rotation3::from_axis_angle(&Vector3::z_axis(), azimuth);
+        let rotation = (r_wf * r_turn * r_az * self.rot_path_tool).into_inner();
+        let y_world = r_wf * Vector3::y();
+        TaskPose {
+            position,
+            rotation,
+            dpos_dp: r_wf * Vector3::new(dx, 0.0, dz),
+            dpos_ddf: r_wf * Vector3::new(sx, 0.0, 0.0),
+            w_p: -y_world * dphi,
+            w_elevation: y_world,
+            w_azimuth: (r_wf * r_turn) * Vector3::z(),
+            height: z,
+        }
+    }
+
+    /// Fold frame: origin at (x_f, y_c, top_z) with the given yaw about z.
+    pub fn fold_frame(x_f: f64, y_c: f64, top_z: f64, yaw: f64) -> Isometry3<f64> {
+        Isometry3::from_parts(
+            Translation3::new(x_f, y_c, top_z),
+            UnitQuaternion::from_euler_angles(0.0, 0.0, yaw),
+        )
+    }
+}
+
+/// Rotation vector of R (the SO(3) log map), accurate near the identity.
+pub fn log_so3(r: &Matrix3<f64>) -> Vector3<f64> {
+    let q = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(*r));
+    let (mut w, mut v) = (q.w, q.imag());
+    if w < 0.0 {
+        w = -w;
+        v = -v;
+    }
+    let s = v.norm();
+    if s < 1e-12 {
+        return v * (2.0 / w);
+    }
+    v * (2.0 * s.atan2(w) / s)
+}
+
+/// Inverse of the left Jacobian of SO(3) at rotation vector e:
+/// d log(exp([w]x) R) = J_l^{-1}(log R) w.
+pub fn inverse_left_jacobian(e: &Vector3<f64>) -> Matrix3<f64> {
+    let th = e.norm();
+    let k = e.cross_matrix();
+    let c = if th < 1e-4 {
+        1.0 / 12.0 + th * th / 720.0
+    } else {
+        1.0 / (th * th) - (1.0 + th.cos()) / (2.0 * th * th.sin())
+    };
+    Matrix3::identity() - 0.5 * k + c * k * k
+}

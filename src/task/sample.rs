@@ -1,0 +1,344 @@
+//! Start and goal sets: valid states at the start of the grasp and at the end of the fold,
+//! found by projecting seeded random samples onto the manifold (FOLD-TASK.md 3).
+
+use std::collections::BTreeMap;
+
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde::Serialize;
+
+use super::fold_task::{FoldTask, Lock, StepKind};
+use crate::manifold::{
+    project_bounded, project_centred, BoundedOptions, Constraint, ProjectStop, WithLocks,
+};
+
+/// Which end of the closed-chain part of the task to sample.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Endpoint {
+    /// d_f = 0, p = 0: the finger on the table outside the edge.
+    GraspStart,
+    /// d_f = 1, p = 0: the finger under the edge.
+    GraspEnd,
+    /// d_f = 1, p = 1: the edge laid over.
+    FoldEnd,
+}
+
+/// Why a sample did not become a valid state.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SampleFailure {
+    /// Newton projection reached its iteration limit.
+    NoConvergence,
+    /// The closure Jacobian lost rank on the way.
+    Singular,
+    /// A value became NaN or infinite.
+    NonFinite,
+    /// Projected onto the manifold, but a joint or virtual joint is out of its range.
+    JointLimit,
+    /// On the manifold and in range, but colliding.
+    Collision,
+}
+
+impl SampleFailure {
+    pub fn name(self) -> &'static str {
+        match self {
+            SampleFailure::NoConvergence => "no_convergence",
+            SampleFailure::Singular => "singular",
+            SampleFailure::NonFinite => "non_finite",
+            SampleFailure::JointLimit => "joint_limit",
+            SampleFailure::Collision => "collision",
+        }
+    }
+}
+
+/// How a batch of samples went.
+#[derive(Debug, Clone, Serialize)]
+pub struct SampleReport {
+    pub tries: usize,
+    pub valid: usize,
+    pub failures: BTreeMap<String, usize>,
+    /// The valid states found, in the order found.
+    #[serde(skip)]
+    pub states: Vec<Vec<f64>>,
+    /// For joint-limit failures: how often each coordinate was the offender.
+    pub limit_offenders: BTreeMap<String, usize>,
+    /// For collision failures: how often each pair collided.
+    pub collision_pairs: BTreeMap<String, usize>,
+}
+
+impl FoldTask {
+    /// Moves revolute joints whose range spans at least a full turn by multiples of 2 pi
+    /// into their range (the same pose); returns whether x was changed.
+    pub fn wrap_joints(&self, x: &mut [f64]) {
+        for (i, j) in self.robot().active_joints().enumerate() {
+            let (lo, hi) = (j.lower, j.upper);
+            if hi - lo >= std::f64::consts::TAU && lo.is_finite() && hi.is_finite() {
+                while x[i] > hi {
+                    x[i] -= std::f64::consts::TAU;
+                }
+                while x[i] < lo {
+                    x[i] += std::f64::consts::TAU;
+                }
+            }
+        }
+    }
+
+    /// The locks that define an endpoint: the step's locks plus the progress values.
+    pub fn endpoint_locks(&self, which: Endpoint, x: &[f64]) -> Vec<(usize, f64)> {
+        let (kind, df, p) = match which {
+            Endpoint::GraspStart => (StepKind::Grasp, 0.0, 0.0),
+            Endpoint::GraspEnd => (StepKind::Grasp, 1.0, 0.0),
+            Endpoint::FoldEnd => (StepKind::Fold, 1.0, 1.0),
+        };
+        let step = self.step(kind);
+        let mut locks: Vec<(usize, f64)> = step
+            .locks
+            .iter()
+            .enumerate()
+            .filter_map(|(i, l)| match l {
+                Lock::At(v) => Some((i, *v)),
+                // At an endpoint sample an inherited value is whatever the sample has.
+                Lock::Inherited | Lock::Free => None,
+            })
+            .filter(|(i, _)| *i != self.grasp_index() && *i != self.fold_index())
+            .collect();
+        locks.push((self.grasp_index(), df));
+        locks.push((self.fold_index(), p));
+        let _ = x;
+        locks
+    }
+
+    /// Projects x onto the endpoint's manifold and classifies the result.
+    pub fn project_endpoint(&self, which: Endpoint, x: &mut [f64]) -> Result<(), SampleFailure> {
+        let locks = self.endpoint_locks(which, x);
+        let c = WithLocks::new(self, &locks);
+        let kind = match which {
+            Endpoint::FoldEnd => StepKind::Fold,
+            _ => StepKind::Grasp,
+        };
+        let mut step = self.step(kind).clone();
+        if kind == StepKind::Fold {
+            // The fold step inherits the azimuth; its admissible values are the grasp's.
+            let g = self.step(StepKind::Grasp);
+            for k in 0..self.gripper_count() {
+                let i = self.azimuth_index(k);
+                step.lower[i] = g.lower[i];
+                step.upper[i] = g.upper[i];
+            }
+        }
+        let opts = BoundedOptions {
+            tolerance: self.spec().planner.tolerance.min(1e-9),
+            ..BoundedOptions::default()
+        };
+        // Newton with a null-space pull towards mid-range (most seeds converge inside the
+        // ranges); joints wrapped by full turns; then, if still out of range, the
+        // active-set bounded projection from there.
+        let (mut lower, mut upper) = (step.lower.clone(), step.upper.clone());
+        for &(i, v) in &locks {
+            lower[i] = v;
+            upper[i] = v;
+        }
+        let copts = BoundedOptions {
+            max_iterations: 80,
+            ..opts.clone()
+        };
+        let first = project_centred(&c, x, &lower, &upper, &copts);
+        self.wrap_joints(x);
+        let out = if first.converged() && self.range_violation(&step, x).is_none() {
+            first
+        } else {
+            project_bounded(&c, x, &lower, &upper, &opts)
+        };
+        match out.reason {
+            ProjectStop::Converged => {}
+            ProjectStop::OutOfRange => return Err(SampleFailure::JointLimit),
+            ProjectStop::IterationLimit => return Err(SampleFailure::NoConvergence),
+            ProjectStop::Singular => return Err(SampleFailure::Singular),
+            ProjectStop::NonFinite => return Err(SampleFailure::NonFinite),
+        }
+        self.wrap_joints(x);
+        if self.range_violation(&step, x).is_some() {
+            return Err(SampleFailure::JointLimit);
+        }
+        if !self.collision_free(x) {
+            return Err(SampleFailure::Collision);
+        }
+        Ok(())
+    }
+
+    /// A seeded random state for `which`: robot joints uniform within limits (torso at its
+    /// fixed value when not relaxed), free virtual joints uniform in range.
+    pub fn random_state(&self, which: Endpoint, rng: &mut ChaCha8Rng) -> Vec<f64> {
+        let n = self.ambient_dim();
+        let g = self.step(StepKind::Grasp);
+        let f = self.step(StepKind::Fold);
+        let mut x = vec![0.0; n];
+        for (i, xi) in x.iter_mut().enumerate() {
+            let (lo, hi) = (
+                g.lower[i].max(-std::f64::consts::PI),
+                g.upper[i].min(std::f64::consts::PI),
+            );
+            *xi = if hi > lo {
+                rng.random_range(lo..hi)
+            } else {
+                lo
+            };
+        }
+        for (i, v) in self.endpoint_locks(which, &x) {
+            x[i] = v;
+        }
+        if which == Endpoint::FoldEnd {
+            for k in 0..self.gripper_count() {
+                let i = self.elevation_index(k);
+                x[i] = match f.locks[i] {
+                    Lock::At(v) => v,
+                    _ if f.upper[i] > f.lower[i] => rng.random_range(f.lower[i]..f.upper[i]),
+                    _ => f.lower[i],
+                };
+            }
+        }
+        self.improve_seed(&mut x, rng);
+        x
+    }
+
+    /// Best-of-N seeding: for each gripper, tries `SEED_CANDIDATES` random values of the
+    /// joints that move only that gripper and keeps the one whose tool frame is closest to
+    /// the task pose (position error plus 0.3 m per radian of orientation error). Newton
+    /// then starts near a solution instead of anywhere in joint space.
+    fn improve_seed(&self, x: &mut [f64], rng: &mut ChaCha8Rng) {
+        const SEED_CANDIDATES: usize = 48;
+        let robot = self.robot();
+        let nr = robot.dof();
+        let frames = self.gripper_frames();
+        let chains: Vec<Vec<usize>> = frames
+            .iter()
+            .map(|(_, f)| robot.chain_of(*f).collect())
+            .collect();
+        let (lo, hi) = (robot.lower_limits(), robot.upper_limits());
+        let mut fk = crate::robot::FkData::new(robot);
+        for (k, (_, frame)) in frames.iter().enumerate() {
+            let own: Vec<usize> = chains[k]
+                .iter()
+                .copied()
+                .filter(|j| {
+                    chains
+                        .iter()
+                        .enumerate()
+                        .all(|(o, c)| o == k || !c.contains(j))
+                })
+                .collect();
+            let target = self.task_pose(k, x);
+            let mut best = (f64::INFINITY, x[..nr].to_vec());
+            let mut q = x[..nr].to_vec();
+            for _ in 0..SEED_CANDIDATES {
+                for &j in &own {
+                    let (a, b) = (
+                        lo[j].max(-std::f64::consts::PI),
+                        hi[j].min(std::f64::consts::PI),
+                    );
+                    q[j] = rng.random_range(a..b);
+                }
+                if robot.forward_kinematics(&q, &mut fk).is_err() {
+                    continue;
+                }
+                let pose = fk.pose(*frame);
+                let dp = (pose.translation.vector - target.position).norm();
+                let r =
+                    pose.rotation.to_rotation_matrix().into_inner() * target.rotation.transpose();
+                let da = super::chain::log_so3(&r).norm();
+                let score = dp + 0.3 * da;
+                if score < best.0 {
+                    best = (score, q.clone());
+                }
+            }
+            for &j in &own {
+                x[j] = best.1[j];
+            }
+        }
+    }
+
+    /// Tries `tries` seeded samples of `which` and reports how many became valid states
+    /// and why the others failed.
+    pub fn sample_endpoint(&self, which: Endpoint, tries: usize, seed: u64) -> SampleReport {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let mut report = SampleReport {
+            tries,
+            valid: 0,
+            failures: BTreeMap::new(),
+            states: Vec::new(),
+            limit_offenders: BTreeMap::new(),
+            collision_pairs: BTreeMap::new(),
+        };
+        for _ in 0..tries {
+            let mut x = self.random_state(which, &mut rng);
+            match self.project_endpoint(which, &mut x) {
+                Ok(()) => {
+                    report.valid += 1;
+                    report.states.push(x);
+                }
+                Err(reason) => {
+                    *report
+                        .failures
+                        .entry(reason.name().to_string())
+                        .or_insert(0) += 1;
+                    if reason == SampleFailure::JointLimit {
+                        let step = self.step(if which == Endpoint::FoldEnd {
+                            StepKind::Fold
+                        } else {
+                            StepKind::Grasp
+                        });
+                        if let Some((i, ..)) = self.range_violation(step, &x) {
+                            *report
+                                .limit_offenders
+                                .entry(self.coordinates()[i].clone())
+                                .or_insert(0) += 1;
+                        }
+                    }
+                    if reason == SampleFailure::Collision {
+                        for (a, b) in self.colliding_pairs(&x) {
+                            *report
+                                .collision_pairs
+                                .entry(format!("{a} <-> {b}"))
+                                .or_insert(0) += 1;
+                        }
+                    }
+                }
+            }
+        }
+        report
+    }
+}
+
+impl FoldTask {
+    /// A reason why no state of the task can exist, if a cheap geometric bound proves it:
+    /// a gripper's grasp or fold end point lies beyond the reach bound of its arm
+    /// ([`crate::robot::Robot::reach_bound`]).
+    pub fn unreachable(&self) -> Option<String> {
+        let robot = self.robot();
+        let mut fk = crate::robot::FkData::new(robot);
+        let zero = vec![0.0; robot.dof()];
+        robot.forward_kinematics(&zero, &mut fk).ok()?;
+        let mut x = vec![0.0; self.ambient_dim()];
+        for (k, (name, frame)) in self.gripper_frames().iter().enumerate() {
+            let (anchor, bound) = robot.reach_bound(*frame)?;
+            let centre = fk.pose(anchor).translation.vector;
+            for (what, df, p) in [
+                ("grasp start", 0.0, 0.0),
+                ("grasp end", 1.0, 0.0),
+                ("fold end", 1.0, 1.0),
+            ] {
+                x[self.grasp_index()] = df;
+                x[self.fold_index()] = p;
+                let target = self.task_pose(k, &x).position;
+                let d = (target - centre).norm();
+                if d > bound {
+                    return Some(format!(
+                        "the fold is out of reach: gripper {name}'s {what} lies {d:.3} m from {} (the link its arm hangs from), beyond the arm's reach bound of {bound:.3} m",
+                        robot.frame_name(anchor)
+                    ));
+                }
+            }
+        }
+        None
+    }
+}

@@ -1,0 +1,462 @@
+//! `FoldSpec`: a fold problem as read from `problems/*.toml` (serde, unknown keys refused)
+//! and checked, plus the command-line overrides (`--fold x_f=0.4,offset=..,yaw=..`,
+//! `--path`, `--eta`, `--relax`) applied to the same checked structure.
+//!
+//! All values are SI (metres, radians, m^-3); degrees appear only at the CLI surface.
+
+use std::path::Path;
+
+use serde::{Deserialize, Serialize};
+
+use super::TaskError;
+
+/// The folding table: a box from the floor to `top_z`, in the robot's base frame.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TableSpec {
+    /// (x, y) of the top centre in base_link, m.
+    pub centre: [f64; 2],
+    /// Height of the top above the floor (base_link z = 0), m.
+    pub top_z: f64,
+    /// Edge lengths along the table's own x and y, m.
+    pub size: [f64; 2],
+    /// Rotation of the table about base z, rad.
+    #[serde(default)]
+    pub yaw: f64,
+}
+
+/// The garment: a rectangle lying flat, folded across its `length`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GarmentSpec {
+    /// Extent along the folding direction, m (0.59 for the towel).
+    pub length: f64,
+    /// Extent along the folding line, m (the distance between the two grasped corners).
+    pub width: f64,
+    /// Thickness, m.
+    #[serde(default = "default_thickness")]
+    pub thickness: f64,
+    /// Weight-to-stiffness ratio eta = rho_A b g / K, m^-3 (GARMENT-MODEL.md 4.1).
+    pub eta: f64,
+    /// Distance of the garment's near side (the side towards the robot) from the torso
+    /// axis, measured along the fold frame's -y (towards the far side of the table), m.
+    pub near_side: f64,
+}
+
+fn default_thickness() -> f64 {
+    0.001
+}
+
+/// Which fold path the gripper follows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum PathKind {
+    /// Gravity fold (GARMENT-MODEL.md 2).
+    Linear,
+    /// Rigid hinge (GARMENT-MODEL.md 3).
+    Circular,
+    /// Elastic strip model with the garment's eta (GARMENT-MODEL.md 4).
+    Physics,
+}
+
+impl std::str::FromStr for PathKind {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s {
+            "linear" => Ok(PathKind::Linear),
+            "circular" => Ok(PathKind::Circular),
+            "physics" => Ok(PathKind::Physics),
+            _ => Err(format!(
+                "unknown path model '{s}'; expected linear, circular or physics"
+            )),
+        }
+    }
+}
+
+impl std::fmt::Display for PathKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            PathKind::Linear => "linear",
+            PathKind::Circular => "circular",
+            PathKind::Physics => "physics",
+        })
+    }
+}
+
+/// The folding line and the fold path.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FoldLineSpec {
+    /// Position of the folding line along base x, measured from the torso axis, m.
+    pub x_f: f64,
+    /// Shift of the garment along the folding line (fold frame +y, towards the robot when
+    /// the fold yaw is 0), m; beyond the published study.
+    #[serde(default)]
+    pub offset: f64,
+    /// Rotation of the folding direction about the table normal, rad (0: fold towards +x).
+    #[serde(default)]
+    pub yaw: f64,
+    /// Fold path model.
+    pub path: PathKind,
+    /// Length of the moving part L (grasped edge to folding line), m; default half the
+    /// garment length (folded in half).
+    #[serde(default)]
+    pub moving_length: Option<f64>,
+    /// Number of solved states of the physics path (GARMENT-MODEL.md 4.4).
+    #[serde(default = "default_states")]
+    pub states: usize,
+}
+
+fn default_states() -> usize {
+    60
+}
+
+/// Which corner of the grasped edge a gripper holds.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Corner {
+    /// The corner nearer the robot (fold frame +w/2).
+    Near,
+    /// The corner farther from the robot (fold frame -w/2).
+    Far,
+    /// The middle of the edge (a narrow strip held by one gripper).
+    Middle,
+}
+
+/// One gripper: the robot frame that holds the garment and the link that touches the
+/// table while grasping.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GripperSpec {
+    /// Name used for the gripper's virtual joints (`<name>_azimuth`, ...), e.g. "r1".
+    pub name: String,
+    /// Tool frame (URDF link) whose origin holds the garment, e.g. "r1_ee".
+    pub frame: String,
+    /// Collision link of the finger that touches the table while grasping.
+    pub finger_link: String,
+    pub corner: Corner,
+}
+
+/// The tool convention (FOLD-TASK.md 2) and the grasp slide.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ToolSpec {
+    /// T_align: fixed-axis roll, pitch, yaw of the tool frame in the path frame, rad.
+    /// Default (0, pi/2, 0): tool z along the garment towards the folding line, tool x
+    /// down into the table.
+    pub align_rpy: [f64; 3],
+    /// How far the finger tip slides under the garment past its edge, m.
+    pub grasp_depth: f64,
+    /// How far outside the edge the finger tip starts the grasp slide, m.
+    pub approach_gap: f64,
+    /// Below this height of the tool centre point above the table the finger may touch
+    /// the table (the collision exception of the grasp extends into the fold), m.
+    pub table_contact_height: f64,
+    /// How far the gripper withdraws (along -tool z) when it releases the garment, m.
+    pub release_distance: f64,
+}
+
+/// Which relaxations are on, and their ranges (FOLD-TASK.md 3).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RelaxSpec {
+    pub azimuth: bool,
+    pub elevation: bool,
+    pub torso: bool,
+    /// Azimuth range is [-h, h] during the grasp, rad (30 deg for the CloPeMa finger).
+    pub azimuth_half_range: f64,
+    /// Elevation range is [-h, h] during the fold, rad (depends on the garment).
+    pub elevation_half_range: f64,
+    /// The torso angle when the torso is not relaxed, rad.
+    #[serde(default)]
+    pub torso_fixed: f64,
+}
+
+/// Planner settings of the problem.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PlannerSpec {
+    /// Closure tolerance on ||F|| (m and rad).
+    pub tolerance: f64,
+    /// Largest joint step between consecutive plan states, rad.
+    pub max_joint_step: f64,
+    /// Joint-space resolution of segment checks, rad.
+    pub check_resolution: f64,
+    /// Planning time limit per query, s.
+    pub time_limit: f64,
+    /// Random seed.
+    #[serde(default)]
+    pub seed: u64,
+}
+
+/// A complete fold problem.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FoldSpec {
+    pub name: String,
+    pub table: TableSpec,
+    pub garment: GarmentSpec,
+    pub fold: FoldLineSpec,
+    pub grippers: Vec<GripperSpec>,
+    pub tool: ToolSpec,
+    pub relax: RelaxSpec,
+    pub planner: PlannerSpec,
+}
+
+/// The default problem, shipped as `problems/towel.toml` (ROBOT-DATA.md).
+pub const TOWEL_TOML: &str = include_str!("../../problems/towel.toml");
+
+impl FoldSpec {
+    /// Reads and checks a problem file; errors name the file, and for syntax or unknown
+    /// keys the line and column.
+    pub fn from_file(path: impl AsRef<Path>) -> Result<FoldSpec, TaskError> {
+        let path = path.as_ref();
+        let text = std::fs::read_to_string(path).map_err(|source| TaskError::Io {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        FoldSpec::from_toml_str(&text, &path.display().to_string())
+    }
+
+    /// Parses and checks TOML text; `origin` names it in errors.
+    pub fn from_toml_str(text: &str, origin: &str) -> Result<FoldSpec, TaskError> {
+        let spec: FoldSpec = toml::from_str(text).map_err(|e| TaskError::Parse {
+            origin: origin.to_string(),
+            message: e.to_string().trim_end().to_string(),
+        })?;
+        spec.validate().map_err(|what| TaskError::Invalid {
+            origin: origin.to_string(),
+            what,
+        })?;
+        Ok(spec)
+    }
+
+    /// The default towel problem.
+    pub fn towel() -> FoldSpec {
+        FoldSpec::from_toml_str(TOWEL_TOML, "problems/towel.toml")
+            .expect("the shipped towel problem is valid")
+    }
+
+    /// Length of the moving part L, m.
+    pub fn moving_length(&self) -> f64 {
+        self.fold.moving_length.unwrap_or(self.garment.length / 2.0)
+    }
+
+    /// Checks every value; the error says which key is wrong and what was expected.
+    pub fn validate(&self) -> Result<(), String> {
+        fn positive(key: &str, v: f64) -> Result<(), String> {
+            if v.is_finite() && v > 0.0 {
+                Ok(())
+            } else {
+                Err(format!("{key} = {v}: expected a positive finite number"))
+            }
+        }
+        fn non_negative(key: &str, v: f64) -> Result<(), String> {
+            if v.is_finite() && v >= 0.0 {
+                Ok(())
+            } else {
+                Err(format!("{key} = {v}: expected a finite number >= 0"))
+            }
+        }
+        fn finite(key: &str, v: f64) -> Result<(), String> {
+            if v.is_finite() {
+                Ok(())
+            } else {
+                Err(format!("{key} = {v}: expected a finite number"))
+            }
+        }
+        let t = &self.table;
+        finite("table.centre[0]", t.centre[0])?;
+        finite("table.centre[1]", t.centre[1])?;
+        positive("table.top_z", t.top_z)?;
+        positive("table.size[0]", t.size[0])?;
+        positive("table.size[1]", t.size[1])?;
+        finite("table.yaw", t.yaw)?;
+        let g = &self.garment;
+        positive("garment.length", g.length)?;
+        positive("garment.width", g.width)?;
+        positive("garment.eta", g.eta)?;
+        non_negative("garment.thickness", g.thickness)?;
+        if g.thickness > g.length / 20.0 {
+            return Err(format!(
+                "garment.thickness = {}: expected much smaller than garment.length = {} (at most 1/20 of it)",
+                g.thickness, g.length
+            ));
+        }
+        finite("garment.near_side", g.near_side)?;
+        let f = &self.fold;
+        finite("fold.x_f", f.x_f)?;
+        finite("fold.offset", f.offset)?;
+        finite("fold.yaw", f.yaw)?;
+        if let Some(l) = f.moving_length {
+            positive("fold.moving_length", l)?;
+            if l > g.length {
+                return Err(format!(
+                    "fold.moving_length = {l}: must not exceed garment.length = {}",
+                    g.length
+                ));
+            }
+        }
+        if f.states < 2 {
+            return Err(format!("fold.states = {}: expected at least 2", f.states));
+        }
+        if self.grippers.is_empty() || self.grippers.len() > 2 {
+            return Err(format!(
+                "grippers: {} given; expected one or two [[grippers]] entries",
+                self.grippers.len()
+            ));
+        }
+        if self.grippers.len() == 2 {
+            let (a, b) = (&self.grippers[0], &self.grippers[1]);
+            if a.corner == b.corner {
+                return Err(format!(
+                    "grippers '{}' and '{}' both hold the {:?} corner; expected one near and one far",
+                    a.name, b.name, a.corner
+                ));
+            }
+            if a.name == b.name || a.frame == b.frame {
+                return Err(format!(
+                    "grippers '{}' and '{}' share a name or frame; each gripper needs its own",
+                    a.name, b.name
+                ));
+            }
+        }
+        for gr in &self.grippers {
+            if gr.name.is_empty()
+                || !gr
+                    .name
+                    .chars()
+                    .all(|c| c.is_ascii_alphanumeric() || c == '_')
+            {
+                return Err(format!(
+                    "grippers.name = '{}': expected letters, digits or '_'",
+                    gr.name
+                ));
+            }
+        }
+        let tool = &self.tool;
+        for (i, v) in tool.align_rpy.iter().enumerate() {
+            finite(&format!("tool.align_rpy[{i}]"), *v)?;
+        }
+        non_negative("tool.grasp_depth", tool.grasp_depth)?;
+        non_negative("tool.approach_gap", tool.approach_gap)?;
+        if tool.grasp_depth + tool.approach_gap <= 0.0 {
+            return Err(
+                "tool.grasp_depth + tool.approach_gap = 0: the grasp slide needs a length".into(),
+            );
+        }
+        non_negative("tool.table_contact_height", tool.table_contact_height)?;
+        non_negative("tool.release_distance", tool.release_distance)?;
+        let r = &self.relax;
+        for (key, v) in [
+            ("relax.azimuth_half_range", r.azimuth_half_range),
+            ("relax.elevation_half_range", r.elevation_half_range),
+        ] {
+            if !(v.is_finite() && (0.0..std::f64::consts::FRAC_PI_2).contains(&v)) {
+                return Err(format!("{key} = {v}: expected radians in [0, pi/2)"));
+            }
+        }
+        finite("relax.torso_fixed", r.torso_fixed)?;
+        let p = &self.planner;
+        positive("planner.tolerance", p.tolerance)?;
+        positive("planner.max_joint_step", p.max_joint_step)?;
+        positive("planner.check_resolution", p.check_resolution)?;
+        positive("planner.time_limit", p.time_limit)?;
+        Ok(())
+    }
+
+    /// Applies `--fold x_f=0.4[,offset=..,yaw=..]`: x_f and offset in metres, yaw in
+    /// degrees (the only place degrees appear). Unknown keys and non-numbers are errors.
+    pub fn apply_fold_arg(&mut self, arg: &str) -> Result<(), TaskError> {
+        let bad = |what: String| TaskError::BadOverride {
+            option: "--fold".into(),
+            what,
+        };
+        if arg.trim().is_empty() {
+            return Err(bad(
+                "empty; expected x_f=<metres>[,offset=<metres>][,yaw=<degrees>]".into(),
+            ));
+        }
+        for item in arg.split(',') {
+            let (key, value) = item.split_once('=').ok_or_else(|| {
+                bad(format!(
+                    "'{item}' is not key=value; expected x_f=<metres>[,offset=<metres>][,yaw=<degrees>]"
+                ))
+            })?;
+            let (key, value) = (key.trim(), value.trim());
+            let v: f64 = value
+                .parse()
+                .map_err(|_| bad(format!("{key}='{value}' is not a number")))?;
+            if !v.is_finite() {
+                return Err(bad(format!("{key}={value} is not finite")));
+            }
+            match key {
+                "x_f" => self.fold.x_f = v,
+                "offset" => self.fold.offset = v,
+                "yaw" => self.fold.yaw = v.to_radians(),
+                _ => {
+                    return Err(bad(format!(
+                        "unknown key '{key}'; expected x_f (m), offset (m) or yaw (degrees)"
+                    )))
+                }
+            }
+        }
+        self.validate().map_err(bad)
+    }
+
+    /// Applies `--relax azimuth,elevation,torso` or `--relax none`.
+    pub fn apply_relax_arg(&mut self, arg: &str) -> Result<(), TaskError> {
+        let (mut a, mut e, mut t) = (false, false, false);
+        if arg.trim() != "none" {
+            for item in arg.split(',') {
+                match item.trim() {
+                    "azimuth" => a = true,
+                    "elevation" => e = true,
+                    "torso" => t = true,
+                    other => {
+                        return Err(TaskError::BadOverride {
+                            option: "--relax".into(),
+                            what: format!(
+                                "unknown relaxation '{other}'; expected a comma list of azimuth, elevation, torso, or none"
+                            ),
+                        })
+                    }
+                }
+            }
+        }
+        self.relax.azimuth = a;
+        self.relax.elevation = e;
+        self.relax.torso = t;
+        Ok(())
+    }
+
+    /// Applies `--eta`.
+    pub fn apply_eta(&mut self, eta: f64) -> Result<(), TaskError> {
+        self.garment.eta = eta;
+        self.validate().map_err(|what| TaskError::BadOverride {
+            option: "--eta".into(),
+            what,
+        })
+    }
+
+    /// The relaxation case of FOLD-TASK.md 3 / the workspace study: 0 none, 1 elevation +
+    /// azimuth (torso fixed), 2 elevation + torso (azimuth fixed), 3 all.
+    pub fn set_case(&mut self, case: u8) -> Result<(), TaskError> {
+        let (a, e, t) = match case {
+            0 => (false, false, false),
+            1 => (true, true, false),
+            2 => (false, true, true),
+            3 => (true, true, true),
+            _ => {
+                return Err(TaskError::BadOverride {
+                    option: "case".into(),
+                    what: format!("{case}: expected 0, 1, 2 or 3"),
+                })
+            }
+        };
+        self.relax.azimuth = a;
+        self.relax.elevation = e;
+        self.relax.torso = t;
+        Ok(())
+    }
+}

@@ -1,0 +1,262 @@
+//! The fold task's closure constraint: analytic Jacobian against central finite
+//! differences, rank and tangent dimension, projection speed, start and goal sets.
+
+mod common;
+
+use std::sync::Arc;
+
+use fold_plan::collision::AllowedPairs;
+use fold_plan::manifold::{
+    project, Constraint, ProjectOptions, ProjectScratch, ProjectStop, WithLocks,
+};
+use fold_plan::task::{
+    build_path, Endpoint, FoldSpec, FoldTask, PathKind, SampleFailure, StepKind,
+};
+use nalgebra::DMatrix;
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+fn towel(path: PathKind) -> FoldTask {
+    let robot = Arc::new(common::clopema());
+    let allowed = AllowedPairs::from_file(common::ALLOWED, &robot).unwrap();
+    let mut spec = FoldSpec::towel();
+    spec.fold.path = path;
+    let path = build_path(&spec).unwrap();
+    FoldTask::new(robot, &allowed, spec, path).unwrap()
+}
+
+/// States on the manifold and inside the step ranges (collision not required), found
+/// from seeded random samples, for each endpoint and for fold states in between.
+fn manifold_states(task: &FoldTask, seed: u64) -> Vec<(StepKind, Vec<f64>)> {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let mut out = Vec::new();
+    for which in [Endpoint::GraspStart, Endpoint::GraspEnd, Endpoint::FoldEnd] {
+        let mut found = 0;
+        for _ in 0..200 {
+            let mut x = task.random_state(which, &mut rng);
+            match task.project_endpoint(which, &mut x) {
+                Ok(()) | Err(SampleFailure::Collision) => {
+                    let kind = if which == Endpoint::FoldEnd {
+                        StepKind::Fold
+                    } else {
+                        StepKind::Grasp
+                    };
+                    out.push((kind, x.clone()));
+                    found += 1;
+                    if which == Endpoint::FoldEnd {
+                        // Fold states in between: the same state moved to p = 0.5, projected
+                        // with the fold step's locks and p held.
+                        let mut y = x.clone();
+                        y[task.fold_index()] = 0.5;
+                        let mut locks = task.step(StepKind::Fold).lock_values(&x);
+                        locks.push((task.fold_index(), 0.5));
+                        let c = WithLocks::new(task, &locks);
+                        let mut s = ProjectScratch::for_constraint(&c);
+                        let o = project(
+                            &c,
+                            &mut y,
+                            &ProjectOptions {
+                                tolerance: 1e-10,
+                                ..Default::default()
+                            },
+                            &mut s,
+                        );
+                        if o.converged() {
+                            out.push((StepKind::Fold, y));
+                        }
+                    }
+                }
+                Err(_) => {}
+            }
+            if found >= 4 {
+                break;
+            }
+        }
+        assert!(
+            found >= 2,
+            "{which:?}: only {found} manifold states from 200 seeds"
+        );
+    }
+    out
+}
+
+fn fd_jacobian(c: &dyn Constraint, x: &[f64]) -> DMatrix<f64> {
+    let (m, n) = (c.codim(), c.ambient_dim());
+    let mut j = DMatrix::zeros(m, n);
+    let (mut fp, mut fm) = (vec![0.0; m], vec![0.0; m]);
+    let h = 1e-6;
+    for i in 0..n {
+        let mut y = x.to_vec();
+        y[i] = x[i] + h;
+        c.eval(&y, &mut fp);
+        y[i] = x[i] - h;
+        c.eval(&y, &mut fm);
+        for r in 0..m {
+            j[(r, i)] = (fp[r] - fm[r]) / (2.0 * h);
+        }
+    }
+    j
+}
+
+#[test]
+fn dimensions_and_coordinate_names() {
+    let task = towel(PathKind::Circular);
+    assert_eq!(task.ambient_dim(), 19);
+    assert_eq!(task.codim(), 12);
+    assert_eq!(task.manifold_dim(), 7);
+    let names = task.coordinates();
+    assert_eq!(names[0], "ext_axis");
+    assert_eq!(
+        &names[13..],
+        [
+            "r1_azimuth",
+            "r2_azimuth",
+            "r1_elevation",
+            "r2_elevation",
+            "grasp",
+            "fold"
+        ]
+    );
+}
+
+#[test]
+fn analytic_jacobian_equals_central_differences_in_every_step() {
+    for path in [PathKind::Circular] {
+        let task = towel(path);
+        let states = manifold_states(&task, 5);
+        let mut seen = std::collections::HashSet::new();
+        let mut rng = ChaCha8Rng::seed_from_u64(9);
+        for (kind, x) in &states {
+            seen.insert(*kind);
+            assert!(task.residual(x) < 1e-8, "state on the manifold");
+            // At the state, and at a perturbed (off-manifold) state: the Jacobian is exact
+            // everywhere, not only on the manifold.
+            let mut xp = x.clone();
+            for v in xp.iter_mut().take(17) {
+                *v += rng.random_range(-0.05..0.05);
+            }
+            for y in [x, &xp] {
+                let mut j = DMatrix::zeros(12, 19);
+                task.jacobian(y, &mut j);
+                let fd = fd_jacobian(&task, y);
+                let rel = (&j - &fd).norm() / j.norm();
+                assert!(rel <= 1e-6, "{kind:?}: relative error {rel:e}");
+            }
+        }
+        assert!(seen.contains(&StepKind::Grasp) && seen.contains(&StepKind::Fold));
+    }
+}
+
+#[test]
+fn full_row_rank_and_tangent_dimension() {
+    let task = towel(PathKind::Circular);
+    for (kind, x) in manifold_states(&task, 6) {
+        let mut j = DMatrix::zeros(12, 19);
+        task.jacobian(&x, &mut j);
+        let sv = j.clone().svd(false, false).singular_values;
+        let rank = sv.iter().filter(|s| **s > 1e-8 * sv[0]).count();
+        assert_eq!(rank, 12, "{kind:?}: singular values {sv:?}");
+        assert_eq!(19 - rank, 7);
+        // With the step's locks the tangent space shrinks by one per lock.
+        let step = task.step(kind);
+        let locks = step.lock_values(&x);
+        let c = WithLocks::new(&task, &locks);
+        let mut jl = DMatrix::zeros(c.codim(), 19);
+        c.jacobian(&x, &mut jl);
+        let svl = jl.svd(false, false).singular_values;
+        let rank_l = svl.iter().filter(|s| **s > 1e-8 * svl[0]).count();
+        assert_eq!(rank_l, 12 + locks.len(), "{kind:?}");
+        // Grasp: p and both elevations locked -> 4; fold: d_f and both azimuths -> 4.
+        assert_eq!(19 - rank_l, 4, "{kind:?}: locks {locks:?}");
+    }
+}
+
+#[test]
+fn fixed_relaxations_lock_more_coordinates() {
+    let robot = Arc::new(common::clopema());
+    let mut spec = FoldSpec::towel();
+    spec.fold.path = PathKind::Circular;
+    spec.set_case(0).unwrap();
+    let path = build_path(&spec).unwrap();
+    let task = FoldTask::new(robot, &AllowedPairs::none(), spec, path).unwrap();
+    let x = vec![0.0; 19];
+    // Case 0: torso, azimuths and elevations all held: 1 + 2 + 2 locks plus progress.
+    let grasp = task.step(StepKind::Grasp).lock_values(&x);
+    assert_eq!(grasp.len(), 6, "{grasp:?}");
+    let fold = task.step(StepKind::Fold).lock_values(&x);
+    assert_eq!(fold.len(), 6, "{fold:?}");
+}
+
+#[test]
+fn projection_from_perturbations_converges_fast_and_says_why() {
+    let task = towel(PathKind::Circular);
+    let states = manifold_states(&task, 7);
+    let mut rng = ChaCha8Rng::seed_from_u64(2);
+    let mut iterations = Vec::new();
+    for (kind, x) in &states {
+        let locks = task.step(*kind).lock_values(x);
+        let c = WithLocks::new(&task, &locks);
+        let mut s = ProjectScratch::for_constraint(&c);
+        for _ in 0..10 {
+            let mut y = x.clone();
+            for v in y.iter_mut().take(17) {
+                *v += rng.random_range(-0.05..0.05);
+            }
+            let o = project(
+                &c,
+                &mut y,
+                &ProjectOptions {
+                    tolerance: 1e-10,
+                    ..Default::default()
+                },
+                &mut s,
+            );
+            assert!(
+                matches!(o.reason, ProjectStop::Converged),
+                "{kind:?}: stopped {:?} after {}",
+                o.reason,
+                o.iterations
+            );
+            assert!(task.residual(&y) < 1e-10);
+            iterations.push(o.iterations);
+        }
+    }
+    iterations.sort();
+    let median = iterations[iterations.len() / 2];
+    assert!(median <= 6, "median {median} iterations: {iterations:?}");
+}
+
+#[test]
+fn towel_at_0_4_has_valid_start_and_goal_states() {
+    let task = towel(PathKind::Circular);
+    assert!(task.unreachable().is_none());
+    let start = task.sample_endpoint(Endpoint::GraspStart, 1500, 1);
+    assert!(start.valid >= 1, "start: {start:?}");
+    let goal = task.sample_endpoint(Endpoint::FoldEnd, 300, 1);
+    assert!(goal.valid >= 1, "goal: {goal:?}");
+    for x in start.states.iter().chain(&goal.states) {
+        assert!(task.residual(x) <= 1e-9);
+        assert!(task.collision_free(x));
+    }
+    assert_eq!(start.tries, 1500);
+    assert_eq!(start.valid + start.failures.values().sum::<usize>(), 1500);
+}
+
+#[test]
+fn fold_out_of_reach_is_reported_not_searched() {
+    let robot = Arc::new(common::clopema());
+    let mut spec = FoldSpec::towel();
+    spec.fold.path = PathKind::Circular;
+    spec.apply_fold_arg("x_f=3.0").unwrap();
+    let path = build_path(&spec).unwrap();
+    let task = FoldTask::new(robot, &AllowedPairs::none(), spec, path).unwrap();
+    let why = task.unreachable().expect("x_f = 3 is out of reach");
+    assert!(
+        why.contains("out of reach") && why.contains("reach bound"),
+        "{why}"
+    );
+    // Sampling still terminates and reports failures, none valid.
+    let r = task.sample_endpoint(Endpoint::GraspStart, 20, 1);
+    assert_eq!(r.valid, 0);
+    assert_eq!(r.failures.values().sum::<usize>(), 20);
+}
