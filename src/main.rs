@@ -20,12 +20,15 @@ struct Cli {
 enum Command {
     /// Robot model summary, or a frame's pose and collision verdict for a configuration.
     Robot(cli::robot::RobotArgs),
+    /// The fold task: dimensions, steps with ranges and locks, start and goal sampling.
+    Task(cli::task::TaskArgs),
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match &cli.command {
         Command::Robot(args) => cli::robot::run(args),
+        Command::Task(args) => cli::task::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

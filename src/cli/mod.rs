@@ -2,7 +2,9 @@
 //! library, output and exit codes (0 success, 1 no result such as no plan found, 2 bad
 //! input or an I/O error). No algorithm lives here.
 
+pub mod problem;
 pub mod robot;
+pub mod task;
 
 use std::fmt;
 use std::path::Path;

@@ -81,6 +81,9 @@ impl Step {
 
 struct Scratch {
     fk: FkData,
+    /// The robot configuration whose kinematics `fk` holds (projection evaluates F and J
+    /// at the same x: the second call reuses the first's forward kinematics).
+    fk_q: Vec<f64>,
     jac: DMatrix<f64>,
     col: CollisionScratch,
 }
@@ -181,6 +184,7 @@ impl FoldTask {
         let table_index = collision.object_index("table").expect("table was added");
         let scratch = Mutex::new(Scratch {
             fk: FkData::new(&robot),
+            fk_q: Vec::new(),
             jac: DMatrix::zeros(6, robot.dof()),
             col: collision.scratch(),
         });
@@ -349,9 +353,13 @@ impl FoldTask {
         let nr = self.robot.dof();
         let mut guard = self.scratch.lock().unwrap_or_else(|e| e.into_inner());
         let s = &mut *guard;
-        if self.robot.forward_kinematics(&x[..nr], &mut s.fk).is_err() {
-            out.fill(f64::NAN);
-            return;
+        if s.fk_q.as_slice() != &x[..nr] {
+            if self.robot.forward_kinematics(&x[..nr], &mut s.fk).is_err() {
+                out.fill(f64::NAN);
+                return;
+            }
+            s.fk_q.clear();
+            s.fk_q.extend_from_slice(&x[..nr]);
         }
         if let Some(j) = jac.as_deref_mut() {
             j.fill(0.0);
@@ -433,6 +441,8 @@ impl FoldTask {
         if self.robot.forward_kinematics(&x[..nr], &mut s.fk).is_err() {
             return false;
         }
+        s.fk_q.clear();
+        s.fk_q.extend_from_slice(&x[..nr]);
         self.collision.is_free(&s.fk, &ex, &mut s.col)
     }
 
@@ -445,6 +455,8 @@ impl FoldTask {
         if self.robot.forward_kinematics(&x[..nr], &mut s.fk).is_err() {
             return vec![];
         }
+        s.fk_q.clear();
+        s.fk_q.extend_from_slice(&x[..nr]);
         self.collision.colliding_pairs(&s.fk, &ex, &mut s.col)
     }
 
@@ -454,7 +466,10 @@ impl FoldTask {
         let ex = self.exceptions(x);
         let mut guard = self.scratch.lock().unwrap_or_else(|e| e.into_inner());
         let s = &mut *guard;
-        let _ = self.robot.forward_kinematics(&x[..nr], &mut s.fk);
+        s.fk_q.clear();
+        if self.robot.forward_kinematics(&x[..nr], &mut s.fk).is_ok() {
+            s.fk_q.extend_from_slice(&x[..nr]);
+        }
         self.collision.clearance(&s.fk, &ex, &mut s.col)
     }
 

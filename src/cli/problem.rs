@@ -1,0 +1,87 @@
+//! Arguments shared by every command that works on a fold problem: the robot, the problem
+//! file and the overrides, turned into one checked `FoldSpec` and `FoldTask`.
+
+use std::path::PathBuf;
+use std::sync::Arc;
+
+use fold_plan::collision::AllowedPairs;
+use fold_plan::robot::Robot;
+use fold_plan::task::{build_path, FoldSpec, FoldTask, PathKind};
+
+use super::{bad, load_robot, CliError};
+
+#[derive(Debug, Clone, clap::Args)]
+pub struct ProblemArgs {
+    /// The robot's URDF file.
+    #[arg(long, value_name = "URDF")]
+    pub robot: PathBuf,
+    /// Allowed collision pairs (default: <URDF stem>.allowed.toml beside the URDF, if any).
+    #[arg(long, value_name = "FILE")]
+    pub allowed: Option<PathBuf>,
+    /// Fold problem file (TOML; default: the towel problem, problems/towel.toml).
+    #[arg(long, value_name = "FILE")]
+    pub problem: Option<PathBuf>,
+    /// Folding line: x_f=<m>[,offset=<m>][,yaw=<degrees>] (yaw is the one value in degrees).
+    #[arg(long, value_name = "SPEC", allow_hyphen_values = true)]
+    pub fold: Option<String>,
+    /// Fold path model: linear, circular or physics.
+    #[arg(long, value_name = "MODEL")]
+    pub path: Option<String>,
+    /// Weight-to-stiffness ratio of the garment, m^-3.
+    #[arg(long, value_name = "ETA", allow_hyphen_values = true)]
+    pub eta: Option<String>,
+    /// Relaxations: a comma list of azimuth, elevation, torso, or none.
+    #[arg(long, value_name = "LIST")]
+    pub relax: Option<String>,
+}
+
+impl ProblemArgs {
+    /// The checked spec with every override applied.
+    pub fn spec(&self) -> Result<FoldSpec, CliError> {
+        let mut spec = match &self.problem {
+            Some(p) => FoldSpec::from_file(p).map_err(bad)?,
+            None => FoldSpec::towel(),
+        };
+        if let Some(f) = &self.fold {
+            spec.apply_fold_arg(f).map_err(bad)?;
+        }
+        if let Some(p) = &self.path {
+            spec.fold.path = p
+                .parse::<PathKind>()
+                .map_err(|e| CliError::BadInput(format!("--path: {e}")))?;
+        }
+        if let Some(e) = &self.eta {
+            let v: f64 = e.trim().parse().map_err(|_| {
+                CliError::BadInput(format!("--eta: '{e}' is not a number; expected a positive weight-to-stiffness ratio in m^-3"))
+            })?;
+            spec.apply_eta(v).map_err(bad)?;
+        }
+        if let Some(r) = &self.relax {
+            spec.apply_relax_arg(r).map_err(bad)?;
+        }
+        Ok(spec)
+    }
+
+    /// Robot, allowed pairs and spec.
+    pub fn load(&self) -> Result<(Arc<Robot>, AllowedPairs, FoldSpec), CliError> {
+        let spec = self.spec()?;
+        let (robot, allowed) = load_robot(&self.robot, self.allowed.as_deref())?;
+        Ok((Arc::new(robot), allowed, spec))
+    }
+
+    /// The fold task of these arguments.
+    pub fn task(&self) -> Result<FoldTask, CliError> {
+        let (robot, allowed, spec) = self.load()?;
+        build_task(robot, &allowed, spec)
+    }
+}
+
+/// Builds the task of a spec (solving the physics path if asked for).
+pub fn build_task(
+    robot: Arc<Robot>,
+    allowed: &AllowedPairs,
+    spec: FoldSpec,
+) -> Result<FoldTask, CliError> {
+    let path = build_path(&spec).map_err(bad)?;
+    FoldTask::new(robot, allowed, spec, path).map_err(bad)
+}

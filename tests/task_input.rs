@@ -1,0 +1,164 @@
+//! Bad fold problems and overrides: each a clear error naming the key or value.
+
+mod common;
+
+use std::process::Command;
+use std::sync::Arc;
+
+use fold_plan::collision::AllowedPairs;
+use fold_plan::task::{build_path, FoldSpec, FoldTask, PathKind, TOWEL_TOML};
+
+fn parse_err(text: &str) -> String {
+    FoldSpec::from_toml_str(text, "bad.toml")
+        .unwrap_err()
+        .to_string()
+}
+
+#[test]
+fn shipped_problems_parse() {
+    let towel = FoldSpec::towel();
+    assert_eq!(towel.grippers.len(), 2);
+    assert_eq!(towel.garment.length, 0.59);
+    let dir = env!("CARGO_MANIFEST_DIR");
+    let denim = FoldSpec::from_file(format!("{dir}/problems/denim-strip.toml")).unwrap();
+    assert_eq!(denim.grippers.len(), 1);
+    assert_eq!(
+        (denim.garment.length, denim.garment.width, denim.garment.eta),
+        (0.525, 0.11, 3e4)
+    );
+}
+
+#[test]
+fn malformed_toml_names_file_line_and_column() {
+    let e = parse_err("name = \"x\"\n[table\ncentre = [0, 0]\n");
+    assert!(e.contains("bad.toml") && e.contains("line 2"), "{e}");
+}
+
+#[test]
+fn unknown_key_names_file_line_and_column() {
+    let text = TOWEL_TOML.replace("top_z = 0.777", "top_z = 0.777\nheight = 1.0");
+    let e = parse_err(&text);
+    assert!(
+        e.contains("bad.toml")
+            && e.contains("height")
+            && e.contains("line")
+            && e.contains("column"),
+        "{e}"
+    );
+}
+
+#[test]
+fn negative_sizes_and_non_positive_eta_are_refused() {
+    for (from, to, key) in [
+        ("length = 0.59", "length = -0.59", "garment.length"),
+        ("width = 0.36", "width = 0", "garment.width"),
+        ("eta = 5.8e4", "eta = 0.0", "garment.eta"),
+        ("eta = 5.8e4", "eta = -3.0", "garment.eta"),
+        ("size = [2.4, 0.9]", "size = [2.4, -0.9]", "table.size[1]"),
+        ("thickness = 0.001", "thickness = 0.2", "garment.thickness"),
+        ("tolerance = 1e-6", "tolerance = 0.0", "planner.tolerance"),
+    ] {
+        assert!(TOWEL_TOML.contains(from), "{from}");
+        let e = parse_err(&TOWEL_TOML.replacen(from, to, 1));
+        assert!(e.contains(key) && e.contains("bad.toml"), "{to}: {e}");
+    }
+}
+
+#[test]
+fn fold_overrides() {
+    let mut s = FoldSpec::towel();
+    s.apply_fold_arg("x_f=0.25,offset=-0.05,yaw=10").unwrap();
+    assert_eq!(s.fold.x_f, 0.25);
+    assert_eq!(s.fold.offset, -0.05);
+    assert!(
+        (s.fold.yaw - 10f64.to_radians()).abs() < 1e-15,
+        "yaw given in degrees"
+    );
+    for (arg, needle) in [
+        ("x_f=0.4,depth=3", "unknown key 'depth'"),
+        ("x_f=abc", "'abc' is not a number"),
+        ("x_f", "not key=value"),
+        ("", "empty"),
+        ("x_f=inf", "not finite"),
+    ] {
+        let e = FoldSpec::towel()
+            .apply_fold_arg(arg)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("--fold") && e.contains(needle), "{arg}: {e}");
+    }
+    let e = FoldSpec::towel()
+        .apply_relax_arg("azimuth,twist")
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("'twist'"), "{e}");
+    let e = FoldSpec::towel().apply_eta(-1.0).unwrap_err().to_string();
+    assert!(e.contains("--eta") && e.contains("garment.eta"), "{e}");
+    assert_eq!("circular".parse::<PathKind>(), Ok(PathKind::Circular));
+    assert!("spline"
+        .parse::<PathKind>()
+        .unwrap_err()
+        .contains("'spline'"));
+}
+
+#[test]
+fn gripper_frame_missing_from_urdf() {
+    let robot = Arc::new(common::clopema());
+    let text = TOWEL_TOML.replace("frame = \"r1_ee\"", "frame = \"r1_tcp\"");
+    let mut spec = FoldSpec::from_toml_str(&text, "t.toml").unwrap();
+    spec.fold.path = PathKind::Circular;
+    let path = build_path(&spec).unwrap();
+    let e = FoldTask::new(robot, &AllowedPairs::none(), spec, path)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("gripper 'r1'") && e.contains("'r1_tcp'"), "{e}");
+}
+
+#[test]
+fn task_command_exit_codes() {
+    let run = |args: &[&str]| {
+        let out = Command::new(env!("CARGO_BIN_EXE_fold-plan"))
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .args(args)
+            .output()
+            .unwrap();
+        (
+            out.status.code().unwrap_or(-1),
+            String::from_utf8_lossy(&out.stdout).into_owned(),
+            String::from_utf8_lossy(&out.stderr).into_owned(),
+        )
+    };
+    let base = [
+        "task",
+        "--robot",
+        "robots/clopema.urdf",
+        "--path",
+        "circular",
+        "--tries",
+        "20",
+    ];
+    let (code, _, err) = run(&[&base[..], &["--fold", "x_f=0.4,foo=1"]].concat());
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("unknown key 'foo'"), "{err}");
+    let (code, _, err) = run(&[&base[..], &["--problem", "problems/nope.toml"]].concat());
+    assert_eq!(code, 2);
+    assert!(err.contains("problems/nope.toml"), "{err}");
+    let (code, out, err) = run(&[&base[..], &["--fold", "x_f=3.0", "--json"]].concat());
+    assert_eq!(code, 1, "{out} {err}");
+    assert!(
+        err.contains("no valid start") && err.contains("out of reach"),
+        "{err}"
+    );
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["ambient_dim"], 19);
+    assert_eq!(v["manifold_dim"], 7);
+    assert_eq!(v["start"]["valid"], 0);
+    assert_eq!(v["start"]["tries"], 20);
+    assert_eq!(v["steps"].as_array().unwrap().len(), 4);
+    assert_eq!(v["steps"][2]["name"], "fold");
+    assert!(v["steps"][2]["locked"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .any(|n| n == "r1_azimuth"));
+}
