@@ -1,7 +1,9 @@
 //! The task side of the closure (FOLD-TASK.md 2): the pose each gripper's tool frame must
 //! have, and its derivatives with respect to the virtual joints.
 //!
-//!     T_task = T_world_fold * T_corner * T_path(d_f, p) * Ry(epsilon) * Rz(alpha) * T_align
+//! ```text
+//! T_task = T_world_fold * T_corner * T_path(d_f, p) * Ry(epsilon) * Rz(alpha) * T_align
+//! ```
 //!
 //! Fold frame: origin on the folding line at the garment's centre line, on the table top;
 //! x along the folding direction, y along the folding line, z up. The path frame has its
