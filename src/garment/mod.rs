@@ -35,7 +35,7 @@ impl FoldPath for CircularPath {
         PathPose {
             x: self.x_f + self.l * th.cos(),
             z: self.l * th.sin(),
-            angle: th,
+            angle: th - std::f64::consts::PI,
         }
     }
     fn derivative(&self, p: f64) -> PathPose {

@@ -8,12 +8,22 @@
 //! Fold frame: origin on the folding line at the garment's centre line, on the table top;
 //! x along the folding direction, y along the folding line, z up. The path frame has its
 //! origin at the tool centre point and turns with the held garment about the fold y axis
-//! by beta = pi - phi(p), where phi is the path angle (the outward tangent of the held
-//! edge at the gripper: pi while the garment lies flat, 0 once it is laid over).
+//! by beta = -a, where a is the held-edge angle of the fold path (garment::PathPose: the
+//! direction from the gripper into the garment, 0 while it lies flat, -pi once laid over).
+//!
+//! The gripper holds the edge flat during the grasp (a = 0) and lays it flat at the end
+//! (a = -pi). Where a path's own angle at p = 0 or p = 1 differs (the ideal gravity fold
+//! hangs the edge straight down from the first instant), the orientation is blended from
+//! the flat value into the path's over the first and last [`ANGLE_BLEND`] of progress with
+//! a C1 smoothstep, so grasp, fold and laid state join without a jump.
 
 use nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion, Vector3};
 
 use crate::garment::FoldPath;
+
+/// Fraction of fold progress at each end over which the gripper orientation blends from
+/// flat into the path's own angle (see the module doc).
+pub const ANGLE_BLEND: f64 = 0.1;
 
 /// The constant geometry of one gripper's chain.
 #[derive(Debug, Clone)]
@@ -52,26 +62,52 @@ pub struct TaskPose {
 }
 
 impl TaskGeometry {
+    /// The orientation angle a_b(p) (the path angle blended into the flat end values) and
+    /// its derivative.
+    pub fn blended_angle(path: &dyn FoldPath, p: f64) -> (f64, f64) {
+        let (a, da) = (path.pose(p).angle, path.derivative(p).angle);
+        let (a0, a1) = (path.pose(0.0).angle, path.pose(1.0).angle);
+        let (flat0, flat1) = (0.0, -std::f64::consts::PI);
+        let smooth = |t: f64| -> (f64, f64) {
+            let t = t.clamp(0.0, 1.0);
+            (t * t * (3.0 - 2.0 * t), 6.0 * t * (1.0 - t))
+        };
+        let b = ANGLE_BLEND;
+        // w0: 1 at p = 0 falling to 0 at p = b; w1: 0 at 1 - b rising to 1 at p = 1.
+        let (s0, ds0) = smooth(p / b);
+        let (w0, dw0) = (1.0 - s0, -ds0 / b);
+        let (w1, dw1) = {
+            let (s1, ds1) = smooth((p - (1.0 - b)) / b);
+            (s1, ds1 / b)
+        };
+        let inside = (0.0..=1.0).contains(&p);
+        let (w0, dw0, w1, dw1) = if inside { (w0, dw0, w1, dw1) } else { (w0, 0.0, w1, 0.0) };
+        (
+            a + w0 * (flat0 - a0) + w1 * (flat1 - a1),
+            da + dw0 * (flat0 - a0) + dw1 * (flat1 - a1),
+        )
+    }
+
     /// Tool centre point in the fold plane (x, z) and its derivatives for progress values
-    /// (d_f, p): the held point sits `grasp_depth` inside the edge along the garment; during
-    /// the grasp slide it approaches from `approach_gap` outside the edge.
-    fn tcp(
-        &self,
-        path: &dyn FoldPath,
-        d_f: f64,
-        p: f64,
-    ) -> ([f64; 2], [f64; 2], [f64; 2], f64, f64) {
+    /// (d_f, p): the held point sits `grasp_depth` inside the edge along the garment; the
+    /// grasp slide comes in from `approach_gap` outside the edge, the release goes back out.
+    #[allow(clippy::type_complexity)]
+    fn tcp(&self, path: &dyn FoldPath, d_f: f64, p: f64) -> ([f64; 2], [f64; 2], [f64; 2], f64, f64) {
         let e = path.pose(p);
         let de = path.derivative(p);
+        let (a, da) = Self::blended_angle(path, p);
         let g = self.grasp_depth;
         let slide = self.approach_gap + g;
-        let (s, c) = e.angle.sin_cos();
-        // Outward tangent t = (cos phi, sin phi); the held point is at edge - g t.
-        let x = e.x - g * c - (1.0 - d_f) * slide;
-        let z = e.z - g * s;
-        let dx_dp = de.x + g * s * de.angle;
-        let dz_dp = de.z - g * c * de.angle;
-        ([x, z], [dx_dp, dz_dp], [slide, 0.0], e.angle, de.angle)
+        let (s, c) = a.sin_cos();
+        // Inward direction u = (cos a, sin a). The held point is at edge + g u; the finger
+        // slides along u: it is `slide` short of that at d_f = 0 (before the grasp, and
+        // again once it has withdrawn after the release).
+        let r = g - (1.0 - d_f) * slide;
+        let x = e.x + r * c;
+        let z = e.z + r * s;
+        let dx_dp = de.x - r * s * da;
+        let dz_dp = de.z + r * c * da;
+        ([x, z], [dx_dp, dz_dp], [slide * c, slide * s], a, da)
     }
 
     /// The task pose of a gripper at (d_f, p, elevation, azimuth).
@@ -84,11 +120,11 @@ impl TaskGeometry {
         elevation: f64,
         azimuth: f64,
     ) -> TaskPose {
-        let ([x, z], [dx, dz], [sx, _], phi, dphi) = self.tcp(path, d_f, p);
+        let ([x, z], [dx, dz], [sx, sz], a, da) = self.tcp(path, d_f, p);
         let r_wf = self.pose_world_fold.rotation.to_rotation_matrix();
         let o = self.pose_world_fold.translation.vector;
         let position = o + r_wf * Vector3::new(x, chain.corner_y, z);
-        let beta = std::f64::consts::PI - phi;
+        let beta = -a;
         let r_turn = Rotation3::from_axis_angle(&Vector3::y_axis(), beta + elevation);
         let r_az = Rotation3::from_axis_angle(&Vector3::z_axis(), azimuth);
         let rotation = (r_wf * r_turn * r_az * self.rot_path_tool).into_inner();
@@ -97,8 +133,8 @@ impl TaskGeometry {
             position,
             rotation,
             dpos_dp: r_wf * Vector3::new(dx, 0.0, dz),
-            dpos_ddf: r_wf * Vector3::new(sx, 0.0, 0.0),
-            w_p: -y_world * dphi,
+            dpos_ddf: r_wf * Vector3::new(sx, 0.0, sz),
+            w_p: -y_world * da,
             w_elevation: y_world,
             w_azimuth: (r_wf * r_turn) * Vector3::z(),
             height: z,

@@ -23,7 +23,7 @@ pub enum StepKind {
     Grasp,
     /// p 0 -> 1 along the fold path.
     Fold,
-    /// Free-space withdrawal after the garment is laid.
+    /// d_f 1 -> 0 at p = 1: the finger withdraws from under the laid edge.
     Release,
 }
 
@@ -50,7 +50,7 @@ pub enum Lock {
 }
 
 /// One step: ranges and locks of every coordinate, and the progress coordinate that must
-/// not decrease (grasp: d_f; fold: p).
+/// move monotonically (grasp: d_f up; fold: p up; release: d_f down).
 #[derive(Debug, Clone)]
 pub struct Step {
     pub kind: StepKind,
@@ -59,8 +59,10 @@ pub struct Step {
     pub locks: Vec<Lock>,
     /// Index of the monotone progress coordinate, if any.
     pub progress: Option<usize>,
-    /// Whether the closure constraint applies (grasp and fold; approach and release are
-    /// free-space motions of the robot joints).
+    /// Whether the progress coordinate increases (else it decreases).
+    pub increasing: bool,
+    /// Whether the closure constraint applies (grasp, fold and release; the approach is a
+    /// free-space motion of the robot joints).
     pub closed: bool,
 }
 
@@ -238,13 +240,14 @@ impl FoldTask {
                 upper,
                 locks,
                 progress: None,
+                increasing: true,
                 closed,
             }
         };
         let mut approach = base(StepKind::Approach, false);
         let mut grasp = base(StepKind::Grasp, true);
         let mut fold = base(StepKind::Fold, true);
-        let mut release = base(StepKind::Release, false);
+        let mut release = base(StepKind::Release, true);
         for k in 0..ng {
             // Azimuth: free in the grasp if relaxed, then held; elevation: flat during the
             // grasp, free in the fold if relaxed.
@@ -264,15 +267,18 @@ impl FoldTask {
                 s.locks[az0 + k] = Lock::Inherited;
                 s.locks[el0 + k] = Lock::Inherited;
             }
+            // The approach ends where the grasp starts: its virtual joints are those of
+            // the grasp start (held, not searched).
         }
         grasp.locks[p] = Lock::At(0.0);
         grasp.progress = Some(df);
         fold.locks[df] = Lock::At(1.0);
         fold.progress = Some(p);
-        for s in [&mut approach, &mut release] {
-            s.locks[df] = Lock::Inherited;
-            s.locks[p] = Lock::Inherited;
-        }
+        approach.locks[df] = Lock::At(0.0);
+        approach.locks[p] = Lock::At(0.0);
+        release.locks[p] = Lock::At(1.0);
+        release.progress = Some(df);
+        release.increasing = false;
         vec![approach, grasp, fold, release]
     }
 
