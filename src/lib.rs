@@ -9,3 +9,4 @@ pub mod garment;
 pub mod manifold;
 pub mod robot;
 pub mod task;
+pub mod plan;

@@ -250,3 +250,54 @@ pub fn project_centred(
         }
     }
 }
+
+/// Newton projection with weighted minimum-norm steps: each step minimises
+/// sum_i dx_i^2 / w_i subject to J dx = -F, i.e. dx = -W J^T (J W J^T)^{-1} F with
+/// W = diag(w). A small weight makes a coordinate expensive to move (a relaxation that
+/// should only be used where the joints cannot do the work).
+pub fn project_weighted(
+    c: &dyn Constraint,
+    x: &mut [f64],
+    weights: &[f64],
+    opts: &BoundedOptions,
+) -> ProjectOutcome {
+    let (n, m) = (c.ambient_dim(), c.codim());
+    let mut f = vec![0.0; m];
+    let mut j = DMatrix::zeros(m, n);
+    let w = DVector::from_column_slice(weights);
+    let mut iterations = 0;
+    loop {
+        c.eval(x, &mut f);
+        let residual = f.iter().map(|v| v * v).sum::<f64>().sqrt();
+        if !residual.is_finite() {
+            return ProjectOutcome { reason: ProjectStop::NonFinite, iterations, residual };
+        }
+        if residual <= opts.tolerance {
+            return ProjectOutcome { reason: ProjectStop::Converged, iterations, residual };
+        }
+        if iterations >= opts.max_iterations {
+            return ProjectOutcome { reason: ProjectStop::IterationLimit, iterations, residual };
+        }
+        iterations += 1;
+        c.jacobian(x, &mut j);
+        let mut jw = j.clone();
+        for (col, wi) in w.iter().enumerate() {
+            jw.column_mut(col).scale_mut(*wi);
+        }
+        let a = &jw * j.transpose();
+        let scale = a.diagonal().max().max(1e-300);
+        let Some(chol) = (a + DMatrix::identity(m, m) * (1e-13 * scale)).cholesky() else {
+            return ProjectOutcome { reason: ProjectStop::Singular, iterations, residual };
+        };
+        let fv = DVector::from_column_slice(&f);
+        let dx = -(jw.transpose() * chol.solve(&fv));
+        let big = dx.amax();
+        if !big.is_finite() {
+            return ProjectOutcome { reason: ProjectStop::NonFinite, iterations, residual };
+        }
+        let s = if big > opts.max_step { opts.max_step / big } else { 1.0 };
+        for i in 0..n {
+            x[i] += s * dx[i];
+        }
+    }
+}

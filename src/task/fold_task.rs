@@ -424,24 +424,38 @@ impl FoldTask {
         f.iter().map(|v| v * v).sum::<f64>().sqrt()
     }
 
-    /// Collision exceptions at state x: the finger links may touch the table while a
-    /// gripper's tool centre point is within `tool.table_contact_height` of the table top
-    /// (always during the grasp slide).
-    pub fn exceptions(&self, x: &[f64]) -> Exceptions {
+    /// Collision exceptions for the kinematics in `fk`: a gripper's finger link may touch
+    /// the table while its tool centre point (by forward kinematics, so this holds on and
+    /// off the manifold) is within `tool.table_contact_height` of the table top.
+    fn exceptions_fk(&self, fk: &FkData) -> Exceptions {
         let mut ex = Exceptions::none();
-        for k in 0..self.grippers.len() {
-            let t = self.task_pose(k, x);
-            if t.height < self.spec.tool.table_contact_height {
-                ex.ignore.push((self.grippers[k].2, self.table));
+        let pose_fold_world = self.geometry.pose_world_fold.inverse();
+        for (_, frame, finger, _) in &self.grippers {
+            let p = nalgebra::Point3::from(fk.pose(*frame).translation.vector);
+            let h = (pose_fold_world * p).z;
+            if h < self.spec.tool.table_contact_height {
+                ex.ignore.push((*finger, self.table));
             }
         }
         ex
     }
 
-    /// Whether the robot part of state x is free of collision, with the exceptions of x.
+    /// Collision exceptions at state x (see [`FoldTask::collision_free`]).
+    pub fn exceptions(&self, x: &[f64]) -> Exceptions {
+        let nr = self.robot.dof();
+        let mut fk = FkData::new(&self.robot);
+        if self.robot.forward_kinematics(&x[..nr], &mut fk).is_err() {
+            return Exceptions::none();
+        }
+        self.exceptions_fk(&fk)
+    }
+
+    /// Whether the robot part of state x is free of collision. The finger links may
+    /// touch the table while their tool centre point is within
+    /// `tool.table_contact_height` of the table top (the grasp slide, the start and end of
+    /// the fold, the release).
     pub fn collision_free(&self, x: &[f64]) -> bool {
         let nr = self.robot.dof();
-        let ex = self.exceptions(x);
         let mut guard = self.scratch.lock().unwrap_or_else(|e| e.into_inner());
         let s = &mut *guard;
         if self.robot.forward_kinematics(&x[..nr], &mut s.fk).is_err() {
@@ -449,13 +463,13 @@ impl FoldTask {
         }
         s.fk_q.clear();
         s.fk_q.extend_from_slice(&x[..nr]);
+        let ex = self.exceptions_fk(&s.fk);
         self.collision.is_free(&s.fk, &ex, &mut s.col)
     }
 
     /// The colliding pairs of state x (with its exceptions), by name.
     pub fn colliding_pairs(&self, x: &[f64]) -> Vec<(String, String)> {
         let nr = self.robot.dof();
-        let ex = self.exceptions(x);
         let mut guard = self.scratch.lock().unwrap_or_else(|e| e.into_inner());
         let s = &mut *guard;
         if self.robot.forward_kinematics(&x[..nr], &mut s.fk).is_err() {
@@ -463,19 +477,20 @@ impl FoldTask {
         }
         s.fk_q.clear();
         s.fk_q.extend_from_slice(&x[..nr]);
+        let ex = self.exceptions_fk(&s.fk);
         self.collision.colliding_pairs(&s.fk, &ex, &mut s.col)
     }
 
-    /// Minimum clearance of state x, m.
+    /// Minimum clearance of state x (with its exceptions), m.
     pub fn clearance(&self, x: &[f64]) -> crate::collision::Clearance {
         let nr = self.robot.dof();
-        let ex = self.exceptions(x);
         let mut guard = self.scratch.lock().unwrap_or_else(|e| e.into_inner());
         let s = &mut *guard;
         s.fk_q.clear();
         if self.robot.forward_kinematics(&x[..nr], &mut s.fk).is_ok() {
             s.fk_q.extend_from_slice(&x[..nr]);
         }
+        let ex = self.exceptions_fk(&s.fk);
         self.collision.clearance(&s.fk, &ex, &mut s.col)
     }
 

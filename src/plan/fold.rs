@@ -1,0 +1,205 @@
+//! The whole fold: approach, grasp, fold, release, planned, time-stamped and verified.
+//!
+//! The closed-chain steps are planned by continuation along their progress coordinate
+//! ([`super::follow`]) from seeded start states of the grasp; the approach is a free-space
+//! motion from the home configuration. A start whose chain cannot be followed through is
+//! dropped and the next tried, until one plan passes [`super::verify`] or the time limit.
+
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::Instant;
+
+use serde::Serialize;
+
+use super::follow::{follow, FollowOptions};
+use super::free::{free_motion, resample, FreeOptions};
+use super::types::{time_stamps, Plan, PlanState};
+use super::verify::{verify, VerifyOptions, VerifyReport};
+use crate::task::{Endpoint, FoldTask, StepKind};
+
+/// Settings of [`plan_fold`].
+#[derive(Debug, Clone)]
+pub struct FoldPlanOptions {
+    pub seed: u64,
+    /// Wall-clock limit, s.
+    pub time_limit: f64,
+    /// Start samples drawn per batch.
+    pub batch: usize,
+    pub follow: FollowOptions,
+    pub free: FreeOptions,
+    /// Fraction of each joint's velocity limit used by the time stamps.
+    pub velocity_fraction: f64,
+    pub verify: VerifyOptions,
+}
+
+impl FoldPlanOptions {
+    /// The settings of a task's spec (planner section).
+    pub fn from_task(task: &FoldTask) -> FoldPlanOptions {
+        let p = &task.spec().planner;
+        FoldPlanOptions {
+            seed: p.seed,
+            time_limit: p.time_limit,
+            batch: 40,
+            follow: FollowOptions {
+                tolerance: p.tolerance * 1e-2,
+                max_joint_step: p.max_joint_step,
+                segment_tolerance: SEGMENT_TOLERANCE,
+                check_resolution: p.check_resolution,
+                initial_step: 0.02,
+                min_step: 1e-4,
+                clearance_margin: 0.05,
+            },
+            free: FreeOptions {
+                check_resolution: p.check_resolution,
+                max_joint_step: p.max_joint_step,
+                seed: p.seed,
+                iterations: 2000,
+            },
+            velocity_fraction: 0.25,
+            verify: VerifyOptions {
+                tolerance: p.tolerance,
+                segment_tolerance: SEGMENT_TOLERANCE,
+                resolution: p.check_resolution / 2.0,
+                max_joint_step: p.max_joint_step,
+            },
+        }
+    }
+}
+
+/// Largest ||F|| (m, rad) allowed on the straight segment between two plan states: the
+/// robot interpolates joints linearly, so the grippers leave the fold path by up to this
+/// much between states (1 mm).
+pub const SEGMENT_TOLERANCE: f64 = 1e-3;
+
+/// What the planner did.
+#[derive(Debug, Clone, Default, Serialize)]
+pub struct FoldPlanStats {
+    pub planner: String,
+    pub planning_seconds: f64,
+    pub start_samples: usize,
+    pub start_valid: usize,
+    pub starts_tried: usize,
+    /// Why earlier starts were dropped ("grasp at d_f = 0.42: collision ...").
+    pub dropped: Vec<String>,
+    pub states: usize,
+}
+
+/// Why no plan came out.
+#[derive(Debug, Clone, Serialize)]
+pub struct FoldPlanFailure {
+    pub reason: String,
+    pub stats: FoldPlanStats,
+}
+
+/// Plans the complete fold of `task`. `cancel`, when set, stops the search promptly.
+pub fn plan_fold(task: &FoldTask, opts: &FoldPlanOptions, cancel: Option<&AtomicBool>) -> Result<(Plan, FoldPlanStats, VerifyReport), FoldPlanFailure> {
+    let clock = Instant::now();
+    let mut stats = FoldPlanStats {
+        planner: "continuation".into(),
+        ..Default::default()
+    };
+    let fail = |reason: String, mut stats: FoldPlanStats| {
+        stats.planning_seconds = clock.elapsed().as_secs_f64();
+        Err(FoldPlanFailure { reason, stats })
+    };
+    if let Some(why) = task.unreachable() {
+        return fail(format!("no valid start: {why}"), stats);
+    }
+    let nr = task.robot().dof();
+    let mut batch = 0u64;
+    let mut failures = std::collections::BTreeMap::<String, usize>::new();
+    while clock.elapsed().as_secs_f64() < opts.time_limit {
+        if cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
+            return fail("cancelled".into(), stats);
+        }
+        let report = task.sample_endpoint(Endpoint::GraspStart, opts.batch, opts.seed.wrapping_mul(1_000_003).wrapping_add(batch));
+        batch += 1;
+        stats.start_samples += report.tries;
+        stats.start_valid += report.valid;
+        for (k, c) in &report.failures {
+            *failures.entry(k.clone()).or_insert(0) += c;
+        }
+        for start in report.states {
+            if clock.elapsed().as_secs_f64() >= opts.time_limit || cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
+                break;
+            }
+            stats.starts_tried += 1;
+            match plan_from(task, &start, opts, nr) {
+                Ok(plan) => {
+                    let report = verify(task, &plan, &opts.verify);
+                    if report.valid {
+                        stats.planning_seconds = clock.elapsed().as_secs_f64();
+                        stats.states = plan.states.len();
+                        return Ok((plan, stats, report));
+                    }
+                    let first = &report.violations[0];
+                    stats.dropped.push(format!("verify: state {} {}: {}", first.state, first.what, first.detail));
+                }
+                Err(why) => stats.dropped.push(why),
+            }
+        }
+    }
+    if cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
+        return fail("cancelled".into(), stats);
+    }
+    let reason = if stats.start_valid == 0 {
+        let f: Vec<String> = failures.iter().map(|(k, c)| format!("{k} {c}")).collect();
+        format!(
+            "no valid start: none of {} seeded grasp-start samples was valid ({}) within the {} s limit",
+            stats.start_samples,
+            f.join(", "),
+            opts.time_limit
+        )
+    } else {
+        format!(
+            "budget spent: {} s, {} start samples, {} valid starts tried, none completed the fold (last: {})",
+            opts.time_limit,
+            stats.start_samples,
+            stats.starts_tried,
+            stats.dropped.last().cloned().unwrap_or_default()
+        )
+    };
+    fail(reason, stats)
+}
+
+fn plan_from(task: &FoldTask, start: &[f64], opts: &FoldPlanOptions, nr: usize) -> Result<Plan, String> {
+    let grasp = follow(task, task.step(StepKind::Grasp), start, &opts.follow)
+        .map_err(|f| format!("grasp stopped at d_f = {:.3}: {}", f.progress, f.reason))?;
+    let fold_start = grasp.last().cloned().expect("follow returns the start");
+    let fold = follow(task, task.step(StepKind::Fold), &fold_start, &opts.follow)
+        .map_err(|f| format!("fold stopped at p = {:.3}: {}", f.progress, f.reason))?;
+    let release_start = fold.last().cloned().expect("follow returns the start");
+    let release = follow(task, task.step(StepKind::Release), &release_start, &opts.follow)
+        .map_err(|f| format!("release stopped at d_f = {:.3}: {}", f.progress, f.reason))?;
+    let mut home = start.to_vec();
+    home[..nr].fill(0.0);
+    let approach = free_motion(task, &home, start, &opts.free).map_err(|e| format!("approach: {e}"))?;
+    let mut states = Vec::new();
+    for (kind, part) in [
+        (StepKind::Approach, approach),
+        (StepKind::Grasp, grasp),
+        (StepKind::Fold, fold),
+        (StepKind::Release, release),
+    ] {
+        let part = if kind == StepKind::Approach { part } else { densify(&part, opts.follow.max_joint_step) };
+        for x in part {
+            states.push(PlanState { step: kind, x, t: 0.0 });
+        }
+    }
+    time_stamps(&mut states, nr, &task.robot().velocity_limits(), opts.velocity_fraction);
+    Ok(Plan {
+        coordinates: task.coordinates().to_vec(),
+        robot_joints: task.robot().joint_names().iter().map(|s| s.to_string()).collect(),
+        states,
+    })
+}
+
+/// Closed-chain states are already within the joint step; kept as is (the continuation
+/// adapts its increments), resampled only if a segment is longer.
+fn densify(part: &[Vec<f64>], max_step: f64) -> Vec<Vec<f64>> {
+    let ok = part.windows(2).all(|w| w[0].iter().zip(&w[1]).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max) <= max_step);
+    if ok {
+        part.to_vec()
+    } else {
+        resample(part, max_step)
+    }
+}
