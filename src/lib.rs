@@ -7,6 +7,6 @@
 pub mod collision;
 pub mod garment;
 pub mod manifold;
+pub mod plan;
 pub mod robot;
 pub mod task;
-pub mod plan;

@@ -10,10 +10,22 @@ use clap::{Parser, Subcommand};
 ///
 /// Units: metres and radians everywhere, except where an option says degrees.
 #[derive(Debug, Parser)]
-#[command(name = "fold-plan", version, about, arg_required_else_help = true)]
+///
+/// Without a command it runs the main job: plan, verify and summarise a whole fold
+/// (`fold-plan --robot robots/clopema.urdf --fold x_f=0.4`).
+#[command(
+    name = "fold-plan",
+    version,
+    about,
+    arg_required_else_help = true,
+    args_conflicts_with_subcommands = true,
+    subcommand_negates_reqs = true
+)]
 struct Cli {
     #[command(subcommand)]
-    command: Command,
+    command: Option<Command>,
+    #[command(flatten)]
+    main: cli::fold::FoldArgs,
 }
 
 #[derive(Debug, Subcommand)]
@@ -27,8 +39,9 @@ enum Command {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match &cli.command {
-        Command::Robot(args) => cli::robot::run(args),
-        Command::Task(args) => cli::task::run(args),
+        None => cli::fold::run(&cli.main),
+        Some(Command::Robot(args)) => cli::robot::run(args),
+        Some(Command::Task(args)) => cli::task::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

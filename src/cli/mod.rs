@@ -2,6 +2,8 @@
 //! library, output and exit codes (0 success, 1 no result such as no plan found, 2 bad
 //! input or an I/O error). No algorithm lives here.
 
+pub mod fold;
+pub mod output;
 pub mod problem;
 pub mod robot;
 pub mod task;
@@ -14,7 +16,6 @@ use fold_plan::robot::Robot;
 
 /// Why a command failed; decides the exit code.
 #[derive(Debug)]
-#[allow(dead_code)] // NoResult and Io are used by the planning commands as they land.
 pub enum CliError {
     /// Bad input (arguments, files): exit 2.
     BadInput(String),
@@ -22,12 +23,15 @@ pub enum CliError {
     NoResult(String),
     /// Reading or writing a file failed: exit 2.
     Io(String),
+    /// Stopped by SIGINT: exit 130.
+    Interrupted(String),
 }
 
 impl CliError {
     pub fn exit_code(&self) -> u8 {
         match self {
             CliError::NoResult(_) => 1,
+            CliError::Interrupted(_) => 130,
             CliError::BadInput(_) | CliError::Io(_) => 2,
         }
     }
@@ -36,7 +40,10 @@ impl CliError {
 impl fmt::Display for CliError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            CliError::BadInput(m) | CliError::NoResult(m) | CliError::Io(m) => f.write_str(m),
+            CliError::BadInput(m)
+            | CliError::NoResult(m)
+            | CliError::Io(m)
+            | CliError::Interrupted(m) => f.write_str(m),
         }
     }
 }

@@ -12,9 +12,9 @@ use super::{bad, load_robot, CliError};
 
 #[derive(Debug, Clone, clap::Args)]
 pub struct ProblemArgs {
-    /// The robot's URDF file.
+    /// The robot's URDF file (required).
     #[arg(long, value_name = "URDF")]
-    pub robot: PathBuf,
+    pub robot: Option<PathBuf>,
     /// Allowed collision pairs (default: <URDF stem>.allowed.toml beside the URDF, if any).
     #[arg(long, value_name = "FILE")]
     pub allowed: Option<PathBuf>,
@@ -65,7 +65,12 @@ impl ProblemArgs {
     /// Robot, allowed pairs and spec.
     pub fn load(&self) -> Result<(Arc<Robot>, AllowedPairs, FoldSpec), CliError> {
         let spec = self.spec()?;
-        let (robot, allowed) = load_robot(&self.robot, self.allowed.as_deref())?;
+        let urdf = self.robot.as_ref().ok_or_else(|| {
+            CliError::BadInput(
+                "--robot <URDF> is required (e.g. --robot robots/clopema.urdf)".into(),
+            )
+        })?;
+        let (robot, allowed) = load_robot(urdf, self.allowed.as_deref())?;
         Ok((Arc::new(robot), allowed, spec))
     }
 

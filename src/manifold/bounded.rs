@@ -270,13 +270,25 @@ pub fn project_weighted(
         c.eval(x, &mut f);
         let residual = f.iter().map(|v| v * v).sum::<f64>().sqrt();
         if !residual.is_finite() {
-            return ProjectOutcome { reason: ProjectStop::NonFinite, iterations, residual };
+            return ProjectOutcome {
+                reason: ProjectStop::NonFinite,
+                iterations,
+                residual,
+            };
         }
         if residual <= opts.tolerance {
-            return ProjectOutcome { reason: ProjectStop::Converged, iterations, residual };
+            return ProjectOutcome {
+                reason: ProjectStop::Converged,
+                iterations,
+                residual,
+            };
         }
         if iterations >= opts.max_iterations {
-            return ProjectOutcome { reason: ProjectStop::IterationLimit, iterations, residual };
+            return ProjectOutcome {
+                reason: ProjectStop::IterationLimit,
+                iterations,
+                residual,
+            };
         }
         iterations += 1;
         c.jacobian(x, &mut j);
@@ -287,15 +299,27 @@ pub fn project_weighted(
         let a = &jw * j.transpose();
         let scale = a.diagonal().max().max(1e-300);
         let Some(chol) = (a + DMatrix::identity(m, m) * (1e-13 * scale)).cholesky() else {
-            return ProjectOutcome { reason: ProjectStop::Singular, iterations, residual };
+            return ProjectOutcome {
+                reason: ProjectStop::Singular,
+                iterations,
+                residual,
+            };
         };
         let fv = DVector::from_column_slice(&f);
         let dx = -(jw.transpose() * chol.solve(&fv));
         let big = dx.amax();
         if !big.is_finite() {
-            return ProjectOutcome { reason: ProjectStop::NonFinite, iterations, residual };
+            return ProjectOutcome {
+                reason: ProjectStop::NonFinite,
+                iterations,
+                residual,
+            };
         }
-        let s = if big > opts.max_step { opts.max_step / big } else { 1.0 };
+        let s = if big > opts.max_step {
+            opts.max_step / big
+        } else {
+            1.0
+        };
         for i in 0..n {
             x[i] += s * dx[i];
         }

@@ -91,7 +91,11 @@ pub struct FoldPlanFailure {
 }
 
 /// Plans the complete fold of `task`. `cancel`, when set, stops the search promptly.
-pub fn plan_fold(task: &FoldTask, opts: &FoldPlanOptions, cancel: Option<&AtomicBool>) -> Result<(Plan, FoldPlanStats, VerifyReport), FoldPlanFailure> {
+pub fn plan_fold(
+    task: &FoldTask,
+    opts: &FoldPlanOptions,
+    cancel: Option<&AtomicBool>,
+) -> Result<(Plan, FoldPlanStats, VerifyReport), FoldPlanFailure> {
     let clock = Instant::now();
     let mut stats = FoldPlanStats {
         planner: "continuation".into(),
@@ -111,7 +115,11 @@ pub fn plan_fold(task: &FoldTask, opts: &FoldPlanOptions, cancel: Option<&Atomic
         if cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
             return fail("cancelled".into(), stats);
         }
-        let report = task.sample_endpoint(Endpoint::GraspStart, opts.batch, opts.seed.wrapping_mul(1_000_003).wrapping_add(batch));
+        let report = task.sample_endpoint(
+            Endpoint::GraspStart,
+            opts.batch,
+            opts.seed.wrapping_mul(1_000_003).wrapping_add(batch),
+        );
         batch += 1;
         stats.start_samples += report.tries;
         stats.start_valid += report.valid;
@@ -119,7 +127,9 @@ pub fn plan_fold(task: &FoldTask, opts: &FoldPlanOptions, cancel: Option<&Atomic
             *failures.entry(k.clone()).or_insert(0) += c;
         }
         for start in report.states {
-            if clock.elapsed().as_secs_f64() >= opts.time_limit || cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
+            if clock.elapsed().as_secs_f64() >= opts.time_limit
+                || cancel.is_some_and(|c| c.load(Ordering::Relaxed))
+            {
                 break;
             }
             stats.starts_tried += 1;
@@ -132,7 +142,26 @@ pub fn plan_fold(task: &FoldTask, opts: &FoldPlanOptions, cancel: Option<&Atomic
                         return Ok((plan, stats, report));
                     }
                     let first = &report.violations[0];
-                    stats.dropped.push(format!("verify: state {} {}: {}", first.state, first.what, first.detail));
+                    if std::env::var("FOLD_DEBUG").is_ok() {
+                        let i = first.state;
+                        eprintln!(
+                            "DEBUG state {i}: res {:.2e} prev res {:.2e} df {} p {} prev-step {:?}",
+                            task.residual(&plan.states[i].x),
+                            task.residual(&plan.states[i.saturating_sub(1)].x),
+                            plan.states[i].x[task.grasp_index()],
+                            plan.states[i].x[task.fold_index()],
+                            plan.states[i.saturating_sub(1)].step
+                        );
+                    }
+                    stats.dropped.push(format!(
+                        "verify: state {} ({}) {}: {}",
+                        first.state,
+                        plan.states[first.state.min(plan.states.len() - 1)]
+                            .step
+                            .name(),
+                        first.what,
+                        first.detail
+                    ));
                 }
                 Err(why) => stats.dropped.push(why),
             }
@@ -161,18 +190,29 @@ pub fn plan_fold(task: &FoldTask, opts: &FoldPlanOptions, cancel: Option<&Atomic
     fail(reason, stats)
 }
 
-fn plan_from(task: &FoldTask, start: &[f64], opts: &FoldPlanOptions, nr: usize) -> Result<Plan, String> {
+fn plan_from(
+    task: &FoldTask,
+    start: &[f64],
+    opts: &FoldPlanOptions,
+    nr: usize,
+) -> Result<Plan, String> {
     let grasp = follow(task, task.step(StepKind::Grasp), start, &opts.follow)
         .map_err(|f| format!("grasp stopped at d_f = {:.3}: {}", f.progress, f.reason))?;
     let fold_start = grasp.last().cloned().expect("follow returns the start");
     let fold = follow(task, task.step(StepKind::Fold), &fold_start, &opts.follow)
         .map_err(|f| format!("fold stopped at p = {:.3}: {}", f.progress, f.reason))?;
     let release_start = fold.last().cloned().expect("follow returns the start");
-    let release = follow(task, task.step(StepKind::Release), &release_start, &opts.follow)
-        .map_err(|f| format!("release stopped at d_f = {:.3}: {}", f.progress, f.reason))?;
+    let release = follow(
+        task,
+        task.step(StepKind::Release),
+        &release_start,
+        &opts.follow,
+    )
+    .map_err(|f| format!("release stopped at d_f = {:.3}: {}", f.progress, f.reason))?;
     let mut home = start.to_vec();
     home[..nr].fill(0.0);
-    let approach = free_motion(task, &home, start, &opts.free).map_err(|e| format!("approach: {e}"))?;
+    let approach =
+        free_motion(task, &home, start, &opts.free).map_err(|e| format!("approach: {e}"))?;
     let mut states = Vec::new();
     for (kind, part) in [
         (StepKind::Approach, approach),
@@ -180,26 +220,47 @@ fn plan_from(task: &FoldTask, start: &[f64], opts: &FoldPlanOptions, nr: usize) 
         (StepKind::Fold, fold),
         (StepKind::Release, release),
     ] {
-        let part = if kind == StepKind::Approach { part } else { densify(&part, opts.follow.max_joint_step) };
+        let part = if kind == StepKind::Approach {
+            part
+        } else {
+            densify(&part, opts.follow.max_joint_step, nr)
+        };
         for x in part {
-            states.push(PlanState { step: kind, x, t: 0.0 });
+            states.push(PlanState {
+                step: kind,
+                x,
+                t: 0.0,
+            });
         }
     }
-    time_stamps(&mut states, nr, &task.robot().velocity_limits(), opts.velocity_fraction);
+    time_stamps(
+        &mut states,
+        nr,
+        &task.robot().velocity_limits(),
+        opts.velocity_fraction,
+    );
     Ok(Plan {
         coordinates: task.coordinates().to_vec(),
-        robot_joints: task.robot().joint_names().iter().map(|s| s.to_string()).collect(),
+        robot_joints: task
+            .robot()
+            .joint_names()
+            .iter()
+            .map(|s| s.to_string())
+            .collect(),
         states,
     })
 }
 
-/// Closed-chain states are already within the joint step; kept as is (the continuation
-/// adapts its increments), resampled only if a segment is longer.
-fn densify(part: &[Vec<f64>], max_step: f64) -> Vec<Vec<f64>> {
-    let ok = part.windows(2).all(|w| w[0].iter().zip(&w[1]).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max) <= max_step);
-    if ok {
-        part.to_vec()
-    } else {
-        resample(part, max_step)
-    }
+/// Closed-chain states are within the joint step already (the continuation adapts its
+/// increments to it); a linear resample would leave the manifold, so a longer segment is
+/// a bug that verify then reports.
+fn densify(part: &[Vec<f64>], max_step: f64, nr: usize) -> Vec<Vec<f64>> {
+    debug_assert!(part.windows(2).all(|w| w[0][..nr]
+        .iter()
+        .zip(&w[1][..nr])
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max)
+        <= max_step + 1e-9));
+    let _ = resample;
+    part.to_vec()
 }

@@ -5,8 +5,8 @@
 //! the joint step, the interpolation error and the collision checks within bounds.
 
 use crate::manifold::{
-    project, project_centred, project_weighted, BoundedOptions, Constraint, ProjectOptions, ProjectScratch,
-    WithLocks,
+    project, project_centred, project_weighted, BoundedOptions, Constraint, ProjectOptions,
+    ProjectScratch, WithLocks,
 };
 use crate::task::{FoldTask, Step};
 
@@ -43,14 +43,23 @@ pub struct FollowFailure {
 
 /// Follows `step` from `start` to the end of its progress range; returns the states,
 /// `start` first.
-pub fn follow(task: &FoldTask, step: &Step, start: &[f64], opts: &FollowOptions) -> Result<Vec<Vec<f64>>, FollowFailure> {
+pub fn follow(
+    task: &FoldTask,
+    step: &Step,
+    start: &[f64],
+    opts: &FollowOptions,
+) -> Result<Vec<Vec<f64>>, FollowFailure> {
     let Some(i) = step.progress else {
         return Err(FollowFailure {
             progress: 0.0,
             reason: "the step has no progress coordinate".into(),
         });
     };
-    let (dir, end) = if step.increasing { (1.0, 1.0) } else { (-1.0, 0.0) };
+    let (dir, end) = if step.increasing {
+        (1.0, 1.0)
+    } else {
+        (-1.0, 0.0)
+    };
     let base = step.lock_values(start);
     let nr = task.robot().dof();
     let mut x = start.to_vec();
@@ -64,14 +73,20 @@ pub fn follow(task: &FoldTask, step: &Step, start: &[f64], opts: &FollowOptions)
     };
     // Relaxations cost more to move than joints (weight VIRTUAL_WEIGHT): the
     // continuation uses them where the joints cannot follow.
-    let weights: Vec<f64> = (0..start.len()).map(|j| if j < nr { 1.0 } else { VIRTUAL_WEIGHT }).collect();
+    let weights: Vec<f64> = (0..start.len())
+        .map(|j| if j < nr { 1.0 } else { VIRTUAL_WEIGHT })
+        .collect();
     let wopts = BoundedOptions {
         tolerance: opts.tolerance,
         max_iterations: 30,
         max_step: 0.2,
     };
     while (end - x[i]) * dir > 1e-12 {
-        let next = if (end - x[i]) * dir <= h { end } else { x[i] + dir * h };
+        let next = if (end - x[i]) * dir <= h {
+            end
+        } else {
+            x[i] + dir * h
+        };
         let mut locks = base.clone();
         locks.retain(|(j, _)| *j != i);
         locks.push((i, next));
@@ -80,7 +95,10 @@ pub fn follow(task: &FoldTask, step: &Step, start: &[f64], opts: &FollowOptions)
         y[i] = next;
         let out = project_weighted(&c, &mut y, &weights, &wopts);
         let mut ok = out.converged();
-        let mut why_not = format!("no projection onto the manifold at this progress ({:?})", out.reason);
+        let mut why_not = format!(
+            "no projection onto the manifold at this progress ({:?})",
+            out.reason
+        );
         if ok && opts.clearance_margin > 0.0 {
             let mut held = locks.clone();
             held.retain(|(j, _)| *j != i);
@@ -95,23 +113,39 @@ pub fn follow(task: &FoldTask, step: &Step, start: &[f64], opts: &FollowOptions)
                 hi[j] = v;
             }
             if let Some((j, v, lo_j, hi_j)) = task.range_violation(step, &y) {
-                why_not = format!("{} = {v:.4} leaves [{lo_j:.4}, {hi_j:.4}] and cannot be pulled back", task.coordinates()[j]);
+                why_not = format!(
+                    "{} = {v:.4} leaves [{lo_j:.4}, {hi_j:.4}] and cannot be pulled back",
+                    task.coordinates()[j]
+                );
             }
             ok = project_centred(&c, &mut y, &lo, &hi, &copts).converged();
         }
         let verdict = if !ok {
             Some(why_not.clone())
         } else if let Some((j, v, lo, hi)) = task.range_violation(step, &y) {
-            Some(format!("{} = {v:.4} outside [{lo:.4}, {hi:.4}]", task.coordinates()[j]))
+            Some(format!(
+                "{} = {v:.4} outside [{lo:.4}, {hi:.4}]",
+                task.coordinates()[j]
+            ))
         } else {
-            let jump = x[..nr].iter().zip(&y[..nr]).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+            let jump = x[..nr]
+                .iter()
+                .zip(&y[..nr])
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f64::max);
             if jump > opts.max_joint_step {
-                Some(format!("joint step {jump:.4} rad exceeds {}", opts.max_joint_step))
+                Some(format!(
+                    "joint step {jump:.4} rad exceeds {}",
+                    opts.max_joint_step
+                ))
             } else {
                 let mid: Vec<f64> = x.iter().zip(&y).map(|(a, b)| 0.5 * (a + b)).collect();
                 let dev = task.residual(&mid);
                 if dev > opts.segment_tolerance {
-                    Some(format!("interpolation error {dev:.2e} exceeds {:.1e}", opts.segment_tolerance))
+                    Some(format!(
+                        "interpolation error {dev:.2e} exceeds {:.1e}",
+                        opts.segment_tolerance
+                    ))
                 } else {
                     segment_collision(task, &x, &y, opts.check_resolution)
                 }
@@ -119,6 +153,15 @@ pub fn follow(task: &FoldTask, step: &Step, start: &[f64], opts: &FollowOptions)
         };
         match verdict {
             None => {
+                if std::env::var("FOLD_DEBUG").is_ok() && task.residual(&y) > 1e-7 {
+                    eprintln!(
+                        "FOLLOW accepted res {:.2e} at {} (proj {:?} res {:.2e})",
+                        task.residual(&y),
+                        y[i],
+                        out.reason,
+                        out.residual
+                    );
+                }
                 path.push(y.clone());
                 x = y;
                 h = (h * 1.5).min(0.05);
@@ -142,7 +185,11 @@ pub fn follow(task: &FoldTask, step: &Step, start: &[f64], opts: &FollowOptions)
 /// The first collision on the straight segment a -> b at the resolution, if any.
 pub fn segment_collision(task: &FoldTask, a: &[f64], b: &[f64], resolution: f64) -> Option<String> {
     let nr = task.robot().dof();
-    let span = a[..nr].iter().zip(&b[..nr]).map(|(p, q)| (p - q).abs()).fold(0.0, f64::max);
+    let span = a[..nr]
+        .iter()
+        .zip(&b[..nr])
+        .map(|(p, q)| (p - q).abs())
+        .fold(0.0, f64::max);
     let n = ((span / resolution).ceil() as usize).max(1);
     let mut z = a.to_vec();
     for k in 1..=n {
@@ -159,9 +206,11 @@ pub fn segment_collision(task: &FoldTask, a: &[f64], b: &[f64], resolution: f64)
     None
 }
 
-/// Objective of the self-motion: clearance up to the margin, minus a penalty for
-/// coordinates near the ends of their ranges.
+/// Objective of the self-motion: clearance up to the margin, plus the log of the robot
+/// part's manipulability (keeps the arms away from singular wrists, where following needs
+/// huge joint motions), minus a penalty for coordinates near the ends of their ranges.
 fn objective(task: &FoldTask, step: &Step, x: &[f64], margin: f64) -> f64 {
+    use nalgebra::DMatrix;
     let c = task.clearance(x).distance.min(margin) / margin;
     let mut pen = 0.0;
     for (j, v) in x.iter().enumerate() {
@@ -173,14 +222,33 @@ fn objective(task: &FoldTask, step: &Step, x: &[f64], margin: f64) -> f64 {
             }
         }
     }
-    c - 0.5 * pen
+    let nr = task.robot().dof();
+    let m = task.codim();
+    let mut j = DMatrix::zeros(m, x.len());
+    task.jacobian(x, &mut j);
+    let jr = j.columns(0, nr);
+    let manip = match (jr * jr.transpose()).cholesky() {
+        Some(ch) => ch.l().diagonal().iter().map(|d| d.ln()).sum::<f64>() / m as f64,
+        None => -10.0,
+    };
+    c + MANIPULABILITY_WEIGHT * manip - 0.5 * pen
 }
+
+/// Weight of the manipulability term of the continuation's self-motion objective.
+pub const MANIPULABILITY_WEIGHT: f64 = 0.2;
 
 /// Moves y in the null space of the locked closure (progress held) by finite-difference
 /// gradient ascent on [`objective`] while the clearance is below the margin; re-projects
 /// after every move, and keeps within 0.9 joint steps of `prev`. Always succeeds (a move
 /// that does not help is not taken).
-fn improve(task: &FoldTask, step: &Step, locks: &[(usize, f64)], prev: &[f64], y: &mut Vec<f64>, opts: &FollowOptions) -> bool {
+fn improve(
+    task: &FoldTask,
+    step: &Step,
+    locks: &[(usize, f64)],
+    prev: &[f64],
+    y: &mut Vec<f64>,
+    opts: &FollowOptions,
+) -> bool {
     use nalgebra::DMatrix;
     let margin = opts.clearance_margin;
     let c = WithLocks::new(task, locks);
@@ -193,11 +261,8 @@ fn improve(task: &FoldTask, step: &Step, locks: &[(usize, f64)], prev: &[f64], y
     };
     let mut scratch = ProjectScratch::for_constraint(&c);
     let mut j = DMatrix::zeros(m, n);
-    for _ in 0..6 {
+    for _ in 0..3 {
         let f0 = objective(task, step, y, margin);
-        if task.clearance(y).distance >= margin && f0 >= 1.0 - 1e-12 {
-            return true;
-        }
         c.jacobian(y, &mut j);
         let jtj = j.transpose() * &j;
         let eig = jtj.symmetric_eigen();
@@ -212,7 +277,8 @@ fn improve(task: &FoldTask, step: &Step, locks: &[(usize, f64)], prev: &[f64], y
             let t = eig.eigenvectors.column(k);
             let plus: Vec<f64> = y.iter().zip(t.iter()).map(|(a, b)| a + h * b).collect();
             let minus: Vec<f64> = y.iter().zip(t.iter()).map(|(a, b)| a - h * b).collect();
-            let g = (objective(task, step, &plus, margin) - objective(task, step, &minus, margin)) / (2.0 * h);
+            let g = (objective(task, step, &plus, margin) - objective(task, step, &minus, margin))
+                / (2.0 * h);
             grad += t * g;
             any = true;
         }
@@ -234,7 +300,11 @@ fn improve(task: &FoldTask, step: &Step, locks: &[(usize, f64)], prev: &[f64], y
         // Stay within one joint step of the previous state: the rest of the self-motion
         // happens over the following increments.
         let nr = task.robot().dof();
-        let jump = prev[..nr].iter().zip(&z[..nr]).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+        let jump = prev[..nr]
+            .iter()
+            .zip(&z[..nr])
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
         if jump > 0.9 * opts.max_joint_step {
             return true;
         }

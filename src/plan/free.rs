@@ -45,28 +45,50 @@ impl Tree {
 
 /// A collision-free joint-space path from `from` to `to` (full states; only the robot
 /// joints differ), or why none was found.
-pub fn free_motion(task: &FoldTask, from: &[f64], to: &[f64], opts: &FreeOptions) -> Result<Vec<Vec<f64>>, String> {
+pub fn free_motion(
+    task: &FoldTask,
+    from: &[f64],
+    to: &[f64],
+    opts: &FreeOptions,
+) -> Result<Vec<Vec<f64>>, String> {
     let nr = task.robot().dof();
-    let free = |a: &[f64], b: &[f64]| segment_collision(task, a, b, opts.check_resolution).is_none();
+    let free =
+        |a: &[f64], b: &[f64]| segment_collision(task, a, b, opts.check_resolution).is_none();
     let path = if free(from, to) {
         vec![from.to_vec(), to.to_vec()]
     } else {
         let (lo, hi) = (task.robot().lower_limits(), task.robot().upper_limits());
         let mut rng = ChaCha8Rng::seed_from_u64(opts.seed);
         let step = 0.3;
-        let mut a = Tree { nodes: vec![from.to_vec()], parent: vec![0] };
-        let mut b = Tree { nodes: vec![to.to_vec()], parent: vec![0] };
+        let mut a = Tree {
+            nodes: vec![from.to_vec()],
+            parent: vec![0],
+        };
+        let mut b = Tree {
+            nodes: vec![to.to_vec()],
+            parent: vec![0],
+        };
         let mut found = None;
         'search: for it in 0..opts.iterations {
             let mut q = to.to_vec();
             for j in 0..nr {
-                q[j] = rng.random_range(lo[j].max(-std::f64::consts::PI)..hi[j].min(std::f64::consts::PI));
+                q[j] = rng.random_range(
+                    lo[j].max(-std::f64::consts::PI)..hi[j].min(std::f64::consts::PI),
+                );
             }
-            let (ta, tb) = if it % 2 == 0 { (&mut a, &mut b) } else { (&mut b, &mut a) };
+            let (ta, tb) = if it % 2 == 0 {
+                (&mut a, &mut b)
+            } else {
+                (&mut b, &mut a)
+            };
             // Extend ta towards q by one step.
             let near = ta.nearest(&q);
             let base = ta.nodes[near].clone();
-            let d = base.iter().zip(&q).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
+            let d = base
+                .iter()
+                .zip(&q)
+                .map(|(x, y)| (x - y).abs())
+                .fold(0.0, f64::max);
             let mut new = q.clone();
             if d > step {
                 for j in 0..nr {
@@ -83,7 +105,11 @@ pub fn free_motion(task: &FoldTask, from: &[f64], to: &[f64], opts: &FreeOptions
             let mut jb = tb.nearest(&new);
             loop {
                 let cur = tb.nodes[jb].clone();
-                let d = cur.iter().zip(&new).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
+                let d = cur
+                    .iter()
+                    .zip(&new)
+                    .map(|(x, y)| (x - y).abs())
+                    .fold(0.0, f64::max);
                 let mut nxt = new.clone();
                 if d > step {
                     for j in 0..nr {
@@ -137,11 +163,20 @@ fn shortcut(path: &[Vec<f64>], free: &dyn Fn(&[f64], &[f64]) -> bool) -> Vec<Vec
 pub fn resample(path: &[Vec<f64>], max_step: f64) -> Vec<Vec<f64>> {
     let mut out = vec![path[0].clone()];
     for w in path.windows(2) {
-        let d = w[0].iter().zip(&w[1]).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+        let d = w[0]
+            .iter()
+            .zip(&w[1])
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
         let n = ((d / max_step).ceil() as usize).max(1);
         for k in 1..=n {
             let t = k as f64 / n as f64;
-            out.push(w[0].iter().zip(&w[1]).map(|(a, b)| a + (b - a) * t).collect());
+            out.push(
+                w[0].iter()
+                    .zip(&w[1])
+                    .map(|(a, b)| a + (b - a) * t)
+                    .collect(),
+            );
         }
     }
     out

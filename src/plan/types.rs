@@ -27,7 +27,10 @@ pub struct Plan {
 impl Plan {
     /// The states of one step.
     pub fn step_states(&self, step: StepKind) -> impl Iterator<Item = (usize, &PlanState)> {
-        self.states.iter().enumerate().filter(move |(_, s)| s.step == step)
+        self.states
+            .iter()
+            .enumerate()
+            .filter(move |(_, s)| s.step == step)
     }
 
     /// Path length in joint space (robot joints only, Euclidean), rad.

@@ -78,7 +78,16 @@ pub fn verify(task: &FoldTask, plan: &Plan, opts: &VerifyOptions) -> VerifyRepor
         violations: vec![],
     };
     if plan.coordinates != task.coordinates() {
-        add(0, "coordinates", format!("the plan's coordinates {:?} are not the task's {:?}", plan.coordinates, task.coordinates()), 0.0);
+        add(
+            0,
+            "coordinates",
+            format!(
+                "the plan's coordinates {:?} are not the task's {:?}",
+                plan.coordinates,
+                task.coordinates()
+            ),
+            0.0,
+        );
         report.violations = v;
         return report;
     }
@@ -89,7 +98,12 @@ pub fn verify(task: &FoldTask, plan: &Plan, opts: &VerifyOptions) -> VerifyRepor
     }
     for (i, s) in plan.states.iter().enumerate() {
         if s.x.len() != n || s.x.iter().any(|x| !x.is_finite()) {
-            add(i, "state", format!("expected {n} finite coordinates, got {} values", s.x.len()), 0.0);
+            add(
+                i,
+                "state",
+                format!("expected {n} finite coordinates, got {} values", s.x.len()),
+                0.0,
+            );
             report.violations = v;
             return report;
         }
@@ -98,17 +112,37 @@ pub fn verify(task: &FoldTask, plan: &Plan, opts: &VerifyOptions) -> VerifyRepor
     for w in plan.states.windows(2).enumerate() {
         let (i, w) = w;
         if order(w[1].step) < order(w[0].step) || order(w[1].step) > order(w[0].step) + 1 {
-            add(i + 1, "step order", format!("{} follows {}", w[1].step.name(), w[0].step.name()), 0.0);
+            add(
+                i + 1,
+                "step order",
+                format!("{} follows {}", w[1].step.name(), w[0].step.name()),
+                0.0,
+            );
         }
     }
-    for kind in [StepKind::Approach, StepKind::Grasp, StepKind::Fold, StepKind::Release] {
+    for kind in [
+        StepKind::Approach,
+        StepKind::Grasp,
+        StepKind::Fold,
+        StepKind::Release,
+    ] {
         if plan.step_states(kind).next().is_none() {
-            add(0, "missing step", format!("the plan has no {} states", kind.name()), 0.0);
+            add(
+                0,
+                "missing step",
+                format!("the plan has no {} states", kind.name()),
+                0.0,
+            );
         }
     }
     let v_max = task.robot().velocity_limits();
     let mut prev_last: Option<Vec<f64>> = None;
-    for kind in [StepKind::Approach, StepKind::Grasp, StepKind::Fold, StepKind::Release] {
+    for kind in [
+        StepKind::Approach,
+        StepKind::Grasp,
+        StepKind::Fold,
+        StepKind::Release,
+    ] {
         let step = task.step(kind);
         let idx: Vec<usize> = plan.step_states(kind).map(|(i, _)| i).collect();
         let Some(&first) = idx.first() else { continue };
@@ -127,21 +161,49 @@ pub fn verify(task: &FoldTask, plan: &Plan, opts: &VerifyOptions) -> VerifyRepor
             for &(j, val) in &locks {
                 let d = (x[j] - val).abs();
                 if d > 1e-9 {
-                    add(i, "lock", format!("{} = {} in the {} step, held at {val}", task.coordinates()[j], x[j], kind.name()), d);
+                    add(
+                        i,
+                        "lock",
+                        format!(
+                            "{} = {} in the {} step, held at {val}",
+                            task.coordinates()[j],
+                            x[j],
+                            kind.name()
+                        ),
+                        d,
+                    );
                 }
             }
             if let Some((j, val, lo, hi)) = task.range_violation(step, x) {
-                add(i, "range", format!("{} = {val} outside [{lo}, {hi}] in the {} step", task.coordinates()[j], kind.name()), (val - val.clamp(lo, hi)).abs());
+                add(
+                    i,
+                    "range",
+                    format!(
+                        "{} = {val} outside [{lo}, {hi}] in the {} step",
+                        task.coordinates()[j],
+                        kind.name()
+                    ),
+                    (val - val.clamp(lo, hi)).abs(),
+                );
             }
             if step.closed {
                 let r = task.residual(x);
                 report.max_residual = report.max_residual.max(r);
                 if r > opts.tolerance {
-                    add(i, "closure", format!("||F|| = {r:.3e} exceeds {:.1e}", opts.tolerance), r);
+                    add(
+                        i,
+                        "closure",
+                        format!("||F|| = {r:.3e} exceeds {:.1e}", opts.tolerance),
+                        r,
+                    );
                 }
             }
             if !task.collision_free(x) {
-                let pairs: Vec<String> = task.colliding_pairs(x).iter().map(|(a, b)| format!("{a} <-> {b}")).collect();
+                let pairs: Vec<String> = task
+                    .colliding_pairs(x)
+                    .iter()
+                    .map(|(a, b)| format!("{a} <-> {b}"))
+                    .collect();
                 add(i, "collision", pairs.join(", "), 0.0);
             } else {
                 report.min_clearance = report.min_clearance.min(task.clearance(x).distance);
@@ -152,14 +214,38 @@ pub fn verify(task: &FoldTask, plan: &Plan, opts: &VerifyOptions) -> VerifyRepor
             for w in idx.windows(2) {
                 let d = plan.states[w[1]].x[p] - plan.states[w[0]].x[p];
                 if (step.increasing && d < -1e-12) || (!step.increasing && d > 1e-12) {
-                    add(w[1], "progress", format!("{} moves {} by {d:.3e} in the {} step", task.coordinates()[p], if step.increasing { "back" } else { "forward" }, kind.name()), d.abs());
+                    add(
+                        w[1],
+                        "progress",
+                        format!(
+                            "{} moves {} by {d:.3e} in the {} step",
+                            task.coordinates()[p],
+                            if step.increasing { "back" } else { "forward" },
+                            kind.name()
+                        ),
+                        d.abs(),
+                    );
                 }
             }
-            let (s0, s1) = if step.increasing { (0.0, 1.0) } else { (1.0, 0.0) };
+            let (s0, s1) = if step.increasing {
+                (0.0, 1.0)
+            } else {
+                (1.0, 0.0)
+            };
             for (i, want, what) in [(first, s0, "starts"), (last, s1, "ends")] {
                 let d = (plan.states[i].x[p] - want).abs();
                 if d > 1e-9 {
-                    add(i, "progress", format!("the {} step {what} at {} = {}, expected {want}", kind.name(), task.coordinates()[p], plan.states[i].x[p]), d);
+                    add(
+                        i,
+                        "progress",
+                        format!(
+                            "the {} step {what} at {} = {}, expected {want}",
+                            kind.name(),
+                            task.coordinates()[p],
+                            plan.states[i].x[p]
+                        ),
+                        d,
+                    );
                 }
             }
         }
@@ -168,19 +254,46 @@ pub fn verify(task: &FoldTask, plan: &Plan, opts: &VerifyOptions) -> VerifyRepor
     // Segments: joint step, closure along the segment, collision, time and velocity.
     for i in 0..plan.states.len().saturating_sub(1) {
         let (a, b) = (&plan.states[i], &plan.states[i + 1]);
-        let jump = a.x[..nr].iter().zip(&b.x[..nr]).map(|(p, q)| (p - q).abs()).fold(0.0, f64::max);
+        let jump = a.x[..nr]
+            .iter()
+            .zip(&b.x[..nr])
+            .map(|(p, q)| (p - q).abs())
+            .fold(0.0, f64::max);
         report.max_joint_step = report.max_joint_step.max(jump);
         if jump > opts.max_joint_step + 1e-9 {
-            add(i, "joint step", format!("a joint moves {jump:.4} rad to state {}, more than {}", i + 1, opts.max_joint_step), jump);
+            add(
+                i,
+                "joint step",
+                format!(
+                    "a joint moves {jump:.4} rad to state {}, more than {}",
+                    i + 1,
+                    opts.max_joint_step
+                ),
+                jump,
+            );
         }
         let dt = b.t - a.t;
         if dt < 0.0 {
-            add(i + 1, "time", format!("time goes back by {:.3e} s", -dt), -dt);
+            add(
+                i + 1,
+                "time",
+                format!("time goes back by {:.3e} s", -dt),
+                -dt,
+            );
         } else {
             for j in 0..nr {
                 let speed = (b.x[j] - a.x[j]).abs() / dt.max(1e-300);
                 if speed > v_max[j] * (1.0 + 1e-9) && (b.x[j] - a.x[j]).abs() > 1e-12 {
-                    add(i, "velocity", format!("{} moves at {speed:.3} rad/s, limit {}", task.coordinates()[j], v_max[j]), speed - v_max[j]);
+                    add(
+                        i,
+                        "velocity",
+                        format!(
+                            "{} moves at {speed:.3} rad/s, limit {}",
+                            task.coordinates()[j],
+                            v_max[j]
+                        ),
+                        speed - v_max[j],
+                    );
                 }
             }
         }
@@ -202,8 +315,21 @@ pub fn verify(task: &FoldTask, plan: &Plan, opts: &VerifyOptions) -> VerifyRepor
                 }
             }
             if !task.collision_free(&z) {
-                let pairs: Vec<String> = task.colliding_pairs(&z).iter().map(|(p, q)| format!("{p} <-> {q}")).collect();
-                add(i, "segment collision", format!("at t = {t:.3} of the segment to state {}: {}", i + 1, pairs.join(", ")), 0.0);
+                let pairs: Vec<String> = task
+                    .colliding_pairs(&z)
+                    .iter()
+                    .map(|(p, q)| format!("{p} <-> {q}"))
+                    .collect();
+                add(
+                    i,
+                    "segment collision",
+                    format!(
+                        "at t = {t:.3} of the segment to state {}: {}",
+                        i + 1,
+                        pairs.join(", ")
+                    ),
+                    0.0,
+                );
                 break;
             }
         }

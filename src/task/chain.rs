@@ -81,7 +81,11 @@ impl TaskGeometry {
             (s1, ds1 / b)
         };
         let inside = (0.0..=1.0).contains(&p);
-        let (w0, dw0, w1, dw1) = if inside { (w0, dw0, w1, dw1) } else { (w0, 0.0, w1, 0.0) };
+        let (w0, dw0, w1, dw1) = if inside {
+            (w0, dw0, w1, dw1)
+        } else {
+            (w0, 0.0, w1, 0.0)
+        };
         (
             a + w0 * (flat0 - a0) + w1 * (flat1 - a1),
             da + dw0 * (flat0 - a0) + dw1 * (flat1 - a1),
@@ -92,7 +96,12 @@ impl TaskGeometry {
     /// (d_f, p): the held point sits `grasp_depth` inside the edge along the garment; the
     /// grasp slide comes in from `approach_gap` outside the edge, the release goes back out.
     #[allow(clippy::type_complexity)]
-    fn tcp(&self, path: &dyn FoldPath, d_f: f64, p: f64) -> ([f64; 2], [f64; 2], [f64; 2], f64, f64) {
+    fn tcp(
+        &self,
+        path: &dyn FoldPath,
+        d_f: f64,
+        p: f64,
+    ) -> ([f64; 2], [f64; 2], [f64; 2], f64, f64) {
         let e = path.pose(p);
         let de = path.derivative(p);
         let (a, da) = Self::blended_angle(path, p);

@@ -1,0 +1,237 @@
+//! The main job: `fold-plan --robot robots/clopema.urdf --fold x_f=0.4` plans the whole
+//! fold, verifies it, prints a summary and writes the plan.
+
+use std::path::PathBuf;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
+
+use fold_plan::plan::{plan_fold, FoldPlanOptions, Plan, VerifyReport};
+use fold_plan::robot::FkData;
+use fold_plan::task::{FoldTask, StepKind};
+
+use super::output::{plan_csv, plan_json, plan_ros, write_atomic, Format};
+use super::problem::ProblemArgs;
+use super::CliError;
+
+#[derive(Debug, Clone, clap::Args)]
+pub struct FoldArgs {
+    #[command(flatten)]
+    pub problem: ProblemArgs,
+    /// Planner: continuation (following the fold on the manifold from seeded starts).
+    #[arg(long, default_value = "continuation")]
+    pub planner: String,
+    /// Random seed (default: the problem's planner seed).
+    #[arg(long)]
+    pub seed: Option<u64>,
+    /// Planning time limit, s (default: the problem's).
+    #[arg(long)]
+    pub time_limit: Option<f64>,
+    /// Write the plan to this file.
+    #[arg(long, value_name = "FILE")]
+    pub out: Option<PathBuf>,
+    /// Format of --out.
+    #[arg(long, value_enum, default_value = "json")]
+    pub format: Format,
+    /// Print nothing but errors.
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+/// Set by SIGINT: planning stops at the next check and nothing is written.
+pub static CANCEL: AtomicBool = AtomicBool::new(false);
+
+pub fn run(args: &FoldArgs) -> Result<(), CliError> {
+    if args.planner != "continuation" {
+        return Err(CliError::BadInput(format!(
+            "--planner '{}': expected continuation (atlas, atlas-connect and projection are not available in this build)",
+            args.planner
+        )));
+    }
+    if let Some(t) = args.time_limit {
+        if !(t.is_finite() && t > 0.0) {
+            return Err(CliError::BadInput(format!(
+                "--time-limit {t}: expected a positive number of seconds"
+            )));
+        }
+    }
+    if let Some(out) = &args.out {
+        if out.is_dir() {
+            return Err(CliError::BadInput(format!(
+                "--out {}: is a directory; expected a file path",
+                out.display()
+            )));
+        }
+    }
+    let _ = ctrlc::set_handler(|| CANCEL.store(true, Ordering::SeqCst));
+    let task = Arc::new(args.problem.task()?);
+    let mut opts = FoldPlanOptions::from_task(&task);
+    if let Some(s) = args.seed {
+        opts.seed = s;
+        opts.free.seed = s;
+    }
+    if let Some(t) = args.time_limit {
+        opts.time_limit = t;
+    }
+    let (plan, stats, report) = match plan_fold(&task, &opts, Some(&CANCEL)) {
+        Ok(r) => r,
+        Err(f) => {
+            if CANCEL.load(Ordering::SeqCst) {
+                return Err(CliError::Interrupted(
+                    "interrupted: planning stopped, nothing written".into(),
+                ));
+            }
+            return Err(CliError::NoResult(format!(
+                "no plan: {} (planner {}: {} start samples, {} valid, {} tried, {:.2} s)",
+                f.reason,
+                args.planner,
+                f.stats.start_samples,
+                f.stats.start_valid,
+                f.stats.starts_tried,
+                f.stats.planning_seconds
+            )));
+        }
+    };
+    if let Some(out) = &args.out {
+        let bytes = match args.format {
+            Format::Json => {
+                let doc = plan_json(
+                    &plan,
+                    task.spec(),
+                    opts.seed,
+                    &stats,
+                    &args.planner,
+                    &report,
+                );
+                serde_json::to_string_pretty(&doc).expect("plan serialises") + "\n"
+            }
+            Format::Csv => plan_csv(&plan),
+            Format::Ros => {
+                serde_json::to_string_pretty(&plan_ros(&plan)).expect("serialises") + "\n"
+            }
+        };
+        write_atomic(out, bytes.as_bytes())?;
+    }
+    if !args.quiet {
+        print_summary(
+            &task,
+            &plan,
+            &report,
+            stats.planning_seconds,
+            &args.planner,
+            args.out.as_ref(),
+        );
+    }
+    Ok(())
+}
+
+fn print_summary(
+    task: &FoldTask,
+    plan: &Plan,
+    report: &VerifyReport,
+    seconds: f64,
+    planner: &str,
+    out: Option<&PathBuf>,
+) {
+    let spec = task.spec();
+    println!(
+        "fold '{}' at x_f = {} m, {} path, relaxations: azimuth {}, elevation {}, torso {}",
+        spec.name,
+        spec.fold.x_f,
+        spec.fold.path,
+        spec.relax.azimuth,
+        spec.relax.elevation,
+        spec.relax.torso
+    );
+    let counts: Vec<String> = [
+        StepKind::Approach,
+        StepKind::Grasp,
+        StepKind::Fold,
+        StepKind::Release,
+    ]
+    .iter()
+    .map(|k| format!("{} {}", k.name(), plan.step_states(*k).count()))
+    .collect();
+    println!(
+        "plan: {} states ({}), duration {:.2} s",
+        plan.states.len(),
+        counts.join(", "),
+        plan.duration()
+    );
+    // Gripper path lengths by forward kinematics.
+    let robot = task.robot();
+    let nr = robot.dof();
+    let mut fk = FkData::new(robot);
+    let frames = task.gripper_frames();
+    let mut lengths = vec![0.0; frames.len()];
+    let mut prev: Option<Vec<nalgebra::Vector3<f64>>> = None;
+    for s in &plan.states {
+        if robot.forward_kinematics(&s.x[..nr], &mut fk).is_err() {
+            continue;
+        }
+        let now: Vec<_> = frames
+            .iter()
+            .map(|(_, f)| fk.pose(*f).translation.vector)
+            .collect();
+        if let Some(p) = &prev {
+            for (k, (a, b)) in p.iter().zip(&now).enumerate() {
+                lengths[k] += (b - a).norm();
+            }
+        }
+        prev = Some(now);
+    }
+    let grippers: Vec<String> = frames
+        .iter()
+        .zip(&lengths)
+        .map(|((n, _), l)| format!("{n} {l:.3} m"))
+        .collect();
+    println!(
+        "path length: joint space {:.3} rad; grippers {}",
+        plan.joint_path_length(),
+        grippers.join(", ")
+    );
+    println!("planning time: {seconds:.3} s ({planner})");
+    let fold: Vec<&Vec<f64>> = plan
+        .step_states(StepKind::Fold)
+        .map(|(_, s)| &s.x)
+        .collect();
+    let mut used = Vec::new();
+    for k in 0..task.gripper_count() {
+        let (ia, ie) = (task.azimuth_index(k), task.elevation_index(k));
+        let az = fold.first().map(|x| x[ia]).unwrap_or(0.0);
+        let (emin, emax) = fold
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| {
+                (a.min(x[ie]), b.max(x[ie]))
+            });
+        used.push(format!(
+            "{}: azimuth {:.1} deg, elevation {:.1}..{:.1} deg",
+            frames[k].0,
+            az.to_degrees(),
+            emin.to_degrees(),
+            emax.to_degrees()
+        ));
+    }
+    let (tmin, tmax) = plan
+        .states
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), s| {
+            (a.min(s.x[0]), b.max(s.x[0]))
+        });
+    println!(
+        "relaxations used: {}; torso {:.1}..{:.1} deg",
+        used.join("; "),
+        tmin.to_degrees(),
+        tmax.to_degrees()
+    );
+    println!(
+        "minimum clearance: {:.3} m; verify: {} (max ||F|| {:.1e} at states, {:.1e} along segments, {} segment checks)",
+        report.min_clearance,
+        if report.valid { "valid" } else { "INVALID" },
+        report.max_residual,
+        report.max_segment_residual,
+        report.segment_checks
+    );
+    if let Some(p) = out {
+        println!("plan written to {}", p.display());
+    }
+}
