@@ -34,6 +34,8 @@ enum Command {
     Robot(cli::robot::RobotArgs),
     /// The fold task: dimensions, steps with ranges and locks, start and goal sampling.
     Task(cli::task::TaskArgs),
+    /// Check a plan file independently (closure, ranges, locks, progress, collisions).
+    Verify(cli::verify::VerifyArgs),
 }
 
 fn main() -> ExitCode {
@@ -42,6 +44,7 @@ fn main() -> ExitCode {
         None => cli::fold::run(&cli.main),
         Some(Command::Robot(args)) => cli::robot::run(args),
         Some(Command::Task(args)) => cli::task::run(args),
+        Some(Command::Verify(args)) => cli::verify::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

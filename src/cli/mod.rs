@@ -7,6 +7,7 @@ pub mod output;
 pub mod problem;
 pub mod robot;
 pub mod task;
+pub mod verify;
 
 use std::fmt;
 use std::path::Path;

@@ -142,17 +142,6 @@ pub fn plan_fold(
                         return Ok((plan, stats, report));
                     }
                     let first = &report.violations[0];
-                    if std::env::var("FOLD_DEBUG").is_ok() {
-                        let i = first.state;
-                        eprintln!(
-                            "DEBUG state {i}: res {:.2e} prev res {:.2e} df {} p {} prev-step {:?}",
-                            task.residual(&plan.states[i].x),
-                            task.residual(&plan.states[i.saturating_sub(1)].x),
-                            plan.states[i].x[task.grasp_index()],
-                            plan.states[i].x[task.fold_index()],
-                            plan.states[i.saturating_sub(1)].step
-                        );
-                    }
                     stats.dropped.push(format!(
                         "verify: state {} ({}) {}: {}",
                         first.state,

@@ -153,15 +153,6 @@ pub fn follow(
         };
         match verdict {
             None => {
-                if std::env::var("FOLD_DEBUG").is_ok() && task.residual(&y) > 1e-7 {
-                    eprintln!(
-                        "FOLLOW accepted res {:.2e} at {} (proj {:?} res {:.2e})",
-                        task.residual(&y),
-                        y[i],
-                        out.reason,
-                        out.residual
-                    );
-                }
                 path.push(y.clone());
                 x = y;
                 h = (h * 1.5).min(0.05);

@@ -1,0 +1,282 @@
+//! The main job and `fold-plan verify` as a user runs them: a verified plan on the denim
+//! strip, reproducibility, failure paths, tampered plans.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::sync::OnceLock;
+use std::time::{Duration, Instant};
+
+fn bin() -> Command {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_fold-plan"));
+    c.current_dir(env!("CARGO_MANIFEST_DIR"));
+    c
+}
+
+fn run(args: &[&str]) -> (i32, String, String) {
+    let out = bin().args(args).output().unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("fold-plan-test-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir.join(name)
+}
+
+const DENIM: [&str; 8] = [
+    "--robot",
+    "robots/clopema.urdf",
+    "--problem",
+    "problems/denim-strip.toml",
+    "--path",
+    "circular",
+    "--fold",
+    "x_f=0.4",
+];
+
+/// One plan file of the denim strip (planned once per test binary).
+fn denim_plan() -> &'static (PathBuf, serde_json::Value) {
+    static PLAN: OnceLock<(PathBuf, serde_json::Value)> = OnceLock::new();
+    PLAN.get_or_init(|| {
+        let out = tmp("denim.json");
+        let (code, stdout, err) =
+            run(&[&DENIM[..], &["--seed", "3", "--out", out.to_str().unwrap()]].concat());
+        assert_eq!(code, 0, "{stdout}\n{err}");
+        assert!(stdout.contains("verify: valid"), "{stdout}");
+        let v: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+        (out, v)
+    })
+}
+
+fn write_json(path: &Path, v: &serde_json::Value) {
+    std::fs::write(path, serde_json::to_string_pretty(v).unwrap()).unwrap();
+}
+
+#[test]
+fn plan_file_has_the_documented_fields() {
+    let (_, v) = denim_plan();
+    assert_eq!(v["schema"], "fold-plan/plan");
+    assert_eq!(v["version"], 1);
+    assert_eq!(v["seed"], 3);
+    assert_eq!(v["problem"]["name"], "denim-strip");
+    assert_eq!(v["coordinates"].as_array().unwrap().len(), 17);
+    assert_eq!(v["robot_joints"].as_array().unwrap().len(), 13);
+    let states = v["states"].as_array().unwrap();
+    assert!(states.len() > 20);
+    assert_eq!(states[0]["step"], "approach");
+    assert_eq!(states.last().unwrap()["step"], "release");
+    assert!(v["planner"]["planning_seconds"].as_f64().unwrap() > 0.0);
+    assert_eq!(v["verify"]["valid"], true);
+}
+
+#[test]
+fn verify_passes_the_plan_and_fails_tampered_copies() {
+    let (path, v) = denim_plan();
+    let (code, out, err) = run(&[
+        "verify",
+        path.to_str().unwrap(),
+        "--robot",
+        "robots/clopema.urdf",
+    ]);
+    assert_eq!(code, 0, "{out} {err}");
+    assert!(out.contains("valid"), "{out}");
+    let states = v["states"].as_array().unwrap();
+    let fold: Vec<usize> = (0..states.len())
+        .filter(|&i| states[i]["step"] == "fold")
+        .collect();
+    let mid = fold[fold.len() / 2];
+    // 1. One joint nudged by 0.05 rad mid-fold.
+    let mut a = v.clone();
+    let x = a["states"][mid]["x"][3].as_f64().unwrap();
+    a["states"][mid]["x"][3] = serde_json::json!(x + 0.05);
+    // 2. A fold state deleted.
+    let mut b = v.clone();
+    b["states"].as_array_mut().unwrap().remove(mid);
+    // 3. The azimuth changed mid-fold (coordinate 13 is r1_azimuth).
+    assert_eq!(v["coordinates"][13], "r1_azimuth");
+    let mut c = v.clone();
+    for &i in fold.iter().filter(|&&i| i >= mid) {
+        let az = c["states"][i]["x"][13].as_f64().unwrap();
+        c["states"][i]["x"][13] = serde_json::json!(az + 0.05);
+    }
+    for (name, doc, needle) in [
+        ("nudged", a, "closure"),
+        ("deleted", b, "joint step"),
+        ("azimuth", c, "lock"),
+    ] {
+        let p = tmp(&format!("tampered-{name}.json"));
+        write_json(&p, &doc);
+        let (code, out, _) = run(&[
+            "verify",
+            p.to_str().unwrap(),
+            "--robot",
+            "robots/clopema.urdf",
+        ]);
+        assert_eq!(code, 1, "{name}: {out}");
+        assert!(
+            out.contains("INVALID") && out.contains(needle),
+            "{name}: {out}"
+        );
+    }
+}
+
+#[test]
+fn same_seed_gives_the_same_plan_file_apart_from_timing() {
+    let (_, first) = denim_plan();
+    let out = tmp("denim-again.json");
+    let (code, _, err) = run(&[
+        &DENIM[..],
+        &["--seed", "3", "--out", out.to_str().unwrap(), "--quiet"],
+    ]
+    .concat());
+    assert_eq!(code, 0, "{err}");
+    let mut second: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    let mut first = first.clone();
+    for v in [&mut first, &mut second] {
+        v["planner"]["planning_seconds"] = serde_json::json!(0);
+    }
+    assert_eq!(
+        serde_json::to_string(&first).unwrap(),
+        serde_json::to_string(&second).unwrap()
+    );
+}
+
+#[test]
+fn ros_and_csv_formats() {
+    let ros = tmp("denim-ros.json");
+    let (code, _, err) = run(&[
+        &DENIM[..],
+        &[
+            "--seed",
+            "3",
+            "--format",
+            "ros",
+            "--out",
+            ros.to_str().unwrap(),
+            "--quiet",
+        ],
+    ]
+    .concat());
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&ros).unwrap()).unwrap();
+    assert_eq!(v["joint_names"].as_array().unwrap().len(), 13);
+    let p = &v["points"][5];
+    assert_eq!(p["positions"].as_array().unwrap().len(), 13);
+    assert_eq!(p["velocities"].as_array().unwrap().len(), 13);
+    assert!(p["time_from_start"]["secs"].is_i64() && p["time_from_start"]["nsecs"].is_i64());
+    let csv = tmp("denim.csv");
+    let (code, _, _) = run(&[
+        &DENIM[..],
+        &[
+            "--seed",
+            "3",
+            "--format",
+            "csv",
+            "--out",
+            csv.to_str().unwrap(),
+            "--quiet",
+        ],
+    ]
+    .concat());
+    assert_eq!(code, 0);
+    let text = std::fs::read_to_string(&csv).unwrap();
+    assert!(
+        text.starts_with("step,t,ext_axis,r1_joint_s"),
+        "{}",
+        &text[..60]
+    );
+}
+
+#[test]
+fn out_of_reach_exits_1_with_the_reason() {
+    let (code, out, err) = run(&[
+        "--robot",
+        "robots/clopema.urdf",
+        "--problem",
+        "problems/denim-strip.toml",
+        "--path",
+        "circular",
+        "--fold",
+        "x_f=3.0",
+    ]);
+    assert_eq!(code, 1, "{out}");
+    assert!(
+        err.contains("no plan") && err.contains("out of reach"),
+        "{err}"
+    );
+    assert_eq!(err.trim().lines().count(), 1, "one line: {err}");
+}
+
+#[test]
+fn malformed_fold_exits_2_naming_the_key_or_value() {
+    for (arg, needle) in [("x_f=0.4,depth=1", "'depth'"), ("x_f=near", "'near'")] {
+        let (code, _, err) = run(&["--robot", "robots/clopema.urdf", "--fold", arg]);
+        assert_eq!(code, 2, "{err}");
+        assert!(err.contains(needle), "{err}");
+    }
+}
+
+#[test]
+fn unwritable_out_leaves_no_file() {
+    let out = Path::new("/nonexistent-fold-plan-dir/plan.json");
+    let (code, _, err) = run(&[&DENIM[..], &["--out", out.to_str().unwrap()]].concat());
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("cannot write"), "{err}");
+    assert!(!out.exists());
+    // A directory given as --out is refused before planning.
+    let (code, _, err) = run(&[
+        &DENIM[..],
+        &["--out", std::env::temp_dir().to_str().unwrap()],
+    ]
+    .concat());
+    assert_eq!(code, 2, "{err}");
+}
+
+#[test]
+fn sigint_during_planning_exits_promptly_without_a_file() {
+    // The towel at x_f = 0.2 keeps the planner busy for its whole time limit.
+    let out = tmp("interrupted.json");
+    let mut child = bin()
+        .args([
+            "--robot",
+            "robots/clopema.urdf",
+            "--path",
+            "circular",
+            "--fold",
+            "x_f=0.2",
+            "--time-limit",
+            "30",
+            "--out",
+            out.to_str().unwrap(),
+        ])
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(Duration::from_millis(1500));
+    let sent = Instant::now();
+    let status = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(status.success());
+    let code = loop {
+        if let Some(s) = child.try_wait().unwrap() {
+            break s.code();
+        }
+        assert!(
+            sent.elapsed() < Duration::from_secs(5),
+            "did not stop within 5 s of SIGINT"
+        );
+        std::thread::sleep(Duration::from_millis(20));
+    };
+    assert_eq!(code, Some(130));
+    assert!(!out.exists(), "no partial file");
+}
