@@ -10,7 +10,7 @@ use std::time::Instant;
 
 use serde::Serialize;
 
-use super::follow::{follow, FollowOptions};
+use super::follow::{follow, follow_coordinate, FollowOptions};
 use super::free::{free_motion, resample, FreeOptions};
 use super::types::{time_stamps, Plan, PlanState};
 use super::verify::{verify, VerifyOptions, VerifyReport};
@@ -126,6 +126,36 @@ pub fn plan_fold(
         for (k, c) in &report.failures {
             *failures.entry(k.clone()).or_insert(0) += c;
         }
+        // Backward: from seeded states at the end of the fold.
+        let ends = task.sample_endpoint(
+            Endpoint::FoldEnd,
+            opts.batch,
+            opts.seed.wrapping_mul(2_000_003).wrapping_add(batch),
+        );
+        for end in ends.states.iter().take(4) {
+            if clock.elapsed().as_secs_f64() >= opts.time_limit
+                || cancel.is_some_and(|c| c.load(Ordering::Relaxed))
+            {
+                break;
+            }
+            stats.starts_tried += 1;
+            match plan_from_end(task, end, opts, nr) {
+                Ok(plan) => {
+                    let report = verify(task, &plan, &opts.verify);
+                    if report.valid {
+                        stats.planning_seconds = clock.elapsed().as_secs_f64();
+                        stats.states = plan.states.len();
+                        return Ok((plan, stats, report));
+                    }
+                    let first = &report.violations[0];
+                    stats.dropped.push(format!(
+                        "verify (backward): state {} {}: {}",
+                        first.state, first.what, first.detail
+                    ));
+                }
+                Err(why) => stats.dropped.push(why),
+            }
+        }
         for start in report.states {
             if clock.elapsed().as_secs_f64() >= opts.time_limit
                 || cancel.is_some_and(|c| c.load(Ordering::Relaxed))
@@ -179,6 +209,75 @@ pub fn plan_fold(
     fail(reason, stats)
 }
 
+/// Plans backwards from a state at the end of the fold: the fold followed back to p = 0,
+/// the elevations brought to zero there (the grasp holds the finger flat), the grasp
+/// followed back to d_f = 0; then the release forwards and the approach.
+fn plan_from_end(
+    task: &FoldTask,
+    end: &[f64],
+    opts: &FoldPlanOptions,
+    nr: usize,
+) -> Result<Plan, String> {
+    let fold_step = task.step(StepKind::Fold);
+    let mut fold = follow_coordinate(task, fold_step, end, task.fold_index(), 0.0, &opts.follow)
+        .map_err(|f| {
+            format!(
+                "fold (backward) stopped at p = {:.3}: {}",
+                f.progress, f.reason
+            )
+        })?;
+    fold.reverse();
+    // At p = 0: each elevation to zero, as a self-motion at constant progress. The states
+    // run from the fold's first state to a state with flat elevations; reversed, they
+    // lead from the grasp end into the fold.
+    let mut x = fold[0].clone();
+    let mut flatten: Vec<Vec<f64>> = vec![x.clone()];
+    for k in 0..task.gripper_count() {
+        let i = task.elevation_index(k);
+        if x[i].abs() > 1e-12 {
+            let part =
+                follow_coordinate(task, fold_step, &x, i, 0.0, &opts.follow).map_err(|f| {
+                    format!(
+                        "flattening the elevation of gripper {k} stopped at {:.3}: {}",
+                        f.progress, f.reason
+                    )
+                })?;
+            x = part.last().cloned().expect("follow returns the start");
+            flatten.extend(part.into_iter().skip(1));
+        }
+    }
+    flatten.reverse();
+    flatten.pop();
+    flatten.extend(fold);
+    let fold = flatten;
+    let grasp_end = fold[0].clone();
+    let mut grasp = follow_coordinate(
+        task,
+        task.step(StepKind::Grasp),
+        &grasp_end,
+        task.grasp_index(),
+        0.0,
+        &opts.follow,
+    )
+    .map_err(|f| {
+        format!(
+            "grasp (backward) stopped at d_f = {:.3}: {}",
+            f.progress, f.reason
+        )
+    })?;
+    grasp.reverse();
+    let start = grasp[0].clone();
+    let release_start = fold.last().cloned().expect("non-empty");
+    let release = follow(
+        task,
+        task.step(StepKind::Release),
+        &release_start,
+        &opts.follow,
+    )
+    .map_err(|f| format!("release stopped at d_f = {:.3}: {}", f.progress, f.reason))?;
+    assemble(task, &start, grasp, fold, release, opts, nr)
+}
+
 fn plan_from(
     task: &FoldTask,
     start: &[f64],
@@ -198,6 +297,18 @@ fn plan_from(
         &opts.follow,
     )
     .map_err(|f| format!("release stopped at d_f = {:.3}: {}", f.progress, f.reason))?;
+    assemble(task, start, grasp, fold, release, opts, nr)
+}
+
+fn assemble(
+    task: &FoldTask,
+    start: &[f64],
+    grasp: Vec<Vec<f64>>,
+    fold: Vec<Vec<f64>>,
+    release: Vec<Vec<f64>>,
+    opts: &FoldPlanOptions,
+    nr: usize,
+) -> Result<Plan, String> {
     let mut home = start.to_vec();
     home[..nr].fill(0.0);
     let approach =

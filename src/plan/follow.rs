@@ -55,12 +55,30 @@ pub fn follow(
             reason: "the step has no progress coordinate".into(),
         });
     };
-    let (dir, end) = if step.increasing {
-        (1.0, 1.0)
-    } else {
-        (-1.0, 0.0)
-    };
-    let base = step.lock_values(start);
+    let end = if step.increasing { 1.0 } else { 0.0 };
+    follow_coordinate(task, step, start, i, end, opts)
+}
+
+/// Follows the manifold of `step` (its locks held at their values in `start`) while
+/// coordinate `i` moves from its value in `start` to `end`; returns the states, `start`
+/// first. With `i` the step's progress this is [`follow`]; with another coordinate it is
+/// a self-motion at constant progress (an elevation brought back to zero, say).
+pub fn follow_coordinate(
+    task: &FoldTask,
+    step: &Step,
+    start: &[f64],
+    i: usize,
+    end: f64,
+    opts: &FollowOptions,
+) -> Result<Vec<Vec<f64>>, FollowFailure> {
+    let dir = if end >= start[i] { 1.0 } else { -1.0 };
+    let mut base = step.lock_values(start);
+    // A locked progress coordinate stays; the coordinate being followed is not locked.
+    if let Some(pi) = step.progress {
+        if pi != i && !base.iter().any(|(j, _)| *j == pi) {
+            base.push((pi, start[pi]));
+        }
+    }
     let nr = task.robot().dof();
     let mut x = start.to_vec();
     let mut path = vec![x.clone()];
