@@ -7,6 +7,7 @@
 pub mod collision;
 pub mod garment;
 pub mod manifold;
+pub mod peer;
 pub mod plan;
 pub mod robot;
 pub mod task;

@@ -36,6 +36,16 @@ enum Command {
     Task(cli::task::TaskArgs),
     /// Check a plan file independently (closure, ranges, locks, progress, collisions).
     Verify(cli::verify::VerifyArgs),
+    /// Benchmarks.
+    #[command(subcommand)]
+    Bench(Bench),
+}
+
+#[derive(Debug, Subcommand)]
+enum Bench {
+    /// The standard constrained-planning problems (PEER-PROBLEMS.md) with the manifold
+    /// planners.
+    Constrained(cli::bench::BenchConstrainedArgs),
 }
 
 fn main() -> ExitCode {
@@ -45,6 +55,7 @@ fn main() -> ExitCode {
         Some(Command::Robot(args)) => cli::robot::run(args),
         Some(Command::Task(args)) => cli::task::run(args),
         Some(Command::Verify(args)) => cli::verify::run(args),
+        Some(Command::Bench(Bench::Constrained(args))) => cli::bench::run_constrained(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -195,7 +195,7 @@ fn print_summary(
         .map(|(_, s)| &s.x)
         .collect();
     let mut used = Vec::new();
-    for k in 0..task.gripper_count() {
+    for (k, (name, _)) in frames.iter().enumerate() {
         let (ia, ie) = (task.azimuth_index(k), task.elevation_index(k));
         let az = fold.first().map(|x| x[ia]).unwrap_or(0.0);
         let (emin, emax) = fold
@@ -205,7 +205,7 @@ fn print_summary(
             });
         used.push(format!(
             "{}: azimuth {:.1} deg, elevation {:.1}..{:.1} deg",
-            frames[k].0,
+            name,
             az.to_degrees(),
             emin.to_degrees(),
             emax.to_degrees()

@@ -2,6 +2,7 @@
 //! library, output and exit codes (0 success, 1 no result such as no plan found, 2 bad
 //! input or an I/O error). No algorithm lives here.
 
+pub mod bench;
 pub mod fold;
 pub mod output;
 pub mod problem;

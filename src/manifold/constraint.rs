@@ -98,6 +98,16 @@ impl<'a> WithLocks<'a> {
     pub fn inner(&self) -> &dyn Constraint {
         self.inner
     }
+
+    /// The locks as (index, value).
+    pub fn locks(&self) -> &[(usize, f64)] {
+        &self.locks
+    }
+
+    /// Changes the value of lock number `r` (in the order given to `new`).
+    pub fn set_lock_value(&mut self, r: usize, value: f64) {
+        self.locks[r].1 = value;
+    }
 }
 
 impl Constraint for WithLocks<'_> {

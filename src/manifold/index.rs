@@ -3,38 +3,160 @@
 //! kiddo's dimension is a compile-time constant and its mutable tree silently
 //! drops points when many share a coordinate on one axis (a locked joint makes a
 //! whole axis constant; DEPENDENCIES.md). So this index:
-//! - maps each point (D entries) to K = 8 coordinates by a fixed orthonormal
-//!   projection P (the identity, zero-padded, when D <= K), so ||P(a - b)|| is a
-//!   lower bound of the Euclidean distance ||a - b||;
+//! - maps each point (D entries) to K coordinates, K = 4 for D <= 4 and K = 8
+//!   otherwise (per-dimension dispatch), by a fixed projection P: orthonormal
+//!   rows when D > K (so ||P(a - b)|| is a lower bound of the Euclidean distance
+//!   ||a - b||), or a tight frame when D <= K (each coordinate repeated and
+//!   scaled, so ||P(a - b)|| = ||a - b|| and no kiddo axis is constant);
 //! - keeps the newest points in a brute-force buffer of at most 64 points and the
-//!   rest in immutable kiddo trees of doubling sizes (a binary counter: two trees of
-//!   equal size are merged and rebuilt), so no point is ever refused;
+//!   rest in immutable kiddo trees of growing sizes (the newest tree is merged with
+//!   the one before and rebuilt while it is at least a quarter of its size), so
+//!   there are few trees and no point is ever refused;
 //! - answers exact queries for any distance d that satisfies d(a, b) >= ||a - b||
 //!   (Euclidean, the workspace distance of a chain, arc length on an angle given as
-//!   (cos, sin)): candidates come in order of the projected lower bound and the
-//!   search stops when the bound exceeds the best true distance.
+//!   (cos, sin)): a first candidate comes from each tree's nearest neighbour in the
+//!   projection, then every point whose lower bound is within the best true
+//!   distance is evaluated.
 use kiddo::{ImmutableKdTree, SquaredEuclidean};
-use std::num::NonZeroUsize;
 
-/// Number of projected coordinates indexed by kiddo.
-pub const K: usize = 8;
 /// Size of the brute-force buffer of newest points.
 pub const BUFFER: usize = 64;
 
-struct Block {
+/// Best (index, distance) so far.
+type Best = Option<(usize, f64)>;
+/// Evaluates a candidate index against the best so far.
+type Consider<'a> = dyn FnMut(usize, &mut Best) + 'a;
+
+struct Block<const K: usize> {
     start: usize,
     len: usize,
     tree: ImmutableKdTree<f64, K>,
+}
+
+/// Projected points and their trees for one K.
+struct Forest<const K: usize> {
+    proj: Vec<f64>,
+    projected: Vec<[f64; K]>,
+    blocks: Vec<Block<K>>,
+}
+
+impl<const K: usize> Forest<K> {
+    fn new(dim: usize) -> Self {
+        Self {
+            proj: projection(dim, K),
+            projected: Vec::new(),
+            blocks: Vec::new(),
+        }
+    }
+
+    fn project(&self, x: &[f64]) -> [f64; K] {
+        let dim = x.len();
+        let mut out = [0.0; K];
+        for (r, o) in out.iter_mut().enumerate() {
+            let row = &self.proj[r * dim..(r + 1) * dim];
+            *o = row.iter().zip(x).map(|(a, b)| a * b).sum();
+        }
+        out
+    }
+
+    /// Adds a point; when `flush_from` is given, the buffered points from there on
+    /// become a new tree and equal-size trees are merged.
+    fn insert(&mut self, x: &[f64], flush_from: Option<usize>) {
+        let p = self.project(x);
+        self.projected.push(p);
+        if let Some(from) = flush_from {
+            let len = self.projected.len() - from;
+            self.push_block(from, len);
+            while self.blocks.len() >= 2 {
+                let l = self.blocks.len();
+                // Merge while the newest tree is at least a quarter of the one
+                // before: sizes grow by at least 5x, so there are few trees.
+                if self.blocks[l - 2].len > 4 * self.blocks[l - 1].len {
+                    break;
+                }
+                let b = self.blocks.pop().expect("two blocks");
+                let a = self.blocks.pop().expect("two blocks");
+                self.push_block(a.start, a.len + b.len);
+            }
+        }
+    }
+
+    fn push_block(&mut self, start: usize, len: usize) {
+        let tree = ImmutableKdTree::new_from_slice(&self.projected[start..start + len])
+            .expect("kiddo builds an immutable tree from any finite slice");
+        self.blocks.push(Block { start, len, tree });
+    }
+
+    fn nearest(
+        &self,
+        q: &[f64],
+        best: &mut Option<(usize, f64)>,
+        consider: &mut Consider<'_>,
+        exact: bool,
+    ) {
+        if self.blocks.is_empty() {
+            return;
+        }
+        let pq = self.project(q);
+        for block in &self.blocks {
+            let r = block
+                .tree
+                .query(&pq)
+                .nearest_one::<SquaredEuclidean<f64>>()
+                .execute();
+            consider(block.start + r.item as usize, best);
+        }
+        if exact {
+            return;
+        }
+        let Some((_, bd)) = *best else {
+            return;
+        };
+        let r2 = bd * bd * (1.0 + 1e-12) + 1e-300;
+        for block in &self.blocks {
+            let res = block
+                .tree
+                .query(&pq)
+                .within::<SquaredEuclidean<f64>>(r2)
+                .unsorted()
+                .execute();
+            // kiddo's result order is a function of the tree and the query only,
+            // so ties resolve deterministically.
+            for r in res.iter() {
+                consider(block.start + r.item as usize, best);
+            }
+        }
+    }
+
+    fn within(&self, q: &[f64], radius: f64, out: &mut Vec<usize>) {
+        if self.blocks.is_empty() {
+            return;
+        }
+        let pq = self.project(q);
+        let r2 = radius * radius * (1.0 + 1e-12) + 1e-300;
+        for block in &self.blocks {
+            let res = block
+                .tree
+                .query(&pq)
+                .within::<SquaredEuclidean<f64>>(r2)
+                .execute();
+            out.extend(res.iter().map(|r| block.start + r.item as usize));
+        }
+    }
+}
+
+enum Trees {
+    K4(Forest<4>),
+    K8(Forest<8>),
 }
 
 /// Exact nearest-neighbour index; see the module doc.
 pub struct PointIndex {
     dim: usize,
     points: Vec<f64>,
-    proj: Vec<f64>,
-    projected: Vec<[f64; K]>,
-    blocks: Vec<Block>,
+    trees: Trees,
     buffered_from: usize,
+    exact: bool,
 }
 
 fn euclid(a: &[f64], b: &[f64]) -> f64 {
@@ -45,13 +167,16 @@ fn euclid(a: &[f64], b: &[f64]) -> f64 {
         .sqrt()
 }
 
-/// A fixed pseudo-random orthonormal K x D projection (Gram-Schmidt of a
-/// deterministic Gaussian-like matrix), or the padded identity when D <= K.
-fn projection(dim: usize) -> Vec<f64> {
-    let mut p = vec![0.0; K * dim];
-    if dim <= K {
-        for i in 0..dim {
-            p[i * dim + i] = 1.0;
+/// A fixed k x D projection: a tight frame when D <= k (row r copies coordinate
+/// r mod D, scaled by 1/sqrt(multiplicity), so P^T P = I), else pseudo-random
+/// orthonormal rows (Gram-Schmidt of a deterministic random matrix).
+fn projection(dim: usize, k: usize) -> Vec<f64> {
+    let mut p = vec![0.0; k * dim];
+    if dim <= k {
+        for r in 0..k {
+            let c = r % dim;
+            let mult = (k - c).div_ceil(dim);
+            p[r * dim + c] = 1.0 / (mult as f64).sqrt();
         }
         return p;
     }
@@ -62,7 +187,7 @@ fn projection(dim: usize) -> Vec<f64> {
         state ^= state << 17;
         (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5
     };
-    for r in 0..K {
+    for r in 0..k {
         for c in 0..dim {
             p[r * dim + c] = next() + next() + next();
         }
@@ -83,24 +208,28 @@ fn projection(dim: usize) -> Vec<f64> {
 impl PointIndex {
     /// An empty index for points of `dim` coordinates.
     pub fn new(dim: usize) -> Self {
+        let (trees, exact) = if dim <= 4 {
+            (Trees::K4(Forest::new(dim)), true)
+        } else {
+            (Trees::K8(Forest::new(dim)), dim <= 8)
+        };
         Self {
             dim,
             points: Vec::new(),
-            proj: projection(dim),
-            projected: Vec::new(),
-            blocks: Vec::new(),
+            trees,
             buffered_from: 0,
+            exact,
         }
     }
 
     /// Number of points stored.
     pub fn len(&self) -> usize {
-        self.projected.len()
+        self.points.len() / self.dim.max(1)
     }
 
     /// True if no point is stored.
     pub fn is_empty(&self) -> bool {
-        self.projected.is_empty()
+        self.points.is_empty()
     }
 
     /// Point `i` (D entries).
@@ -110,16 +239,10 @@ impl PointIndex {
 
     /// Number of kiddo trees currently held (for tests).
     pub fn trees(&self) -> usize {
-        self.blocks.len()
-    }
-
-    fn project_point(&self, x: &[f64]) -> [f64; K] {
-        let mut out = [0.0; K];
-        for (r, o) in out.iter_mut().enumerate() {
-            let row = &self.proj[r * self.dim..(r + 1) * self.dim];
-            *o = row.iter().zip(x).map(|(a, b)| a * b).sum();
+        match &self.trees {
+            Trees::K4(f) => f.blocks.len(),
+            Trees::K8(f) => f.blocks.len(),
         }
-        out
     }
 
     /// Adds a point and returns its index (indices are consecutive from 0).
@@ -127,36 +250,28 @@ impl PointIndex {
         debug_assert_eq!(x.len(), self.dim);
         let id = self.len();
         self.points.extend_from_slice(x);
-        let p = self.project_point(x);
-        self.projected.push(p);
-        if self.len() - self.buffered_from >= BUFFER {
-            self.push_block(self.buffered_from, self.len() - self.buffered_from);
-            self.buffered_from = self.len();
-            while self.blocks.len() >= 2 {
-                let l = self.blocks.len();
-                if self.blocks[l - 2].len > self.blocks[l - 1].len {
-                    break;
-                }
-                let b = self.blocks.pop().expect("two blocks");
-                let a = self.blocks.pop().expect("two blocks");
-                self.push_block(a.start, a.len + b.len);
-            }
+        let flush = (id + 1 - self.buffered_from >= BUFFER).then_some(self.buffered_from);
+        match &mut self.trees {
+            Trees::K4(f) => f.insert(x, flush),
+            Trees::K8(f) => f.insert(x, flush),
+        }
+        if flush.is_some() {
+            self.buffered_from = id + 1;
         }
         id
     }
 
-    fn push_block(&mut self, start: usize, len: usize) {
-        let tree = ImmutableKdTree::new_from_slice(&self.projected[start..start + len])
-            .expect("kiddo builds an immutable tree from any finite slice");
-        self.blocks.push(Block { start, len, tree });
-    }
-
     /// Nearest point to `q` under a distance `dist(i)` (distance from `q` to point
     /// i) that is never below the Euclidean distance. Returns (index, distance).
-    pub fn nearest_by(
+    pub fn nearest_by(&self, q: &[f64], dist: impl FnMut(usize) -> f64) -> Option<(usize, f64)> {
+        self.nearest_impl(q, dist, false)
+    }
+
+    fn nearest_impl(
         &self,
         q: &[f64],
         mut dist: impl FnMut(usize) -> f64,
+        euclidean: bool,
     ) -> Option<(usize, f64)> {
         let mut best: Option<(usize, f64)> = None;
         let mut consider = |i: usize, best: &mut Option<(usize, f64)>| {
@@ -168,41 +283,19 @@ impl PointIndex {
         for i in self.buffered_from..self.len() {
             consider(i, &mut best);
         }
-        if self.blocks.is_empty() {
-            return best;
-        }
-        let pq = self.project_point(q);
-        for block in &self.blocks {
-            let mut m = 8.min(block.len);
-            let mut done = 0;
-            loop {
-                let res = block
-                    .tree
-                    .query(&pq)
-                    .nearest_n::<SquaredEuclidean<f64>>(NonZeroUsize::new(m).expect("m > 0"))
-                    .execute();
-                let mut pruned = false;
-                for r in res.iter().skip(done) {
-                    let lb = r.distance.max(0.0).sqrt();
-                    if best.is_some_and(|(_, bd)| lb > bd) {
-                        pruned = true;
-                        break;
-                    }
-                    consider(block.start + r.item as usize, &mut best);
-                }
-                done = res.len();
-                if pruned || m >= block.len {
-                    break;
-                }
-                m = (m * 4).min(block.len);
-            }
+        // The projection preserves Euclidean distances when D <= K: then each
+        // tree's nearest neighbour is exact.
+        let exact = euclidean && self.exact;
+        match &self.trees {
+            Trees::K4(f) => f.nearest(q, &mut best, &mut consider, exact),
+            Trees::K8(f) => f.nearest(q, &mut best, &mut consider, exact),
         }
         best
     }
 
     /// Nearest point to `q` in Euclidean distance.
     pub fn nearest(&self, q: &[f64]) -> Option<(usize, f64)> {
-        self.nearest_by(q, |i| euclid(q, self.point(i)))
+        self.nearest_impl(q, |i| euclid(q, self.point(i)), true)
     }
 
     /// All points within `radius` of `q` under `dist` (never below Euclidean),
@@ -213,31 +306,18 @@ impl PointIndex {
         radius: f64,
         mut dist: impl FnMut(usize) -> f64,
     ) -> Vec<(usize, f64)> {
-        let mut out = Vec::new();
-        for i in self.buffered_from..self.len() {
-            let d = dist(i);
-            if d <= radius {
-                out.push((i, d));
-            }
+        let mut cand: Vec<usize> = (self.buffered_from..self.len()).collect();
+        match &self.trees {
+            Trees::K4(f) => f.within(q, radius, &mut cand),
+            Trees::K8(f) => f.within(q, radius, &mut cand),
         }
-        if !self.blocks.is_empty() {
-            let pq = self.project_point(q);
-            let r2 = radius * radius * (1.0 + 1e-12) + 1e-300;
-            for block in &self.blocks {
-                let res = block
-                    .tree
-                    .query(&pq)
-                    .within::<SquaredEuclidean<f64>>(r2)
-                    .execute();
-                for r in res {
-                    let i = block.start + r.item as usize;
-                    let d = dist(i);
-                    if d <= radius {
-                        out.push((i, d));
-                    }
-                }
-            }
-        }
+        let mut out: Vec<(usize, f64)> = cand
+            .into_iter()
+            .filter_map(|i| {
+                let d = dist(i);
+                (d <= radius).then_some((i, d))
+            })
+            .collect();
         out.sort_by(|a, b| a.1.total_cmp(&b.1).then(a.0.cmp(&b.0)));
         out
     }

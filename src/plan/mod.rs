@@ -1,12 +1,276 @@
-//! Planning: the fold pipeline (continuation on the task manifold, free-space approach),
-//! the plan type with time stamps, and the independent verify.
-
+//! Planners on a [`Space`]: AtlasRRT (single tree and connect, Jaillet and Porta,
+//! T-RO 2013) and a projection RRT-Connect (CBiRRT-like; Berenson et al., ICRA
+//! 2009), post-processing that keeps paths on the manifold, and an independent
+//! path check.
+// Numeric kernels index several arrays in lockstep, and `!(a <= b)` is the
+// deliberate NaN-rejecting form of a tolerance test.
+#![allow(clippy::needless_range_loop, clippy::neg_cmp_op_on_partial_ord)]
+pub mod atlas_rrt;
+pub mod check;
 pub mod fold;
 pub mod follow;
 pub mod free;
+pub mod postprocess;
+pub mod projection_rrt;
+mod rrt;
+pub mod space;
+pub mod stats;
+mod tree;
 pub mod types;
 pub mod verify;
 
+pub use atlas_rrt::AtlasRrt;
+pub use check::{check_path, CheckOptions, CheckReport, Violation};
 pub use fold::{plan_fold, FoldPlanFailure, FoldPlanOptions, FoldPlanStats, SEGMENT_TOLERANCE};
+pub use projection_rrt::ProjectionRrt;
+pub use space::{EuclideanMetric, Metric, Space, SpaceBuilder, SpaceError, StateValidity};
+pub use stats::{PlannerStats, StopReason};
 pub use types::{Plan, PlanState};
-pub use verify::{verify, VerifyOptions, VerifyReport, Violation};
+pub use verify::{verify, VerifyOptions, VerifyReport, VerifyViolation};
+
+use crate::manifold::{AtlasParams, ChartError, ParamsError};
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+use std::sync::Arc;
+use thiserror::Error;
+
+/// A set of goal states: a predicate and a sampler of valid on-manifold goals.
+pub trait GoalSet: Send + Sync {
+    /// True if `x` reaches the goal.
+    fn is_satisfied(&self, x: &[f64]) -> bool;
+    /// Writes a goal state into `out`; false if this attempt produced none.
+    /// States that are off the manifold or invalid are discarded by the planner.
+    fn sample(&self, rng: &mut ChaCha8Rng, out: &mut [f64]) -> bool;
+}
+
+/// What to reach.
+#[derive(Clone)]
+pub enum Goal {
+    /// One goal state.
+    State(Vec<f64>),
+    /// A goal set (several goal roots are sampled).
+    Set(Arc<dyn GoalSet>),
+}
+
+/// Limits of one planning run.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Budget {
+    /// Wall-clock limit in seconds (only ever stops the search; never changes the path).
+    pub seconds: f64,
+    /// Maximum iterations.
+    pub iterations: usize,
+    /// Maximum number of charts (atlas planners).
+    pub max_charts: usize,
+}
+
+impl Default for Budget {
+    fn default() -> Self {
+        Self {
+            seconds: 5.0,
+            iterations: 1_000_000,
+            max_charts: 20_000,
+        }
+    }
+}
+
+/// Default [`PlannerOptions::ambient_fraction`].
+pub const AMBIENT_FRACTION: f64 = 0.25;
+
+/// Settings shared by the planners.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PlannerOptions {
+    /// epsilon, rho, alpha, delta, lambda, exploration.
+    pub params: AtlasParams,
+    /// Time, iterations, charts.
+    pub budget: Budget,
+    /// RNG seed: the same seed gives the same path.
+    pub seed: u64,
+    /// Longest extension towards a random sample (geodesic length); infinity = until
+    /// reached or blocked.
+    pub range: f64,
+    /// Probability of steering towards the goal (single-tree planners).
+    pub goal_bias: f64,
+    /// Goal roots sampled from a goal set at the start (connect planners).
+    pub goal_samples: usize,
+    /// Insert projected points so that every straight segment of the returned
+    /// path meets the tolerance at the check resolution.
+    pub densify: bool,
+    /// Atlas planners: fraction of targets drawn uniformly in the bounds (as the
+    /// projection planner does) instead of from a chart. Ambient targets restore
+    /// the Voronoi bias of RRT towards unexplored regions, which chart sampling
+    /// loses in higher dimensions; 0 is the paper's sampling.
+    pub ambient_fraction: f64,
+}
+
+impl Default for PlannerOptions {
+    fn default() -> Self {
+        Self {
+            params: AtlasParams::default(),
+            budget: Budget::default(),
+            seed: 0,
+            range: f64::INFINITY,
+            goal_bias: 0.05,
+            goal_samples: 4,
+            densify: true,
+            ambient_fraction: AMBIENT_FRACTION,
+        }
+    }
+}
+
+/// A solved query.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlanResult {
+    /// States from start to goal (wrapped angles in range).
+    pub path: Vec<Vec<f64>>,
+    /// What the search did.
+    pub stats: PlannerStats,
+}
+
+/// Why no path is returned. Budget and chart-limit failures carry the counters.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum PlanError {
+    /// Bad planner parameters.
+    #[error(transparent)]
+    Params(#[from] ParamsError),
+    /// A state has the wrong length.
+    #[error("the {what} has {got} coordinates but the space has {expected}.")]
+    DimensionMismatch {
+        /// "start" or "goal".
+        what: &'static str,
+        /// Space dimension.
+        expected: usize,
+        /// Length given.
+        got: usize,
+    },
+    /// The start is not on the manifold.
+    #[error("the start is off the manifold: ||F|| = {residual:e} exceeds the tolerance.")]
+    StartOffManifold {
+        /// ||F(start)|| (including locks).
+        residual: f64,
+    },
+    /// The start violates a bound.
+    #[error("the start has coordinate {coord} = {value} outside its bounds.")]
+    StartOutOfBounds {
+        /// Coordinate.
+        coord: usize,
+        /// Value.
+        value: f64,
+    },
+    /// The start is not valid.
+    #[error("the start state is invalid (in collision or otherwise refused).")]
+    StartInvalid,
+    /// The goal is not on the manifold.
+    #[error("the goal is off the manifold: ||F|| = {residual:e} exceeds the tolerance.")]
+    GoalOffManifold {
+        /// ||F(goal)||.
+        residual: f64,
+    },
+    /// The goal violates a bound.
+    #[error("the goal has coordinate {coord} = {value} outside its bounds.")]
+    GoalOutOfBounds {
+        /// Coordinate.
+        coord: usize,
+        /// Value.
+        value: f64,
+    },
+    /// The goal is not valid.
+    #[error("the goal state is invalid (in collision or otherwise refused).")]
+    GoalInvalid,
+    /// A monotone coordinate would have to decrease.
+    #[error("monotone coordinate {coord} is larger at the start than at the goal.")]
+    GoalBehindStart {
+        /// Coordinate.
+        coord: usize,
+    },
+    /// The goal set gave no valid on-manifold state.
+    #[error("the goal set produced no valid goal state in {tries} tries.")]
+    NoGoalSample {
+        /// Attempts made.
+        tries: usize,
+    },
+    /// No chart could be made at the start or goal.
+    #[error("no chart at the {what}: {source}")]
+    Chart {
+        /// "start" or "goal".
+        what: &'static str,
+        /// Why.
+        source: ChartError,
+    },
+    /// Time or iterations ran out.
+    #[error("no path within the budget ({} iterations, {} nodes, {} charts, {:.3} s, stopped by {:?}).", stats.iterations, stats.nodes, stats.charts, stats.seconds, stats.stop)]
+    BudgetExhausted {
+        /// Counters at the stop.
+        stats: PlannerStats,
+    },
+    /// The atlas reached its chart limit.
+    #[error("the atlas reached its limit of {} charts without a path ({} nodes).", stats.charts, stats.nodes)]
+    ChartLimit {
+        /// Counters at the stop.
+        stats: PlannerStats,
+    },
+}
+
+/// A planner on a [`Space`]: what the fold task and the benches call.
+pub trait Planner {
+    /// Plans from `start` to `goal`; a failure is a typed [`PlanError`].
+    fn plan(&self, space: &Space, start: &[f64], goal: &Goal) -> Result<PlanResult, PlanError>;
+}
+
+impl Planner for AtlasRrt {
+    fn plan(&self, space: &Space, start: &[f64], goal: &Goal) -> Result<PlanResult, PlanError> {
+        AtlasRrt::plan(self, space, start, goal)
+    }
+}
+
+impl Planner for ProjectionRrt {
+    fn plan(&self, space: &Space, start: &[f64], goal: &Goal) -> Result<PlanResult, PlanError> {
+        ProjectionRrt::plan(self, space, start, goal)
+    }
+}
+
+/// The planners by name (CLI, benches).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum PlannerKind {
+    /// Single-tree AtlasRRT with goal bias.
+    Atlas,
+    /// Bidirectional AtlasRRT (RRT-Connect on the atlas).
+    AtlasConnect,
+    /// Projection RRT-Connect.
+    Projection,
+}
+
+impl PlannerKind {
+    /// Parses "atlas", "atlas-connect" or "projection".
+    pub fn parse(s: &str) -> Option<Self> {
+        match s {
+            "atlas" => Some(Self::Atlas),
+            "atlas-connect" => Some(Self::AtlasConnect),
+            "projection" => Some(Self::Projection),
+            _ => None,
+        }
+    }
+
+    /// The CLI name.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Self::Atlas => "atlas",
+            Self::AtlasConnect => "atlas-connect",
+            Self::Projection => "projection",
+        }
+    }
+
+    /// Plans with this planner.
+    pub fn plan(
+        &self,
+        space: &Space,
+        start: &[f64],
+        goal: &Goal,
+        opts: &PlannerOptions,
+    ) -> Result<PlanResult, PlanError> {
+        match self {
+            Self::Atlas => AtlasRrt::single(opts.clone()).plan(space, start, goal),
+            Self::AtlasConnect => AtlasRrt::connect(opts.clone()).plan(space, start, goal),
+            Self::Projection => ProjectionRrt::new(opts.clone()).plan(space, start, goal),
+        }
+    }
+}

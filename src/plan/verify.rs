@@ -23,7 +23,7 @@ pub struct VerifyOptions {
 
 /// One violation: which state (or the segment from it to the next), what, by how much.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Violation {
+pub struct VerifyViolation {
     pub state: usize,
     pub what: String,
     pub detail: String,
@@ -41,7 +41,7 @@ pub struct VerifyReport {
     pub max_joint_step: f64,
     pub min_clearance: f64,
     pub options: VerifyOptions,
-    pub violations: Vec<Violation>,
+    pub violations: Vec<VerifyViolation>,
 }
 
 fn order(k: StepKind) -> u8 {
@@ -55,9 +55,9 @@ fn order(k: StepKind) -> u8 {
 
 /// Checks `plan` against `task`.
 pub fn verify(task: &FoldTask, plan: &Plan, opts: &VerifyOptions) -> VerifyReport {
-    let mut v: Vec<Violation> = Vec::new();
+    let mut v: Vec<VerifyViolation> = Vec::new();
     let mut add = |state: usize, what: &str, detail: String, amount: f64| {
-        v.push(Violation {
+        v.push(VerifyViolation {
             state,
             what: what.to_string(),
             detail,

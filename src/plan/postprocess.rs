@@ -1,0 +1,272 @@
+//! Post-processing that keeps a path on the manifold: shortcutting with
+//! projected interpolation, refinement to a maximum joint step (and to the
+//! constraint tolerance along straight segments), and time scaling under joint
+//! velocity limits.
+use super::projection_rrt::{projected_geodesic, StepScratch};
+use super::space::Space;
+use crate::manifold::{project, Constraint, ProjectOptions, ProjectScratch, WithLocks};
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+use thiserror::Error;
+
+/// Why post-processing could not keep the path valid.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum PostError {
+    /// A midpoint could not be projected onto the manifold.
+    #[error("segment {segment}: the midpoint does not project onto the manifold.")]
+    Projection {
+        /// Segment index in the input path.
+        segment: usize,
+    },
+    /// A projected midpoint is invalid, out of range, or breaks monotonicity.
+    #[error("segment {segment}: the projected midpoint is invalid or not monotone.")]
+    InvalidMidpoint {
+        /// Segment index in the input path.
+        segment: usize,
+    },
+    /// Bisection did not meet the step or tolerance within 20 levels.
+    #[error("segment {segment}: refinement did not converge within 20 bisections.")]
+    TooDeep {
+        /// Segment index in the input path.
+        segment: usize,
+    },
+    /// A velocity limit is not positive or has the wrong length.
+    #[error("velocity limits must be {dim} positive numbers.")]
+    BadLimits {
+        /// Ambient dimension.
+        dim: usize,
+    },
+}
+
+fn residual(c: &dyn Constraint, x: &[f64], f: &mut [f64]) -> f64 {
+    c.eval(x, f);
+    f.iter().map(|a| a * a).sum::<f64>().sqrt()
+}
+
+/// Reusable buffers of [`refine`]; planners use it to validate each step with
+/// the same midpoints the final refinement will insert.
+pub struct Refiner<'a> {
+    space: &'a Space,
+    system: WithLocks<'a>,
+    system_mono: WithLocks<'a>,
+    ps: ProjectScratch,
+    ps_mono: ProjectScratch,
+    popts: ProjectOptions,
+    f: Vec<f64>,
+    buf: Vec<f64>,
+    max_step: Option<f64>,
+}
+
+impl<'a> Refiner<'a> {
+    /// Buffers for `space`; `max_step` as in [`refine`].
+    pub fn new(space: &'a Space, max_step: Option<f64>) -> Self {
+        let system = space.system();
+        let (n, m) = (space.dim(), system.codim());
+        let mut locks = space.locks().to_vec();
+        locks.extend(space.monotone().iter().map(|&i| (i, 0.0)));
+        Refiner {
+            space,
+            system,
+            system_mono: WithLocks::new(space.constraint(), &locks),
+            ps: ProjectScratch::new(n, m),
+            ps_mono: ProjectScratch::new(n, m + space.monotone().len()),
+            popts: ProjectOptions {
+                tolerance: 0.5 * space.tolerance(),
+                ..Default::default()
+            },
+            f: vec![0.0; space.constraint().codim()],
+            buf: vec![0.0; n],
+            max_step,
+        }
+    }
+
+    /// True if refining the segment a-b succeeds (every inserted midpoint projects,
+    /// is valid and in order); inserts nothing.
+    pub fn segment_ok(&mut self, a: &[f64], b: &[f64]) -> bool {
+        self.refine(a, b, 0, 0, None).is_ok()
+    }
+
+    /// True if the straight segment a-b needs splitting: a joint step above the
+    /// limit, or ||F|| above the tolerance at a check point (resolution spacing,
+    /// at least the midpoint).
+    fn needs_split(&mut self, a: &[f64], b: &[f64]) -> bool {
+        if let Some(s) = self.max_step {
+            if self.space.max_joint_step(a, b) > s {
+                return true;
+            }
+        }
+        let len = self.space.segment_length(a, b);
+        let steps = ((len / self.space.resolution()).ceil() as usize).max(2);
+        let tol = self.space.tolerance();
+        for j in 1..steps {
+            self.space
+                .interpolate(a, b, j as f64 / steps as f64, &mut self.buf);
+            if residual(self.space.constraint(), &self.buf, &mut self.f) > tol {
+                return true;
+            }
+        }
+        false
+    }
+
+    fn refine(
+        &mut self,
+        a: &[f64],
+        b: &[f64],
+        depth: usize,
+        seg: usize,
+        mut out: Option<&mut Vec<Vec<f64>>>,
+    ) -> Result<(), PostError> {
+        if !self.needs_split(a, b) {
+            if let Some(o) = out {
+                o.push(b.to_vec());
+            }
+            return Ok(());
+        }
+        if depth >= 20 {
+            return Err(PostError::TooDeep { segment: seg });
+        }
+        let mut mid = vec![0.0; a.len()];
+        self.space.interpolate(a, b, 0.5, &mut mid);
+        let converged = if self.space.monotone().is_empty() {
+            project(&self.system, &mut mid, &self.popts, &mut self.ps).converged()
+        } else {
+            // Hold the monotone coordinates at the chord midpoint while projecting,
+            // so the new state lies between its neighbours in them.
+            let first = self.space.locks().len();
+            for (r, &i) in self.space.monotone().iter().enumerate() {
+                self.system_mono.set_lock_value(first + r, mid[i]);
+            }
+            project(&self.system_mono, &mut mid, &self.popts, &mut self.ps_mono).converged()
+        };
+        if !converged {
+            return Err(PostError::Projection { segment: seg });
+        }
+        self.space.wrap(&mut mid);
+        if !self.space.state_ok(&mid)
+            || !self.space.monotone_ok(a, &mid, true)
+            || !self.space.monotone_ok(&mid, b, true)
+            || !self.space.motion_valid(a, &mid)
+            || !self.space.motion_valid(&mid, b)
+        {
+            return Err(PostError::InvalidMidpoint { segment: seg });
+        }
+        self.refine(a, &mid, depth + 1, seg, out.as_deref_mut())?;
+        self.refine(&mid, b, depth + 1, seg, out)
+    }
+}
+
+/// Inserts projected midpoints (recursive bisection) until every segment has a
+/// largest joint step of at most `max_step` (if given) and meets the constraint
+/// tolerance at the check resolution along the straight segment. States are
+/// projected with minimum-norm Newton steps (monotone coordinates held at the
+/// chord midpoint) and checked (validity, bounds, locks, monotone order).
+pub fn refine(
+    space: &Space,
+    path: &[Vec<f64>],
+    max_step: Option<f64>,
+) -> Result<Vec<Vec<f64>>, PostError> {
+    let mut r = Refiner::new(space, max_step);
+    let mut out = Vec::with_capacity(path.len());
+    if let Some(first) = path.first() {
+        out.push(first.clone());
+    }
+    for (seg, w) in path.windows(2).enumerate() {
+        r.refine(&w[0], &w[1], 0, seg, Some(&mut out))?;
+    }
+    Ok(out)
+}
+
+/// Resampling to a maximum joint step: [`refine`] with `max_step`.
+pub fn resample(
+    space: &Space,
+    path: &[Vec<f64>],
+    max_step: f64,
+) -> Result<Vec<Vec<f64>>, PostError> {
+    refine(space, path, Some(max_step))
+}
+
+fn path_length(space: &Space, p: &[Vec<f64>]) -> f64 {
+    p.windows(2)
+        .map(|w| space.segment_length(&w[0], &w[1]))
+        .sum()
+}
+
+/// Shortcutting with projected interpolation: `attempts` times, pick two states
+/// i < j at random (seeded) and replace the states between them by the projected
+/// geodesic from i to j (steps of `delta`, at most `lambda` times the straight
+/// distance) if it is valid, monotone and shorter. The result is then refined so
+/// that straight segments meet the tolerance.
+pub fn shortcut(
+    space: &Space,
+    path: &[Vec<f64>],
+    attempts: usize,
+    delta: f64,
+    lambda: f64,
+    seed: u64,
+) -> Result<Vec<Vec<f64>>, PostError> {
+    let system = space.system();
+    let mut s = StepScratch::new(space);
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let mut p = path.to_vec();
+    for _ in 0..attempts {
+        if p.len() < 3 {
+            break;
+        }
+        let i = rng.random_range(0..p.len() - 2);
+        let j = rng.random_range(i + 2..p.len());
+        let old = path_length(space, &p[i..=j]);
+        if let Some(mut g) = projected_geodesic(space, &system, &p[i], &p[j], delta, lambda, &mut s)
+        {
+            for x in g.iter_mut() {
+                space.wrap(x);
+            }
+            let mut cand = vec![p[i].clone()];
+            cand.extend(g.iter().cloned());
+            if path_length(space, &cand) + 1e-9 < old {
+                let mut next = p[..=i].to_vec();
+                next.extend(g);
+                next.extend_from_slice(&p[j + 1..]);
+                p = next;
+            }
+        }
+    }
+    refine(space, &p, None)
+}
+
+/// A time-parametrised path.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Trajectory {
+    /// Time of each state (s), starting at 0.
+    pub times: Vec<f64>,
+    /// The states.
+    pub states: Vec<Vec<f64>>,
+}
+
+/// Time scaling under joint velocity limits: each segment takes
+/// max_i |dx_i| / vmax_i, so no joint exceeds its limit under linear interpolation.
+pub fn time_scale(space: &Space, path: &[Vec<f64>], vmax: &[f64]) -> Result<Trajectory, PostError> {
+    let n = space.dim();
+    if vmax.len() != n || vmax.iter().any(|v| !(*v > 0.0)) {
+        return Err(PostError::BadLimits { dim: n });
+    }
+    let mut d = vec![0.0; n];
+    let mut times = Vec::with_capacity(path.len());
+    let mut t = 0.0;
+    for (k, x) in path.iter().enumerate() {
+        if k > 0 {
+            space.difference(&path[k - 1], x, &mut d);
+            let dt = d
+                .iter()
+                .zip(vmax)
+                .map(|(a, v)| a.abs() / v)
+                .fold(0.0, f64::max);
+            t += dt;
+        }
+        times.push(t);
+    }
+    Ok(Trajectory {
+        times,
+        states: path.to_vec(),
+    })
+}

@@ -1,0 +1,296 @@
+//! Projection RRT-Connect: ambient samples, steps of delta towards the target
+//! each projected onto the manifold by Newton with minimum-norm steps (CBiRRT,
+//! Berenson, Srinivasa, Ferguson and Kuffner, ICRA 2009; OMPL
+//! `ProjectedStateSpace`). The baseline the atlas planners are measured against.
+use super::postprocess::Refiner;
+use super::rrt::{Extend, Run, Steer};
+use super::space::Space;
+use super::tree::{Tree, ROOT};
+use super::{Goal, PlanError, PlanResult, PlannerOptions};
+use crate::manifold::{project, Constraint, ProjectOptions, ProjectScratch, WithLocks};
+use rand::RngExt;
+use rand_chacha::ChaCha8Rng;
+use std::time::Instant;
+
+/// The projection planner (bidirectional); see the module doc.
+pub struct ProjectionRrt {
+    opts: PlannerOptions,
+}
+
+impl ProjectionRrt {
+    /// A projection RRT-Connect with these options (delta, lambda and the budget
+    /// are used; the chart parameters are ignored).
+    pub fn new(opts: PlannerOptions) -> Self {
+        Self { opts }
+    }
+
+    /// Plans from `start` to `goal` in `space`.
+    pub fn plan(&self, space: &Space, start: &[f64], goal: &Goal) -> Result<PlanResult, PlanError> {
+        let clock = Instant::now();
+        let system = space.system();
+        let mut steer = ProjectionSteer::new(space, &system, &self.opts);
+        let run = Run {
+            space,
+            opts: &self.opts,
+            clock,
+        };
+        run.connect(&mut steer, start, goal)
+    }
+}
+
+/// A target uniform in the bounds (clamped to +-1e6), locked coordinates at their value.
+pub fn sample_bounds(space: &Space, rng: &mut ChaCha8Rng, out: &mut [f64]) {
+    let (lo, hi) = (space.lower(), space.upper());
+    for i in 0..out.len() {
+        let (l, h) = (lo[i].max(-1e6), hi[i].min(1e6));
+        out[i] = if h > l { rng.random_range(l..h) } else { l };
+    }
+    for &(i, v) in space.locks() {
+        out[i] = v;
+    }
+}
+
+fn dist(a: &[f64], b: &[f64]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y) * (x - y))
+        .sum::<f64>()
+        .sqrt()
+}
+
+/// Buffers of [`geodesic_step`].
+pub struct StepScratch {
+    project: ProjectScratch,
+    opts: ProjectOptions,
+}
+
+impl StepScratch {
+    /// Buffers for `space`.
+    pub fn new(space: &Space) -> Self {
+        let n = space.dim();
+        let m = space.constraint().codim() + space.locks().len();
+        Self {
+            project: ProjectScratch::new(n, m),
+            opts: ProjectOptions {
+                tolerance: space.tolerance(),
+                ..Default::default()
+            },
+        }
+    }
+}
+
+/// One projected step of length <= delta from `x` towards `target` (both
+/// unwrapped consistently) into `out`. Returns the step length if the projection
+/// converged, the step is at most lambda * delta, and it brings the point closer
+/// to the target; validity is not checked here.
+pub fn geodesic_step(
+    system: &dyn Constraint,
+    x: &[f64],
+    target: &[f64],
+    delta: f64,
+    lambda: f64,
+    out: &mut [f64],
+    s: &mut StepScratch,
+) -> Option<f64> {
+    let d = dist(x, target);
+    if d < 1e-12 {
+        return None;
+    }
+    let t = (delta / d).min(1.0);
+    for i in 0..x.len() {
+        out[i] = x[i] + t * (target[i] - x[i]);
+    }
+    if !project(system, out, &s.opts, &mut s.project).converged() {
+        return None;
+    }
+    let step = dist(x, out);
+    if !(step > 1e-12 && step <= lambda * delta) {
+        return None;
+    }
+    if dist(out, target) >= d {
+        return None;
+    }
+    Some(step)
+}
+
+/// A projected geodesic from `a` to `b` in path order (monotone coordinates must
+/// not decrease), checked state by state and segment by segment. Returns the
+/// states after `a` up to and including `b`, or None if blocked.
+pub fn projected_geodesic(
+    space: &Space,
+    system: &dyn Constraint,
+    a: &[f64],
+    b: &[f64],
+    delta: f64,
+    lambda: f64,
+    s: &mut StepScratch,
+) -> Option<Vec<Vec<f64>>> {
+    let n = a.len();
+    let mut target = vec![0.0; n];
+    space.unwrap_near(a, b, &mut target);
+    let limit = lambda * dist(a, &target);
+    let mut x = a.to_vec();
+    let mut y = vec![0.0; n];
+    let mut out = Vec::new();
+    let mut travelled = 0.0;
+    loop {
+        if dist(&x, &target) <= delta {
+            if space.monotone_ok(&x, &target, true) && space.segment_valid(&x, &target) {
+                out.push(b.to_vec());
+                return Some(out);
+            }
+            return None;
+        }
+        let step = geodesic_step(system, &x, &target, delta, lambda, &mut y, s)?;
+        travelled += step;
+        if travelled > limit
+            || !space.state_ok(&y)
+            || !space.monotone_ok(&x, &y, true)
+            || !space.segment_valid(&x, &y)
+        {
+            return None;
+        }
+        out.push(y.clone());
+        std::mem::swap(&mut x, &mut y);
+    }
+}
+
+struct ProjectionSteer<'a> {
+    space: &'a Space,
+    system: &'a WithLocks<'a>,
+    delta: f64,
+    lambda: f64,
+    scratch: StepScratch,
+    projections: usize,
+    refiner: Option<Refiner<'a>>,
+    x_prev: Vec<f64>,
+    x_new: Vec<f64>,
+    target: Vec<f64>,
+}
+
+impl<'a> ProjectionSteer<'a> {
+    fn new(space: &'a Space, system: &'a WithLocks<'a>, opts: &PlannerOptions) -> Self {
+        let n = space.dim();
+        Self {
+            space,
+            system,
+            delta: opts.params.delta,
+            lambda: opts.params.lambda,
+            scratch: StepScratch::new(space),
+            projections: 0,
+            refiner: opts.densify.then(|| Refiner::new(space, None)),
+            x_prev: vec![0.0; n],
+            x_new: vec![0.0; n],
+            target: vec![0.0; n],
+        }
+    }
+}
+
+impl Steer for ProjectionSteer<'_> {
+    fn root(
+        &mut self,
+        tree: &mut Tree,
+        x: &[f64],
+        _what: &'static str,
+    ) -> Result<usize, PlanError> {
+        Ok(tree.add(self.space, x, ROOT, 0))
+    }
+
+    fn sample(&mut self, rng: &mut ChaCha8Rng, out: &mut [f64]) {
+        sample_bounds(self.space, rng, out);
+    }
+
+    fn extend(
+        &mut self,
+        tree: &mut Tree,
+        from: usize,
+        target_in: &[f64],
+        target_is_state: bool,
+        max_len: f64,
+    ) -> Extend {
+        let space = self.space;
+        let (delta, lambda) = (self.delta, self.lambda);
+        self.x_prev.copy_from_slice(tree.state(from));
+        space.unwrap_near(&self.x_prev, target_in, &mut self.target);
+        let limit = lambda * dist(&self.x_prev, &self.target);
+        let mut last = from;
+        let mut advanced = false;
+        let mut travelled = 0.0;
+        loop {
+            let gap = dist(&self.x_prev, &self.target);
+            if target_is_state && gap <= delta {
+                let ok = space.monotone_ok(&self.x_prev, &self.target, tree.forward)
+                    && space.segment_valid(&self.x_prev, &self.target)
+                    && self.refiner.as_mut().is_none_or(|r| {
+                        if tree.forward {
+                            r.segment_ok(&self.x_prev, &self.target)
+                        } else {
+                            r.segment_ok(&self.target, &self.x_prev)
+                        }
+                    });
+                return if ok {
+                    Extend::Reached(last)
+                } else if advanced {
+                    Extend::Advanced(last)
+                } else {
+                    Extend::Trapped
+                };
+            }
+            let final_step = gap <= delta;
+            self.projections += 1;
+            let Some(step) = geodesic_step(
+                self.system,
+                &self.x_prev,
+                &self.target,
+                delta,
+                lambda,
+                &mut self.x_new,
+                &mut self.scratch,
+            ) else {
+                break;
+            };
+            travelled += step;
+            if travelled > limit
+                || !space.state_ok(&self.x_new)
+                || !space.monotone_ok(&self.x_prev, &self.x_new, tree.forward)
+                || !space.segment_valid(&self.x_prev, &self.x_new)
+                || !self.refiner.as_mut().is_none_or(|r| {
+                    // In path order, as the final refinement will see it.
+                    if tree.forward {
+                        r.segment_ok(&self.x_prev, &self.x_new)
+                    } else {
+                        r.segment_ok(&self.x_new, &self.x_prev)
+                    }
+                })
+            {
+                break;
+            }
+            last = tree.add(space, &self.x_new, last, 0);
+            advanced = true;
+            std::mem::swap(&mut self.x_prev, &mut self.x_new);
+            if final_step && !target_is_state {
+                return Extend::Reached(last);
+            }
+            if travelled >= max_len {
+                break;
+            }
+        }
+        if advanced {
+            Extend::Advanced(last)
+        } else {
+            Extend::Trapped
+        }
+    }
+
+    fn charts(&self) -> usize {
+        0
+    }
+
+    fn chart_limit_hit(&self) -> bool {
+        false
+    }
+
+    fn projections(&self) -> usize {
+        self.projections
+    }
+}

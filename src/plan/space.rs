@@ -1,0 +1,637 @@
+//! What a planner plans in: the constraint plus bounds, locks, validity, a
+//! distance, wrapping angles and monotone coordinates.
+//!
+//! Locked coordinates are handled as extra equality constraints x_i = v_i
+//! ([`WithLocks`]): they are not free, the tangent space has no component along
+//! them, and projection keeps them at their value exactly.
+use crate::manifold::{Constraint, WithLocks};
+use std::f64::consts::PI;
+use std::sync::Arc;
+use thiserror::Error;
+
+/// Whether a state is valid (collision free, ...). Any `Fn(&[f64]) -> bool`
+/// that is `Send + Sync` is one.
+pub trait StateValidity: Send + Sync {
+    /// True if the state `x` (ambient coordinates, wrapped angles in range) is valid.
+    fn is_valid(&self, x: &[f64]) -> bool;
+}
+
+impl<F: Fn(&[f64]) -> bool + Send + Sync> StateValidity for F {
+    fn is_valid(&self, x: &[f64]) -> bool {
+        self(x)
+    }
+}
+
+/// A distance for nearest-neighbour search, computed on cached features.
+///
+/// Contract: `distance(fa, fb) >= ||fa - fb||` (Euclidean on the features), which
+/// lets the kd index prune exactly. Euclidean on x, arc length of a wrapped angle
+/// given as (cos, sin), and sums of norms of blocks all satisfy it.
+pub trait Metric: Send + Sync {
+    /// Number of features per state.
+    fn feature_dim(&self) -> usize;
+    /// Features of state `x` into `out` (`feature_dim` entries).
+    fn features(&self, x: &[f64], out: &mut [f64]);
+    /// Distance between two states given by their features.
+    fn distance(&self, fa: &[f64], fb: &[f64]) -> f64;
+    /// True if `distance` is exactly the Euclidean distance of the features
+    /// (enables the index's exact Euclidean fast path).
+    fn is_euclidean(&self) -> bool {
+        false
+    }
+}
+
+/// Euclidean distance, with wrapped coordinates measured the short way round.
+/// Features: x_i, or (cos x_i, sin x_i) for a wrapped coordinate.
+pub struct EuclideanMetric {
+    wrapped: Vec<bool>,
+}
+
+impl EuclideanMetric {
+    /// Metric for `wrapped.len()` coordinates.
+    pub fn new(wrapped: Vec<bool>) -> Self {
+        Self { wrapped }
+    }
+}
+
+impl Metric for EuclideanMetric {
+    fn feature_dim(&self) -> usize {
+        self.wrapped.iter().map(|&w| if w { 2 } else { 1 }).sum()
+    }
+    fn features(&self, x: &[f64], out: &mut [f64]) {
+        let mut k = 0;
+        for (i, &w) in self.wrapped.iter().enumerate() {
+            if w {
+                out[k] = x[i].cos();
+                out[k + 1] = x[i].sin();
+                k += 2;
+            } else {
+                out[k] = x[i];
+                k += 1;
+            }
+        }
+    }
+    fn is_euclidean(&self) -> bool {
+        !self.wrapped.iter().any(|&w| w)
+    }
+    fn distance(&self, fa: &[f64], fb: &[f64]) -> f64 {
+        let mut s = 0.0;
+        let mut k = 0;
+        for &w in &self.wrapped {
+            if w {
+                let chord = ((fa[k] - fb[k]).powi(2) + (fa[k + 1] - fb[k + 1]).powi(2)).sqrt();
+                let arc = 2.0 * (0.5 * chord).min(1.0).asin();
+                s += arc * arc;
+                k += 2;
+            } else {
+                s += (fa[k] - fb[k]).powi(2);
+                k += 1;
+            }
+        }
+        s.sqrt()
+    }
+}
+
+/// A [`Space`] could not be built; the message names the field and value.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum SpaceError {
+    /// A vector has the wrong length.
+    #[error("{what} has {got} entries but the constraint's ambient dimension is {expected}.")]
+    DimensionMismatch {
+        /// Which input.
+        what: &'static str,
+        /// Ambient dimension n.
+        expected: usize,
+        /// Length given.
+        got: usize,
+    },
+    /// lower > upper or a bound is not a number.
+    #[error("coordinate {index} has bounds [{lower}, {upper}], which are empty or not numbers.")]
+    BadBounds {
+        /// Coordinate.
+        index: usize,
+        /// Lower bound.
+        lower: f64,
+        /// Upper bound.
+        upper: f64,
+    },
+    /// A coordinate index is out of range.
+    #[error("{what} index {index} is out of range for ambient dimension {dim}.")]
+    IndexOutOfRange {
+        /// Which list.
+        what: &'static str,
+        /// Index given.
+        index: usize,
+        /// Ambient dimension.
+        dim: usize,
+    },
+    /// A locked value lies outside its coordinate's bounds.
+    #[error("coordinate {index} is locked at {value}, outside its bounds [{lower}, {upper}].")]
+    LockOutOfBounds {
+        /// Coordinate.
+        index: usize,
+        /// Locked value.
+        value: f64,
+        /// Lower bound.
+        lower: f64,
+        /// Upper bound.
+        upper: f64,
+    },
+    /// A positive number was expected.
+    #[error("{what} must be a positive number, got {value}.")]
+    NotPositive {
+        /// Which setting.
+        what: &'static str,
+        /// Value given.
+        value: f64,
+    },
+    /// The metric's feature dimension is zero.
+    #[error("the metric has no features.")]
+    EmptyMetric,
+}
+
+/// Builder of a [`Space`]; see [`Space::builder`].
+pub struct SpaceBuilder {
+    constraint: Arc<dyn Constraint>,
+    lower: Option<Vec<f64>>,
+    upper: Option<Vec<f64>>,
+    locks: Vec<(usize, f64)>,
+    wrapped: Vec<usize>,
+    monotone: Vec<usize>,
+    validity: Option<Arc<dyn StateValidity>>,
+    metric: Option<Arc<dyn Metric>>,
+    resolution: f64,
+    tolerance: f64,
+}
+
+impl SpaceBuilder {
+    /// Per-coordinate bounds (n entries each). Default: unbounded.
+    pub fn bounds(mut self, lower: Vec<f64>, upper: Vec<f64>) -> Self {
+        self.lower = Some(lower);
+        self.upper = Some(upper);
+        self
+    }
+    /// Locks coordinate `index` at `value` (held constant, not free).
+    pub fn lock(mut self, index: usize, value: f64) -> Self {
+        self.locks.push((index, value));
+        self
+    }
+    /// Marks coordinate `index` as an angle that wraps within its bounds
+    /// (bounds must span 2 pi; interpolation takes the short way round).
+    pub fn wrap(mut self, index: usize) -> Self {
+        self.wrapped.push(index);
+        self
+    }
+    /// Marks coordinate `index` as monotone: it never decreases along a path.
+    pub fn monotone(mut self, index: usize) -> Self {
+        self.monotone.push(index);
+        self
+    }
+    /// The validity predicate. Default: every state valid.
+    pub fn validity(mut self, v: impl StateValidity + 'static) -> Self {
+        self.validity = Some(Arc::new(v));
+        self
+    }
+    /// The validity predicate, shared.
+    pub fn validity_arc(mut self, v: Arc<dyn StateValidity>) -> Self {
+        self.validity = Some(v);
+        self
+    }
+    /// The nearest-neighbour distance. Default: [`EuclideanMetric`].
+    pub fn metric(mut self, m: Arc<dyn Metric>) -> Self {
+        self.metric = Some(m);
+        self
+    }
+    /// Resolution at which segments are checked for validity (default 0.05).
+    pub fn resolution(mut self, r: f64) -> Self {
+        self.resolution = r;
+        self
+    }
+    /// Tolerance on ||F|| (default 1e-4).
+    pub fn tolerance(mut self, t: f64) -> Self {
+        self.tolerance = t;
+        self
+    }
+
+    /// Validates every input and builds the space.
+    pub fn build(self) -> Result<Space, SpaceError> {
+        let n = self.constraint.ambient_dim();
+        let lower = self.lower.unwrap_or_else(|| vec![f64::NEG_INFINITY; n]);
+        let upper = self.upper.unwrap_or_else(|| vec![f64::INFINITY; n]);
+        for (what, v) in [("lower bounds", &lower), ("upper bounds", &upper)] {
+            if v.len() != n {
+                return Err(SpaceError::DimensionMismatch {
+                    what,
+                    expected: n,
+                    got: v.len(),
+                });
+            }
+        }
+        for i in 0..n {
+            if lower[i].is_nan() || upper[i].is_nan() || lower[i] > upper[i] {
+                return Err(SpaceError::BadBounds {
+                    index: i,
+                    lower: lower[i],
+                    upper: upper[i],
+                });
+            }
+        }
+        let check = |what, i: usize| {
+            if i >= n {
+                Err(SpaceError::IndexOutOfRange {
+                    what,
+                    index: i,
+                    dim: n,
+                })
+            } else {
+                Ok(())
+            }
+        };
+        let mut wrapped = vec![false; n];
+        for &i in &self.wrapped {
+            check("wrapped", i)?;
+            if !(lower[i].is_finite() && upper[i].is_finite()) {
+                return Err(SpaceError::BadBounds {
+                    index: i,
+                    lower: lower[i],
+                    upper: upper[i],
+                });
+            }
+            wrapped[i] = true;
+        }
+        for &(i, v) in &self.locks {
+            check("locked", i)?;
+            if !(v >= lower[i] && v <= upper[i]) {
+                return Err(SpaceError::LockOutOfBounds {
+                    index: i,
+                    value: v,
+                    lower: lower[i],
+                    upper: upper[i],
+                });
+            }
+        }
+        for &i in &self.monotone {
+            check("monotone", i)?;
+        }
+        for (what, v) in [
+            ("resolution", self.resolution),
+            ("tolerance", self.tolerance),
+        ] {
+            if !(v > 0.0 && v.is_finite()) {
+                return Err(SpaceError::NotPositive { what, value: v });
+            }
+        }
+        let metric = self
+            .metric
+            .unwrap_or_else(|| Arc::new(EuclideanMetric::new(wrapped.clone())));
+        if metric.feature_dim() == 0 {
+            return Err(SpaceError::EmptyMetric);
+        }
+        Ok(Space {
+            constraint: self.constraint,
+            lower,
+            upper,
+            locks: self.locks,
+            wrapped,
+            any_wrapped: !self.wrapped.is_empty(),
+            monotone: self.monotone,
+            validity: self.validity,
+            metric,
+            resolution: self.resolution,
+            tolerance: self.tolerance,
+        })
+    }
+}
+
+/// The planning space; see the module doc. Build with [`Space::builder`].
+pub struct Space {
+    constraint: Arc<dyn Constraint>,
+    lower: Vec<f64>,
+    upper: Vec<f64>,
+    locks: Vec<(usize, f64)>,
+    wrapped: Vec<bool>,
+    any_wrapped: bool,
+    monotone: Vec<usize>,
+    validity: Option<Arc<dyn StateValidity>>,
+    metric: Arc<dyn Metric>,
+    resolution: f64,
+    tolerance: f64,
+}
+
+fn wrap_angle(v: f64, lo: f64, hi: f64) -> f64 {
+    let span = hi - lo;
+    let mut w = (v - lo).rem_euclid(span) + lo;
+    if w >= hi {
+        w -= span;
+    }
+    w
+}
+
+impl Space {
+    /// Starts a builder for the manifold of `constraint`.
+    pub fn builder(constraint: Arc<dyn Constraint>) -> SpaceBuilder {
+        SpaceBuilder {
+            constraint,
+            lower: None,
+            upper: None,
+            locks: Vec::new(),
+            wrapped: Vec::new(),
+            monotone: Vec::new(),
+            validity: None,
+            metric: None,
+            resolution: crate::manifold::params::DEFAULT_DELTA,
+            tolerance: crate::manifold::project::DEFAULT_TOLERANCE,
+        }
+    }
+
+    /// The user's constraint (without locks).
+    pub fn constraint(&self) -> &dyn Constraint {
+        &*self.constraint
+    }
+    /// The constraint plus one row per lock: what planners project onto.
+    pub fn system(&self) -> WithLocks<'_> {
+        WithLocks::new(&*self.constraint, &self.locks)
+    }
+    /// Ambient dimension n.
+    pub fn dim(&self) -> usize {
+        self.lower.len()
+    }
+    /// Dimension of the planning manifold: n - m - locks.
+    pub fn manifold_dim(&self) -> usize {
+        self.dim()
+            .saturating_sub(self.constraint.codim() + self.locks.len())
+    }
+    /// Lower bounds.
+    pub fn lower(&self) -> &[f64] {
+        &self.lower
+    }
+    /// Upper bounds.
+    pub fn upper(&self) -> &[f64] {
+        &self.upper
+    }
+    /// Locks as (index, value).
+    pub fn locks(&self) -> &[(usize, f64)] {
+        &self.locks
+    }
+    /// Monotone coordinate indices.
+    pub fn monotone(&self) -> &[usize] {
+        &self.monotone
+    }
+    /// Which coordinates wrap.
+    pub fn wrapped(&self) -> &[bool] {
+        &self.wrapped
+    }
+    /// The nearest-neighbour metric.
+    pub fn metric(&self) -> &dyn Metric {
+        &*self.metric
+    }
+    /// Segment check resolution.
+    pub fn resolution(&self) -> f64 {
+        self.resolution
+    }
+    /// Tolerance on ||F||.
+    pub fn tolerance(&self) -> f64 {
+        self.tolerance
+    }
+
+    /// ||F(x)|| of the user's constraint (allocates; for checks, not inner loops).
+    pub fn residual(&self, x: &[f64]) -> f64 {
+        let mut f = vec![0.0; self.constraint.codim()];
+        self.constraint.eval(x, &mut f);
+        f.iter().map(|a| a * a).sum::<f64>().sqrt()
+    }
+
+    /// First coordinate outside its bounds (wrapped coordinates never are).
+    pub fn out_of_bounds(&self, x: &[f64]) -> Option<usize> {
+        (0..x.len())
+            .find(|&i| !(self.wrapped[i] || (x[i] >= self.lower[i] && x[i] <= self.upper[i])))
+    }
+
+    /// First locked coordinate further than the tolerance from its value.
+    pub fn lock_violated(&self, x: &[f64]) -> Option<usize> {
+        self.locks
+            .iter()
+            .find(|&&(i, v)| !((x[i] - v).abs() <= self.tolerance))
+            .map(|&(i, _)| i)
+    }
+
+    /// The validity predicate, applied to `x` with wrapped angles brought in range.
+    pub fn is_valid(&self, x: &[f64]) -> bool {
+        let Some(v) = &self.validity else {
+            return true;
+        };
+        if !self.any_wrapped {
+            return v.is_valid(x);
+        }
+        let mut buf = [0.0; 64];
+        if x.len() <= 64 {
+            let b = &mut buf[..x.len()];
+            b.copy_from_slice(x);
+            self.wrap(b);
+            v.is_valid(b)
+        } else {
+            let mut b = x.to_vec();
+            self.wrap(&mut b);
+            v.is_valid(&b)
+        }
+    }
+
+    /// In bounds, locks held and valid.
+    pub fn state_ok(&self, x: &[f64]) -> bool {
+        self.out_of_bounds(x).is_none() && self.lock_violated(x).is_none() && self.is_valid(x)
+    }
+
+    /// Monotone rule of an edge: with `forward`, child_i >= parent_i for every
+    /// monotone i (start tree, path order); otherwise child_i <= parent_i (goal tree).
+    pub fn monotone_ok(&self, parent: &[f64], child: &[f64], forward: bool) -> bool {
+        self.monotone.iter().all(|&i| {
+            if forward {
+                child[i] >= parent[i]
+            } else {
+                child[i] <= parent[i]
+            }
+        })
+    }
+
+    /// out = b - a, the short way round for wrapped coordinates.
+    pub fn difference(&self, a: &[f64], b: &[f64], out: &mut [f64]) {
+        for i in 0..a.len() {
+            let mut d = b[i] - a[i];
+            if self.wrapped[i] {
+                let span = self.upper[i] - self.lower[i];
+                d = (d + 0.5 * span).rem_euclid(span) - 0.5 * span;
+            }
+            out[i] = d;
+        }
+    }
+
+    /// Length of the straight (short-way) segment a-b.
+    pub fn segment_length(&self, a: &[f64], b: &[f64]) -> f64 {
+        let mut s = 0.0;
+        for i in 0..a.len() {
+            let mut d = b[i] - a[i];
+            if self.wrapped[i] {
+                let span = self.upper[i] - self.lower[i];
+                d = (d + 0.5 * span).rem_euclid(span) - 0.5 * span;
+            }
+            s += d * d;
+        }
+        s.sqrt()
+    }
+
+    /// Largest per-coordinate step |b_i - a_i| (short way).
+    pub fn max_joint_step(&self, a: &[f64], b: &[f64]) -> f64 {
+        let mut m: f64 = 0.0;
+        for i in 0..a.len() {
+            let mut d = b[i] - a[i];
+            if self.wrapped[i] {
+                let span = self.upper[i] - self.lower[i];
+                d = (d + 0.5 * span).rem_euclid(span) - 0.5 * span;
+            }
+            m = m.max(d.abs());
+        }
+        m
+    }
+
+    /// out = a + t (b - a) along the straight, short-way segment (not wrapped).
+    pub fn interpolate(&self, a: &[f64], b: &[f64], t: f64, out: &mut [f64]) {
+        self.difference(a, b, out);
+        for i in 0..a.len() {
+            out[i] = a[i] + t * out[i];
+        }
+    }
+
+    /// out = the copy of `x` nearest to `reference` (wrapped coordinates shifted by
+    /// whole turns), so that a straight step from `reference` goes the short way.
+    pub fn unwrap_near(&self, reference: &[f64], x: &[f64], out: &mut [f64]) {
+        self.difference(reference, x, out);
+        for i in 0..x.len() {
+            out[i] += reference[i];
+        }
+    }
+
+    /// Brings wrapped coordinates into [lower, upper).
+    pub fn wrap(&self, x: &mut [f64]) {
+        if !self.any_wrapped {
+            return;
+        }
+        for i in 0..x.len() {
+            if self.wrapped[i] {
+                x[i] = wrap_angle(x[i], self.lower[i], self.upper[i]);
+            }
+        }
+    }
+
+    /// True if every interior point of the straight segment a-b at the check
+    /// resolution is valid, and always at least its midpoint (the end points are
+    /// checked separately). Checking the midpoint of short steps too is stricter
+    /// than the usual discrete motion check; it is what lets post-processing insert
+    /// projected midpoints that are valid.
+    pub fn segment_valid(&self, a: &[f64], b: &[f64]) -> bool {
+        if self.validity.is_none() {
+            return true;
+        }
+        let len = self.segment_length(a, b);
+        let steps = ((len / self.resolution).ceil() as usize).max(2);
+        let mut stack = [0.0; 64];
+        let mut heap = Vec::new();
+        let buf: &mut [f64] = if a.len() <= 64 {
+            &mut stack[..a.len()]
+        } else {
+            heap.resize(a.len(), 0.0);
+            &mut heap
+        };
+        (1..steps).all(|j| {
+            self.interpolate(a, b, j as f64 / steps as f64, buf);
+            self.is_valid(buf)
+        })
+    }
+
+    /// The usual discrete motion check (what [`check_path`](super::check_path)
+    /// applies): interior points of a-b at spacing <= resolution, none for a
+    /// segment no longer than the resolution.
+    pub fn motion_valid(&self, a: &[f64], b: &[f64]) -> bool {
+        if self.validity.is_none() {
+            return true;
+        }
+        let steps = (self.segment_length(a, b) / self.resolution).ceil() as usize;
+        let mut buf = vec![0.0; a.len()];
+        (1..steps).all(|j| {
+            self.interpolate(a, b, j as f64 / steps as f64, &mut buf);
+            self.is_valid(&buf)
+        })
+    }
+
+    /// Distance between two states under the metric (allocates).
+    pub fn distance(&self, a: &[f64], b: &[f64]) -> f64 {
+        let d = self.metric.feature_dim();
+        let mut fa = vec![0.0; d];
+        let mut fb = vec![0.0; d];
+        self.metric.features(a, &mut fa);
+        self.metric.features(b, &mut fb);
+        self.metric.distance(&fa, &fb)
+    }
+}
+
+/// Wraps `v` into [-pi, pi).
+pub fn wrap_pi(v: f64) -> f64 {
+    wrap_angle(v, -PI, PI)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::manifold::constraint::tests::Sphere;
+
+    #[test]
+    fn builder_refuses_bad_input_with_a_sentence() {
+        let c: Arc<dyn Constraint> = Arc::new(Sphere);
+        let e = Space::builder(c.clone())
+            .bounds(vec![0.0; 2], vec![1.0; 3])
+            .build()
+            .err()
+            .unwrap();
+        assert!(e.to_string().contains("lower bounds has 2 entries"));
+        let e = Space::builder(c.clone())
+            .bounds(vec![0.0; 3], vec![1.0, -1.0, 1.0])
+            .build()
+            .err()
+            .unwrap();
+        assert!(matches!(e, SpaceError::BadBounds { index: 1, .. }));
+        let e = Space::builder(c.clone())
+            .lock(3, 0.0)
+            .build()
+            .err()
+            .unwrap();
+        assert!(e.to_string().contains("locked index 3"));
+        let e = Space::builder(c.clone())
+            .bounds(vec![-1.0; 3], vec![1.0; 3])
+            .lock(0, 2.0)
+            .build()
+            .err()
+            .unwrap();
+        assert!(matches!(e, SpaceError::LockOutOfBounds { .. }));
+        let e = Space::builder(c).resolution(0.0).build().err().unwrap();
+        assert!(e.to_string().ends_with('.'));
+    }
+
+    #[test]
+    fn wrapping_takes_the_short_way() {
+        let c: Arc<dyn Constraint> = Arc::new(Sphere);
+        let s = Space::builder(c)
+            .bounds(vec![-PI; 3], vec![PI; 3])
+            .wrap(0)
+            .build()
+            .unwrap();
+        let a = [3.0, 0.0, 0.0];
+        let b = [-3.0, 0.0, 0.0];
+        assert!((s.segment_length(&a, &b) - (2.0 * PI - 6.0)).abs() < 1e-12);
+        let mut m = [0.0; 3];
+        s.interpolate(&a, &b, 0.5, &mut m);
+        s.wrap(&mut m);
+        assert!((m[0].abs() - PI).abs() < 1e-12);
+        assert!((s.distance(&a, &b) - (2.0 * PI - 6.0)).abs() < 1e-9);
+        assert_eq!(s.out_of_bounds(&[7.0, 0.0, 0.0]), None);
+        assert_eq!(s.out_of_bounds(&[0.0, 7.0, 0.0]), Some(1));
+    }
+}

@@ -1,0 +1,89 @@
+//! `fold-plan bench constrained`: output format and refusals.
+use std::process::Command;
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_fold-plan"))
+}
+
+#[test]
+fn json_is_one_object_with_the_documented_keys() {
+    let out = bin()
+        .args([
+            "bench",
+            "constrained",
+            "--problem",
+            "sphere",
+            "--planner",
+            "atlas-connect",
+        ])
+        .args(["--runs", "3", "--seed", "5", "--json"])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert_eq!(text.trim().lines().count(), 1);
+    let v: serde_json::Value = serde_json::from_str(text.trim()).unwrap();
+    let keys: Vec<&str> = v.as_object().unwrap().keys().map(|k| k.as_str()).collect();
+    let mut want = vec![
+        "problem",
+        "planner",
+        "runs",
+        "solved",
+        "median_ms",
+        "min_ms",
+        "max_ms",
+        "median_charts",
+        "median_nodes",
+    ];
+    want.sort();
+    let mut got = keys.clone();
+    got.sort();
+    assert_eq!(got, want);
+    assert_eq!(v["problem"], "sphere");
+    assert_eq!(v["planner"], "atlas-connect");
+    assert_eq!(v["runs"], 3);
+    assert_eq!(v["solved"], 3);
+    assert!(v["min_ms"].as_f64().unwrap() <= v["median_ms"].as_f64().unwrap());
+}
+
+#[test]
+fn text_output_and_bad_input() {
+    let out = bin()
+        .args([
+            "bench",
+            "constrained",
+            "--problem",
+            "kinematic",
+            "--planner",
+            "projection",
+            "--runs",
+            "2",
+        ])
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(text.contains("solved 2 of 2"), "{text}");
+    assert!(text.contains("median path length"), "{text}");
+    for args in [
+        vec!["--problem", "nope"],
+        vec!["--planner", "rrt"],
+        vec!["--runs", "0"],
+        vec!["--time-limit", "0"],
+    ] {
+        let out = bin()
+            .args(["bench", "constrained"])
+            .args(&args)
+            .output()
+            .unwrap();
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        let err = String::from_utf8(out.stderr).unwrap();
+        // One line naming the offending option or value.
+        assert!(err.starts_with("fold-plan: "), "{err}");
+        assert!(err.contains(args[1]) || err.contains(args[0].trim_start_matches('-')), "{args:?}: {err}");
+    }
+}
