@@ -84,6 +84,9 @@ fn text_output_and_bad_input() {
         let err = String::from_utf8(out.stderr).unwrap();
         // One line naming the offending option or value.
         assert!(err.starts_with("fold-plan: "), "{err}");
-        assert!(err.contains(args[1]) || err.contains(args[0].trim_start_matches('-')), "{args:?}: {err}");
+        assert!(
+            err.contains(args[1]) || err.contains(args[0].trim_start_matches('-')),
+            "{args:?}: {err}"
+        );
     }
 }

@@ -5,7 +5,8 @@ use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 
-use fold_plan::plan::{plan_fold, FoldPlanOptions, Plan, VerifyReport};
+use fold_plan::plan::fold::FoldMethod;
+use fold_plan::plan::{plan_fold, FoldPlanOptions, Plan, PlannerKind, VerifyReport};
 use fold_plan::robot::FkData;
 use fold_plan::task::{FoldTask, StepKind};
 
@@ -17,8 +18,9 @@ use super::CliError;
 pub struct FoldArgs {
     #[command(flatten)]
     pub problem: ProblemArgs,
-    /// Planner: continuation (following the fold on the manifold from seeded starts).
-    #[arg(long, default_value = "continuation")]
+    /// Fold-step planner: atlas-connect, atlas or projection (continuation first, then
+    /// this manifold planner where continuation stops), or continuation alone.
+    #[arg(long, default_value = "atlas-connect")]
     pub planner: String,
     /// Random seed (default: the problem's planner seed).
     #[arg(long)]
@@ -41,12 +43,14 @@ pub struct FoldArgs {
 pub static CANCEL: AtomicBool = AtomicBool::new(false);
 
 pub fn run(args: &FoldArgs) -> Result<(), CliError> {
-    if args.planner != "continuation" {
-        return Err(CliError::BadInput(format!(
-            "--planner '{}': expected continuation (atlas, atlas-connect and projection are not available in this build)",
-            args.planner
-        )));
-    }
+    let method = match args.planner.as_str() {
+        "continuation" => FoldMethod::Continuation,
+        other => FoldMethod::Manifold(PlannerKind::parse(other).ok_or_else(|| {
+            CliError::BadInput(format!(
+                "--planner '{other}': expected atlas-connect, atlas, projection or continuation"
+            ))
+        })?),
+    };
     if let Some(t) = args.time_limit {
         if !(t.is_finite() && t > 0.0) {
             return Err(CliError::BadInput(format!(
@@ -65,6 +69,7 @@ pub fn run(args: &FoldArgs) -> Result<(), CliError> {
     let _ = ctrlc::set_handler(|| CANCEL.store(true, Ordering::SeqCst));
     let task = Arc::new(args.problem.task()?);
     let mut opts = FoldPlanOptions::from_task(&task);
+    opts.method = method;
     if let Some(s) = args.seed {
         opts.seed = s;
         opts.free.seed = s;

@@ -6,20 +6,36 @@
 //! dropped and the next tried, until one plan passes [`super::verify`] or the time limit.
 
 use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
 use std::time::Instant;
 
 use serde::Serialize;
 
+use super::fold_atlas::fold_on_manifold;
 use super::follow::{follow, follow_coordinate, FollowOptions};
 use super::free::{free_motion, resample, FreeOptions};
 use super::types::{time_stamps, Plan, PlanState};
 use super::verify::{verify, VerifyOptions, VerifyReport};
+use super::PlannerKind;
 use crate::task::{Endpoint, FoldTask, StepKind};
+
+/// How the fold step is planned.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FoldMethod {
+    /// Continuation only.
+    Continuation,
+    /// Continuation first; where it stops, the given manifold planner (with
+    /// [`FoldPlanOptions::manifold_seconds`] per attempt).
+    Manifold(PlannerKind),
+}
 
 /// Settings of [`plan_fold`].
 #[derive(Debug, Clone)]
 pub struct FoldPlanOptions {
     pub seed: u64,
+    pub method: FoldMethod,
+    /// Time per manifold-planner attempt on the fold step, s.
+    pub manifold_seconds: f64,
     /// Wall-clock limit, s.
     pub time_limit: f64,
     /// Start samples drawn per batch.
@@ -37,6 +53,8 @@ impl FoldPlanOptions {
         let p = &task.spec().planner;
         FoldPlanOptions {
             seed: p.seed,
+            method: FoldMethod::Manifold(PlannerKind::AtlasConnect),
+            manifold_seconds: 1.0,
             time_limit: p.time_limit,
             batch: 40,
             follow: FollowOptions {
@@ -92,7 +110,7 @@ pub struct FoldPlanFailure {
 
 /// Plans the complete fold of `task`. `cancel`, when set, stops the search promptly.
 pub fn plan_fold(
-    task: &FoldTask,
+    task: &Arc<FoldTask>,
     opts: &FoldPlanOptions,
     cancel: Option<&AtomicBool>,
 ) -> Result<(Plan, FoldPlanStats, VerifyReport), FoldPlanFailure> {
@@ -132,7 +150,7 @@ pub fn plan_fold(
             opts.batch,
             opts.seed.wrapping_mul(2_000_003).wrapping_add(batch),
         );
-        for end in ends.states.iter().take(4) {
+        for end in ends.states.iter().take(2) {
             if clock.elapsed().as_secs_f64() >= opts.time_limit
                 || cancel.is_some_and(|c| c.load(Ordering::Relaxed))
             {
@@ -163,7 +181,13 @@ pub fn plan_fold(
                 break;
             }
             stats.starts_tried += 1;
-            match plan_from(task, &start, opts, nr) {
+            match plan_from(
+                task,
+                &start,
+                opts,
+                nr,
+                opts.seed.wrapping_add(stats.starts_tried as u64),
+            ) {
                 Ok(plan) => {
                     let report = verify(task, &plan, &opts.verify);
                     if report.valid {
@@ -219,24 +243,33 @@ fn plan_from_end(
     nr: usize,
 ) -> Result<Plan, String> {
     let fold_step = task.step(StepKind::Fold);
-    let mut fold = follow_coordinate(task, fold_step, end, task.fold_index(), 0.0, &opts.follow)
-        .map_err(|f| {
-            format!(
-                "fold (backward) stopped at p = {:.3}: {}",
-                f.progress, f.reason
-            )
-        })?;
+    let mut fold = follow_coordinate(
+        task,
+        fold_step,
+        end,
+        task.fold_index(),
+        0.0,
+        &[],
+        &opts.follow,
+    )
+    .map_err(|f| {
+        format!(
+            "fold (backward) stopped at p = {:.3}: {}",
+            f.progress, f.reason
+        )
+    })?;
     fold.reverse();
     // At p = 0: each elevation to zero, as a self-motion at constant progress. The states
     // run from the fold's first state to a state with flat elevations; reversed, they
     // lead from the grasp end into the fold.
     let mut x = fold[0].clone();
     let mut flatten: Vec<Vec<f64>> = vec![x.clone()];
+    let mut flat: Vec<(usize, f64)> = Vec::new();
     for k in 0..task.gripper_count() {
         let i = task.elevation_index(k);
         if x[i].abs() > 1e-12 {
-            let part =
-                follow_coordinate(task, fold_step, &x, i, 0.0, &opts.follow).map_err(|f| {
+            let part = follow_coordinate(task, fold_step, &x, i, 0.0, &flat, &opts.follow)
+                .map_err(|f| {
                     format!(
                         "flattening the elevation of gripper {k} stopped at {:.3}: {}",
                         f.progress, f.reason
@@ -245,6 +278,7 @@ fn plan_from_end(
             x = part.last().cloned().expect("follow returns the start");
             flatten.extend(part.into_iter().skip(1));
         }
+        flat.push((i, 0.0));
     }
     flatten.reverse();
     flatten.pop();
@@ -257,6 +291,7 @@ fn plan_from_end(
         &grasp_end,
         task.grasp_index(),
         0.0,
+        &[],
         &opts.follow,
     )
     .map_err(|f| {
@@ -279,16 +314,34 @@ fn plan_from_end(
 }
 
 fn plan_from(
-    task: &FoldTask,
+    task: &Arc<FoldTask>,
     start: &[f64],
     opts: &FoldPlanOptions,
     nr: usize,
+    seed: u64,
 ) -> Result<Plan, String> {
     let grasp = follow(task, task.step(StepKind::Grasp), start, &opts.follow)
         .map_err(|f| format!("grasp stopped at d_f = {:.3}: {}", f.progress, f.reason))?;
     let fold_start = grasp.last().cloned().expect("follow returns the start");
-    let fold = follow(task, task.step(StepKind::Fold), &fold_start, &opts.follow)
-        .map_err(|f| format!("fold stopped at p = {:.3}: {}", f.progress, f.reason))?;
+    let fold = match follow(task, task.step(StepKind::Fold), &fold_start, &opts.follow) {
+        Ok(f) => f,
+        Err(f) => {
+            let why = format!("fold stopped at p = {:.3}: {}", f.progress, f.reason);
+            match opts.method {
+                FoldMethod::Continuation => return Err(why),
+                FoldMethod::Manifold(kind) => fold_on_manifold(
+                    task,
+                    kind,
+                    &fold_start,
+                    opts.manifold_seconds,
+                    seed,
+                    opts.follow.max_joint_step,
+                    opts.follow.tolerance,
+                )
+                .map_err(|e| format!("{why}; then {e}"))?,
+            }
+        }
+    };
     let release_start = fold.last().cloned().expect("follow returns the start");
     let release = follow(
         task,

@@ -56,23 +56,30 @@ pub fn follow(
         });
     };
     let end = if step.increasing { 1.0 } else { 0.0 };
-    follow_coordinate(task, step, start, i, end, opts)
+    follow_coordinate(task, step, start, i, end, &[], opts)
 }
 
 /// Follows the manifold of `step` (its locks held at their values in `start`) while
 /// coordinate `i` moves from its value in `start` to `end`; returns the states, `start`
 /// first. With `i` the step's progress this is [`follow`]; with another coordinate it is
 /// a self-motion at constant progress (an elevation brought back to zero, say).
+/// `extra_locks` holds further coordinates (already flattened elevations).
 pub fn follow_coordinate(
     task: &FoldTask,
     step: &Step,
     start: &[f64],
     i: usize,
     end: f64,
+    extra_locks: &[(usize, f64)],
     opts: &FollowOptions,
 ) -> Result<Vec<Vec<f64>>, FollowFailure> {
     let dir = if end >= start[i] { 1.0 } else { -1.0 };
     let mut base = step.lock_values(start);
+    for &(j, v) in extra_locks {
+        if j != i && !base.iter().any(|(k, _)| *k == j) {
+            base.push((j, v));
+        }
+    }
     // A locked progress coordinate stays; the coordinate being followed is not locked.
     if let Some(pi) = step.progress {
         if pi != i && !base.iter().any(|(j, _)| *j == pi) {
@@ -137,6 +144,12 @@ pub fn follow_coordinate(
                 );
             }
             ok = project_centred(&c, &mut y, &lo, &hi, &copts).converged();
+        }
+        if ok {
+            // Locked values exactly (Newton leaves them within rounding, e.g. -1e-21).
+            for &(j, v) in &locks {
+                y[j] = v;
+            }
         }
         let verdict = if !ok {
             Some(why_not.clone())

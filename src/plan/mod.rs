@@ -8,6 +8,7 @@
 pub mod atlas_rrt;
 pub mod check;
 pub mod fold;
+pub mod fold_atlas;
 pub mod follow;
 pub mod free;
 pub mod postprocess;

@@ -157,6 +157,9 @@ impl FoldTask {
             ProjectStop::NonFinite => return Err(SampleFailure::NonFinite),
         }
         self.wrap_joints(x);
+        for &(i, v) in &locks {
+            x[i] = v;
+        }
         if self.range_violation(&step, x).is_some() {
             return Err(SampleFailure::JointLimit);
         }

@@ -1,0 +1,136 @@
+//! The fold step planned on its manifold by the generic planners (AtlasRRT, projection
+//! RRT-Connect): the task becomes a [`Space`] (the fold step's ranges, its locks, the
+//! monotone progress p, collision validity) and the end of the fold a [`GoalSet`].
+
+use std::sync::Arc;
+
+use rand_chacha::ChaCha8Rng;
+
+use super::postprocess::resample;
+use super::{Budget, Goal, GoalSet, PlannerKind, PlannerOptions, Space};
+use crate::manifold::{
+    project, project_centred, BoundedOptions, Constraint, ProjectOptions, ProjectScratch, WithLocks,
+};
+use crate::task::{Endpoint, FoldTask, StepKind};
+
+/// ||F|| the generic planners keep along their straight segments for the fold task; the
+/// returned states are then projected to the plan tolerance.
+pub const ATLAS_TOLERANCE: f64 = 1e-4;
+
+/// States at the end of the fold with the given locks (the azimuths of the grasp).
+struct FoldEnd {
+    task: Arc<FoldTask>,
+    locks: Vec<(usize, f64)>,
+    lower: Vec<f64>,
+    upper: Vec<f64>,
+}
+
+impl GoalSet for FoldEnd {
+    fn is_satisfied(&self, x: &[f64]) -> bool {
+        (x[self.task.fold_index()] - 1.0).abs() < 1e-9
+    }
+    fn sample(&self, rng: &mut ChaCha8Rng, out: &mut [f64]) -> bool {
+        let mut x = self.task.random_state(Endpoint::FoldEnd, rng);
+        for &(i, v) in &self.locks {
+            x[i] = v;
+        }
+        let mut locks = self.locks.clone();
+        locks.retain(|(i, _)| *i != self.task.fold_index());
+        locks.push((self.task.fold_index(), 1.0));
+        let c = WithLocks::new(self.task.as_ref(), &locks);
+        let (mut lo, mut hi) = (self.lower.clone(), self.upper.clone());
+        for &(i, v) in &locks {
+            lo[i] = v;
+            hi[i] = v;
+        }
+        let opts = BoundedOptions {
+            tolerance: 1e-9,
+            max_iterations: 80,
+            max_step: 0.3,
+        };
+        if !project_centred(&c, &mut x, &lo, &hi, &opts).converged() {
+            return false;
+        }
+        self.task.wrap_joints(&mut x);
+        if self
+            .task
+            .range_violation(self.task.step(StepKind::Fold), &x)
+            .is_some()
+            || !self.task.collision_free(&x)
+        {
+            return false;
+        }
+        out.copy_from_slice(&x);
+        true
+    }
+}
+
+/// Plans the fold step from `start` (a grasp end) with `kind`; returns states from
+/// `start` to p = 1, every joint step at most `max_joint_step`, every state projected to
+/// `tolerance`.
+pub fn fold_on_manifold(
+    task: &Arc<FoldTask>,
+    kind: PlannerKind,
+    start: &[f64],
+    seconds: f64,
+    seed: u64,
+    max_joint_step: f64,
+    tolerance: f64,
+) -> Result<Vec<Vec<f64>>, String> {
+    let step = task.step(StepKind::Fold).clone();
+    let locks = step.lock_values(start);
+    let validity = {
+        let t = task.clone();
+        move |x: &[f64]| t.collision_free(x)
+    };
+    let mut builder = Space::builder(task.clone() as Arc<dyn Constraint>)
+        .bounds(step.lower.clone(), step.upper.clone())
+        .monotone(task.fold_index())
+        .validity(validity)
+        .resolution(task.spec().planner.check_resolution)
+        .tolerance(ATLAS_TOLERANCE);
+    for &(i, v) in &locks {
+        builder = builder.lock(i, v);
+    }
+    let space = builder.build().map_err(|e| format!("fold space: {e}"))?;
+    let goal = Goal::Set(Arc::new(FoldEnd {
+        task: task.clone(),
+        locks: locks.clone(),
+        lower: step.lower.clone(),
+        upper: step.upper.clone(),
+    }));
+    let opts = PlannerOptions {
+        seed,
+        budget: Budget {
+            seconds,
+            ..Budget::default()
+        },
+        ..PlannerOptions::default()
+    };
+    let result = kind
+        .plan(&space, start, &goal, &opts)
+        .map_err(|e| format!("{} fold: {e}", kind.name()))?;
+    let path = resample(&space, &result.path, max_joint_step)
+        .map_err(|e| format!("{} fold: resampling: {e}", kind.name()))?;
+    // Tighten every state to the plan tolerance with p held.
+    let popts = ProjectOptions {
+        tolerance,
+        max_iterations: 30,
+        ..ProjectOptions::default()
+    };
+    let mut out = Vec::with_capacity(path.len());
+    for mut x in path {
+        let mut l = locks.clone();
+        l.push((task.fold_index(), x[task.fold_index()]));
+        let c = WithLocks::new(task.as_ref(), &l);
+        let mut s = ProjectScratch::for_constraint(&c);
+        if !project(&c, &mut x, &popts, &mut s).converged() {
+            return Err(format!(
+                "{} fold: a state did not tighten to {tolerance:e}",
+                kind.name()
+            ));
+        }
+        out.push(x);
+    }
+    Ok(out)
+}
