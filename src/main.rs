@@ -46,6 +46,8 @@ enum Bench {
     /// The standard constrained-planning problems (PEER-PROBLEMS.md) with the manifold
     /// planners.
     Constrained(cli::bench::BenchConstrainedArgs),
+    /// The main job's planning time over seeds 1..=runs.
+    Fold(cli::bench_fold::BenchFoldArgs),
 }
 
 fn main() -> ExitCode {
@@ -56,6 +58,7 @@ fn main() -> ExitCode {
         Some(Command::Task(args)) => cli::task::run(args),
         Some(Command::Verify(args)) => cli::verify::run(args),
         Some(Command::Bench(Bench::Constrained(args))) => cli::bench::run_constrained(args),
+        Some(Command::Bench(Bench::Fold(args))) => cli::bench_fold::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -3,6 +3,7 @@
 //! input or an I/O error). No algorithm lives here.
 
 pub mod bench;
+pub mod bench_fold;
 pub mod fold;
 pub mod output;
 pub mod problem;

@@ -36,6 +36,8 @@ pub struct FoldPlanOptions {
     pub method: FoldMethod,
     /// Time per manifold-planner attempt on the fold step, s.
     pub manifold_seconds: f64,
+    /// Fold-end states per batch tried backwards.
+    pub backward_per_batch: usize,
     /// Wall-clock limit, s.
     pub time_limit: f64,
     /// Start samples drawn per batch.
@@ -54,7 +56,8 @@ impl FoldPlanOptions {
         FoldPlanOptions {
             seed: p.seed,
             method: FoldMethod::Manifold(PlannerKind::AtlasConnect),
-            manifold_seconds: 1.0,
+            manifold_seconds: 0.25,
+            backward_per_batch: 4,
             time_limit: p.time_limit,
             batch: 40,
             follow: FollowOptions {
@@ -95,6 +98,8 @@ pub struct FoldPlanStats {
     pub planning_seconds: f64,
     pub start_samples: usize,
     pub start_valid: usize,
+    pub end_samples: usize,
+    pub end_valid: usize,
     pub starts_tried: usize,
     /// Why earlier starts were dropped ("grasp at d_f = 0.42: collision ...").
     pub dropped: Vec<String>,
@@ -133,24 +138,16 @@ pub fn plan_fold(
         if cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
             return fail("cancelled".into(), stats);
         }
-        let report = task.sample_endpoint(
-            Endpoint::GraspStart,
-            opts.batch,
-            opts.seed.wrapping_mul(1_000_003).wrapping_add(batch),
-        );
-        batch += 1;
-        stats.start_samples += report.tries;
-        stats.start_valid += report.valid;
-        for (k, c) in &report.failures {
-            *failures.entry(k.clone()).or_insert(0) += c;
-        }
         // Backward: from seeded states at the end of the fold.
         let ends = task.sample_endpoint(
             Endpoint::FoldEnd,
             opts.batch,
             opts.seed.wrapping_mul(2_000_003).wrapping_add(batch),
         );
-        for end in ends.states.iter().take(2) {
+        batch += 1;
+        stats.end_samples += ends.tries;
+        stats.end_valid += ends.valid;
+        for end in ends.states.iter().take(opts.backward_per_batch) {
             if clock.elapsed().as_secs_f64() >= opts.time_limit
                 || cancel.is_some_and(|c| c.load(Ordering::Relaxed))
             {
@@ -173,6 +170,16 @@ pub fn plan_fold(
                 }
                 Err(why) => stats.dropped.push(why),
             }
+        }
+        let report = task.sample_endpoint(
+            Endpoint::GraspStart,
+            opts.batch,
+            opts.seed.wrapping_mul(1_000_003).wrapping_add(batch),
+        );
+        stats.start_samples += report.tries;
+        stats.start_valid += report.valid;
+        for (k, c) in &report.failures {
+            *failures.entry(k.clone()).or_insert(0) += c;
         }
         for start in report.states {
             if clock.elapsed().as_secs_f64() >= opts.time_limit
