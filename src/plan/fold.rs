@@ -110,7 +110,7 @@ pub struct FoldPlanStats {
 #[derive(Debug, Clone, Serialize)]
 pub struct FoldPlanFailure {
     pub reason: String,
-    pub stats: FoldPlanStats,
+    pub stats: Box<FoldPlanStats>,
 }
 
 /// Plans the complete fold of `task`. `cancel`, when set, stops the search promptly.
@@ -126,7 +126,10 @@ pub fn plan_fold(
     };
     let fail = |reason: String, mut stats: FoldPlanStats| {
         stats.planning_seconds = clock.elapsed().as_secs_f64();
-        Err(FoldPlanFailure { reason, stats })
+        Err(FoldPlanFailure {
+            reason,
+            stats: Box::new(stats),
+        })
     };
     if let Some(why) = task.unreachable() {
         return fail(format!("no valid start: {why}"), stats);
