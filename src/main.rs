@@ -32,6 +32,8 @@ struct Cli {
 enum Command {
     /// Robot model summary, or a frame's pose and collision verdict for a configuration.
     Robot(cli::robot::RobotArgs),
+    /// The garment model: h_m and eta, fold paths, displacement, material designs.
+    Garment(cli::garment::GarmentArgs),
     /// The fold task: dimensions, steps with ranges and locks, start and goal sampling.
     Task(cli::task::TaskArgs),
     /// Check a plan file independently (closure, ranges, locks, progress, collisions).
@@ -56,6 +58,7 @@ fn main() -> ExitCode {
         None => cli::fold::run(&cli.main),
         Some(Command::Robot(args)) => cli::robot::run(args),
         Some(Command::Task(args)) => cli::task::run(args),
+        Some(Command::Garment(args)) => cli::garment::run(args),
         Some(Command::Verify(args)) => cli::verify::run(args),
         Some(Command::Bench(Bench::Constrained(args))) => cli::bench::run_constrained(args),
         Some(Command::Bench(Bench::Fold(args))) => cli::bench_fold::run(args),

@@ -241,7 +241,8 @@ fn unwritable_out_leaves_no_file() {
 
 #[test]
 fn sigint_during_planning_exits_promptly_without_a_file() {
-    // The towel at x_f = 0.2 keeps the planner busy for its whole time limit.
+    // Without relaxations the towel at x_f = 0.2 has no valid start: the planner keeps
+    // sampling for its whole time limit.
     let out = tmp("interrupted.json");
     let mut child = bin()
         .args([
@@ -251,6 +252,8 @@ fn sigint_during_planning_exits_promptly_without_a_file() {
             "circular",
             "--fold",
             "x_f=0.2",
+            "--relax",
+            "none",
             "--time-limit",
             "30",
             "--out",

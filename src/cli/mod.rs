@@ -5,6 +5,7 @@
 pub mod bench;
 pub mod bench_fold;
 pub mod fold;
+pub mod garment;
 pub mod output;
 pub mod problem;
 pub mod robot;

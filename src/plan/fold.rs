@@ -386,7 +386,12 @@ fn assemble(
         let part = if kind == StepKind::Approach {
             part
         } else {
-            densify(&part, opts.follow.max_joint_step, nr)
+            thin(
+                task,
+                &densify(&part, opts.follow.max_joint_step, nr),
+                &opts.verify,
+                nr,
+            )
         };
         for x in part {
             states.push(PlanState {
@@ -426,4 +431,47 @@ fn densify(part: &[Vec<f64>], max_step: f64, nr: usize) -> Vec<Vec<f64>> {
         <= max_step + 1e-9));
     let _ = resample;
     part.to_vec()
+}
+
+/// Greedy thinning of a closed-chain step's states: from each kept state, the next kept
+/// one is the farthest whose straight segment still passes verify's checks (joint step,
+/// closure along the segment, collision). The plan gets shorter, and no interior state can
+/// be dropped without breaking a check (so a deleted state is caught by verify).
+fn thin(task: &FoldTask, part: &[Vec<f64>], v: &VerifyOptions, nr: usize) -> Vec<Vec<f64>> {
+    if part.len() <= 2 {
+        return part.to_vec();
+    }
+    let ok = |a: &[f64], b: &[f64]| -> bool {
+        let jump = a[..nr]
+            .iter()
+            .zip(&b[..nr])
+            .map(|(p, q)| (p - q).abs())
+            .fold(0.0, f64::max);
+        if jump > v.max_joint_step {
+            return false;
+        }
+        let k = ((jump / v.resolution).ceil() as usize).max(1);
+        let mut z = a.to_vec();
+        for m in 1..k {
+            let t = m as f64 / k as f64;
+            for (zi, (p, q)) in z.iter_mut().zip(a.iter().zip(b)) {
+                *zi = p + (q - p) * t;
+            }
+            if task.residual(&z) > v.segment_tolerance * 0.9 || !task.collision_free(&z) {
+                return false;
+            }
+        }
+        true
+    };
+    let mut out = vec![part[0].clone()];
+    let mut i = 0;
+    while i + 1 < part.len() {
+        let mut j = i + 1;
+        while j + 1 < part.len() && ok(&part[i], &part[j + 1]) {
+            j += 1;
+        }
+        out.push(part[j].clone());
+        i = j;
+    }
+    out
 }

@@ -12,10 +12,11 @@
 //! direction from the gripper into the garment, 0 while it lies flat, -pi once laid over).
 //!
 //! The gripper holds the edge flat during the grasp (a = 0) and lays it flat at the end
-//! (a = -pi). Where a path's own angle at p = 0 or p = 1 differs (the ideal gravity fold
-//! hangs the edge straight down from the first instant), the orientation is blended from
-//! the flat value into the path's over the first and last [`ANGLE_BLEND`] of progress with
-//! a C1 smoothstep, so grasp, fold and laid state join without a jump.
+//! (a = -pi). Over the first and last [`ANGLE_BLEND`] of progress the orientation is a
+//! convex C1 (smoothstep) blend of the flat value and the path's own angle: the ideal
+//! gravity fold hangs the edge straight down from the first instant, and the physics path
+//! turns its edge by tens of degrees in the first centimetre; neither can be followed by
+//! a gripper that slid in flat without a jump or a whip of the wrist.
 
 use nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion, Vector3};
 
@@ -66,29 +67,25 @@ impl TaskGeometry {
     /// its derivative.
     pub fn blended_angle(path: &dyn FoldPath, p: f64) -> (f64, f64) {
         let (a, da) = (path.pose(p).angle, path.derivative(p).angle);
-        let (a0, a1) = (path.pose(0.0).angle, path.pose(1.0).angle);
         let (flat0, flat1) = (0.0, -std::f64::consts::PI);
         let smooth = |t: f64| -> (f64, f64) {
-            let t = t.clamp(0.0, 1.0);
+            if !(0.0..=1.0).contains(&t) {
+                return (t.clamp(0.0, 1.0), 0.0);
+            }
             (t * t * (3.0 - 2.0 * t), 6.0 * t * (1.0 - t))
         };
         let b = ANGLE_BLEND;
         // w0: 1 at p = 0 falling to 0 at p = b; w1: 0 at 1 - b rising to 1 at p = 1.
         let (s0, ds0) = smooth(p / b);
         let (w0, dw0) = (1.0 - s0, -ds0 / b);
-        let (w1, dw1) = {
-            let (s1, ds1) = smooth((p - (1.0 - b)) / b);
-            (s1, ds1 / b)
-        };
-        let inside = (0.0..=1.0).contains(&p);
-        let (w0, dw0, w1, dw1) = if inside {
-            (w0, dw0, w1, dw1)
-        } else {
-            (w0, 0.0, w1, 0.0)
-        };
+        let (s1, ds1) = smooth((p - (1.0 - b)) / b);
+        let (w1, dw1) = (s1, ds1 / b);
+        // Convex blend: near the ends the flat value dominates, so a path whose own angle
+        // turns fast there (the physics path leaves the table with its edge turning by
+        // tens of degrees per centimetre) is followed smoothly.
         (
-            a + w0 * (flat0 - a0) + w1 * (flat1 - a1),
-            da + dw0 * (flat0 - a0) + dw1 * (flat1 - a1),
+            (1.0 - w0 - w1) * a + w0 * flat0 + w1 * flat1,
+            (1.0 - w0 - w1) * da + dw0 * (flat0 - a) + dw1 * (flat1 - a),
         )
     }
 

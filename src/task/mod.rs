@@ -19,15 +19,26 @@ pub use spec::{
     TableSpec, ToolSpec, TOWEL_TOML,
 };
 
-use crate::garment::{CircularPath, FoldPath};
+use crate::garment::{CircularPath, FoldPath, LinearPath, PhysicsPath, Strip};
 
-/// The fold path of a spec, in the fold plane with the folding line at x = 0.
+/// The fold path of a spec, in the fold plane with the folding line at x = 0 (the physics
+/// path is solved here: GARMENT-MODEL.md 4.4).
 pub fn build_path(spec: &FoldSpec) -> Result<Arc<dyn FoldPath>, TaskError> {
     let l = spec.moving_length();
-    match spec.fold.path {
-        PathKind::Circular => Ok(Arc::new(CircularPath::new(0.0, l))),
-        other => Err(TaskError::Path(format!(
-            "the {other} path model is not available in this build yet"
-        ))),
-    }
+    let err = |e: crate::garment::GarmentError| TaskError::Path(e.to_string());
+    Ok(match spec.fold.path {
+        PathKind::Linear => Arc::new(LinearPath::new(0.0, l).map_err(err)?),
+        PathKind::Circular => Arc::new(CircularPath::new(0.0, l).map_err(err)?),
+        PathKind::Physics => {
+            let g = &spec.garment;
+            if (l - g.length / 2.0).abs() > 1e-12 {
+                return Err(TaskError::Path(format!(
+                    "fold.moving_length = {l}: the physics path folds the garment in the middle (moving length {} = garment.length / 2)",
+                    g.length / 2.0
+                )));
+            }
+            let strip = Strip::new(g.length, g.width, g.thickness).map_err(err)?;
+            Arc::new(PhysicsPath::solve(&strip, g.eta, 0.0, spec.fold.states).map_err(err)?)
+        }
+    })
 }

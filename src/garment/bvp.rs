@@ -1,0 +1,431 @@
+//! Multiple-shooting Newton solver for one or two elastica strings.
+//!
+//! Unknowns: the 7-vector `Y = [theta, M, V, T, x, z, p]` at the start of every shooting
+//! segment, `p` being the one unknown length parameter of the problem (carried as a
+//! constant state, p' = 0, so the Jacobian stays block bidiagonal). String j has length
+//! `a_j + b_j p` (the rescaling s = e * l of GARMENT-MODEL.md 4.1), split into equal
+//! segments, each integrated by fixed-step RK4 with its exact variational equations
+//! (see [`super::elastica`]). Residual rows: start conditions, for every segment the
+//! continuity `Y_end(k) + jump - Y(k+1) = 0` (with the junction conditions of a two-string
+//! problem before the jump), and the end conditions. The banded Jacobian is factorised
+//! by [`super::band::Band`]; Newton steps are backtracked when the residual grows.
+
+// Index loops over small fixed-size state arrays read like the equations.
+#![allow(clippy::needless_range_loop)]
+
+use super::band::Band;
+use super::elastica::{rk4, rk4_var, State};
+use serde::{Deserialize, Serialize};
+
+/// Why a Newton solve stopped.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum StopReason {
+    /// Residual below tolerance.
+    Converged,
+    /// Ran out of iterations (or of backtracking halvings).
+    IterationLimit,
+    /// The Jacobian was singular to working precision.
+    Singular,
+    /// A residual or state became NaN or infinite.
+    NonFinite,
+}
+
+/// Newton tuning defaults, gathered in one place.
+#[derive(Debug, Clone, Copy)]
+pub struct NewtonOptions {
+    /// Maximum Newton iterations.
+    pub max_iter: usize,
+    /// Infinity norm of the residual (metres, radians, normalised forces) to stop at.
+    pub tol: f64,
+    /// Maximum step halvings per iteration.
+    pub max_halvings: usize,
+}
+
+impl Default for NewtonOptions {
+    fn default() -> Self {
+        Self {
+            max_iter: 30,
+            tol: 1e-10,
+            max_halvings: 12,
+        }
+    }
+}
+
+/// Linear condition `coef . Y = value` on the 7 unknowns at one point.
+#[derive(Debug, Clone, Copy)]
+pub struct Cond {
+    /// Coefficients on `[theta, M, V, T, x, z, p]`.
+    pub coef: [f64; 7],
+    /// Right-hand side.
+    pub value: f64,
+}
+
+impl Cond {
+    /// `Y[i] = value`.
+    pub fn fix(i: usize, value: f64) -> Self {
+        let mut coef = [0.0; 7];
+        coef[i] = 1.0;
+        Self { coef, value }
+    }
+}
+
+/// Index of the length parameter in the 7-vector.
+pub const P: usize = 6;
+
+/// One string: length `a + b p`, `segments` shooting segments of `steps` RK4 steps.
+#[derive(Debug, Clone, Copy)]
+pub struct StringMesh {
+    /// Constant part of the length, metres.
+    pub a: f64,
+    /// Coefficient of the length parameter p.
+    pub b: f64,
+    /// Number of shooting segments.
+    pub segments: usize,
+    /// RK4 steps per segment.
+    pub steps: usize,
+}
+
+impl StringMesh {
+    /// Length for parameter p.
+    pub fn length(&self, p: f64) -> f64 {
+        self.a + self.b * p
+    }
+}
+
+/// A one- or two-string boundary value problem.
+#[derive(Debug, Clone)]
+pub struct Problem {
+    /// Weight-to-stiffness ratio.
+    pub eta: f64,
+    /// One or two strings, in order along the garment.
+    pub strings: Vec<StringMesh>,
+    /// Conditions at the start of string 0.
+    pub start: Vec<Cond>,
+    /// Conditions at the end of string 0 (two-string problems only).
+    pub junction: Vec<Cond>,
+    /// Added to the end state of string 0 to give the start of string 1 (shear jump).
+    pub jump: [f64; 7],
+    /// Conditions at the end of the last string.
+    pub end: Vec<Cond>,
+}
+
+/// A converged solve: unknowns at the segment starts and solver statistics.
+#[derive(Debug, Clone)]
+pub struct Solution {
+    /// `Y` at the start of every segment (all strings, in order).
+    pub nodes: Vec<[f64; 7]>,
+    /// Newton iterations used.
+    pub iterations: usize,
+    /// Final residual infinity norm.
+    pub residual: f64,
+}
+
+/// Dense samples of one solved string: arc length and state.
+#[derive(Debug, Clone, Default, Serialize, Deserialize)]
+pub struct StringShape {
+    /// Arc length from the start of the string, metres.
+    pub s: Vec<f64>,
+    /// State `[theta, M, V, T, x, z]` at each s.
+    pub q: Vec<State>,
+}
+
+impl StringShape {
+    /// Total length.
+    pub fn length(&self) -> f64 {
+        self.s.last().copied().unwrap_or(0.0)
+    }
+    /// Last state.
+    pub fn end(&self) -> State {
+        *self
+            .q
+            .last()
+            .expect("a shape has at least its start sample")
+    }
+}
+
+impl Problem {
+    /// Total number of segments.
+    pub fn n_segments(&self) -> usize {
+        self.strings.iter().map(|s| s.segments).sum()
+    }
+
+    /// (string index, mesh) of each segment.
+    fn segment_meshes(&self) -> impl Iterator<Item = (usize, &StringMesh)> + '_ {
+        self.strings
+            .iter()
+            .enumerate()
+            .flat_map(|(j, m)| std::iter::repeat_n((j, m), m.segments))
+    }
+
+    fn check_counts(&self, nodes: &[[f64; 7]]) {
+        let k = self.start.len() + self.junction.len() + self.end.len();
+        assert_eq!(k, 7, "a problem needs 7 boundary conditions, has {k}");
+        assert_eq!(nodes.len(), self.n_segments(), "one node per segment");
+        assert!(self.strings.len() == 1 || self.strings.len() == 2);
+    }
+
+    /// Residual and banded Jacobian at `nodes`.
+    fn assemble(&self, nodes: &[[f64; 7]], with_jac: bool) -> (Vec<f64>, Option<Band>) {
+        let nseg = nodes.len();
+        let n = 7 * nseg;
+        let mut r = vec![0.0; n];
+        let mut jac = with_jac.then(|| Band::zeros(n, 13, 13));
+        let mut row = 0;
+        for c in &self.start {
+            r[row] = dot(&c.coef, &nodes[0]) - c.value;
+            if let Some(j) = jac.as_mut() {
+                for (i, &v) in c.coef.iter().enumerate() {
+                    j.set(row, i, v);
+                }
+            }
+            row += 1;
+        }
+        let last_of_string0 = self.strings[0].segments - 1;
+        for (k, (_, mesh)) in self.segment_meshes().enumerate() {
+            let y0 = &nodes[k];
+            let p = y0[P];
+            let len = mesh.length(p) / mesh.segments as f64;
+            let dlen = mesh.b / mesh.segments as f64;
+            let st: State = [y0[0], y0[1], y0[2], y0[3], y0[4], y0[5]];
+            let (yend6, phi) = if with_jac {
+                rk4_var(self.eta, &st, len, dlen, mesh.steps)
+            } else {
+                (rk4(self.eta, &st, len, mesh.steps, None), [[0.0; 7]; 6])
+            };
+            let yend = [
+                yend6[0], yend6[1], yend6[2], yend6[3], yend6[4], yend6[5], p,
+            ];
+            // d(yend)/d(node k): phi rows plus the constant p row.
+            let drow = |i: usize| -> [f64; 7] {
+                if i < 6 {
+                    phi[i]
+                } else {
+                    let mut e = [0.0; 7];
+                    e[P] = 1.0;
+                    e
+                }
+            };
+            let put_cond = |row: usize, c: &Cond, r: &mut Vec<f64>, jac: &mut Option<Band>| {
+                r[row] = dot(&c.coef, &yend) - c.value;
+                if let Some(j) = jac.as_mut() {
+                    for col in 0..7 {
+                        let v: f64 = (0..7).map(|i| c.coef[i] * drow(i)[col]).sum();
+                        j.set(row, 7 * k + col, v);
+                    }
+                }
+            };
+            if k + 1 == nseg {
+                for c in &self.end {
+                    put_cond(row, c, &mut r, &mut jac);
+                    row += 1;
+                }
+            } else {
+                let mut jump = [0.0; 7];
+                if self.strings.len() == 2 && k == last_of_string0 {
+                    for c in &self.junction {
+                        put_cond(row, c, &mut r, &mut jac);
+                        row += 1;
+                    }
+                    jump = self.jump;
+                }
+                let y1 = &nodes[k + 1];
+                for i in 0..7 {
+                    r[row] = yend[i] + jump[i] - y1[i];
+                    if let Some(j) = jac.as_mut() {
+                        let d = drow(i);
+                        for (col, &v) in d.iter().enumerate() {
+                            j.set(row, 7 * k + col, v);
+                        }
+                        j.set(row, 7 * (k + 1) + i, -1.0);
+                    }
+                    row += 1;
+                }
+            }
+        }
+        debug_assert_eq!(row, n);
+        (r, jac)
+    }
+
+    /// Residual infinity norm at `nodes` (NaN propagates as infinity).
+    pub fn residual_norm(&self, nodes: &[[f64; 7]]) -> f64 {
+        norm(&self.assemble(nodes, false).0)
+    }
+
+    /// Newton's method from `guess`.
+    pub fn solve(&self, guess: Vec<[f64; 7]>, opt: &NewtonOptions) -> Result<Solution, StopReason> {
+        self.check_counts(&guess);
+        let mut x = guess;
+        let (mut r, mut jac) = self.assemble(&x, true);
+        let mut rn = norm(&r);
+        if !rn.is_finite() {
+            return Err(StopReason::NonFinite);
+        }
+        for it in 0..opt.max_iter {
+            if rn <= opt.tol {
+                return Ok(Solution {
+                    nodes: x,
+                    iterations: it,
+                    residual: rn,
+                });
+            }
+            let mut dx: Vec<f64> = r.iter().map(|v| -v).collect();
+            let mut j = jac.take().expect("jacobian assembled");
+            if !j.solve(&mut dx) {
+                return Err(StopReason::Singular);
+            }
+            // Trials are checked with the residual alone (plain RK4, about a fifth of the
+            // cost of the variational pass); the Jacobian is integrated only when the
+            // accepted point has not converged yet.
+            let mut alpha = 1.0;
+            let mut accepted = false;
+            for _ in 0..=opt.max_halvings {
+                let trial: Vec<[f64; 7]> = x
+                    .iter()
+                    .enumerate()
+                    .map(|(k, y)| {
+                        let mut t = *y;
+                        for i in 0..7 {
+                            t[i] += alpha * dx[7 * k + i];
+                        }
+                        t
+                    })
+                    .collect();
+                let (rt, _) = self.assemble(&trial, false);
+                let tn = norm(&rt);
+                if tn.is_finite() && (tn < rn || tn <= opt.tol) {
+                    x = trial;
+                    rn = tn;
+                    if rn <= opt.tol {
+                        return Ok(Solution {
+                            nodes: x,
+                            iterations: it + 1,
+                            residual: rn,
+                        });
+                    }
+                    let (ra, ja) = self.assemble(&x, true);
+                    r = ra;
+                    jac = ja;
+                    accepted = true;
+                    break;
+                }
+                alpha *= 0.5;
+            }
+            if !accepted {
+                return Err(StopReason::IterationLimit);
+            }
+        }
+        if rn <= opt.tol {
+            Ok(Solution {
+                nodes: x,
+                iterations: opt.max_iter,
+                residual: rn,
+            })
+        } else {
+            Err(StopReason::IterationLimit)
+        }
+    }
+
+    /// Dense shapes (every RK4 step) of the strings of a solution.
+    pub fn shapes(&self, nodes: &[[f64; 7]]) -> Vec<StringShape> {
+        let mut out: Vec<StringShape> = Vec::with_capacity(self.strings.len());
+        let mut k = 0;
+        for mesh in &self.strings {
+            let mut shape = StringShape::default();
+            let y0 = nodes[k];
+            shape.s.push(0.0);
+            shape.q.push([y0[0], y0[1], y0[2], y0[3], y0[4], y0[5]]);
+            let len = mesh.length(y0[P]) / mesh.segments as f64;
+            for seg in 0..mesh.segments {
+                let y = nodes[k + seg];
+                let st: State = [y[0], y[1], y[2], y[3], y[4], y[5]];
+                let mut samples = Vec::with_capacity(mesh.steps);
+                rk4(self.eta, &st, len, mesh.steps, Some(&mut samples));
+                for (i, q) in samples.into_iter().enumerate() {
+                    shape
+                        .s
+                        .push(len * (seg as f64 + (i + 1) as f64 / mesh.steps as f64));
+                    shape.q.push(q);
+                }
+            }
+            k += mesh.segments;
+            out.push(shape);
+        }
+        out
+    }
+
+    /// Fill nodes by integrating from a start 7-vector (single shooting), with the
+    /// junction jump applied between strings: an initial guess for [`Problem::solve`].
+    pub fn shoot_guess(&self, y0: [f64; 7]) -> Vec<[f64; 7]> {
+        let mut nodes = Vec::with_capacity(self.n_segments());
+        let mut y = y0;
+        for (j, mesh) in self.strings.iter().enumerate() {
+            if j == 1 {
+                for i in 0..7 {
+                    y[i] += self.jump[i];
+                }
+            }
+            let len = mesh.length(y0[P]) / mesh.segments as f64;
+            for _ in 0..mesh.segments {
+                nodes.push(y);
+                let st: State = [y[0], y[1], y[2], y[3], y[4], y[5]];
+                let e = rk4(self.eta, &st, len, mesh.steps, None);
+                y = [e[0], e[1], e[2], e[3], e[4], e[5], y[P]];
+            }
+        }
+        nodes
+    }
+}
+
+#[inline]
+fn dot(a: &[f64; 7], b: &[f64; 7]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+fn norm(r: &[f64]) -> f64 {
+    r.iter().fold(0.0f64, |m, v| {
+        if v.is_finite() {
+            m.max(v.abs())
+        } else {
+            f64::INFINITY
+        }
+    })
+}
+
+/// Resample a solution's nodes onto a problem with other segment counts (same strings,
+/// same parameter): evaluates the old dense shape at the new segment starts.
+pub fn remesh(old: &Problem, nodes: &[[f64; 7]], new: &Problem) -> Vec<[f64; 7]> {
+    let shapes = old.shapes(nodes);
+    let p = nodes[0][P];
+    let mut out = Vec::with_capacity(new.n_segments());
+    for (j, mesh) in new.strings.iter().enumerate() {
+        let sh = &shapes[j];
+        let len = mesh.length(p);
+        for seg in 0..mesh.segments {
+            let s = len * seg as f64 / mesh.segments as f64;
+            let q = interp_shape(sh, s);
+            out.push([q[0], q[1], q[2], q[3], q[4], q[5], p]);
+        }
+    }
+    // The second string must start with the jump applied at its first node; the old
+    // shape's first sample already includes it.
+    out
+}
+
+/// Linear interpolation of a dense shape at arc length s (clamped to the shape).
+pub fn interp_shape(sh: &StringShape, s: f64) -> State {
+    let n = sh.s.len();
+    if n == 1 || s <= sh.s[0] {
+        return sh.q[0];
+    }
+    if s >= sh.s[n - 1] {
+        return sh.q[n - 1];
+    }
+    let i = sh.s.partition_point(|&v| v <= s).min(n - 1);
+    let (s0, s1) = (sh.s[i - 1], sh.s[i]);
+    let t = if s1 > s0 { (s - s0) / (s1 - s0) } else { 0.0 };
+    let mut q = sh.q[i - 1];
+    for k in 0..6 {
+        q[k] += t * (sh.q[i][k] - q[k]);
+    }
+    q
+}

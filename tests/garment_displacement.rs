@@ -1,0 +1,116 @@
+//! Robustness to a wrong eta (GARMENT-MODEL.md 5.2) and material design (5.3).
+
+use fold_plan::garment::design::design_for_range;
+use fold_plan::garment::displacement::defaults::DESIGN_STATES;
+use fold_plan::garment::displacement::{
+    displacement_detail, execute, log_grid, predicted_landing, Design,
+};
+use fold_plan::garment::{PhysicsPath, Strip};
+
+fn metre_strip() -> Strip {
+    Strip::new(1.0, 1.0, 1e-3).unwrap()
+}
+
+/// d = 0 up to numerics when the path is executed on its own material (1 m strip), and
+/// the design's own prediction differs from the target x_f + L by exactly the sliding
+/// of its phase-3 contact (measured and reported).
+#[test]
+fn garment_displacement_zero_for_matching_material() {
+    let s = metre_strip();
+    for eta in [1e3, 1e4, 1e5, 1e6] {
+        let path = PhysicsPath::solve(&s, eta, 0.0, DESIGN_STATES).unwrap();
+        let pred = predicted_landing(&path);
+        let ex = execute(&path, path.junctions(), pred, &s, eta, 0.0).unwrap();
+        assert!(ex.d.abs() < 5e-4, "eta {eta}: d = {} m", ex.d);
+        assert!(!ex.snapped);
+        let slip = path.phases().rolling_slip();
+        let off_target = (pred - s.moving_length()).abs();
+        assert!(
+            (off_target - slip).abs() < 1e-9,
+            "eta {eta}: prediction off target {off_target}, slip {slip}"
+        );
+        eprintln!(
+            "eta {eta}: d = {:.2e} m, phase-3 contact slip = {:.2} mm",
+            ex.d,
+            slip * 1e3
+        );
+    }
+}
+
+/// Designing for the pliable end is the safer error: |d(eta_t > eta_m)| is smaller than
+/// the mirrored |d(eta_t < eta_m)| over most of a coarse grid (the full 24 x 24 grid is
+/// the ignored test below and `fold-plan garment displacement`).
+#[test]
+fn garment_displacement_asymmetry_coarse() {
+    let s = metre_strip();
+    let grid = log_grid(1e3, 1e6, 4);
+    check_asymmetry(&s, &grid, 0.5);
+}
+
+#[test]
+#[ignore = "heavy: 12 x 12 grid, about a minute in release"]
+fn garment_displacement_asymmetry_fine() {
+    check_asymmetry(&metre_strip(), &log_grid(1e3, 1e6, 12), 0.7);
+}
+
+fn check_asymmetry(s: &Strip, grid: &[f64], fraction: f64) {
+    let n = grid.len();
+    let mut d = vec![vec![None; n]; n];
+    for (i, &et) in grid.iter().enumerate() {
+        let path = PhysicsPath::solve(s, et, 0.0, DESIGN_STATES).unwrap();
+        let pred = predicted_landing(&path);
+        for (j, &em) in grid.iter().enumerate() {
+            d[i][j] = execute(&path, path.junctions(), pred, s, em, 0.0)
+                .ok()
+                .map(|e| e.d);
+            assert!(d[i][j].is_none_or(|v: f64| v.is_finite()));
+        }
+    }
+    let (mut better, mut pairs, mut not) = (0, 0, Vec::new());
+    for i in 0..n {
+        for j in 0..i {
+            // i > j: eta_t = grid[i] > eta_m = grid[j], mirrored (j, i).
+            if let (Some(a), Some(b)) = (d[i][j], d[j][i]) {
+                pairs += 1;
+                if a.abs() < b.abs() {
+                    better += 1;
+                } else {
+                    not.push((grid[i], grid[j], a, b));
+                }
+            }
+        }
+    }
+    eprintln!("asymmetry: {better} of {pairs} pairs favour eta_t > eta_m; exceptions {not:?}");
+    assert!(
+        pairs > 0 && better as f64 >= fraction * pairs as f64,
+        "{better} of {pairs}: {not:?}"
+    );
+}
+
+/// Linear and circular paths run on materials and give finite displacements.
+#[test]
+fn garment_displacement_simple_paths() {
+    let s = metre_strip();
+    for design in [Design::Linear, Design::Circular] {
+        let e = displacement_detail(design, 1e4, &s).unwrap();
+        assert!(e.d.is_finite() && e.x_pred == 0.5, "{design:?}: {e:?}");
+    }
+}
+
+/// The design for a range is its pliable end, with the worst |d| over the range.
+#[test]
+fn garment_design_for_range() {
+    let s = metre_strip();
+    let c = design_for_range(2e4, 6e4, &s).unwrap();
+    assert_eq!(c.eta_t, 6e4);
+    let d_lo = displacement_detail(Design::Physics(6e4), 2e4, &s)
+        .unwrap()
+        .d
+        .abs();
+    assert!(c.worst_displacement >= d_lo - 1e-12 && c.worst_displacement.is_finite());
+    assert!(design_for_range(5e4, 1e4, &s).is_err());
+    assert!(design_for_range(f64::NAN, 1e4, &s)
+        .unwrap_err()
+        .to_string()
+        .contains("eta_lo"));
+}

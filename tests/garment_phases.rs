@@ -1,0 +1,205 @@
+//! The four folding phases (GARMENT-MODEL.md 4.4) and the BVP solver's stop reasons.
+
+use fold_plan::garment::bvp::{Cond, NewtonOptions, Problem, StopReason, StringMesh};
+use fold_plan::garment::elastica::{energy, rhs, MOM, SHEAR, TENSION, THETA, X, Z};
+use fold_plan::garment::{FoldPhases, Strip};
+use std::f64::consts::PI;
+
+fn towel() -> Strip {
+    Strip::new(0.59, 1.0, 1e-3).unwrap()
+}
+
+fn max_diff(a: &[f64; 6], b: &[f64; 6]) -> f64 {
+    (0..6).map(|i| (a[i] - b[i]).abs()).fold(0.0, f64::max)
+}
+
+/// Adjacent phases meet to 1e-6 (gripper state and the forces where the garment leaves
+/// the table), the last state of phase 4 is the folded state, the end of phase 3 is the
+/// independently solved folded loop, and consecutive gripper positions are close.
+#[test]
+fn garment_phases_meet_and_end_folded() {
+    for (s, eta) in [(towel(), 5.8e4), (Strip::new(1.0, 1.0, 1e-3).unwrap(), 1e3)] {
+        let spacing = 0.015;
+        let ph = FoldPhases::solve(&s, eta, 0.0, spacing).unwrap();
+        for k in 0..3 {
+            let (a, b) = (ph.phases[k].last().unwrap(), &ph.phases[k + 1][0]);
+            let d = max_diff(&a.gripper, &b.gripper);
+            assert!(
+                d < 1e-6,
+                "eta {eta}: phases {} and {} differ by {d}",
+                k + 1,
+                k + 2
+            );
+            let (fa, fb) = (a.start_forces(), b.start_forces());
+            assert!(
+                (fa.0 - fb.0).abs() < 1e-6 && (fa.1 - fb.1).abs() < 1e-6,
+                "forces {fa:?} {fb:?}"
+            );
+        }
+        // Last state: string 2 empty, edge laid above the far end on the lower layer.
+        let last = ph.phases[3].last().unwrap();
+        let x_far = s.moving_length();
+        assert!(last.string2_length() == 0.0);
+        assert!(
+            (last.gripper[X] - x_far).abs() < 1e-12
+                && (last.gripper[Z] - 1.5 * s.thickness).abs() < 1e-12
+        );
+        // End of phase 3 (solved as a two-string problem) equals the folded loop.
+        let end3 = ph.phases[2].last().unwrap().strings();
+        let loop_shape = &ph.folded.shape;
+        assert_eq!(end3[0].q.len(), loop_shape.q.len());
+        for (a, b) in end3[0].q.iter().zip(&loop_shape.q) {
+            assert!(
+                max_diff(a, b) < 1e-6,
+                "phase 3 end vs folded: {}",
+                max_diff(a, b)
+            );
+        }
+        // Continuity of the gripper positions.
+        let g = ph.gripper_states();
+        let worst = g
+            .windows(2)
+            .map(|w| ((w[1].1[X] - w[0].1[X]).powi(2) + (w[1].1[Z] - w[0].1[Z]).powi(2)).sqrt())
+            .fold(0.0, f64::max);
+        assert!(worst < 3.0 * spacing, "eta {eta}: gripper jump {worst}");
+        assert!(g.iter().all(|(_, q)| q.iter().all(|v| v.is_finite())));
+        eprintln!(
+            "eta {eta}: {} states, phase-3 contact slip {:.3} mm",
+            g.len(),
+            1e3 * ph.rolling_slip()
+        );
+    }
+}
+
+/// E = eta M^2/2 + T - z is constant along every free string of every state, the ODE
+/// residual of the returned shapes is small, and the boundary conditions hold.
+#[test]
+fn garment_phase_shapes_conserve_energy() {
+    let eta = 5.8e4;
+    let ph = FoldPhases::solve(&towel(), eta, 0.0, 0.02).unwrap();
+    let lam = eta.powf(-1.0 / 3.0);
+    let mut strings = 0;
+    for phase in &ph.phases {
+        for st in phase {
+            let all = st.strings();
+            let n_strings = all.len();
+            for (j, sh) in all.into_iter().enumerate() {
+                if sh.length() == 0.0 {
+                    continue;
+                }
+                strings += 1;
+                let e0 = energy(eta, &sh.q[0]);
+                for q in &sh.q {
+                    assert!(
+                        (energy(eta, q) - e0).abs() < 1e-5 * lam,
+                        "{:?}: E drift {}",
+                        st.phase,
+                        energy(eta, q) - e0
+                    );
+                }
+                let hs = sh.s[1] - sh.s[0];
+                for i in 2..sh.q.len() - 2 {
+                    if (sh.s[i + 2] - sh.s[i - 2] - 4.0 * hs).abs() > 1e-12 {
+                        continue; // stencil across a change of segment length
+                    }
+                    let f = rhs(eta, &sh.q[i]);
+                    for k in [THETA, MOM, SHEAR, TENSION, X, Z] {
+                        let fd = (-sh.q[i + 2][k] + 8.0 * sh.q[i + 1][k] - 8.0 * sh.q[i - 1][k]
+                            + sh.q[i - 2][k])
+                            / (12.0 * hs);
+                        let scale = if k == THETA {
+                            1.0 / lam
+                        } else if k == MOM {
+                            lam
+                        } else {
+                            1.0
+                        };
+                        assert!(
+                            (fd - f[k]).abs() < 1e-3 * (scale + f[k].abs()),
+                            "{:?} comp {k}: {fd} vs {}",
+                            st.phase,
+                            f[k]
+                        );
+                    }
+                }
+                if j + 1 == n_strings {
+                    assert!(
+                        sh.end()[MOM].abs() < 1e-9,
+                        "{:?}: M at the gripper {}",
+                        st.phase,
+                        sh.end()[MOM]
+                    );
+                }
+            }
+        }
+    }
+    assert!(strings > 40);
+}
+
+/// The solver reports why it stopped: a NaN guess is NonFinite, repeated conditions are
+/// Singular, one iteration from a poor guess is IterationLimit.
+#[test]
+fn garment_bvp_stop_reasons() {
+    let prob = |start: Vec<Cond>| Problem {
+        eta: 1.0,
+        strings: vec![StringMesh {
+            a: 0.0,
+            b: 1.0,
+            segments: 4,
+            steps: 8,
+        }],
+        start,
+        junction: vec![],
+        jump: [0.0; 7],
+        end: vec![
+            Cond::fix(THETA, 0.0),
+            Cond::fix(MOM, 0.0),
+            Cond::fix(Z, 0.0),
+        ],
+    };
+    let good = prob(vec![
+        Cond::fix(THETA, PI),
+        Cond::fix(MOM, 0.0),
+        Cond::fix(Z, 0.0),
+        Cond::fix(X, 0.0),
+    ]);
+    let opt = NewtonOptions::default();
+    let mut nan = good.shoot_guess([PI, 0.0, -3.7, 0.0, 0.0, 0.0, 4.7]);
+    nan[2][SHEAR] = f64::NAN;
+    assert_eq!(good.solve(nan, &opt).unwrap_err(), StopReason::NonFinite);
+    let twice = prob(vec![
+        Cond::fix(THETA, PI),
+        Cond::fix(MOM, 0.0),
+        Cond::fix(Z, 0.0),
+        Cond::fix(Z, 0.0),
+    ]);
+    let g = twice.shoot_guess([PI, 0.0, -3.7, 0.0, 0.0, 0.0, 4.7]);
+    assert_eq!(twice.solve(g, &opt).unwrap_err(), StopReason::Singular);
+    let g = good.shoot_guess([PI, 0.0, -3.0, 0.0, 0.0, 0.0, 4.0]);
+    let one = NewtonOptions { max_iter: 1, ..opt };
+    assert_eq!(
+        good.solve(g.clone(), &one).unwrap_err(),
+        StopReason::IterationLimit
+    );
+    let sol = good.solve(g, &opt).unwrap();
+    assert!(sol.residual <= opt.tol);
+}
+
+/// No NaN ever leaves the module: extreme eta gives a valid fold or a clear error that
+/// names what failed.
+#[test]
+fn garment_phases_extreme_eta() {
+    let s = Strip::new(1.0, 1.0, 1e-3).unwrap();
+    for eta in [1e1, 1e8] {
+        match FoldPhases::solve(&s, eta, 0.0, 0.05) {
+            Ok(ph) => assert!(ph
+                .gripper_states()
+                .iter()
+                .all(|(_, q)| q.iter().all(|v| v.is_finite()))),
+            Err(e) => {
+                let t = e.to_string();
+                assert!(t.contains("eta") || t.contains("phase"), "{t}");
+            }
+        }
+    }
+}
