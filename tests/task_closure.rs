@@ -44,12 +44,13 @@ fn manifold_states(task: &FoldTask, seed: u64) -> Vec<(StepKind, Vec<f64>)> {
                     out.push((kind, x.clone()));
                     found += 1;
                     if which == Endpoint::FoldEnd {
-                        // Fold states in between: the same state moved to p = 0.5, projected
+                        // Fold states in between: the same state moved to p = 0.37 (off the
+                        // gravity fold's corner at p = 0.5, where the path has no derivative), projected
                         // with the fold step's locks and p held.
                         let mut y = x.clone();
-                        y[task.fold_index()] = 0.5;
+                        y[task.fold_index()] = 0.37;
                         let mut locks = task.step(StepKind::Fold).lock_values(&x);
-                        locks.push((task.fold_index(), 0.5));
+                        locks.push((task.fold_index(), 0.37));
                         let c = WithLocks::new(task, &locks);
                         let mut s = ProjectScratch::for_constraint(&c);
                         let o = project(
@@ -84,7 +85,9 @@ fn fd_jacobian(c: &dyn Constraint, x: &[f64]) -> DMatrix<f64> {
     let (m, n) = (c.codim(), c.ambient_dim());
     let mut j = DMatrix::zeros(m, n);
     let (mut fp, mut fm) = (vec![0.0; m], vec![0.0; m]);
-    let h = 1e-6;
+    // 1e-7: at p = 0 the paths continue linearly below 0 (C1, not C2), and a central
+    // difference straddling that join has an error of order h * curvature.
+    let h = 1e-7;
     for i in 0..n {
         let mut y = x.to_vec();
         y[i] = x[i] + h;
@@ -121,7 +124,7 @@ fn dimensions_and_coordinate_names() {
 
 #[test]
 fn analytic_jacobian_equals_central_differences_in_every_step() {
-    for path in [PathKind::Circular] {
+    for path in [PathKind::Circular, PathKind::Linear, PathKind::Physics] {
         let task = towel(path);
         let states = manifold_states(&task, 5);
         let mut seen = std::collections::HashSet::new();
@@ -140,7 +143,12 @@ fn analytic_jacobian_equals_central_differences_in_every_step() {
                 task.jacobian(y, &mut j);
                 let fd = fd_jacobian(&task, y);
                 let rel = (&j - &fd).norm() / j.norm();
-                assert!(rel <= 1e-6, "{kind:?}: relative error {rel:e}");
+                assert!(
+                    rel <= 1e-6,
+                    "{path:?} {kind:?}: relative error {rel:e} at p = {}, d_f = {}",
+                    y[18],
+                    y[17]
+                );
             }
         }
         assert!(seen.contains(&StepKind::Grasp) && seen.contains(&StepKind::Fold));

@@ -13,7 +13,7 @@
 //!
 //! The gripper holds the edge flat during the grasp (a = 0) and lays it flat at the end
 //! (a = -pi). Over the first and last [`ANGLE_BLEND`] of progress the orientation is a
-//! convex C1 (smoothstep) blend of the flat value and the path's own angle: the ideal
+//! convex C2 (smootherstep) blend of the flat value and the path's own angle: the ideal
 //! gravity fold hangs the edge straight down from the first instant, and the physics path
 //! turns its edge by tens of degrees in the first centimetre; neither can be followed by
 //! a gripper that slid in flat without a jump or a whip of the wrist.
@@ -72,7 +72,11 @@ impl TaskGeometry {
             if !(0.0..=1.0).contains(&t) {
                 return (t.clamp(0.0, 1.0), 0.0);
             }
-            (t * t * (3.0 - 2.0 * t), 6.0 * t * (1.0 - t))
+            // Smootherstep: zero first and second derivatives at both ends (C2 joins).
+            (
+                t * t * t * (10.0 - 15.0 * t + 6.0 * t * t),
+                30.0 * t * t * (1.0 - t) * (1.0 - t),
+            )
         };
         let b = ANGLE_BLEND;
         // w0: 1 at p = 0 falling to 0 at p = b; w1: 0 at 1 - b rising to 1 at p = 1.
