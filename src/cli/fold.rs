@@ -34,6 +34,9 @@ pub struct FoldArgs {
     /// Format of --out.
     #[arg(long, value_enum, default_value = "json")]
     pub format: Format,
+    /// Draw the fold (side view, top view, joint trajectories) into this SVG file.
+    #[arg(long, value_name = "FILE")]
+    pub svg: Option<PathBuf>,
     /// Print nothing but errors.
     #[arg(long)]
     pub quiet: bool,
@@ -115,6 +118,9 @@ pub fn run(args: &FoldArgs) -> Result<(), CliError> {
             }
         };
         write_atomic(out, bytes.as_bytes())?;
+    }
+    if let Some(svg) = &args.svg {
+        super::picture::draw(&task, &plan, svg)?;
     }
     if !args.quiet {
         print_summary(

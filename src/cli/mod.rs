@@ -7,6 +7,7 @@ pub mod bench_fold;
 pub mod fold;
 pub mod garment;
 pub mod output;
+pub mod picture;
 pub mod problem;
 pub mod robot;
 pub mod task;

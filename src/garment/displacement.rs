@@ -36,8 +36,8 @@ use std::f64::consts::PI;
 pub mod defaults {
     /// Gripper travel between executed states, as a fraction of L.
     pub const SPACING_PER_L: f64 = 0.03;
-    /// Height (fraction of L) of the first executed state.
-    pub const START_HEIGHT_PER_L: f64 = 0.25;
+    /// Heights (fractions of L) tried, in order, for the first executed state.
+    pub const START_HEIGHTS_PER_L: [f64; 4] = [0.25, 0.2, 0.32, 0.15];
     /// Solved states per physics design path.
     pub const DESIGN_STATES: usize = 160;
     /// Bisection tolerance on p of the first touch.
@@ -190,104 +190,117 @@ pub fn execute(
     let spacing = defaults::SPACING_PER_L * big_l;
     let phase = "displacement (executed fold)";
 
-    // 1. Lift the material with a free (M = 0) edge until the gripper is at z_a.
-    let z0 = defaults::START_HEIGHT_PER_L * big_l;
-    let lift_mesh = string_mesh(eta_m, len_max, 0.0, 1.0);
-    let build_lift = |l: f64| Problem {
-        eta: eta_m,
-        strings: vec![lift_mesh],
-        start: vec![
-            Cond::fix(THETA, PI),
-            Cond::fix(MOM, 0.0),
-            Cond::fix(TENSION, 0.0),
-            Cond::fix(Z, 0.5 * h),
-            Cond::fix(X, x_e + l),
-            Cond::fix(P, l),
-        ],
-        junction: vec![],
-        jump: [0.0; 7],
-        end: vec![Cond::fix(MOM, 0.0)],
-    };
-    let guess_lift = |l: f64| {
-        let pr = build_lift(l);
-        let n = pr.n_segments();
-        (0..n)
-            .map(|k| {
-                let s = l * k as f64 / n as f64;
-                [
-                    PI,
-                    -l / 2.0 * s + s * s / 2.0,
-                    -l / 2.0 + s,
-                    0.0,
-                    x_e + l - s,
-                    0.5 * h,
-                    l,
-                ]
-            })
-            .collect()
-    };
-    let fam = Family {
-        phase,
-        control_name: "lift length",
-        build: &build_lift,
-        first_guess: &guess_lift,
-    };
-    let lift = trace(
-        &fam,
-        0.0,
-        z0,
-        None,
-        (0.2 * z0).min(0.5 * eta_m.powf(-1.0 / 3.0)),
-        4.0 * spacing,
-        3,
-    )?;
-    let a = lift.last().expect("lift has states");
-    let ga = (a.grip[X], a.grip[Z], a.grip[THETA] - PI);
+    // Steps 1-3 bring the material onto the path at p0; a start height whose homotopy
+    // fails is retried at the next height.
+    let start_at = |z_frac: f64| -> Result<Step, GarmentError> {
+        // 1. Lift the material with a free (M = 0) edge until the gripper is at z_a.
+        let z0 = z_frac * big_l;
+        let lift_mesh = string_mesh(eta_m, len_max, 0.0, 1.0);
+        let build_lift = |l: f64| Problem {
+            eta: eta_m,
+            strings: vec![lift_mesh],
+            start: vec![
+                Cond::fix(THETA, PI),
+                Cond::fix(MOM, 0.0),
+                Cond::fix(TENSION, 0.0),
+                Cond::fix(Z, 0.5 * h),
+                Cond::fix(X, x_e + l),
+                Cond::fix(P, l),
+            ],
+            junction: vec![],
+            jump: [0.0; 7],
+            end: vec![Cond::fix(MOM, 0.0)],
+        };
+        let guess_lift = |l: f64| {
+            let pr = build_lift(l);
+            let n = pr.n_segments();
+            (0..n)
+                .map(|k| {
+                    let s = l * k as f64 / n as f64;
+                    [
+                        PI,
+                        -l / 2.0 * s + s * s / 2.0,
+                        -l / 2.0 + s,
+                        0.0,
+                        x_e + l - s,
+                        0.5 * h,
+                        l,
+                    ]
+                })
+                .collect()
+        };
+        let fam = Family {
+            phase,
+            control_name: "lift length",
+            build: &build_lift,
+            first_guess: &guess_lift,
+        };
+        let lift = trace(
+            &fam,
+            0.0,
+            z0,
+            None,
+            (0.2 * z0).min(0.5 * eta_m.powf(-1.0 / 3.0)),
+            4.0 * spacing,
+            3,
+        )?;
+        let a = lift.last().expect("lift has states");
+        let ga = (a.grip[X], a.grip[Z], a.grip[THETA] - PI);
 
-    // 2. Find p0 on the rising start of the path at the height of that state.
-    let (mut lo, mut hi) = (0.0, 0.0);
-    let mut pz = 0.0;
-    while pz < 1.0 {
-        pz += 0.01;
-        if path.pose(pz).z >= ga.1 {
-            hi = pz;
+        // 2. Find p0 on the rising start of the path at the height of that state.
+        let (mut lo, mut hi) = (0.0, 0.0);
+        let mut pz = 0.0;
+        while pz < 1.0 {
+            pz += 0.01;
+            if path.pose(pz).z >= ga.1 {
+                hi = pz;
+                break;
+            }
+            lo = pz;
+        }
+        if hi == 0.0 {
+            return Err(GarmentError::NoTouch { eta_m });
+        }
+        for _ in 0..60 {
+            let m = 0.5 * (lo + hi);
+            if path.pose(m).z >= ga.1 {
+                hi = m;
+            } else {
+                lo = m;
+            }
+        }
+        let p0 = hi;
+        let q0 = path.pose(p0);
+
+        // 3. Homotopy from the lifted state's gripper pose to the path pose at p0.
+        let build_h = |lam: f64| {
+            let pose = (
+                ga.0 + lam * (q0.x - ga.0),
+                ga.1 + lam * (q0.z - ga.1),
+                ga.2 + lam * (q0.angle - ga.2),
+            );
+            exec_problem(eta_m, h, x_e, len_max, pose)
+        };
+        let first = solve_at(phase, "homotopy lambda", 0.0, build_h(0.0), a.nodes.clone())?;
+        let fam_h = Family {
+            phase,
+            control_name: "homotopy lambda",
+            build: &build_h,
+            first_guess: &|_| first.nodes.clone(),
+        };
+        let hom = trace(&fam_h, 0.0, 1.0, Some(first.clone()), 0.125, spacing, 3)?;
+        let mut cur: Step = hom.last().expect("homotopy has states").clone();
+        cur.c = p0;
+        Ok(cur)
+    };
+    let mut started = Err(GarmentError::NoTouch { eta_m });
+    for z_frac in defaults::START_HEIGHTS_PER_L {
+        started = start_at(z_frac);
+        if started.is_ok() {
             break;
         }
-        lo = pz;
     }
-    if hi == 0.0 {
-        return Err(GarmentError::NoTouch { eta_m });
-    }
-    for _ in 0..60 {
-        let m = 0.5 * (lo + hi);
-        if path.pose(m).z >= ga.1 {
-            hi = m;
-        } else {
-            lo = m;
-        }
-    }
-    let p0 = hi;
-    let q0 = path.pose(p0);
-
-    // 3. Homotopy from the lifted state's gripper pose to the path pose at p0.
-    let build_h = |lam: f64| {
-        let pose = (
-            ga.0 + lam * (q0.x - ga.0),
-            ga.1 + lam * (q0.z - ga.1),
-            ga.2 + lam * (q0.angle - ga.2),
-        );
-        exec_problem(eta_m, h, x_e, len_max, pose)
-    };
-    let first = solve_at(phase, "homotopy lambda", 0.0, build_h(0.0), a.nodes.clone())?;
-    let fam_h = Family {
-        phase,
-        control_name: "homotopy lambda",
-        build: &build_h,
-        first_guess: &|_| first.nodes.clone(),
-    };
-    let hom = trace(&fam_h, 0.0, 1.0, Some(first.clone()), 0.125, spacing, 3)?;
-    let mut cur: Step = hom.last().expect("homotopy has states").clone();
-    cur.c = p0;
+    let mut cur = started?;
 
     // 4. March along the path until the first touch.
     let build_p = |p: f64| {

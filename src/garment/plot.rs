@@ -130,7 +130,8 @@ pub fn garment_polyline(ph: &FoldPhases, phase: usize, index: usize) -> Vec<(f64
 }
 
 /// Heat map of the displacement table: rows are designs (physics by eta_t, then linear,
-/// circular), columns materials; colour is |d| up to `dmax` metres.
+/// circular), columns materials; red for d > 0, blue for d < 0, saturating at `dmax`
+/// metres.
 pub fn heat_map(file: &Path, rows: &[DisplacementRow], dmax: f64) -> Result<(), PlotError> {
     let mut designs: Vec<(String, f64)> = Vec::new();
     let mut mats: Vec<f64> = Vec::new();

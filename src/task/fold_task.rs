@@ -13,6 +13,10 @@ use crate::garment::FoldPath;
 use crate::manifold::Constraint;
 use crate::robot::{FkData, FrameId, Robot};
 
+/// How far below the table top the tool centre point may be while the finger's table
+/// contact is excepted, m (the finger is pressed on the table, not through it).
+pub const FINGER_BELOW_TOP: f64 = 0.005;
+
 /// The steps of a fold (FOLD-TASK.md 3).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "lowercase")]
@@ -433,7 +437,9 @@ impl FoldTask {
         for (_, frame, finger, _) in &self.grippers {
             let p = nalgebra::Point3::from(fk.pose(*frame).translation.vector);
             let h = (pose_fold_world * p).z;
-            if h < self.spec.tool.table_contact_height {
+            // Only near the top, not below it: a tool centre point under the table top is a
+            // gripper through the table, and that collision counts.
+            if h < self.spec.tool.table_contact_height && h > -FINGER_BELOW_TOP {
                 ex.ignore.push((*finger, self.table));
             }
         }
