@@ -287,10 +287,17 @@ fn sigint_during_planning_exits_promptly_without_a_file() {
 #[test]
 fn svg_picture_is_written() {
     let svg = tmp("denim.svg");
-    let (code, _, err) = run(&[&DENIM[..], &["--seed", "3", "--svg", svg.to_str().unwrap(), "--quiet"]].concat());
+    let (code, _, err) = run(&[
+        &DENIM[..],
+        &["--seed", "3", "--svg", svg.to_str().unwrap(), "--quiet"],
+    ]
+    .concat());
     assert_eq!(code, 0, "{err}");
     let text = std::fs::read_to_string(&svg).unwrap();
-    assert!(text.starts_with("<svg") || text.contains("<svg"), "an SVG document");
+    assert!(
+        text.starts_with("<svg") || text.contains("<svg"),
+        "an SVG document"
+    );
     for title in ["side view", "top view", "joint trajectories"] {
         assert!(text.contains(title), "panel '{title}'");
     }

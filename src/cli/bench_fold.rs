@@ -2,8 +2,7 @@
 
 use std::sync::Arc;
 
-use fold_plan::plan::fold::FoldMethod;
-use fold_plan::plan::{plan_fold, FoldPlanOptions, PlannerKind};
+use fold_plan::plan::{plan_fold, FoldPlanOptions};
 use serde_json::json;
 
 use super::problem::ProblemArgs;
@@ -31,14 +30,7 @@ pub fn run(args: &BenchFoldArgs) -> Result<(), CliError> {
     if args.runs == 0 {
         return Err(CliError::BadInput("--runs must be at least 1".into()));
     }
-    let method = match args.planner.as_str() {
-        "continuation" => FoldMethod::Continuation,
-        other => FoldMethod::Manifold(PlannerKind::parse(other).ok_or_else(|| {
-            CliError::BadInput(format!(
-                "--planner '{other}': expected atlas-connect, atlas, projection or continuation"
-            ))
-        })?),
-    };
+    let method = super::fold::parse_method(&args.planner)?;
     let task = Arc::new(args.problem.task()?);
     let mut times = Vec::new();
     let mut failures = Vec::new();

@@ -42,18 +42,23 @@ pub struct FoldArgs {
     pub quiet: bool,
 }
 
-/// Set by SIGINT: planning stops at the next check and nothing is written.
-pub static CANCEL: AtomicBool = AtomicBool::new(false);
-
-pub fn run(args: &FoldArgs) -> Result<(), CliError> {
-    let method = match args.planner.as_str() {
+/// `--planner`: a manifold planner (after continuation) or continuation alone.
+pub fn parse_method(name: &str) -> Result<FoldMethod, CliError> {
+    Ok(match name {
         "continuation" => FoldMethod::Continuation,
         other => FoldMethod::Manifold(PlannerKind::parse(other).ok_or_else(|| {
             CliError::BadInput(format!(
                 "--planner '{other}': expected atlas-connect, atlas, projection or continuation"
             ))
         })?),
-    };
+    })
+}
+
+/// Set by SIGINT: planning stops at the next check and nothing is written.
+pub static CANCEL: AtomicBool = AtomicBool::new(false);
+
+pub fn run(args: &FoldArgs) -> Result<(), CliError> {
+    let method = parse_method(&args.planner)?;
     if let Some(t) = args.time_limit {
         if !(t.is_finite() && t > 0.0) {
             return Err(CliError::BadInput(format!(

@@ -137,6 +137,35 @@ pub fn plan_fold(
     let nr = task.robot().dof();
     let mut batch = 0u64;
     let mut failures = std::collections::BTreeMap::<String, usize>::new();
+    let out_of_time = || {
+        clock.elapsed().as_secs_f64() >= opts.time_limit
+            || cancel.is_some_and(|c| c.load(Ordering::Relaxed))
+    };
+    // A planned attempt is returned only if verify accepts it; otherwise why is recorded.
+    let accept = |attempt: Result<Plan, String>, how: &str, stats: &mut FoldPlanStats| match attempt
+    {
+        Ok(plan) => {
+            let report = verify(task, &plan, &opts.verify);
+            if report.valid {
+                stats.planning_seconds = clock.elapsed().as_secs_f64();
+                stats.states = plan.states.len();
+                return Some((plan, stats.clone(), report));
+            }
+            let first = &report.violations[0];
+            let step = plan.states[first.state.min(plan.states.len() - 1)]
+                .step
+                .name();
+            stats.dropped.push(format!(
+                "verify ({how}): state {} ({step}) {}: {}",
+                first.state, first.what, first.detail
+            ));
+            None
+        }
+        Err(why) => {
+            stats.dropped.push(why);
+            None
+        }
+    };
     while clock.elapsed().as_secs_f64() < opts.time_limit {
         if cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
             return fail("cancelled".into(), stats);
@@ -151,27 +180,13 @@ pub fn plan_fold(
         stats.end_samples += ends.tries;
         stats.end_valid += ends.valid;
         for end in ends.states.iter().take(opts.backward_per_batch) {
-            if clock.elapsed().as_secs_f64() >= opts.time_limit
-                || cancel.is_some_and(|c| c.load(Ordering::Relaxed))
-            {
+            if out_of_time() {
                 break;
             }
             stats.starts_tried += 1;
-            match plan_from_end(task, end, opts, nr) {
-                Ok(plan) => {
-                    let report = verify(task, &plan, &opts.verify);
-                    if report.valid {
-                        stats.planning_seconds = clock.elapsed().as_secs_f64();
-                        stats.states = plan.states.len();
-                        return Ok((plan, stats, report));
-                    }
-                    let first = &report.violations[0];
-                    stats.dropped.push(format!(
-                        "verify (backward): state {} {}: {}",
-                        first.state, first.what, first.detail
-                    ));
-                }
-                Err(why) => stats.dropped.push(why),
+            let attempt = plan_from_end(task, end, opts, nr);
+            if let Some(done) = accept(attempt, "backward", &mut stats) {
+                return Ok(done);
             }
         }
         let report = task.sample_endpoint(
@@ -185,38 +200,14 @@ pub fn plan_fold(
             *failures.entry(k.clone()).or_insert(0) += c;
         }
         for start in report.states {
-            if clock.elapsed().as_secs_f64() >= opts.time_limit
-                || cancel.is_some_and(|c| c.load(Ordering::Relaxed))
-            {
+            if out_of_time() {
                 break;
             }
             stats.starts_tried += 1;
-            match plan_from(
-                task,
-                &start,
-                opts,
-                nr,
-                opts.seed.wrapping_add(stats.starts_tried as u64),
-            ) {
-                Ok(plan) => {
-                    let report = verify(task, &plan, &opts.verify);
-                    if report.valid {
-                        stats.planning_seconds = clock.elapsed().as_secs_f64();
-                        stats.states = plan.states.len();
-                        return Ok((plan, stats, report));
-                    }
-                    let first = &report.violations[0];
-                    stats.dropped.push(format!(
-                        "verify: state {} ({}) {}: {}",
-                        first.state,
-                        plan.states[first.state.min(plan.states.len() - 1)]
-                            .step
-                            .name(),
-                        first.what,
-                        first.detail
-                    ));
-                }
-                Err(why) => stats.dropped.push(why),
+            let seed = opts.seed.wrapping_add(stats.starts_tried as u64);
+            let attempt = plan_from(task, &start, opts, nr, seed);
+            if let Some(done) = accept(attempt, "forward", &mut stats) {
+                return Ok(done);
             }
         }
     }
