@@ -40,8 +40,10 @@ pub struct FoldPlanOptions {
     pub backward_per_batch: usize,
     /// Wall-clock limit, s.
     pub time_limit: f64,
-    /// Start samples drawn per batch.
-    pub batch: usize,
+    /// Fold-end samples drawn per batch (tried backwards).
+    pub end_batch: usize,
+    /// Grasp-start samples drawn per batch (tried forwards).
+    pub start_batch: usize,
     pub follow: FollowOptions,
     pub free: FreeOptions,
     /// Fraction of each joint's velocity limit used by the time stamps.
@@ -59,7 +61,8 @@ impl FoldPlanOptions {
             manifold_seconds: 0.25,
             backward_per_batch: 4,
             time_limit: p.time_limit,
-            batch: 40,
+            end_batch: 20,
+            start_batch: 10,
             follow: FollowOptions {
                 tolerance: p.tolerance * 1e-2,
                 max_joint_step: p.max_joint_step,
@@ -173,7 +176,7 @@ pub fn plan_fold(
         // Backward: from seeded states at the end of the fold.
         let ends = task.sample_endpoint(
             Endpoint::FoldEnd,
-            opts.batch,
+            opts.end_batch,
             opts.seed.wrapping_mul(2_000_003).wrapping_add(batch),
         );
         batch += 1;
@@ -191,7 +194,7 @@ pub fn plan_fold(
         }
         let report = task.sample_endpoint(
             Endpoint::GraspStart,
-            opts.batch,
+            opts.start_batch,
             opts.seed.wrapping_mul(1_000_003).wrapping_add(batch),
         );
         stats.start_samples += report.tries;
