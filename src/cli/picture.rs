@@ -14,15 +14,7 @@ use plotters::prelude::*;
 use super::output::write_atomic;
 use super::CliError;
 
-const COLORS: [RGBColor; 7] = [
-    RGBColor(31, 119, 180),
-    RGBColor(255, 127, 14),
-    RGBColor(44, 160, 44),
-    RGBColor(214, 39, 40),
-    RGBColor(148, 103, 189),
-    RGBColor(140, 86, 75),
-    RGBColor(127, 127, 127),
-];
+use fold_plan::garment::plot::COLORS;
 
 fn perr<E: std::fmt::Display>(e: E) -> CliError {
     CliError::Io(format!("drawing the picture: {e}"))
@@ -356,7 +348,7 @@ where
     }
     let names = task.robot().joint_names();
     for (j, name) in names.iter().enumerate() {
-        let c = if j == 0 { BLACK } else { COLORS[(j - 1) % 6] };
+        let c = if j == 0 { BLACK } else { COLORS[(j - 1) % 7] };
         let style = if j >= 7 {
             c.stroke_width(1)
         } else {

@@ -13,7 +13,8 @@ fn err<E: std::fmt::Display>(e: E) -> PlotError {
     e.to_string()
 }
 
-const COLORS: [RGBColor; 8] = [
+/// The palette of every fold-plan picture.
+pub const COLORS: [RGBColor; 8] = [
     RGBColor(31, 119, 180),
     RGBColor(255, 127, 14),
     RGBColor(44, 160, 44),

@@ -6,7 +6,9 @@
 
 use nalgebra::{DMatrix, DVector};
 
-use super::{Constraint, ProjectOutcome, ProjectStop};
+use std::sync::Mutex;
+
+use super::{project, Constraint, ProjectOptions, ProjectOutcome, ProjectScratch, ProjectStop};
 
 /// Values this close outside a range count as inside (rounding of locked coordinates).
 pub const RANGE_SLACK: f64 = 1e-9;
@@ -251,77 +253,73 @@ pub fn project_centred(
     }
 }
 
+/// A constraint seen in scaled coordinates y with x = s * y (elementwise). Newton's
+/// minimum-norm step in y is the weighted minimum-norm step in x with weights s_i^2, so
+/// [`project`] on this wrapper is a weighted projection without a second Newton loop.
+/// Dimensions as the wrapped constraint.
+pub struct Scaled<'a> {
+    inner: &'a dyn Constraint,
+    scale: Vec<f64>,
+    // x = s * y for the wrapped calls; the trait takes &self.
+    x: Mutex<Vec<f64>>,
+}
+
+impl<'a> Scaled<'a> {
+    /// Wraps `inner` with column weights `weights` (w_i > 0; s_i = sqrt(w_i)).
+    pub fn new(inner: &'a dyn Constraint, weights: &[f64]) -> Self {
+        Self {
+            inner,
+            scale: weights.iter().map(|w| w.sqrt()).collect(),
+            x: Mutex::new(vec![0.0; weights.len()]),
+        }
+    }
+
+    fn unscaled<'b>(&self, y: &[f64], x: &'b mut [f64]) -> &'b [f64] {
+        for ((xi, yi), si) in x.iter_mut().zip(y).zip(&self.scale) {
+            *xi = yi * si;
+        }
+        x
+    }
+}
+
+impl Constraint for Scaled<'_> {
+    fn ambient_dim(&self) -> usize {
+        self.inner.ambient_dim()
+    }
+    fn codim(&self) -> usize {
+        self.inner.codim()
+    }
+    fn eval(&self, y: &[f64], out: &mut [f64]) {
+        let mut x = self.x.lock().unwrap_or_else(|e| e.into_inner());
+        self.inner.eval(self.unscaled(y, &mut x), out);
+    }
+    fn jacobian(&self, y: &[f64], out: &mut DMatrix<f64>) {
+        let mut x = self.x.lock().unwrap_or_else(|e| e.into_inner());
+        self.inner.jacobian(self.unscaled(y, &mut x), out);
+        for (mut col, s) in out.column_iter_mut().zip(&self.scale) {
+            col *= *s;
+        }
+    }
+}
+
 /// Newton projection with weighted minimum-norm steps: each step minimises
-/// sum_i dx_i^2 / w_i subject to J dx = -F, i.e. dx = -W J^T (J W J^T)^{-1} F with
-/// W = diag(w). A small weight makes a coordinate expensive to move (a relaxation that
-/// should only be used where the joints cannot do the work).
+/// sum_i dx_i^2 / w_i subject to J dx = -F. A small weight makes a coordinate expensive to
+/// move (a relaxation that should only be used where the joints cannot do the work).
+/// [`project`] on [`Scaled`]; `scratch` sized for `c`, no allocation.
 pub fn project_weighted(
     c: &dyn Constraint,
     x: &mut [f64],
     weights: &[f64],
-    opts: &BoundedOptions,
+    opts: &ProjectOptions,
+    scratch: &mut ProjectScratch,
 ) -> ProjectOutcome {
-    let (n, m) = (c.ambient_dim(), c.codim());
-    let mut f = vec![0.0; m];
-    let mut j = DMatrix::zeros(m, n);
-    let w = DVector::from_column_slice(weights);
-    let mut iterations = 0;
-    loop {
-        c.eval(x, &mut f);
-        let residual = f.iter().map(|v| v * v).sum::<f64>().sqrt();
-        if !residual.is_finite() {
-            return ProjectOutcome {
-                reason: ProjectStop::NonFinite,
-                iterations,
-                residual,
-            };
-        }
-        if residual <= opts.tolerance {
-            return ProjectOutcome {
-                reason: ProjectStop::Converged,
-                iterations,
-                residual,
-            };
-        }
-        if iterations >= opts.max_iterations {
-            return ProjectOutcome {
-                reason: ProjectStop::IterationLimit,
-                iterations,
-                residual,
-            };
-        }
-        iterations += 1;
-        c.jacobian(x, &mut j);
-        let mut jw = j.clone();
-        for (col, wi) in w.iter().enumerate() {
-            jw.column_mut(col).scale_mut(*wi);
-        }
-        let a = &jw * j.transpose();
-        let scale = a.diagonal().max().max(1e-300);
-        let Some(chol) = (a + DMatrix::identity(m, m) * (1e-13 * scale)).cholesky() else {
-            return ProjectOutcome {
-                reason: ProjectStop::Singular,
-                iterations,
-                residual,
-            };
-        };
-        let fv = DVector::from_column_slice(&f);
-        let dx = -(jw.transpose() * chol.solve(&fv));
-        let big = dx.amax();
-        if !big.is_finite() {
-            return ProjectOutcome {
-                reason: ProjectStop::NonFinite,
-                iterations,
-                residual,
-            };
-        }
-        let s = if big > opts.max_step {
-            opts.max_step / big
-        } else {
-            1.0
-        };
-        for i in 0..n {
-            x[i] += s * dx[i];
-        }
+    let scaled = Scaled::new(c, weights);
+    for (xi, s) in x.iter_mut().zip(&scaled.scale) {
+        *xi /= s;
     }
+    let out = project(&scaled, x, opts, scratch);
+    for (xi, s) in x.iter_mut().zip(&scaled.scale) {
+        *xi *= s;
+    }
+    out
 }

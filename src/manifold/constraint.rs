@@ -144,25 +144,9 @@ impl Constraint for WithLocks<'_> {
 pub(crate) mod tests {
     use super::*;
 
-    /// Unit sphere in R^3 with its analytic Jacobian (test fixture).
-    pub struct Sphere;
-    impl Constraint for Sphere {
-        fn ambient_dim(&self) -> usize {
-            3
-        }
-        fn codim(&self) -> usize {
-            1
-        }
-        fn eval(&self, x: &[f64], out: &mut [f64]) {
-            out[0] = (x[0] * x[0] + x[1] * x[1] + x[2] * x[2]).sqrt() - 1.0;
-        }
-        fn jacobian(&self, x: &[f64], out: &mut DMatrix<f64>) {
-            let r = (x[0] * x[0] + x[1] * x[1] + x[2] * x[2]).sqrt();
-            for j in 0..3 {
-                out[(0, j)] = x[j] / r;
-            }
-        }
-    }
+    /// The unit sphere of the standard problems (F = ||x|| - 1, 1 x 3 Jacobian) as the
+    /// test fixture of the manifold and planner unit tests.
+    pub use crate::peer::sphere::SphereConstraint as Sphere;
 
     #[test]
     fn fd_matches_analytic_on_sphere() {

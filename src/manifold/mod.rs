@@ -18,7 +18,7 @@ pub mod params;
 pub mod project;
 
 pub use atlas::Atlas;
-pub use bounded::{project_bounded, project_centred, project_weighted, BoundedOptions};
+pub use bounded::{project_bounded, project_centred, project_weighted, BoundedOptions, Scaled};
 pub use chart::{Chart, ChartScratch, Halfspace};
 pub use constraint::{fd_jacobian, fd_jacobian_into, Constraint, WithLocks};
 pub use error::{ChartError, ParamsError};

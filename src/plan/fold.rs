@@ -13,7 +13,7 @@ use serde::Serialize;
 
 use super::fold_atlas::fold_on_manifold;
 use super::follow::{follow, follow_coordinate, FollowOptions};
-use super::free::{free_motion, resample, FreeOptions};
+use super::free::{free_motion, FreeOptions};
 use super::types::{time_stamps, Plan, PlanState};
 use super::verify::{verify, VerifyOptions, VerifyReport};
 use super::PlannerKind;
@@ -380,12 +380,7 @@ fn assemble(
         let part = if kind == StepKind::Approach {
             part
         } else {
-            thin(
-                task,
-                &densify(&part, opts.follow.max_joint_step, nr),
-                &opts.verify,
-                nr,
-            )
+            thin(task, &part, &opts.verify, nr)
         };
         for x in part {
             states.push(PlanState {
@@ -411,20 +406,6 @@ fn assemble(
             .collect(),
         states,
     })
-}
-
-/// Closed-chain states are within the joint step already (the continuation adapts its
-/// increments to it); a linear resample would leave the manifold, so a longer segment is
-/// a bug that verify then reports.
-fn densify(part: &[Vec<f64>], max_step: f64, nr: usize) -> Vec<Vec<f64>> {
-    debug_assert!(part.windows(2).all(|w| w[0][..nr]
-        .iter()
-        .zip(&w[1][..nr])
-        .map(|(a, b)| (a - b).abs())
-        .fold(0.0, f64::max)
-        <= max_step + 1e-9));
-    let _ = resample;
-    part.to_vec()
 }
 
 /// Greedy thinning of a closed-chain step's states: from each kept state, the next kept

@@ -90,7 +90,6 @@ pub fn follow_coordinate(
     let mut x = start.to_vec();
     let mut path = vec![x.clone()];
     let mut h = opts.initial_step;
-    let mut last_reason = String::new();
     let copts = BoundedOptions {
         tolerance: opts.tolerance,
         max_iterations: 60,
@@ -101,11 +100,16 @@ pub fn follow_coordinate(
     let weights: Vec<f64> = (0..start.len())
         .map(|j| if j < nr { 1.0 } else { VIRTUAL_WEIGHT })
         .collect();
-    let wopts = BoundedOptions {
+    let wopts = ProjectOptions {
         tolerance: opts.tolerance,
         max_iterations: 30,
         max_step: 0.2,
+        ..ProjectOptions::default()
     };
+    // Every increment holds the same locks (the step's, and the followed coordinate), so
+    // one scratch serves the whole continuation.
+    base.retain(|(j, _)| *j != i);
+    let mut scratch = ProjectScratch::new(task.ambient_dim(), task.codim() + base.len() + 1);
     while (end - x[i]) * dir > 1e-12 {
         let next = if (end - x[i]) * dir <= h {
             end
@@ -113,12 +117,11 @@ pub fn follow_coordinate(
             x[i] + dir * h
         };
         let mut locks = base.clone();
-        locks.retain(|(j, _)| *j != i);
         locks.push((i, next));
         let c = WithLocks::new(task, &locks);
         let mut y = x.clone();
         y[i] = next;
-        let out = project_weighted(&c, &mut y, &weights, &wopts);
+        let out = project_weighted(&c, &mut y, &weights, &wopts, &mut scratch);
         let mut ok = out.converged();
         let mut why_not = format!(
             "no projection onto the manifold at this progress ({:?})",
@@ -189,18 +192,16 @@ pub fn follow_coordinate(
                 h = (h * 1.5).min(0.05);
             }
             Some(reason) => {
-                last_reason = reason;
                 h *= 0.5;
                 if h < opts.min_step {
                     return Err(FollowFailure {
                         progress: x[i],
-                        reason: last_reason,
+                        reason,
                     });
                 }
             }
         }
     }
-    let _ = last_reason;
     Ok(path)
 }
 

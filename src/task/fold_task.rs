@@ -446,16 +446,6 @@ impl FoldTask {
         ex
     }
 
-    /// Collision exceptions at state x (see [`FoldTask::collision_free`]).
-    pub fn exceptions(&self, x: &[f64]) -> Exceptions {
-        let nr = self.robot.dof();
-        let mut fk = FkData::new(&self.robot);
-        if self.robot.forward_kinematics(&x[..nr], &mut fk).is_err() {
-            return Exceptions::none();
-        }
-        self.exceptions_fk(&fk)
-    }
-
     /// Whether the robot part of state x is free of collision. The finger links may
     /// touch the table while their tool centre point is within
     /// `tool.table_contact_height` of the table top (the grasp slide, the start and end of

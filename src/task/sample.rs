@@ -84,7 +84,7 @@ impl FoldTask {
     }
 
     /// The locks that define an endpoint: the step's locks plus the progress values.
-    pub fn endpoint_locks(&self, which: Endpoint, x: &[f64]) -> Vec<(usize, f64)> {
+    pub fn endpoint_locks(&self, which: Endpoint) -> Vec<(usize, f64)> {
         let (kind, df, p) = match which {
             Endpoint::GraspStart => (StepKind::Grasp, 0.0, 0.0),
             Endpoint::GraspEnd => (StepKind::Grasp, 1.0, 0.0),
@@ -104,13 +104,12 @@ impl FoldTask {
             .collect();
         locks.push((self.grasp_index(), df));
         locks.push((self.fold_index(), p));
-        let _ = x;
         locks
     }
 
     /// Projects x onto the endpoint's manifold and classifies the result.
     pub fn project_endpoint(&self, which: Endpoint, x: &mut [f64]) -> Result<(), SampleFailure> {
-        let locks = self.endpoint_locks(which, x);
+        let locks = self.endpoint_locks(which);
         let c = WithLocks::new(self, &locks);
         let kind = match which {
             Endpoint::FoldEnd => StepKind::Fold,
@@ -187,7 +186,7 @@ impl FoldTask {
                 lo
             };
         }
-        for (i, v) in self.endpoint_locks(which, &x) {
+        for (i, v) in self.endpoint_locks(which) {
             x[i] = v;
         }
         if which == Endpoint::FoldEnd {
