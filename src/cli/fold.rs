@@ -94,13 +94,8 @@ pub fn run(args: &FoldArgs) -> Result<(), CliError> {
                 ));
             }
             return Err(CliError::NoResult(format!(
-                "no plan: {} (planner {}: {} start samples, {} valid, {} tried, {:.2} s)",
-                f.reason,
-                args.planner,
-                f.stats.start_samples,
-                f.stats.start_valid,
-                f.stats.starts_tried,
-                f.stats.planning_seconds
+                "no plan: {} (planner {}, {:.2} s)",
+                f.reason, args.planner, f.stats.planning_seconds
             )));
         }
     };

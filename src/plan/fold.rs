@@ -217,19 +217,31 @@ pub fn plan_fold(
     if cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
         return fail("cancelled".into(), stats);
     }
-    let reason = if stats.start_valid == 0 {
+    // "No valid start" only when nothing could be tried from either end; once attempts
+    // ran (backward ones need no grasp start), the budget was spent on them.
+    let reason = if stats.starts_tried == 0 {
         let f: Vec<String> = failures.iter().map(|(k, c)| format!("{k} {c}")).collect();
+        let which = if stats.end_valid == 0 {
+            "start or goal"
+        } else {
+            "start"
+        };
         format!(
-            "no valid start: none of {} seeded grasp-start samples was valid ({}) within the {} s limit",
+            "no valid {which}: none of {} seeded grasp-start samples was valid ({}), {} of {} fold-end samples, within the {} s limit",
             stats.start_samples,
             f.join(", "),
+            stats.end_valid,
+            stats.end_samples,
             opts.time_limit
         )
     } else {
         format!(
-            "budget spent: {} s, {} start samples, {} valid starts tried, none completed the fold (last: {})",
+            "budget spent: {} s, {} valid of {} grasp-start and {} valid of {} fold-end samples, {} attempts, none completed the fold (last: {})",
             opts.time_limit,
+            stats.start_valid,
             stats.start_samples,
+            stats.end_valid,
+            stats.end_samples,
             stats.starts_tried,
             stats.dropped.last().cloned().unwrap_or_default()
         )
