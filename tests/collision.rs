@@ -245,23 +245,48 @@ fn segment_check_finds_a_collision_between_free_endpoints() {
     }
 }
 
+/// The boxes of the URDF rebuilt independently: (link, origin, cuboid).
+fn urdf_boxes(robot: &Robot) -> Vec<(usize, nalgebra::Isometry3<f64>, parry3d_f64::shape::Cuboid)> {
+    let mut boxes = Vec::new();
+    for (l, link) in robot.links().iter().enumerate() {
+        for c in &link.collision {
+            if let fold_plan::robot::Geometry::Box { size } = c.geometry {
+                boxes.push((
+                    l,
+                    c.origin,
+                    parry3d_f64::shape::Cuboid::new((size / 2.0).into()),
+                ));
+            }
+        }
+    }
+    boxes
+}
+
+/// Exact box-box distance by GJK closest points. (parry's `query::distance` for two
+/// cuboids overestimates the gap in some poses, dimforge/parry#431, by 7 cm on the torso
+/// plate and a turret here; see `box_distance_matches_dense_surface_samples`.)
+fn box_distance(
+    pa: &nalgebra::Isometry3<f64>,
+    a: &parry3d_f64::shape::Cuboid,
+    pb: &nalgebra::Isometry3<f64>,
+    b: &parry3d_f64::shape::Cuboid,
+) -> f64 {
+    use parry3d_f64::query::{closest_points, ClosestPoints};
+    match closest_points(&(*pa).into(), a, &(*pb).into(), b, f64::INFINITY).unwrap() {
+        ClosestPoints::WithinMargin(p, q) => (q - p).length(),
+        _ => 0.0,
+    }
+}
+
 #[test]
 fn clearance_equals_brute_force_minimum() {
-    use parry3d_f64::query::distance;
     use parry3d_f64::shape::Cuboid;
     let (robot, model) = setup();
     let mut fk = FkData::new(&robot);
     let mut s = model.scratch();
     // Independent brute force: boxes rebuilt from the URDF, every non-adjacent pair and
     // every link against the table, no pruning.
-    let mut boxes = Vec::new();
-    for (l, link) in robot.links().iter().enumerate() {
-        for c in &link.collision {
-            if let fold_plan::robot::Geometry::Box { size } = c.geometry {
-                boxes.push((l, c.origin, Cuboid::new((size / 2.0).into())));
-            }
-        }
-    }
+    let boxes = urdf_boxes(&robot);
     let table_box = Cuboid::new(nalgebra::Vector3::new(1.2, 0.45, 0.777 / 2.0).into());
     let table_pose = nalgebra::Isometry3::translation(0.0, -1.2, 0.777 / 2.0);
     let mut checked = 0;
@@ -271,22 +296,24 @@ fn clearance_equals_brute_force_minimum() {
         let mut best = f64::INFINITY;
         for (i, (la, pa, ba)) in boxes.iter().enumerate() {
             let wa = fk.poses[*la] * pa;
-            let d = distance(&wa.into(), ba, &table_pose.into(), &table_box)
-                .unwrap()
-                .distance;
-            best = best.min(d);
+            best = best.min(box_distance(&wa, ba, &table_pose, &table_box));
             for (lb, pb, bb) in &boxes[i + 1..] {
                 if model.is_allowed(*la, *lb) {
                     continue;
                 }
                 let wb = fk.poses[*lb] * pb;
-                best = best.min(distance(&wa.into(), ba, &wb.into(), bb).unwrap().distance);
+                best = best.min(box_distance(&wa, ba, &wb, bb));
             }
         }
         assert!(
             (c.distance - best).abs() < 1e-9,
             "clearance {} vs brute force {best}",
             c.distance
+        );
+        let capped = model.clearance_within(&fk, &Exceptions::none(), &mut s, 0.05);
+        assert!(
+            (capped - best.min(0.05)).abs() < 1e-9,
+            "capped {capped} vs {best}"
         );
         assert_eq!(
             c.distance == 0.0,
@@ -295,4 +322,56 @@ fn clearance_equals_brute_force_minimum() {
         checked += (best > 0.0) as usize;
     }
     assert!(checked > 20);
+}
+
+/// The box-box distance the clearance rests on, against a third method: the exact
+/// point-to-box distance from a dense grid of points on the other box's surface (an upper
+/// bound that approaches the distance as the grid refines), for every non-adjacent pair
+/// of the robot at seeded configurations.
+#[test]
+fn box_distance_matches_dense_surface_samples() {
+    use parry3d_f64::query::PointQuery;
+    let robot = common::clopema();
+    let boxes = urdf_boxes(&robot);
+    let mut fk = FkData::new(&robot);
+    let n = 24;
+    let mut compared = 0;
+    for q in common::random_configs(&robot, 3, 21) {
+        robot.forward_kinematics(&q, &mut fk).unwrap();
+        for (i, (la, pa, ba)) in boxes.iter().enumerate() {
+            for (lb, pb, bb) in &boxes[i + 1..] {
+                if robot.are_adjacent(*la, *lb) {
+                    continue;
+                }
+                let (wa, wb) = (fk.poses[*la] * pa, fk.poses[*lb] * pb);
+                let d = box_distance(&wa, ba, &wb, bb);
+                if d <= 0.0 {
+                    continue;
+                }
+                let h = bb.half_extents;
+                let mut sampled = f64::INFINITY;
+                for ax in 0..3 {
+                    for sign in [-1.0, 1.0] {
+                        for u in 0..=n {
+                            for v in 0..=n {
+                                let mut t = [0.0; 3];
+                                t[ax] = sign;
+                                t[(ax + 1) % 3] = -1.0 + 2.0 * u as f64 / n as f64;
+                                t[(ax + 2) % 3] = -1.0 + 2.0 * v as f64 / n as f64;
+                                let local =
+                                    nalgebra::Point3::new(t[0] * h.x, t[1] * h.y, t[2] * h.z);
+                                let p = wb * local;
+                                let pw = parry3d_f64::math::Vector::new(p.x, p.y, p.z);
+                                sampled = sampled.min(ba.distance_to_point(&wa.into(), pw, true));
+                            }
+                        }
+                    }
+                }
+                assert!(sampled >= d - 1e-9, "samples {sampled} below GJK {d}");
+                assert!(sampled - d < 3e-3, "GJK {d} vs samples {sampled}");
+                compared += 1;
+            }
+        }
+    }
+    assert!(compared > 30, "{compared} pairs compared");
 }

@@ -139,7 +139,9 @@ fn same_seed_gives_the_same_plan_file_apart_from_timing() {
         serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
     let mut first = first.clone();
     for v in [&mut first, &mut second] {
-        v["planner"]["planning_seconds"] = serde_json::json!(0);
+        for timing in ["planning_seconds", "sampling_seconds", "verify_seconds"] {
+            v["planner"][timing] = serde_json::json!(0);
+        }
     }
     assert_eq!(
         serde_json::to_string(&first).unwrap(),

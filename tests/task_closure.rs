@@ -268,3 +268,59 @@ fn fold_out_of_reach_is_reported_not_searched() {
     assert_eq!(r.valid, 0);
     assert_eq!(r.failures.values().sum::<usize>(), 20);
 }
+
+/// The clearance gradient (closest points of the nearest pair through the point
+/// Jacobians) against central differences of the capped clearance itself, at seeded random
+/// configurations whose nearest pair is apart. The clearance is a minimum over pairs and
+/// over box features, so it has kinks where the nearest pair or feature switches; a
+/// configuration within 1e-6 rad of a kink disagrees, which is why 90 %, not all, must
+/// match.
+#[test]
+fn clearance_gradient_equals_central_differences() {
+    let task = towel(PathKind::Circular);
+    let nr = task.robot().dof();
+    let cap = 0.3;
+    let configs = common::random_configs(task.robot(), 400, 77);
+    let (mut tried, mut matched) = (0, 0);
+    let mut worst = Vec::new();
+    for q in configs {
+        let mut x = vec![0.0; task.ambient_dim()];
+        x[..nr].copy_from_slice(&q);
+        let mut g = vec![0.0; x.len()];
+        let d = task.clearance_gradient(&x, cap, &mut g);
+        assert!(
+            (d - task.clearance_within(&x, cap)).abs() < 1e-12,
+            "value differs from clearance_within"
+        );
+        if !(0.01..cap - 0.01).contains(&d) {
+            continue;
+        }
+        tried += 1;
+        let h = 1e-6;
+        let mut err = 0.0f64;
+        for j in 0..nr {
+            let (mut a, mut b) = (x.clone(), x.clone());
+            a[j] += h;
+            b[j] -= h;
+            let fd = (task.clearance_within(&a, cap) - task.clearance_within(&b, cap)) / (2.0 * h);
+            err = err.max((fd - g[j]).abs());
+        }
+        assert!(g[nr..].iter().all(|v| *v == 0.0));
+        if err < 1e-5 {
+            matched += 1;
+        } else {
+            worst.push(err);
+        }
+        if tried == 60 {
+            break;
+        }
+    }
+    assert!(
+        tried >= 30,
+        "only {tried} configurations with a clearance in range"
+    );
+    assert!(
+        matched * 10 >= tried * 9,
+        "{matched} of {tried} gradients match central differences (misses: {worst:?})"
+    );
+}

@@ -13,4 +13,4 @@ mod query;
 pub use allowed::AllowedPairs;
 pub use error::CollisionError;
 pub use model::{CollisionModel, EnvObject, Exceptions};
-pub use query::{Clearance, CollisionScratch, SegmentCheck};
+pub use query::{Clearance, CollisionScratch, SegmentCheck, Witness};

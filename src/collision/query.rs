@@ -2,7 +2,7 @@
 
 use nalgebra::{Isometry3, Vector3};
 use parry3d_f64::math::Pose;
-use parry3d_f64::query;
+use parry3d_f64::query::{self, ClosestPoints};
 
 use super::model::{CollisionModel, Exceptions};
 use crate::robot::{FkData, Robot, RobotError};
@@ -20,6 +20,27 @@ pub struct Clearance {
     pub distance: f64,
     /// Names of the two (link or environment object) bodies.
     pub between: (String, String),
+}
+
+/// The nearest pair of bodies and its closest points.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Witness {
+    /// Metres; 0 when the pair touches or overlaps.
+    pub distance: f64,
+    /// Link index of the first body.
+    pub link: usize,
+    /// Link index of the second body, or `None` for an environment object (fixed).
+    pub other_link: Option<usize>,
+    /// The closest points of the first and the second body, in the root frame; `None` when
+    /// the bodies overlap.
+    pub points: Option<(Vector3<f64>, Vector3<f64>)>,
+}
+
+/// The other body of a measured pair: a robot body or an environment object.
+#[derive(Debug, Clone, Copy)]
+enum Body {
+    Link(usize),
+    Env(usize),
 }
 
 /// Outcome of a straight-segment check in joint space.
@@ -145,9 +166,95 @@ impl CollisionModel {
     /// The smallest distance between any two bodies that count (0 when colliding), using
     /// the bounding spheres to skip pairs that cannot beat the best so far.
     pub fn clearance(&self, fk: &FkData, ex: &Exceptions, s: &mut CollisionScratch) -> Clearance {
+        let (distance, pair) = self.nearest(fk, ex, s, f64::INFINITY);
+        let between = match pair {
+            Some((a, Body::Link(b), _)) => (
+                self.link_names[self.bodies[a].link].clone(),
+                self.link_names[self.bodies[b].link].clone(),
+            ),
+            Some((a, Body::Env(o), _)) => (
+                self.link_names[self.bodies[a].link].clone(),
+                self.env[o].name.clone(),
+            ),
+            None => (String::new(), String::new()),
+        };
+        Clearance { distance, between }
+    }
+
+    /// The clearance capped at `cap`: min(clearance, cap), m. Pairs whose bounding spheres
+    /// are `cap` or more apart are never measured, so a state with every body beyond the
+    /// cap costs only the sphere tests (what an objective that saturates at a margin needs).
+    pub fn clearance_within(
+        &self,
+        fk: &FkData,
+        ex: &Exceptions,
+        s: &mut CollisionScratch,
+        cap: f64,
+    ) -> f64 {
+        self.nearest(fk, ex, s, cap).0
+    }
+
+    /// The nearest pair of bodies closer than `cap`, with its closest points (what the
+    /// gradient of the clearance needs); `None` when every pair is `cap` or more apart.
+    pub fn nearest_points(
+        &self,
+        fk: &FkData,
+        ex: &Exceptions,
+        s: &mut CollisionScratch,
+        cap: f64,
+    ) -> Option<Witness> {
+        let (distance, pair) = self.nearest(fk, ex, s, cap);
+        let (a, other, points) = pair?;
+        Some(Witness {
+            distance,
+            link: self.bodies[a].link,
+            other_link: match other {
+                Body::Link(b) => Some(self.bodies[b].link),
+                Body::Env(_) => None,
+            },
+            points,
+        })
+    }
+
+    /// The smallest distance below `cap` (else `cap`), the pair at it (a body index and
+    /// the other body) and its closest points (world frame; `None` when they overlap).
+    #[allow(clippy::type_complexity)]
+    fn nearest(
+        &self,
+        fk: &FkData,
+        ex: &Exceptions,
+        s: &mut CollisionScratch,
+        cap: f64,
+    ) -> (
+        f64,
+        Option<(usize, Body, Option<(Vector3<f64>, Vector3<f64>)>)>,
+    ) {
         self.update(fk, s);
-        let mut best = f64::INFINITY;
-        let mut between = (String::new(), String::new());
+        let mut best = cap;
+        let mut pair = None;
+        let mut measure = |i: usize,
+                           other: Body,
+                           pa: &Isometry3<f64>,
+                           sa: &dyn parry3d_f64::shape::Shape,
+                           pb: &Isometry3<f64>,
+                           sb: &dyn parry3d_f64::shape::Shape,
+                           best: &mut f64| {
+            // Closest points within the best so far: a pair farther away is not measured
+            // exactly (Disjoint).
+            let (d, points) = match query::closest_points(&to_pose(pa), sa, &to_pose(pb), sb, *best)
+            {
+                Ok(ClosestPoints::WithinMargin(p, q)) => {
+                    let (p, q) = (Vector3::new(p.x, p.y, p.z), Vector3::new(q.x, q.y, q.z));
+                    ((q - p).norm(), Some((p, q)))
+                }
+                Ok(ClosestPoints::Intersecting) | Err(_) => (0.0, None),
+                Ok(ClosestPoints::Disjoint) => return,
+            };
+            if d < *best {
+                *best = d;
+                pair = Some((i, other, points));
+            }
+        };
         for &(i, j) in &self.self_pairs {
             let (a, b) = (&self.bodies[i], &self.bodies[j]);
             let lower = (Self::centre(&s.world[i]) - Self::centre(&s.world[j])).norm()
@@ -156,21 +263,15 @@ impl CollisionModel {
             if lower >= best {
                 continue;
             }
-            let d = query::distance(
-                &to_pose(&s.world[i]),
+            measure(
+                i,
+                Body::Link(j),
+                &s.world[i],
                 a.shape.as_ref(),
-                &to_pose(&s.world[j]),
+                &s.world[j],
                 b.shape.as_ref(),
-            )
-            .map(|d| d.distance)
-            .unwrap_or(0.0);
-            if d < best {
-                best = d;
-                between = (
-                    self.link_names[a.link].clone(),
-                    self.link_names[b.link].clone(),
-                );
-            }
+                &mut best,
+            );
         }
         for (o, e) in self.env.iter().enumerate() {
             for (i, a) in self.bodies.iter().enumerate() {
@@ -184,24 +285,18 @@ impl CollisionModel {
                 if lower >= best {
                     continue;
                 }
-                let d = query::distance(
-                    &to_pose(&s.world[i]),
+                measure(
+                    i,
+                    Body::Env(o),
+                    &s.world[i],
                     a.shape.as_ref(),
-                    &to_pose(&e.pose_root_shape),
+                    &e.pose_root_shape,
                     e.shape.as_ref(),
-                )
-                .map(|d| d.distance)
-                .unwrap_or(0.0);
-                if d < best {
-                    best = d;
-                    between = (self.link_names[a.link].clone(), e.name.clone());
-                }
+                    &mut best,
+                );
             }
         }
-        Clearance {
-            distance: best.max(0.0),
-            between,
-        }
+        (best.max(0.0), pair)
     }
 
     /// Checks the straight joint-space segment from `q0` to `q1`: the states at

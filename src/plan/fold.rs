@@ -70,7 +70,7 @@ impl FoldPlanOptions {
                 check_resolution: p.check_resolution,
                 initial_step: 0.02,
                 min_step: 1e-4,
-                clearance_margin: 0.05,
+                clearance_margin: 0.10,
             },
             free: FreeOptions {
                 check_resolution: p.check_resolution,
@@ -104,6 +104,10 @@ pub struct FoldPlanStats {
     pub end_samples: usize,
     pub end_valid: usize,
     pub starts_tried: usize,
+    /// Time spent drawing and projecting start and end samples, s.
+    pub sampling_seconds: f64,
+    /// Time spent in the independent verify of finished attempts, s.
+    pub verify_seconds: f64,
     /// Why earlier starts were dropped ("grasp at d_f = 0.42: collision ...").
     pub dropped: Vec<String>,
     pub states: usize,
@@ -148,7 +152,9 @@ pub fn plan_fold(
     let accept = |attempt: Result<Plan, String>, how: &str, stats: &mut FoldPlanStats| match attempt
     {
         Ok(plan) => {
+            let t = Instant::now();
             let report = verify(task, &plan, &opts.verify);
+            stats.verify_seconds += t.elapsed().as_secs_f64();
             if report.valid {
                 stats.planning_seconds = clock.elapsed().as_secs_f64();
                 stats.states = plan.states.len();
@@ -174,12 +180,14 @@ pub fn plan_fold(
             return fail("cancelled".into(), stats);
         }
         // Backward: from seeded states at the end of the fold.
+        let t = Instant::now();
         let ends = task.sample_endpoint(
             Endpoint::FoldEnd,
             opts.end_batch,
             opts.seed.wrapping_mul(2_000_003).wrapping_add(batch),
         );
         batch += 1;
+        stats.sampling_seconds += t.elapsed().as_secs_f64();
         stats.end_samples += ends.tries;
         stats.end_valid += ends.valid;
         for end in ends.states.iter().take(opts.backward_per_batch) {
@@ -192,11 +200,13 @@ pub fn plan_fold(
                 return Ok(done);
             }
         }
+        let t = Instant::now();
         let report = task.sample_endpoint(
             Endpoint::GraspStart,
             opts.start_batch,
             opts.seed.wrapping_mul(1_000_003).wrapping_add(batch),
         );
+        stats.sampling_seconds += t.elapsed().as_secs_f64();
         stats.start_samples += report.tries;
         stats.start_valid += report.valid;
         for (k, c) in &report.failures {
@@ -444,7 +454,9 @@ fn thin(task: &FoldTask, part: &[Vec<f64>], v: &VerifyOptions, nr: usize) -> Vec
             for (zi, (p, q)) in z.iter_mut().zip(a.iter().zip(b)) {
                 *zi = p + (q - p) * t;
             }
-            if task.residual(&z) > v.segment_tolerance * 0.9 || !task.collision_free(&z) {
+            if task.residual(&z) > v.segment_tolerance * super::follow::SEGMENT_SAFETY
+                || !task.collision_free(&z)
+            {
                 return false;
             }
         }

@@ -8,6 +8,8 @@ use crate::manifold::{
     project, project_centred, project_weighted, BoundedOptions, Constraint, ProjectOptions,
     ProjectScratch, WithLocks,
 };
+use nalgebra::{DMatrix, DVector};
+
 use crate::task::{FoldTask, Step};
 
 /// Weight of the virtual coordinates in the continuation's minimum-norm steps (joints 1).
@@ -173,12 +175,11 @@ pub fn follow_coordinate(
                     opts.max_joint_step
                 ))
             } else {
-                let mid: Vec<f64> = x.iter().zip(&y).map(|(a, b)| 0.5 * (a + b)).collect();
-                let dev = task.residual(&mid);
-                if dev > opts.segment_tolerance {
+                let dev = segment_residual(task, &x, &y, opts.check_resolution / 2.0);
+                if dev > SEGMENT_SAFETY * opts.segment_tolerance {
                     Some(format!(
                         "interpolation error {dev:.2e} exceeds {:.1e}",
-                        opts.segment_tolerance
+                        SEGMENT_SAFETY * opts.segment_tolerance
                     ))
                 } else {
                     segment_collision(task, &x, &y, opts.check_resolution)
@@ -203,6 +204,32 @@ pub fn follow_coordinate(
         }
     }
     Ok(path)
+}
+
+/// Share of the segment tolerance the continuation allows on its own segments: verify
+/// samples the segments at other points, where ||F|| may be a little higher.
+pub const SEGMENT_SAFETY: f64 = 0.9;
+
+/// The largest ||F|| on the straight segment a -> b, sampled at joint-space `resolution`
+/// (at least 4 interior points, so the peak of the chord error is not missed).
+pub fn segment_residual(task: &FoldTask, a: &[f64], b: &[f64], resolution: f64) -> f64 {
+    let nr = task.robot().dof();
+    let span = a[..nr]
+        .iter()
+        .zip(&b[..nr])
+        .map(|(p, q)| (p - q).abs())
+        .fold(0.0, f64::max);
+    let n = ((span / resolution).ceil() as usize).max(5);
+    let mut z = a.to_vec();
+    let mut worst = 0.0f64;
+    for k in 1..n {
+        let t = k as f64 / n as f64;
+        for (zi, (p, q)) in z.iter_mut().zip(a.iter().zip(b)) {
+            *zi = p + (q - p) * t;
+        }
+        worst = worst.max(task.residual(&z));
+    }
+    worst
 }
 
 /// The first collision on the straight segment a -> b at the resolution, if any.
@@ -232,38 +259,73 @@ pub fn segment_collision(task: &FoldTask, a: &[f64], b: &[f64], resolution: f64)
 /// Objective of the self-motion: clearance up to the margin, plus the log of the robot
 /// part's manipulability (keeps the arms away from singular wrists, where following needs
 /// huge joint motions), minus a penalty for coordinates near the ends of their ranges.
-fn objective(task: &FoldTask, step: &Step, x: &[f64], margin: f64) -> f64 {
-    use nalgebra::DMatrix;
-    let c = task.clearance(x).distance.min(margin) / margin;
+/// Returns the value; `grad` gets the analytic gradient of the clearance and range terms
+/// (the clearance's from the closest points of the nearest pair; the manipulability's is
+/// left to the caller).
+fn objective(
+    task: &FoldTask,
+    step: &Step,
+    x: &[f64],
+    margin: f64,
+    j: &mut DMatrix<f64>,
+    grad: &mut [f64],
+) -> f64 {
+    let d = task.clearance_gradient(x, margin, grad);
+    if d < margin {
+        grad.iter_mut().for_each(|v| *v /= margin);
+    } else {
+        grad.fill(0.0);
+    }
+    let mut pg = vec![0.0; x.len()];
+    let pen = range_penalty(step, x, Some(&mut pg));
+    for (g, p) in grad.iter_mut().zip(&pg) {
+        *g -= 0.5 * p;
+    }
+    d / margin + MANIPULABILITY_WEIGHT * manipulability(task, x, j) - 0.5 * pen
+}
+
+/// Mean log of the singular values of the robot columns of J (log det(J_r J_r^T) / 2m).
+fn manipulability(task: &FoldTask, x: &[f64], j: &mut DMatrix<f64>) -> f64 {
+    let nr = task.robot().dof();
+    let m = task.codim();
+    task.jacobian(x, j);
+    let jr = j.columns(0, nr);
+    match (jr * jr.transpose()).cholesky() {
+        Some(ch) => ch.l().diagonal().iter().map(|d| d.ln()).sum::<f64>() / m as f64,
+        None => -10.0,
+    }
+}
+
+/// Sum over coordinates with a finite range of ((u - 0.8) / 0.2)^2 where u > 0.8, u the
+/// distance from the range's centre in half-ranges; its gradient is added to `grad`.
+fn range_penalty(step: &Step, x: &[f64], mut grad: Option<&mut [f64]>) -> f64 {
     let mut pen = 0.0;
-    for (j, v) in x.iter().enumerate() {
-        let (lo, hi) = (step.lower[j], step.upper[j]);
+    for (k, v) in x.iter().enumerate() {
+        let (lo, hi) = (step.lower[k], step.upper[k]);
         if lo.is_finite() && hi.is_finite() && hi > lo {
-            let u = (2.0 * (v - lo) / (hi - lo) - 1.0).abs();
+            let s = 2.0 * (v - lo) / (hi - lo) - 1.0;
+            let u = s.abs();
             if u > 0.8 {
-                pen += ((u - 0.8) / 0.2).powi(2);
+                let e = (u - 0.8) / 0.2;
+                pen += e * e;
+                if let Some(g) = grad.as_deref_mut() {
+                    g[k] += 2.0 * e / 0.2 * s.signum() * 2.0 / (hi - lo);
+                }
             }
         }
     }
-    let nr = task.robot().dof();
-    let m = task.codim();
-    let mut j = DMatrix::zeros(m, x.len());
-    task.jacobian(x, &mut j);
-    let jr = j.columns(0, nr);
-    let manip = match (jr * jr.transpose()).cholesky() {
-        Some(ch) => ch.l().diagonal().iter().map(|d| d.ln()).sum::<f64>() / m as f64,
-        None => -10.0,
-    };
-    c + MANIPULABILITY_WEIGHT * manip - 0.5 * pen
+    pen
 }
 
 /// Weight of the manipulability term of the continuation's self-motion objective.
 pub const MANIPULABILITY_WEIGHT: f64 = 0.2;
 
-/// Moves y in the null space of the locked closure (progress held) by finite-difference
-/// gradient ascent on [`objective`] while the clearance is below the margin; re-projects
-/// after every move, and keeps within 0.9 joint steps of `prev`. Always succeeds (a move
-/// that does not help is not taken).
+/// Moves y in the null space of the locked closure (progress held) by gradient ascent on
+/// [`objective`]: the clearance and range terms by their analytic gradients (the
+/// clearance's from the closest points of the nearest pair), the manipulability by
+/// central differences along the null-space basis. Re-projects after every move, and
+/// keeps within 0.9 joint steps of `prev`. Always succeeds (a move that does not help is
+/// not taken).
 fn improve(
     task: &FoldTask,
     step: &Step,
@@ -272,7 +334,6 @@ fn improve(
     y: &mut Vec<f64>,
     opts: &FollowOptions,
 ) -> bool {
-    use nalgebra::DMatrix;
     let margin = opts.clearance_margin;
     let c = WithLocks::new(task, locks);
     let (m, n) = (c.codim(), c.ambient_dim());
@@ -283,46 +344,54 @@ fn improve(
         ..ProjectOptions::default()
     };
     let mut scratch = ProjectScratch::for_constraint(&c);
-    let mut j = DMatrix::zeros(m, n);
+    let mut jc = DMatrix::zeros(m, n);
+    let mut jt = DMatrix::zeros(task.codim(), n);
+    // The null space of the locked closure at y (it turns little over the few small moves
+    // below; each move is projected back anyway).
+    c.jacobian(y, &mut jc);
+    let eig = (jc.transpose() * &jc).symmetric_eigen();
+    let scale = eig.eigenvalues.max().max(1e-300);
+    let basis: Vec<DVector<f64>> = (0..n)
+        .filter(|&k| eig.eigenvalues[k] <= 1e-10 * scale)
+        .map(|k| eig.eigenvectors.column(k).into_owned())
+        .collect();
+    if basis.is_empty() {
+        return true;
+    }
+    let nr = task.robot().dof();
+    let mut g = vec![0.0; n];
+    let mut f0 = objective(task, step, y, margin, &mut jt, &mut g);
     for _ in 0..3 {
-        let f0 = objective(task, step, y, margin);
-        c.jacobian(y, &mut j);
-        let jtj = j.transpose() * &j;
-        let eig = jtj.symmetric_eigen();
-        let scale = eig.eigenvalues.max().max(1e-300);
         let h = 1e-3;
-        let mut grad = nalgebra::DVector::zeros(n);
-        let mut any = false;
-        for k in 0..n {
-            if eig.eigenvalues[k] > 1e-10 * scale {
-                continue;
-            }
-            let t = eig.eigenvectors.column(k);
+        let mut grad = DVector::zeros(n);
+        for t in &basis {
             let plus: Vec<f64> = y.iter().zip(t.iter()).map(|(a, b)| a + h * b).collect();
             let minus: Vec<f64> = y.iter().zip(t.iter()).map(|(a, b)| a - h * b).collect();
-            let g = (objective(task, step, &plus, margin) - objective(task, step, &minus, margin))
+            let dm = (manipulability(task, &plus, &mut jt) - manipulability(task, &minus, &mut jt))
                 / (2.0 * h);
-            grad += t * g;
-            any = true;
+            let along =
+                t.iter().zip(&g).map(|(a, b)| a * b).sum::<f64>() + MANIPULABILITY_WEIGHT * dm;
+            grad += t * along;
         }
         let norm = grad.amax();
-        if !any || norm < 1e-9 {
+        if norm < 1e-9 {
             return true;
         }
         let alpha = (0.2 * opts.max_joint_step) / norm;
         let mut z = y.clone();
-        for (zi, g) in z.iter_mut().zip(grad.iter()) {
-            *zi += alpha * g;
+        for (zi, gi) in z.iter_mut().zip(grad.iter()) {
+            *zi += alpha * gi;
         }
         if !project(&c, &mut z, &popts, &mut scratch).converged() {
             return true;
         }
-        if objective(task, step, &z, margin) <= f0 {
+        let mut g1 = vec![0.0; n];
+        let f1 = objective(task, step, &z, margin, &mut jt, &mut g1);
+        if f1 <= f0 {
             return true;
         }
         // Stay within one joint step of the previous state: the rest of the self-motion
         // happens over the following increments.
-        let nr = task.robot().dof();
         let jump = prev[..nr]
             .iter()
             .zip(&z[..nr])
@@ -332,6 +401,8 @@ fn improve(
             return true;
         }
         *y = z;
+        f0 = f1;
+        g = g1;
     }
     true
 }

@@ -1,6 +1,6 @@
 //! Forward kinematics and geometric Jacobians.
 
-use nalgebra::{DMatrix, Isometry3, Translation3, UnitQuaternion};
+use nalgebra::{DMatrix, Isometry3, Translation3, UnitQuaternion, Vector3};
 
 use super::model::{FrameId, JointKind, Robot};
 use super::RobotError;
@@ -89,8 +89,28 @@ impl Robot {
                 expected: self.dof(),
             });
         }
-        out.fill(0.0);
         let p_frame = data.poses[frame.0].translation.vector;
+        self.point_jacobian(data, frame, &p_frame, out)
+    }
+
+    /// The 6 x dof Jacobian of a point fixed to `frame`, at `point` (root coordinates):
+    /// rows 0..3 its linear velocity, rows 3..6 the frame's angular velocity.
+    pub fn point_jacobian(
+        &self,
+        data: &FkData,
+        frame: FrameId,
+        point: &Vector3<f64>,
+        out: &mut DMatrix<f64>,
+    ) -> Result<(), RobotError> {
+        if out.nrows() != 6 || out.ncols() != self.dof() {
+            return Err(RobotError::JacobianShape {
+                rows: out.nrows(),
+                cols: out.ncols(),
+                expected: self.dof(),
+            });
+        }
+        out.fill(0.0);
+        let p_frame = *point;
         for &(a, j) in &self.chain[frame.0] {
             let joint = &self.joints[j];
             let child = &data.poses[joint.child];

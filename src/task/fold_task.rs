@@ -490,6 +490,68 @@ impl FoldTask {
         self.collision.clearance(&s.fk, &ex, &mut s.col)
     }
 
+    /// min(clearance, cap) at state x, m (see [`CollisionModel::clearance_within`]).
+    pub fn clearance_within(&self, x: &[f64], cap: f64) -> f64 {
+        let nr = self.robot.dof();
+        let mut guard = self.scratch.lock().unwrap_or_else(|e| e.into_inner());
+        let s = &mut *guard;
+        if s.fk_q.as_slice() != &x[..nr] {
+            s.fk_q.clear();
+            if self.robot.forward_kinematics(&x[..nr], &mut s.fk).is_err() {
+                return 0.0;
+            }
+            s.fk_q.extend_from_slice(&x[..nr]);
+        }
+        let ex = self.exceptions_fk(&s.fk);
+        self.collision.clearance_within(&s.fk, &ex, &mut s.col, cap)
+    }
+
+    /// min(clearance, cap) at state x and its gradient with respect to the robot joints
+    /// (written to `grad[..dof]`; the rest of `grad` is zeroed): the derivative of the
+    /// distance between the closest points of the nearest pair, n . (J_b - J_a) with n the
+    /// unit vector from a's point to b's. Zero gradient when every pair is beyond the cap
+    /// or the nearest pair overlaps.
+    pub fn clearance_gradient(&self, x: &[f64], cap: f64, grad: &mut [f64]) -> f64 {
+        grad.fill(0.0);
+        let nr = self.robot.dof();
+        let mut guard = self.scratch.lock().unwrap_or_else(|e| e.into_inner());
+        let s = &mut *guard;
+        if s.fk_q.as_slice() != &x[..nr] {
+            s.fk_q.clear();
+            if self.robot.forward_kinematics(&x[..nr], &mut s.fk).is_err() {
+                return 0.0;
+            }
+            s.fk_q.extend_from_slice(&x[..nr]);
+        }
+        let ex = self.exceptions_fk(&s.fk);
+        let Some(w) = self.collision.nearest_points(&s.fk, &ex, &mut s.col, cap) else {
+            return cap;
+        };
+        let Some((pa, pb)) = w.points else {
+            return w.distance;
+        };
+        let gap = pb - pa;
+        if gap.norm() < 1e-12 {
+            return w.distance;
+        }
+        let n = gap / gap.norm();
+        for (link, point, sign) in [(Some(w.link), pa, -1.0), (w.other_link, pb, 1.0)] {
+            let Some(l) = link else { continue };
+            if self
+                .robot
+                .point_jacobian(&s.fk, FrameId(l), &point, &mut s.jac)
+                .is_err()
+            {
+                continue;
+            }
+            for (c, g) in grad.iter_mut().enumerate().take(nr) {
+                let v = s.jac.fixed_view::<3, 1>(0, c);
+                *g += sign * n.dot(&v);
+            }
+        }
+        w.distance
+    }
+
     /// The first coordinate of x outside the ranges of `step`, as (index, value, lower,
     /// upper).
     pub fn range_violation(&self, step: &Step, x: &[f64]) -> Option<(usize, f64, f64, f64)> {
