@@ -36,6 +36,8 @@ enum Command {
     Garment(cli::garment::GarmentArgs),
     /// The fold task: dimensions, steps with ranges and locks, start and goal sampling.
     Task(cli::task::TaskArgs),
+    /// Workspace sweep: which folding-line positions can be planned, per relaxation case.
+    Sweep(cli::sweep::SweepArgs),
     /// Check a plan file independently (closure, ranges, locks, progress, collisions).
     Verify(cli::verify::VerifyArgs),
     /// Benchmarks.
@@ -60,6 +62,7 @@ fn main() -> ExitCode {
         Some(Command::Task(args)) => cli::task::run(args),
         Some(Command::Garment(args)) => cli::garment::run(args),
         Some(Command::Verify(args)) => cli::verify::run(args),
+        Some(Command::Sweep(args)) => cli::sweep::run(args),
         Some(Command::Bench(Bench::Constrained(args))) => cli::bench::run_constrained(args),
         Some(Command::Bench(Bench::Fold(args))) => cli::bench_fold::run(args),
     };

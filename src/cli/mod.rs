@@ -10,6 +10,8 @@ pub mod output;
 pub mod picture;
 pub mod problem;
 pub mod robot;
+pub mod sweep;
+pub mod sweep_picture;
 pub mod task;
 pub mod verify;
 

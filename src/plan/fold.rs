@@ -16,7 +16,7 @@ use super::follow::{follow, follow_coordinate, FollowOptions};
 use super::free::{free_motion, FreeOptions};
 use super::types::{time_stamps, Plan, PlanState};
 use super::verify::{verify, VerifyOptions, VerifyReport};
-use super::PlannerKind;
+use super::{Budget, PlannerKind};
 use crate::task::{Endpoint, FoldTask, StepKind};
 
 /// How the fold step is planned.
@@ -36,6 +36,12 @@ pub struct FoldPlanOptions {
     pub method: FoldMethod,
     /// Time per manifold-planner attempt on the fold step, s.
     pub manifold_seconds: f64,
+    /// Iterations per manifold-planner attempt (the deterministic budget of a sweep; the
+    /// seconds above still cap it).
+    pub manifold_iterations: usize,
+    /// Stop after this many sample batches: a budget of work rather than time, so the
+    /// outcome does not depend on the machine's speed (sweeps). `None`: time limit only.
+    pub max_batches: Option<u64>,
     /// Fold-end states per batch tried backwards.
     pub backward_per_batch: usize,
     /// Wall-clock limit, s.
@@ -59,6 +65,8 @@ impl FoldPlanOptions {
             seed: p.seed,
             method: FoldMethod::Manifold(PlannerKind::AtlasConnect),
             manifold_seconds: 0.25,
+            manifold_iterations: Budget::default().iterations,
+            max_batches: None,
             backward_per_batch: 4,
             time_limit: p.time_limit,
             end_batch: 20,
@@ -175,7 +183,8 @@ pub fn plan_fold(
             None
         }
     };
-    while clock.elapsed().as_secs_f64() < opts.time_limit {
+    let batches_left = |batch: u64| opts.max_batches.is_none_or(|m| batch < m);
+    while clock.elapsed().as_secs_f64() < opts.time_limit && batches_left(batch) {
         if cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
             return fail("cancelled".into(), stats);
         }
@@ -229,6 +238,11 @@ pub fn plan_fold(
     }
     // "No valid start" only when nothing could be tried from either end; once attempts
     // ran (backward ones need no grasp start), the budget was spent on them.
+    let budget = if batches_left(batch) {
+        format!("{} s", opts.time_limit)
+    } else {
+        format!("{batch} batches")
+    };
     let reason = if stats.starts_tried == 0 {
         let f: Vec<String> = failures.iter().map(|(k, c)| format!("{k} {c}")).collect();
         let which = if stats.end_valid == 0 {
@@ -237,17 +251,15 @@ pub fn plan_fold(
             "start"
         };
         format!(
-            "no valid {which}: none of {} seeded grasp-start samples was valid ({}), {} of {} fold-end samples, within the {} s limit",
+            "no valid {which}: none of {} seeded grasp-start samples was valid ({}), {} of {} fold-end samples, within the budget ({budget})",
             stats.start_samples,
             f.join(", "),
             stats.end_valid,
             stats.end_samples,
-            opts.time_limit
         )
     } else {
         format!(
-            "budget spent: {} s, {} valid of {} grasp-start and {} valid of {} fold-end samples, {} attempts, none completed the fold (last: {})",
-            opts.time_limit,
+            "budget spent: {budget}, {} valid of {} grasp-start and {} valid of {} fold-end samples, {} attempts, none completed the fold (last: {})",
             stats.start_valid,
             stats.start_samples,
             stats.end_valid,
@@ -359,7 +371,11 @@ fn plan_from(
                     task,
                     kind,
                     &fold_start,
-                    opts.manifold_seconds,
+                    Budget {
+                        seconds: opts.manifold_seconds,
+                        iterations: opts.manifold_iterations,
+                        ..Budget::default()
+                    },
                     seed,
                     opts.follow.max_joint_step,
                     opts.follow.tolerance,

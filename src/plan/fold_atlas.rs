@@ -72,7 +72,7 @@ pub fn fold_on_manifold(
     task: &Arc<FoldTask>,
     kind: PlannerKind,
     start: &[f64],
-    seconds: f64,
+    budget: Budget,
     seed: u64,
     max_joint_step: f64,
     tolerance: f64,
@@ -101,10 +101,7 @@ pub fn fold_on_manifold(
     }));
     let opts = PlannerOptions {
         seed,
-        budget: Budget {
-            seconds,
-            ..Budget::default()
-        },
+        budget,
         ..PlannerOptions::default()
     };
     let result = kind

@@ -16,6 +16,7 @@ pub mod projection_rrt;
 mod rrt;
 pub mod space;
 pub mod stats;
+pub mod sweep;
 mod tree;
 pub mod types;
 pub mod verify;

@@ -255,11 +255,15 @@ impl FoldTask {
         for k in 0..ng {
             // Azimuth: free in the grasp if relaxed, then held; elevation: flat during the
             // grasp, free in the fold if relaxed.
-            grasp.locks[az0 + k] = if r.azimuth { Lock::Free } else { Lock::At(0.0) };
+            grasp.locks[az0 + k] = if r.azimuth {
+                Lock::Free
+            } else {
+                Lock::At(r.azimuth_fixed)
+            };
             fold.locks[az0 + k] = if r.azimuth {
                 Lock::Inherited
             } else {
-                Lock::At(0.0)
+                Lock::At(r.azimuth_fixed)
             };
             grasp.locks[el0 + k] = Lock::At(0.0);
             fold.locks[el0 + k] = if r.elevation {

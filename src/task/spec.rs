@@ -170,6 +170,10 @@ pub struct RelaxSpec {
     /// The torso angle when the torso is not relaxed, rad.
     #[serde(default)]
     pub torso_fixed: f64,
+    /// The azimuth of every gripper when the azimuth is not relaxed, rad (0: the nominal
+    /// grasp; a sweep's case 2 searches a grid of fixed values).
+    #[serde(default)]
+    pub azimuth_fixed: f64,
 }
 
 /// Planner settings of the problem.
@@ -357,6 +361,7 @@ impl FoldSpec {
             }
         }
         finite("relax.torso_fixed", r.torso_fixed)?;
+        finite("relax.azimuth_fixed", r.azimuth_fixed)?;
         let p = &self.planner;
         positive("planner.tolerance", p.tolerance)?;
         positive("planner.max_joint_step", p.max_joint_step)?;

@@ -1,0 +1,316 @@
+//! `fold-plan sweep`: the workspace sweep over folding-line positions and relaxation
+//! cases (FOLD-TASK.md 6), as a CSV, a summary table and a picture.
+
+use std::path::PathBuf;
+use std::sync::atomic::Ordering;
+use std::sync::Arc;
+
+use fold_plan::plan::sweep::{
+    csv, feasible_ranges, grid, parse_range, run_sweep, shard, Attempt, CellResult, SecondAxis,
+    SweepSetup,
+};
+use fold_plan::plan::{plan_fold, FoldPlanOptions};
+use fold_plan::task::FoldTask;
+
+use super::fold::CANCEL;
+use super::output::write_atomic;
+use super::problem::ProblemArgs;
+use super::CliError;
+
+#[derive(Debug, Clone, clap::Args)]
+pub struct SweepArgs {
+    #[command(flatten)]
+    pub problem: ProblemArgs,
+    /// Folding-line positions, m: start:stop:step (inclusive), e.g. -1.0:1.0:0.02.
+    #[arg(long = "x-f", value_name = "RANGE", allow_hyphen_values = true)]
+    pub x_f: String,
+    /// Relaxation cases (FOLD-TASK.md 3): 0 none, 1 elevation + azimuth, 2 elevation +
+    /// torso (best fixed azimuth), 3 all.
+    #[arg(long, default_value = "0,1,2,3")]
+    pub cases: String,
+    /// Planner: atlas (continuation and AtlasRRT-Connect, as the main job).
+    #[arg(long, default_value = "atlas")]
+    pub planner: String,
+    /// 2D sweep: the fold line's yaw, degrees, start:stop:step.
+    #[arg(
+        long,
+        value_name = "RANGE",
+        allow_hyphen_values = true,
+        conflicts_with = "near_side"
+    )]
+    pub yaw: Option<String>,
+    /// 2D sweep: the garment's near side from the torso axis, m, start:stop:step.
+    #[arg(long, value_name = "RANGE")]
+    pub near_side: Option<String>,
+    /// Threads (default: all cores).
+    #[arg(long)]
+    pub jobs: Option<usize>,
+    /// Run only shard i of n (1-based), e.g. 2/8: a deterministic slice of the grid.
+    #[arg(long, value_name = "I/N")]
+    pub shard: Option<String>,
+    /// Sample batches per cell (the planner's budget of work; deterministic).
+    #[arg(long, default_value_t = 3)]
+    pub batches: u64,
+    /// Safety wall-clock limit per cell, s (a cell that hits it says so).
+    #[arg(long, default_value_t = 20.0)]
+    pub time_limit: f64,
+    /// Sweep seed (default: the problem's planner seed); every cell uses it.
+    #[arg(long)]
+    pub seed: Option<u64>,
+    /// Write the CSV here (default: print it).
+    #[arg(long, value_name = "FILE")]
+    pub out: Option<PathBuf>,
+    /// Draw the feasible ranges (or, in a 2D sweep, the feasibility maps) into this SVG.
+    #[arg(long, value_name = "FILE")]
+    pub svg: Option<PathBuf>,
+    /// No progress bar and no summary.
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+fn parse_cases(text: &str) -> Result<Vec<u8>, CliError> {
+    let mut out = Vec::new();
+    for t in text.split(',') {
+        let c: u8 = t.trim().parse().ok().filter(|c| *c <= 3).ok_or_else(|| {
+            CliError::BadInput(format!(
+                "--cases '{text}': '{t}' is not a case; expected a list of 0, 1, 2, 3"
+            ))
+        })?;
+        if !out.contains(&c) {
+            out.push(c);
+        }
+    }
+    Ok(out)
+}
+
+fn parse_shard(text: &str) -> Result<(usize, usize), CliError> {
+    let bad = || {
+        CliError::BadInput(format!(
+            "--shard '{text}': expected i/n with 1 <= i <= n, e.g. 2/8"
+        ))
+    };
+    let (i, n) = text.split_once('/').ok_or_else(bad)?;
+    let (i, n): (usize, usize) = (
+        i.trim().parse().map_err(|_| bad())?,
+        n.trim().parse().map_err(|_| bad())?,
+    );
+    if i == 0 || n == 0 || i > n {
+        return Err(bad());
+    }
+    Ok((i, n))
+}
+
+/// The planner of a sweep cell: the main job's pipeline with a budget of `batches`.
+pub fn atlas_planner(
+    batches: u64,
+    time_limit: f64,
+    seed: u64,
+) -> impl Fn(&Arc<FoldTask>) -> Attempt + Sync {
+    move |task: &Arc<FoldTask>| {
+        let mut opts = FoldPlanOptions::from_task(task);
+        opts.seed = seed;
+        opts.free.seed = seed;
+        opts.max_batches = Some(batches);
+        opts.time_limit = time_limit;
+        // Deterministic manifold attempts: an iteration budget, the seconds only a cap.
+        opts.manifold_iterations = 400;
+        opts.manifold_seconds = 2.0;
+        match plan_fold(task, &opts, Some(&CANCEL)) {
+            Ok((plan, _, report)) if report.valid => Ok(plan.states.len()),
+            Ok(_) => Err("the plan failed verify".into()),
+            Err(f) => Err(f.reason),
+        }
+    }
+}
+
+pub fn run(args: &SweepArgs) -> Result<(), CliError> {
+    let bad_range = |opt: &str, e: String| CliError::BadInput(format!("--{opt} {e}"));
+    let x_f = parse_range(&args.x_f).map_err(|e| bad_range("x-f", e))?;
+    let cases = parse_cases(&args.cases)?;
+    let (second, second_values) = match (&args.yaw, &args.near_side) {
+        (Some(y), _) => {
+            let v = parse_range(y).map_err(|e| bad_range("yaw", e))?;
+            (
+                Some(SecondAxis::Yaw),
+                Some(v.iter().map(|d| d.to_radians()).collect::<Vec<_>>()),
+            )
+        }
+        (None, Some(n)) => (
+            Some(SecondAxis::NearSide),
+            Some(parse_range(n).map_err(|e| bad_range("near-side", e))?),
+        ),
+        (None, None) => (None, None),
+    };
+    if args.planner != "atlas" {
+        return Err(CliError::BadInput(format!(
+            "--planner '{}': expected atlas",
+            args.planner
+        )));
+    }
+    if args.batches == 0 {
+        return Err(CliError::BadInput("--batches must be at least 1".into()));
+    }
+    if !(args.time_limit.is_finite() && args.time_limit > 0.0) {
+        return Err(CliError::BadInput(format!(
+            "--time-limit {}: expected a positive number of seconds",
+            args.time_limit
+        )));
+    }
+    let jobs = match args.jobs {
+        Some(0) => return Err(CliError::BadInput("--jobs must be at least 1".into())),
+        Some(j) => j,
+        None => std::thread::available_parallelism().map_or(1, |n| n.get()),
+    };
+    let mut cells = grid(&x_f, second_values.as_deref(), &cases);
+    let whole = cells.len();
+    if let Some(s) = &args.shard {
+        let (i, n) = parse_shard(s)?;
+        cells = shard(cells, i, n);
+    }
+    if let Some(out) = &args.out {
+        if out.is_dir() {
+            return Err(CliError::BadInput(format!(
+                "--out {}: is a directory; expected a file path",
+                out.display()
+            )));
+        }
+    }
+    let (robot, allowed, spec) = args.problem.load()?;
+    let seed = args.seed.unwrap_or(spec.planner.seed);
+    let setup = SweepSetup {
+        robot,
+        allowed,
+        spec,
+        second,
+        planner: args.planner.clone(),
+    };
+    let _ = ctrlc::set_handler(|| CANCEL.store(true, Ordering::SeqCst));
+    let bar = if args.quiet {
+        indicatif::ProgressBar::hidden()
+    } else {
+        // Draws only on a terminal (indicatif hides itself otherwise).
+        let b = indicatif::ProgressBar::new(cells.len() as u64);
+        if let Ok(style) = indicatif::ProgressStyle::with_template(
+            "{bar:40} {pos}/{len} cells, {elapsed} elapsed, eta {eta} {msg}",
+        ) {
+            b.set_style(style);
+        }
+        b
+    };
+    let feasible = std::sync::atomic::AtomicUsize::new(0);
+    let progress = |r: &CellResult| {
+        if r.feasible {
+            feasible.fetch_add(1, Ordering::Relaxed);
+        }
+        bar.set_message(format!("({} feasible)", feasible.load(Ordering::Relaxed)));
+        bar.inc(1);
+    };
+    let clock = std::time::Instant::now();
+    let planner = atlas_planner(args.batches, args.time_limit, seed);
+    let results = run_sweep(&setup, &cells, jobs, &planner, &progress, Some(&CANCEL))
+        .map_err(CliError::BadInput)?;
+    bar.finish_and_clear();
+    let Some(results) = results else {
+        return Err(CliError::Interrupted(
+            "interrupted: the sweep stopped; no CSV was written".into(),
+        ));
+    };
+    let wall = clock.elapsed().as_secs_f64();
+    let text = csv(&results, second, true);
+    match &args.out {
+        Some(p) => write_atomic(p, text.as_bytes())?,
+        None => print!("{text}"),
+    }
+    if let Some(svg) = &args.svg {
+        super::sweep_picture::draw(&setup, &results, &x_f, second_values.as_deref(), svg)?;
+    }
+    if !args.quiet {
+        eprintln!(
+            "{} of {whole} cells on {jobs} threads in {wall:.1} s ({} feasible)",
+            results.len(),
+            results.iter().filter(|r| r.feasible).count()
+        );
+        eprint!(
+            "{}",
+            summary(&results, &cases, second_values.as_deref(), second)
+        );
+        if let Some(p) = &args.out {
+            eprintln!("CSV written to {}", p.display());
+        }
+        if let Some(p) = &args.svg {
+            eprintln!("picture written to {}", p.display());
+        }
+    }
+    Ok(())
+}
+
+/// The summary table: per case (and second-axis value), the feasible x_f ranges, the
+/// number of feasible cells and the median / max time per cell.
+pub fn summary(
+    results: &[CellResult],
+    cases: &[u8],
+    second_values: Option<&[f64]>,
+    second: Option<SecondAxis>,
+) -> String {
+    let seconds: Vec<Option<f64>> = match second_values {
+        Some(v) => v.iter().map(|s| Some(*s)).collect(),
+        None => vec![None],
+    };
+    let mut out = String::new();
+    out.push_str("| case | planner |");
+    if let Some(a) = second {
+        out.push_str(&format!(" {} |", a.name()));
+    }
+    out.push_str(" feasible x_f (m) | cells | median s/cell | max s/cell |\n");
+    out.push_str("|---|---|");
+    if second.is_some() {
+        out.push_str("---|");
+    }
+    out.push_str("---|---|---|---|\n");
+    for &case in cases {
+        for &s in &seconds {
+            let row: Vec<&CellResult> = results
+                .iter()
+                .filter(|r| r.cell.case == case && r.cell.second == s)
+                .collect();
+            if row.is_empty() {
+                continue;
+            }
+            let ranges = feasible_ranges(results, case, s);
+            let text = if ranges.is_empty() {
+                "none".to_string()
+            } else {
+                ranges
+                    .iter()
+                    .map(|(a, b)| {
+                        if a == b {
+                            format!("{a:.2}")
+                        } else {
+                            format!("{a:.2}..{b:.2}")
+                        }
+                    })
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            };
+            let mut t: Vec<f64> = row.iter().map(|r| r.seconds).collect();
+            t.sort_by(|a, b| a.total_cmp(b));
+            let median = t[t.len() / 2];
+            let max = t[t.len() - 1];
+            let n_ok = row.iter().filter(|r| r.feasible).count();
+            out.push_str(&format!("| {case} | {} |", row[0].planner));
+            if let (Some(a), Some(v)) = (second, s) {
+                let v = if a == SecondAxis::Yaw {
+                    v.to_degrees()
+                } else {
+                    v
+                };
+                out.push_str(&format!(" {v:.3} |"));
+            }
+            out.push_str(&format!(
+                " {text} | {n_ok} of {} | {median:.3} | {max:.3} |\n",
+                row.len()
+            ));
+        }
+    }
+    out
+}
