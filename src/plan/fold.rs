@@ -369,7 +369,7 @@ fn plan_from(
     assemble(task, start, grasp, fold, release, opts, nr)
 }
 
-fn assemble(
+pub(crate) fn assemble(
     task: &FoldTask,
     start: &[f64],
     grasp: Vec<Vec<f64>>,

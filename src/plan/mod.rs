@@ -11,6 +11,8 @@ pub mod fold;
 pub mod fold_atlas;
 pub mod follow;
 pub mod free;
+pub mod ik;
+pub mod ik_baseline;
 pub mod postprocess;
 pub mod projection_rrt;
 mod rrt;
@@ -22,6 +24,10 @@ pub mod verify;
 
 pub use atlas_rrt::AtlasRrt;
 pub use check::{check_path, CheckOptions, CheckReport, Violation};
+pub use ik::{
+    arm_ik_branches, solve_arm_ik, solve_arm_ik_in, ArmChain, IkScratch, IkSolveOptions, IkStop,
+};
+pub use ik_baseline::{IkBaseline, IkOptions};
 pub use fold::{plan_fold, FoldPlanFailure, FoldPlanOptions, FoldPlanStats, SEGMENT_TOLERANCE};
 pub use projection_rrt::ProjectionRrt;
 pub use space::{EuclideanMetric, Metric, Space, SpaceBuilder, SpaceError, StateValidity};

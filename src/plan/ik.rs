@@ -1,0 +1,378 @@
+//! Numerical inverse kinematics of one 6-joint arm with the rest of the robot held
+//! (the torso and the other arm), for the IK-based baseline planner
+//! ([`super::ik_baseline`], FOLD-TASK.md 5).
+//!
+//! Why numerical and not closed form: the MA1400 wrist is not spherical (the B and T axes
+//! are 30 mm apart, ROBOT-DATA.md), so the textbook decoupling into a position problem for
+//! the wrist centre and an orientation problem for the wrist does not apply, and an exact
+//! solver for a general 6R arm (a degree-16 polynomial, Raghavan and Roth 1993; Husty et
+//! al. 2007) is a project of its own whose numerics would still need Newton polishing.
+//! Along a discretised path every call has a warm start (the previous path point's
+//! solution), where Newton converges in two or three iterations, and distinct branches
+//! come from several seeds. The solver is Levenberg-Marquardt on the 6 x 6 arm Jacobian
+//! (Wampler 1986, Nakamura and Hanafusa 1986 for damped least squares; the adaptive
+//! damping of Marquardt 1963): dq = -(J^T J + mu I)^-1 J^T e with e the same residual as
+//! the task closure (position difference, and the rotation vector log(R_fk R_target^T)
+//! whose Jacobian is J_l^-1(e) times the angular rows), mu divided by 10 after a step that
+//! lowers ||e|| and multiplied by 10 after one that does not, so it ends as plain Newton
+//! with quadratic convergence to 1e-10. Steps are limited to
+//! [`IkSolveOptions::max_step`] per joint and iterates are kept inside the joint limits; a
+//! pose reachable only outside the limits therefore never converges and is reported as no
+//! solution, never as a clamped, wrong pose.
+
+use nalgebra::{DMatrix, Isometry3, Matrix3, Matrix6, Vector3, Vector6};
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+use crate::robot::{FkData, FrameId, Robot};
+use crate::task::{inverse_left_jacobian, log_so3};
+
+/// Number of joints of an arm the solver handles (the MA1400: S, L, U, R, B, T).
+pub const ARM_DOF: usize = 6;
+
+/// One arm of a robot: the gripper frame and the six joints that move it apart from the
+/// held ones (the torso), with their limits.
+#[derive(Debug, Clone)]
+pub struct ArmChain {
+    frame: FrameId,
+    joints: [usize; ARM_DOF],
+    lower: [f64; ARM_DOF],
+    upper: [f64; ARM_DOF],
+}
+
+impl ArmChain {
+    /// The arm that moves `frame`: the active joints of its chain except those in `held`
+    /// (configuration indices, e.g. the torso). Refused unless exactly six remain.
+    pub fn new(robot: &Robot, frame: FrameId, held: &[usize]) -> Result<ArmChain, String> {
+        let joints: Vec<usize> = robot.chain_of(frame).filter(|j| !held.contains(j)).collect();
+        let joints: [usize; ARM_DOF] = joints.as_slice().try_into().map_err(|_| {
+            format!(
+                "frame '{}' is moved by {} joints besides the held ones; the arm IK needs exactly {ARM_DOF}",
+                robot.frame_name(frame),
+                joints.len()
+            )
+        })?;
+        let (lo, hi) = (robot.lower_limits(), robot.upper_limits());
+        Ok(ArmChain {
+            frame,
+            joints,
+            lower: joints.map(|j| lo[j]),
+            upper: joints.map(|j| hi[j]),
+        })
+    }
+
+    /// The gripper frame.
+    pub fn frame(&self) -> FrameId {
+        self.frame
+    }
+
+    /// Configuration indices of the arm's joints, root first.
+    pub fn joints(&self) -> &[usize; ARM_DOF] {
+        &self.joints
+    }
+
+    /// Joint limits of the arm, root first.
+    pub fn limits(&self) -> (&[f64; ARM_DOF], &[f64; ARM_DOF]) {
+        (&self.lower, &self.upper)
+    }
+
+    /// The arm's joint values in configuration `q`.
+    pub fn get(&self, q: &[f64]) -> [f64; ARM_DOF] {
+        self.joints.map(|j| q[j])
+    }
+
+    /// Writes the arm's joint values into configuration `q`.
+    pub fn set(&self, q: &mut [f64], values: &[f64; ARM_DOF]) {
+        for (j, v) in self.joints.iter().zip(values) {
+            q[*j] = *v;
+        }
+    }
+}
+
+/// Settings of [`solve_arm_ik`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct IkSolveOptions {
+    /// Convergence: ||position error|| and ||rotation vector|| both at most this (m, rad).
+    pub tolerance: f64,
+    /// Iteration limit (accepted and rejected steps together).
+    pub max_iterations: usize,
+    /// Largest change of any joint in one step, rad.
+    pub max_step: f64,
+    /// Initial Levenberg-Marquardt damping mu (on J^T J).
+    pub initial_damping: f64,
+}
+
+impl Default for IkSolveOptions {
+    fn default() -> Self {
+        IkSolveOptions {
+            tolerance: 1e-10,
+            max_iterations: 100,
+            max_step: 0.5,
+            initial_damping: 1e-3,
+        }
+    }
+}
+
+/// Reusable buffers of the solver (no allocation per iteration).
+#[derive(Debug, Clone)]
+pub struct IkScratch {
+    fk: FkData,
+    jac: DMatrix<f64>,
+    trial: Vec<f64>,
+}
+
+impl IkScratch {
+    /// Buffers sized for `robot`.
+    pub fn new(robot: &Robot) -> IkScratch {
+        IkScratch {
+            fk: FkData::new(robot),
+            jac: DMatrix::zeros(6, robot.dof()),
+            trial: vec![0.0; robot.dof()],
+        }
+    }
+}
+
+/// Why [`solve_arm_ik_in`] stopped.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum IkStop {
+    /// Within the tolerance and the joint limits.
+    Converged,
+    /// The iteration limit was reached (unreachable, or reachable only outside the limits).
+    IterationLimit,
+    /// Damping grew without any step lowering the error (a local minimum off the pose).
+    Stalled,
+    /// Forward kinematics failed or produced a non-finite value.
+    NonFinite,
+}
+
+/// Position and rotation error of `frame` against the target, and the 6 x 6 Jacobian of
+/// that error with respect to the arm's joints (rows: 3 position, 3 rotation vector).
+fn residual(
+    robot: &Robot,
+    arm: &ArmChain,
+    target: &(Vector3<f64>, Matrix3<f64>),
+    q: &[f64],
+    s: &mut IkScratch,
+    jac: Option<&mut Matrix6<f64>>,
+) -> Option<Vector6<f64>> {
+    robot.forward_kinematics(q, &mut s.fk).ok()?;
+    let pose = s.fk.pose(arm.frame);
+    let r_fk: Matrix3<f64> = pose.rotation.to_rotation_matrix().into_inner();
+    let e_rot = log_so3(&(r_fk * target.1.transpose()));
+    let e_pos = pose.translation.vector - target.0;
+    let e = Vector6::new(e_pos.x, e_pos.y, e_pos.z, e_rot.x, e_rot.y, e_rot.z);
+    if !e.iter().all(|v| v.is_finite()) {
+        return None;
+    }
+    if let Some(j6) = jac {
+        robot.frame_jacobian(&s.fk, arm.frame, &mut s.jac).ok()?;
+        let jinv = inverse_left_jacobian(&e_rot);
+        for (c, &j) in arm.joints.iter().enumerate() {
+            let lin = s.jac.fixed_view::<3, 1>(0, j);
+            let ang: Vector3<f64> = jinv * s.jac.fixed_view::<3, 1>(3, j);
+            for r in 0..3 {
+                j6[(r, c)] = lin[r];
+                j6[(r + 3, c)] = ang[r];
+            }
+        }
+    }
+    Some(e)
+}
+
+fn converged(e: &Vector6<f64>, tol: f64) -> bool {
+    e.fixed_rows::<3>(0).norm() <= tol && e.fixed_rows::<3>(3).norm() <= tol
+}
+
+/// In-place kernel of [`solve_arm_ik`]: `q` (a full configuration, length dof) holds the
+/// seed on entry; on [`IkStop::Converged`] its arm joints hold the solution (inside the
+/// joint limits, FK within `opts.tolerance` of the target) and every other joint is
+/// unchanged. On any other stop `q` holds the last iterate, which is not a solution.
+pub fn solve_arm_ik_in(
+    robot: &Robot,
+    arm: &ArmChain,
+    target: &Isometry3<f64>,
+    q: &mut [f64],
+    opts: &IkSolveOptions,
+    s: &mut IkScratch,
+) -> IkStop {
+    let target = (
+        target.translation.vector,
+        target.rotation.to_rotation_matrix().into_inner(),
+    );
+    solve_target(robot, arm, &target, q, opts, s)
+}
+
+fn solve_target(
+    robot: &Robot,
+    arm: &ArmChain,
+    target: &(Vector3<f64>, Matrix3<f64>),
+    q: &mut [f64],
+    opts: &IkSolveOptions,
+    s: &mut IkScratch,
+) -> IkStop {
+    if q.len() != robot.dof() {
+        return IkStop::NonFinite;
+    }
+    // A seed is only a starting point: bring it inside the limits.
+    for (i, &j) in arm.joints.iter().enumerate() {
+        q[j] = q[j].clamp(arm.lower[i], arm.upper[i]);
+    }
+    let mut jac = Matrix6::zeros();
+    let Some(mut e) = residual(robot, arm, target, q, s, Some(&mut jac)) else {
+        return IkStop::NonFinite;
+    };
+    let mut cost = e.norm_squared();
+    let mut mu = opts.initial_damping;
+    for _ in 0..opts.max_iterations {
+        if converged(&e, opts.tolerance) {
+            return IkStop::Converged;
+        }
+        let jt = jac.transpose();
+        let a = jt * jac + Matrix6::identity() * mu;
+        let g = jt * e;
+        let Some(ch) = a.cholesky() else {
+            mu *= 10.0;
+            continue;
+        };
+        let mut dq = -ch.solve(&g);
+        let big = dq.amax();
+        if !big.is_finite() {
+            return IkStop::NonFinite;
+        }
+        if big > opts.max_step {
+            dq *= opts.max_step / big;
+        }
+        s.trial.copy_from_slice(q);
+        for (i, &j) in arm.joints.iter().enumerate() {
+            s.trial[j] = (q[j] + dq[i]).clamp(arm.lower[i], arm.upper[i]);
+        }
+        let trial = std::mem::take(&mut s.trial);
+        let mut jac_new = Matrix6::zeros();
+        let e_new = residual(robot, arm, target, &trial, s, Some(&mut jac_new));
+        match e_new {
+            Some(en) if en.norm_squared() < cost => {
+                q.copy_from_slice(&trial);
+                e = en;
+                jac = jac_new;
+                cost = e.norm_squared();
+                mu = (mu * 0.1).max(1e-15);
+            }
+            _ => {
+                mu *= 10.0;
+                if mu > 1e8 {
+                    s.trial = trial;
+                    return IkStop::Stalled;
+                }
+            }
+        }
+        s.trial = trial;
+    }
+    if converged(&e, opts.tolerance) {
+        IkStop::Converged
+    } else {
+        IkStop::IterationLimit
+    }
+}
+
+/// Solves the IK of one arm from `seed` (a full configuration; every joint but the arm's
+/// is held at its seed value): the full configuration with the arm's joints such that the
+/// pose of `arm.frame()` equals `target` (base frame) within `opts.tolerance`, inside the
+/// joint limits, or `None`.
+pub fn solve_arm_ik(
+    robot: &Robot,
+    arm: &ArmChain,
+    target: &Isometry3<f64>,
+    seed: &[f64],
+    opts: &IkSolveOptions,
+) -> Option<Vec<f64>> {
+    let mut q = seed.to_vec();
+    let mut s = IkScratch::new(robot);
+    (solve_arm_ik_in(robot, arm, target, &mut q, opts, &mut s) == IkStop::Converged).then_some(q)
+}
+
+/// Deterministic arm seeds that cover the usual MA1400 branches: elbow up and down, wrist
+/// flipped and not, with S at its seed value and turned by +-pi/2.
+pub fn fixed_arm_seeds(arm: &ArmChain, seed: &[f64]) -> Vec<[f64; ARM_DOF]> {
+    let base = arm.get(seed);
+    let mut out = vec![base, [0.0; ARM_DOF]];
+    for s_off in [0.0, -std::f64::consts::FRAC_PI_2, std::f64::consts::FRAC_PI_2] {
+        for u in [-0.6, 0.9] {
+            for (r, b) in [(0.0, 0.6), (1.8, 1.8), (-1.8, 1.8)] {
+                out.push([base[0] + s_off, 0.4, u, r, b, 0.0]);
+            }
+        }
+    }
+    for v in out.iter_mut() {
+        for i in 0..ARM_DOF {
+            v[i] = v[i].clamp(arm.lower[i], arm.upper[i]);
+        }
+    }
+    out
+}
+
+/// Distinct IK solutions (branches) of one arm for `target`: solved from
+/// [`fixed_arm_seeds`] and `random_seeds` uniform random arm configurations (ChaCha8,
+/// `rng_seed`); solutions whose arm joints all lie within `distinct` rad of an earlier
+/// one are dropped. Every returned configuration is a converged [`solve_arm_ik`] result.
+#[allow(clippy::too_many_arguments)]
+pub fn arm_ik_branches(
+    robot: &Robot,
+    arm: &ArmChain,
+    target: &Isometry3<f64>,
+    seed: &[f64],
+    random_seeds: usize,
+    rng_seed: u64,
+    distinct: f64,
+    opts: &IkSolveOptions,
+    s: &mut IkScratch,
+) -> Vec<Vec<f64>> {
+    let mut rng = ChaCha8Rng::seed_from_u64(rng_seed);
+    let mut seeds = fixed_arm_seeds(arm, seed);
+    for _ in 0..random_seeds {
+        let mut v = [0.0; ARM_DOF];
+        for (i, vi) in v.iter_mut().enumerate() {
+            *vi = rng.random_range(arm.lower[i]..arm.upper[i]);
+        }
+        seeds.push(v);
+    }
+    let target = (
+        target.translation.vector,
+        target.rotation.to_rotation_matrix().into_inner(),
+    );
+    let mut out: Vec<Vec<f64>> = Vec::new();
+    let mut q = seed.to_vec();
+    for sd in &seeds {
+        q.copy_from_slice(seed);
+        arm.set(&mut q, sd);
+        if solve_target(robot, arm, &target, &mut q, opts, s) != IkStop::Converged {
+            continue;
+        }
+        let new = arm.get(&q);
+        if out.iter().all(|o| max_abs_diff(&arm.get(o), &new) > distinct) {
+            out.push(q.clone());
+        }
+    }
+    out
+}
+
+/// Largest absolute difference of two equally long vectors.
+pub fn max_abs_diff(a: &[f64], b: &[f64]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
+}
+
+/// Target given as a position and a rotation matrix (the task's [`crate::task::TaskPose`]
+/// form), solved in place like [`solve_arm_ik_in`].
+pub fn solve_arm_ik_matrix(
+    robot: &Robot,
+    arm: &ArmChain,
+    position: &Vector3<f64>,
+    rotation: &Matrix3<f64>,
+    q: &mut [f64],
+    opts: &IkSolveOptions,
+    s: &mut IkScratch,
+) -> IkStop {
+    solve_target(robot, arm, &(*position, *rotation), q, opts, s)
+}
