@@ -81,7 +81,10 @@ pub struct IkOptions {
 
 impl Default for IkOptions {
     fn default() -> Self {
-        let mut torso_grid: Vec<f64> = (-6..=6).map(|i| (15.0 * i as f64).to_radians()).collect();
+        // Every 15 deg over the CloPeMa torso range (+-115 deg): the folds near the torso
+        // axis need it turned far (ROBOT-DATA.md); angles outside a robot's limits are
+        // dropped when the grid is used.
+        let mut torso_grid: Vec<f64> = (-7..=7).map(|i| (15.0 * i as f64).to_radians()).collect();
         // Zeros first, then outwards, positive before negative at equal size.
         torso_grid.sort_by(|a, b| a.abs().total_cmp(&b.abs()).then(b.total_cmp(a)));
         IkOptions {
@@ -208,7 +211,10 @@ struct ArmPath {
 /// Why an arm candidate failed, and where.
 #[derive(Debug, Clone)]
 struct ArmFail {
+    /// The path point where it failed.
     at: usize,
+    /// How far its ladder got (0 for a pre-screen failure).
+    reached: usize,
     why: String,
 }
 
@@ -216,11 +222,13 @@ struct Ctx<'a> {
     task: &'a FoldTask,
     opts: &'a IkOptions,
     arms: Vec<ArmChain>,
-    /// Per arm: names of the links of the other arms (left out of its own checks).
+    /// Per arm: names of the links of the arms placed after it (left out of its checks).
     others: Vec<HashSet<String>>,
     torso: Option<usize>,
     points: Vec<PathPoint>,
     resolution: f64,
+    /// Largest ||F|| allowed inside a segment before it is bisected (half verify's).
+    chord_tolerance: f64,
     clock: Instant,
     cancel: Option<&'a AtomicBool>,
 }
@@ -234,22 +242,29 @@ impl Ctx<'_> {
             .then(|| format!("time limit of {} s reached", self.opts.time_limit))
     }
 
-    /// Full state with the torso at `torso`, arm k's joints `q`, the other arms at zero,
-    /// and arm k's virtual coordinates of `cand` at `pt`.
+    /// Full state at path point i with the torso at `torso`, the arms placed before arm k
+    /// on their paths, arm k's joints `q`, the arms after it at zero (left out of the
+    /// collision checks), and the virtual coordinates of every placed arm and of `cand`.
+    #[allow(clippy::too_many_arguments)]
     fn arm_state(
         &self,
         k: usize,
         torso: f64,
         q: &[f64; ARM_DOF],
         cand: &ArmCandidate,
-        pt: PathPoint,
+        i: usize,
+        placed: &[ArmPath],
     ) -> Vec<f64> {
         let mut x = vec![0.0; self.task.coordinates().len()];
         if let Some(t) = self.torso {
             x[t] = torso;
         }
+        for (m, p) in placed.iter().enumerate() {
+            self.arms[m].set(&mut x, &p.q[i]);
+            self.set_virtual(&mut x, m, &p.cand, self.points[i]);
+        }
         self.arms[k].set(&mut x, q);
-        self.set_virtual(&mut x, k, cand, pt);
+        self.set_virtual(&mut x, k, cand, self.points[i]);
         x
     }
 
@@ -404,7 +419,7 @@ impl IkBaseline {
     ) -> Result<(Plan, FoldPlanStats, VerifyReport), FoldPlanFailure> {
         let clock = Instant::now();
         let opts = &self.options;
-        let mut stats = FoldPlanStats {
+        let stats = FoldPlanStats {
             planner: "ik".into(),
             ..Default::default()
         };
@@ -435,8 +450,8 @@ impl IkBaseline {
         }
         let others: Vec<HashSet<String>> = (0..ng)
             .map(|k| {
-                let other_joints: HashSet<usize> = (0..ng)
-                    .filter(|&m| m != k)
+                // Arms are placed in order: the ones after k are not placed yet.
+                let other_joints: HashSet<usize> = (k + 1..ng)
                     .flat_map(|m| arms[m].joints().iter().copied())
                     .collect();
                 robot
@@ -504,143 +519,171 @@ impl IkBaseline {
             torso,
             points: discretise(task, opts, max_elevation),
             resolution: fopts.verify.resolution,
+            chord_tolerance: 0.5 * fopts.verify.segment_tolerance,
             clock,
             cancel,
         };
-        let mut drops = Drops::default();
-        // Per arm: the farthest path point any candidate reached, and why it stopped there.
-        let mut farthest: Vec<Option<ArmFail>> = vec![None; ng];
-        let mut scratch = IkScratch::new(robot);
-        let mut combos_tried = 0usize;
+        let mut search = Search {
+            ctx: &ctx,
+            cands: &cands,
+            fopts: &fopts,
+            frames: &frames,
+            stats,
+            drops: Drops::default(),
+            farthest: vec![None; ng],
+            survived: vec![0; ng],
+            tried: vec![0; ng],
+            combos: 0,
+            scratch: IkScratch::new(robot),
+        };
         for (ti, &t) in torsos.iter().enumerate() {
-            if let Some(why) = ctx.stop() {
-                return fail(
-                    format!(
-                        "{why} after {} arm candidates at {ti} of {} torso angles; {}",
-                        stats.starts_tried,
+            let mut placed = Vec::new();
+            match search.arm(0, ti, t, &mut placed) {
+                Ok(Some((plan, report))) => {
+                    let mut stats = finish(search.stats, &search.drops);
+                    stats.planning_seconds = clock.elapsed().as_secs_f64();
+                    stats.states = plan.states.len();
+                    return Ok((plan, stats, report));
+                }
+                Ok(None) => {}
+                Err(why) => {
+                    let reason = format!(
+                        "{why} after {} arm candidates at torso angle {} of {}; {}",
+                        search.stats.starts_tried,
+                        ti + 1,
                         torsos.len(),
-                        summary(&ctx, &farthest, cands.len(), torsos.len())
-                    ),
-                    finish(stats, &drops),
-                );
-            }
-            let mut survivors: Vec<Vec<ArmPath>> = vec![Vec::new(); ng];
-            'arms: for k in 0..ng {
-                for (ci, (ai, ei, cand)) in cands.iter().enumerate() {
-                    if let Some(why) = ctx.stop() {
-                        return fail(
-                            format!(
-                                "{why} after {} arm candidates; {}",
-                                stats.starts_tried,
-                                summary(&ctx, &farthest, cands.len(), torsos.len())
-                            ),
-                            finish(stats, &drops),
-                        );
-                    }
-                    stats.starts_tried += 1;
-                    let rng_seed = opts
-                        .seed
-                        .wrapping_mul(0x9E37_79B9_7F4A_7C15)
-                        .wrapping_add((((ti * 4 + k) * 64 + ai) * 64 + ei) as u64);
-                    match arm_ladder(&ctx, k, t, cand, rng_seed, &mut scratch) {
-                        Ok(path) => {
-                            survivors[k].push(path);
-                            if survivors[k].len() >= opts.survivors_per_arm {
-                                break;
-                            }
-                        }
-                        Err(f) => {
-                            let kind = f.why.split(':').next().unwrap_or("").to_string();
-                            drops.add(
-                                format!(
-                                    "{} in {}: {kind}",
-                                    frames[k].0,
-                                    ["the grasp", "the fold", "the release"]
-                                        [ctx.points[f.at].phase as usize]
-                                ),
-                                format!(
-                                    "torso {:.0} deg, azimuth {:.0} deg, elevation {:.0} deg: {} at {}",
-                                    t.to_degrees(),
-                                    cand.azimuth.to_degrees(),
-                                    cand.elevation.to_degrees(),
-                                    f.why,
-                                    ctx.points[f.at].describe()
-                                ),
-                            );
-                            if farthest[k].as_ref().is_none_or(|b| f.at > b.at) {
-                                farthest[k] = Some(f);
-                            }
-                        }
-                    }
-                    let _ = ci;
-                }
-                if survivors[k].is_empty() {
-                    break 'arms;
-                }
-            }
-            if survivors.iter().any(|s| s.is_empty()) {
-                continue;
-            }
-            // Combinations, lowest summed survivor index first.
-            let mut combos: Vec<Vec<usize>> = vec![vec![]];
-            for s in &survivors {
-                combos = combos
-                    .into_iter()
-                    .flat_map(|c| {
-                        (0..s.len()).map(move |i| {
-                            let mut c = c.clone();
-                            c.push(i);
-                            c
-                        })
-                    })
-                    .collect();
-            }
-            combos.sort_by_key(|c| c.iter().sum::<usize>());
-            for combo in combos {
-                if let Some(why) = ctx.stop() {
-                    return fail(
-                        format!("{why} while combining arm paths"),
-                        finish(stats, &drops),
+                        summary(&ctx, &search.farthest, &search.survived, &search.tried, torsos.len())
                     );
+                    return fail(reason, finish(search.stats, &search.drops));
                 }
-                combos_tried += 1;
-                let paths: Vec<&ArmPath> = combo
-                    .iter()
-                    .enumerate()
-                    .map(|(k, &i)| &survivors[k][i])
-                    .collect();
-                match combine(&ctx, t, &paths, &fopts, &mut scratch) {
-                    Ok((plan, report)) => {
-                        stats.planning_seconds = clock.elapsed().as_secs_f64();
-                        stats.states = plan.states.len();
-                        stats.dropped = drops.lines();
-                        return Ok((plan, stats, report));
-                    }
-                    Err(why) => drops.add(
+            }
+        }
+        let reason = if search.combos == 0 {
+            summary(&ctx, &search.farthest, &search.survived, &search.tried, torsos.len())
+        } else {
+            format!(
+                "{} complete paths of both arms all failed the final check (last: {}); {}",
+                search.combos,
+                search.last_combined(),
+                summary(&ctx, &search.farthest, &search.survived, &search.tried, torsos.len())
+            )
+        };
+        fail(reason, finish(search.stats, &search.drops))
+    }
+}
+
+/// The depth-first search over arms: arm k's candidates are laddered against the paths of
+/// the arms placed before it; once every arm has a path, the combination is checked.
+struct Search<'a> {
+    ctx: &'a Ctx<'a>,
+    cands: &'a [(usize, usize, ArmCandidate)],
+    fopts: &'a FoldPlanOptions,
+    frames: &'a [(String, crate::robot::FrameId)],
+    stats: FoldPlanStats,
+    drops: Drops,
+    farthest: Vec<Option<ArmFail>>,
+    /// Per arm: candidates whose ladder survived, and candidates tried.
+    survived: Vec<usize>,
+    tried: Vec<usize>,
+    combos: usize,
+    scratch: IkScratch,
+}
+
+impl Search<'_> {
+    fn last_combined(&self) -> String {
+        self.drops
+            .0
+            .iter()
+            .filter(|(k, _)| k.starts_with("combined"))
+            .map(|(_, (_, ex))| ex.clone())
+            .next_back()
+            .unwrap_or_default()
+    }
+
+    /// Ok(Some) a verified plan, Ok(None) nothing with these placed arms, Err a stop.
+    fn arm(
+        &mut self,
+        k: usize,
+        ti: usize,
+        t: f64,
+        placed: &mut Vec<ArmPath>,
+    ) -> Result<Option<(Plan, VerifyReport)>, String> {
+        let ctx = self.ctx;
+        let ng = ctx.arms.len();
+        if k == ng {
+            if let Some(why) = ctx.stop() {
+                return Err(why);
+            }
+            self.combos += 1;
+            let paths: Vec<&ArmPath> = placed.iter().collect();
+            return match combine(ctx, t, &paths, self.fopts, &mut self.scratch) {
+                Ok(done) => Ok(Some(done)),
+                Err(why) => {
+                    self.drops.add(
                         format!(
                             "combined path: {}",
                             why.split(':').next().unwrap_or("").trim()
                         ),
                         format!("torso {:.0} deg: {why}", t.to_degrees()),
-                    ),
+                    );
+                    Ok(None)
+                }
+            };
+        }
+        let mut survivors = 0;
+        for (ai, ei, cand) in self.cands {
+            if let Some(why) = ctx.stop() {
+                return Err(why);
+            }
+            self.stats.starts_tried += 1;
+            self.tried[k] += 1;
+            let rng_seed = ctx
+                .opts
+                .seed
+                .wrapping_mul(0x9E37_79B9_7F4A_7C15)
+                .wrapping_add((((ti * 4 + k) * 64 + ai) * 64 + ei) as u64)
+                .wrapping_add(1_000_003 * placed.len() as u64);
+            match arm_ladder(ctx, k, t, cand, placed, rng_seed, &mut self.scratch) {
+                Ok(path) => {
+                    self.survived[k] += 1;
+                    placed.push(path);
+                    let r = self.arm(k + 1, ti, t, placed)?;
+                    placed.pop();
+                    if r.is_some() {
+                        return Ok(r);
+                    }
+                    survivors += 1;
+                    if survivors >= ctx.opts.survivors_per_arm {
+                        return Ok(None);
+                    }
+                }
+                Err(f) => {
+                    if f.why.starts_with("stopped") {
+                        if let Some(why) = ctx.stop() {
+                            return Err(why);
+                        }
+                    }
+                    let kind = f.why.split(" <-> ").next().unwrap_or("").to_string();
+                    let phase = ["the grasp", "the fold", "the release"]
+                        [ctx.points[f.at].phase as usize];
+                    self.drops.add(
+                        format!("{} in {phase}: {kind}", self.frames[k].0),
+                        format!(
+                            "torso {:.0} deg, azimuth {:.0} deg, elevation {:.0} deg: {} at {}",
+                            t.to_degrees(),
+                            cand.azimuth.to_degrees(),
+                            cand.elevation.to_degrees(),
+                            f.why,
+                            ctx.points[f.at].describe()
+                        ),
+                    );
+                    if self.farthest[k].as_ref().is_none_or(|b| f.reached > b.reached) {
+                        self.farthest[k] = Some(f);
+                    }
                 }
             }
         }
-        let reason = if combos_tried == 0 {
-            summary(&ctx, &farthest, cands.len(), torsos.len())
-        } else {
-            format!(
-                "{combos_tried} combinations of surviving arm paths all failed the combined check; {}",
-                drops
-                    .0
-                    .iter()
-                    .filter(|(k, _)| k.starts_with("combined"))
-                    .map(|(_, (_, ex))| ex.clone())
-                    .next_back()
-                    .unwrap_or_default()
-            )
-        };
-        fail(reason, finish(stats, &drops))
+        Ok(None)
     }
 }
 
@@ -650,22 +693,31 @@ fn finish(mut stats: FoldPlanStats, drops: &Drops) -> FoldPlanStats {
 }
 
 /// One line: which arm got how far.
-fn summary(ctx: &Ctx, farthest: &[Option<ArmFail>], cands: usize, torsos: usize) -> String {
+fn summary(
+    ctx: &Ctx,
+    farthest: &[Option<ArmFail>],
+    survived: &[usize],
+    tried: &[usize],
+    torsos: usize,
+) -> String {
     let frames = ctx.task.gripper_frames();
-    let parts: Vec<String> = farthest
-        .iter()
-        .enumerate()
-        .filter_map(|(k, f)| {
-            f.as_ref().map(|f| {
-                format!(
-                    "no IK branch for {} survives {} ({}) for any of {cands} candidates x {torsos} torso angles",
-                    frames[k].0,
-                    ctx.points[f.at].describe(),
-                    f.why
-                )
-            })
-        })
-        .collect();
+    let mut parts = Vec::new();
+    for (k, f) in farthest.iter().enumerate() {
+        let name = &frames[k].0;
+        match (f, survived[k]) {
+            (_, s) if s > 0 => parts.push(format!(
+                "{name}: {s} of {} candidates survived",
+                tried[k]
+            )),
+            (Some(f), _) => parts.push(format!(
+                "no IK branch for {name} survives {} ({}) for any of {} candidates over {torsos} torso angles",
+                ctx.points[f.at].describe(),
+                f.why,
+                tried[k]
+            )),
+            (None, _) => {}
+        }
+    }
     if parts.is_empty() {
         "no candidate was tried".into()
     } else {
@@ -680,6 +732,7 @@ fn arm_ladder(
     k: usize,
     torso: f64,
     cand: &ArmCandidate,
+    placed: &[ArmPath],
     rng_seed: u64,
     s: &mut IkScratch,
 ) -> Result<ArmPath, ArmFail> {
@@ -702,11 +755,15 @@ fn arm_ladder(
         std::array::from_fn(|i| rng.random_range(lo[i]..hi[i]))
     };
     // Pre-screen: an IK solution must exist at the ends of the fold and of the release.
+    let mut screen_seeds = fixed_arm_seeds(arm, &base);
+    for _ in 0..opts.start_seeds {
+        screen_seeds.push(random_arm(&mut rng));
+    }
     for i in [
         ctx.points.iter().rposition(|p| p.phase == 1).unwrap_or(n - 1),
         n - 1,
     ] {
-        let ok = fixed_arm_seeds(arm, &base).iter().any(|sd| {
+        let ok = screen_seeds.iter().any(|sd| {
             q.copy_from_slice(&base);
             arm.set(&mut q, sd);
             solve(&mut q, i, s)
@@ -714,6 +771,7 @@ fn arm_ladder(
         if !ok {
             return Err(ArmFail {
                 at: i,
+                reached: 0,
                 why: "no IK solution".into(),
             });
         }
@@ -739,7 +797,7 @@ fn arm_ladder(
         {
             continue;
         }
-        let x = ctx.arm_state(k, torso, &v, cand, ctx.points[0]);
+        let x = ctx.arm_state(k, torso, &v, cand, 0, placed);
         if let Some(w) = ctx.arm_collision(k, &x) {
             last_why = w;
             continue;
@@ -747,7 +805,11 @@ fn arm_ladder(
         first.push((v, 0.0, 0));
     }
     if first.is_empty() {
-        return Err(ArmFail { at: 0, why: last_why });
+        return Err(ArmFail {
+            at: 0,
+            reached: 0,
+            why: last_why,
+        });
     }
     first.truncate(opts.max_branches);
     layers.push(first);
@@ -755,6 +817,7 @@ fn arm_ladder(
         if i % 32 == 0 && ctx.stop().is_some() {
             return Err(ArmFail {
                 at: i,
+                reached: i,
                 why: "stopped: time limit or cancel".into(),
             });
         }
@@ -796,14 +859,14 @@ fn arm_ladder(
             if preds.is_empty() {
                 continue;
             }
-            let x = ctx.arm_state(k, torso, &v, cand, ctx.points[i]);
+            let x = ctx.arm_state(k, torso, &v, cand, i, placed);
             if let Some(w) = ctx.arm_collision(k, &x) {
                 why = w;
                 continue;
             }
             preds.sort_by(|a, b| a.0.total_cmp(&b.0));
             for (c, j) in preds {
-                let xa = ctx.arm_state(k, torso, &prev[j].0, cand, ctx.points[i - 1]);
+                let xa = ctx.arm_state(k, torso, &prev[j].0, cand, i - 1, placed);
                 let seg = ctx.segment_collision(&xa, &x, ctx.resolution * 2.0, &|z| {
                     ctx.arm_collision(k, z)
                 });
@@ -817,7 +880,11 @@ fn arm_ladder(
             }
         }
         if layer.is_empty() {
-            return Err(ArmFail { at: i, why });
+            return Err(ArmFail {
+                at: i,
+                reached: i,
+                why,
+            });
         }
         layer.sort_by(|a, b| a.1.total_cmp(&b.1));
         layer.truncate(opts.max_branches);
@@ -936,13 +1003,29 @@ fn refine(
 ) -> Result<(), String> {
     let nr = ctx.task.robot().dof();
     let jump = max_abs_diff(&a.1[..nr], &b.1[..nr]);
-    if jump <= max_step {
+    // The straight joint-space segment leaves the task path between the states (the
+    // gripper path is curved and its speed in p varies): its residual at interior points.
+    let chord = if jump <= max_step {
+        let mut z = a.1.to_vec();
+        let mut worst = 0.0f64;
+        for t in [0.25, 0.5, 0.75] {
+            for (zi, (p, q)) in z.iter_mut().zip(a.1.iter().zip(b.1)) {
+                *zi = p + (q - p) * t;
+            }
+            worst = worst.max(ctx.task.residual(&z));
+        }
+        worst
+    } else {
+        f64::INFINITY
+    };
+    if chord <= ctx.chord_tolerance {
         return Ok(());
     }
-    if depth > 6 {
+    if depth > 8 {
         return Err(format!(
-            "joint step {jump:.3} rad before {} cannot be bisected below {max_step} rad",
-            b.0.describe()
+            "the segment before {} cannot be bisected below {max_step} rad and ||F|| {:.1e} (joint step {jump:.3} rad, ||F|| {chord:.2e})",
+            b.0.describe(),
+            ctx.chord_tolerance
         ));
     }
     let mid = PathPoint {
@@ -971,7 +1054,8 @@ fn refine(
     for (k, _) in paths.iter().enumerate() {
         let arm = &ctx.arms[k];
         let (va, vm, vb) = (arm.get(a.1), arm.get(&xm), arm.get(b.1));
-        if max_abs_diff(&va, &vm) > jump || max_abs_diff(&vm, &vb) > jump {
+        let bound = jump.max(max_step);
+        if max_abs_diff(&va, &vm) > bound || max_abs_diff(&vm, &vb) > bound {
             return Err(format!(
                 "branch flip when bisecting at {} (arm {})",
                 mid.describe(),

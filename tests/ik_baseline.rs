@@ -1,0 +1,369 @@
+//! The arm IK (round trips, unreachable poses, distinct branches) and the IK-based
+//! baseline planner on the towel (FOLD-TASK.md 5): its plans pass verify, a tampered copy
+//! does not, and an out-of-reach fold is an error with a reason.
+
+mod common;
+
+use std::sync::Arc;
+use std::time::Instant;
+
+use fold_plan::collision::AllowedPairs;
+use fold_plan::plan::{
+    arm_ik_branches, solve_arm_ik, verify, ArmChain, FoldPlanOptions, IkBaseline, IkOptions,
+    IkScratch, IkSolveOptions,
+};
+use fold_plan::robot::Robot;
+use fold_plan::task::{build_path, FoldSpec, FoldTask, StepKind};
+use nalgebra::{Isometry3, Translation3};
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+fn arms(robot: &Robot) -> Vec<ArmChain> {
+    let torso = robot.joint_index("ext_axis").unwrap();
+    ["r1_ee", "r2_ee"]
+        .iter()
+        .map(|f| ArmChain::new(robot, robot.frame(f).unwrap(), &[torso]).unwrap())
+        .collect()
+}
+
+/// Position error (m) and rotation angle (rad) between FK of `q` and `pose`.
+fn pose_error(robot: &Robot, arm: &ArmChain, q: &[f64], pose: &Isometry3<f64>) -> (f64, f64) {
+    let got = robot.frame_pose(q, arm.frame()).unwrap();
+    let d = (got.translation.vector - pose.translation.vector).norm();
+    let a = (got.rotation * pose.rotation.inverse()).angle();
+    (d, a)
+}
+
+fn inside_limits(robot: &Robot, q: &[f64]) -> bool {
+    robot.check_configuration(q).is_ok()
+}
+
+#[test]
+fn ik_round_trip_on_random_reachable_poses() {
+    let robot = common::clopema();
+    let opts = IkSolveOptions::default();
+    let mut rng = ChaCha8Rng::seed_from_u64(7);
+    for arm in arms(&robot) {
+        let configs = common::random_configs(&robot, 60, 11 + arm.joints()[0] as u64);
+        let mut solved = 0;
+        for q_ref in &configs {
+            let pose = robot.frame_pose(q_ref, arm.frame()).unwrap();
+            // A different seed: the reference moved by up to 0.6 rad per arm joint, torso
+            // and other arm as in the reference (held).
+            let mut seed = q_ref.clone();
+            for &j in arm.joints() {
+                seed[j] += rng.random_range(-0.6..0.6);
+            }
+            let mut found = solve_arm_ik(&robot, &arm, &pose, &seed, &opts);
+            if found.is_none() {
+                // Far from the reference a local method may need another seed; the
+                // fixed-and-random branch search is the fallback the planner uses.
+                let mut s = IkScratch::new(&robot);
+                found = arm_ik_branches(&robot, &arm, &pose, &seed, 8, 3, 1e-3, &opts, &mut s)
+                    .into_iter()
+                    .next();
+            }
+            let q = found.expect("a pose from FK within the limits has an IK solution");
+            let (d, a) = pose_error(&robot, &arm, &q, &pose);
+            assert!(d <= 1e-9 && a <= 1e-9, "FK(IK) off by {d:e} m, {a:e} rad");
+            assert!(inside_limits(&robot, &q), "solution outside the limits: {q:?}");
+            for j in 0..robot.dof() {
+                if !arm.joints().contains(&j) {
+                    assert_eq!(q[j], seed[j], "held joint {j} moved");
+                }
+            }
+            solved += 1;
+        }
+        assert_eq!(solved, 60);
+    }
+}
+
+#[test]
+fn ik_from_a_nearby_seed_converges_directly() {
+    // Warm starts as along a path: 50 random poses, seed 0.05 rad away: solve_arm_ik alone.
+    let robot = common::clopema();
+    let opts = IkSolveOptions::default();
+    let mut rng = ChaCha8Rng::seed_from_u64(5);
+    for arm in arms(&robot) {
+        for q_ref in common::random_configs(&robot, 50, 23) {
+            let pose = robot.frame_pose(&q_ref, arm.frame()).unwrap();
+            let mut seed = q_ref.clone();
+            for &j in arm.joints() {
+                seed[j] = (seed[j] + rng.random_range(-0.05..0.05))
+                    .clamp(robot.lower_limits()[j], robot.upper_limits()[j]);
+            }
+            let q = solve_arm_ik(&robot, &arm, &pose, &seed, &opts).expect("warm start converges");
+            let (d, a) = pose_error(&robot, &arm, &q, &pose);
+            assert!(d <= 1e-9 && a <= 1e-9, "FK(IK) off by {d:e} m, {a:e} rad");
+        }
+    }
+}
+
+#[test]
+fn unreachable_pose_gives_none() {
+    let robot = common::clopema();
+    let opts = IkSolveOptions::default();
+    let zero = vec![0.0; robot.dof()];
+    for arm in arms(&robot) {
+        let reachable = robot.frame_pose(&zero, arm.frame()).unwrap();
+        // The zero pose moved 4 m further out from the base: more than 2 m beyond the
+        // arm's 1.43 m reach to the wrist (ROBOT-DATA.md).
+        let dir = reachable.translation.vector.normalize();
+        let far = Isometry3::from_parts(
+            Translation3::from(reachable.translation.vector + dir * 4.0),
+            reachable.rotation,
+        );
+        assert!(solve_arm_ik(&robot, &arm, &far, &zero, &opts).is_none());
+        let mut s = IkScratch::new(&robot);
+        assert!(arm_ik_branches(&robot, &arm, &far, &zero, 8, 1, 1e-3, &opts, &mut s).is_empty());
+        // A seed of the wrong length is no solution either, not a panic.
+        assert!(solve_arm_ik(&robot, &arm, &reachable, &zero[..5], &opts).is_none());
+    }
+}
+
+#[test]
+fn several_seeds_give_distinct_branches() {
+    let robot = common::clopema();
+    let opts = IkSolveOptions::default();
+    let mut s = IkScratch::new(&robot);
+    for arm in arms(&robot) {
+        // A configuration inside the limits whose pose has a flipped-wrist twin (R + pi,
+        // B mirrored) inside them too; many do not, the B limit -0.785 rad cuts the flip.
+        let mut q_ref = vec![0.0; robot.dof()];
+        let j = arm.joints();
+        for (i, v) in [1.54, -0.35, 0.28, -1.09, 0.89, -1.45].iter().enumerate() {
+            q_ref[j[i]] = *v;
+        }
+        let pose = robot.frame_pose(&q_ref, arm.frame()).unwrap();
+        let branches = arm_ik_branches(&robot, &arm, &pose, &q_ref, 24, 9, 1e-3, &opts, &mut s);
+        assert!(
+            branches.len() >= 2,
+            "only {} distinct branches",
+            branches.len()
+        );
+        for (a, qa) in branches.iter().enumerate() {
+            let (d, ang) = pose_error(&robot, &arm, qa, &pose);
+            assert!(d <= 1e-9 && ang <= 1e-9);
+            assert!(inside_limits(&robot, qa));
+            for qb in &branches[..a] {
+                let diff = j
+                    .iter()
+                    .map(|&i| (qa[i] - qb[i]).abs())
+                    .fold(0.0, f64::max);
+                assert!(diff > 1e-3, "branches {a} duplicates an earlier one");
+            }
+        }
+    }
+}
+
+fn towel(x_f: f64, case: u8) -> Arc<FoldTask> {
+    let robot = Arc::new(common::clopema());
+    let allowed = AllowedPairs::from_file(common::ALLOWED, &robot).unwrap();
+    let mut spec = match std::env::var("IK_PROBLEM") {
+        Ok(f) => FoldSpec::from_file(format!("{}/problems/{f}.toml", env!("CARGO_MANIFEST_DIR")))
+            .unwrap(),
+        Err(_) => FoldSpec::towel(),
+    };
+    if let Ok(p) = std::env::var("IK_PATH") {
+        spec.fold.path = p.parse().unwrap();
+    }
+    spec.apply_fold_arg(&format!("x_f={x_f}")).unwrap();
+    spec.set_case(case).unwrap();
+    let path = build_path(&spec).unwrap();
+    Arc::new(FoldTask::new(robot, &allowed, spec, path).unwrap())
+}
+
+/// The baseline on the towel at x_f = 0.4, case 3 (physics path): a plan verify accepts;
+/// the same plan with one joint nudged by 0.05 rad in the middle of the fold fails.
+#[test]
+fn baseline_plans_the_towel_and_verify_catches_a_tampered_copy() {
+    let task = towel(0.4, 3);
+    let clock = Instant::now();
+    let (plan, stats, report) = IkBaseline::new(IkOptions::from_task(&task))
+        .plan(&task, None)
+        .unwrap_or_else(|f| panic!("no plan: {}", f.reason));
+    eprintln!(
+        "ik baseline x_f = 0.4 case 3: {:.2} s, {} states, {} candidates, dropped {:?}",
+        clock.elapsed().as_secs_f64(),
+        stats.states,
+        stats.starts_tried,
+        stats.dropped
+    );
+    assert_eq!(stats.planner, "ik");
+    assert!(report.valid);
+    let v = FoldPlanOptions::from_task(&task).verify;
+    assert!(verify(&task, &plan, &v).valid, "an independent verify agrees");
+    let folds: Vec<usize> = plan.step_states(StepKind::Fold).map(|(i, _)| i).collect();
+    let mid = folds[folds.len() / 2];
+    let mut bad = plan.clone();
+    bad.states[mid].x[3] += 0.05;
+    let r = verify(&task, &bad, &v);
+    assert!(!r.valid, "a joint nudged by 0.05 rad mid-fold must fail verify");
+    assert!(r.violations.iter().any(|x| x.state == mid && x.what == "closure"));
+}
+
+#[test]
+fn baseline_is_deterministic() {
+    let task = towel(0.4, 3);
+    let planner = IkBaseline::new(IkOptions::from_task(&task));
+    let (a, ..) = planner.plan(&task, None).map_err(|f| f.reason).unwrap();
+    let (b, ..) = planner.plan(&task, None).map_err(|f| f.reason).unwrap();
+    assert_eq!(a.states.len(), b.states.len());
+    for (sa, sb) in a.states.iter().zip(&b.states) {
+        assert_eq!(sa.x, sb.x);
+    }
+}
+
+#[test]
+fn out_of_reach_fold_is_an_error_with_a_reason() {
+    let task = towel(3.0, 3);
+    let f = IkBaseline::new(IkOptions::from_task(&task))
+        .plan(&task, None)
+        .expect_err("x_f = 3 is out of reach");
+    assert!(f.reason.contains("out of reach"), "{}", f.reason);
+    assert_eq!(f.stats.planner, "ik");
+}
+
+#[test]
+fn cancel_stops_the_search() {
+    let task = towel(0.4, 3);
+    let stop = std::sync::atomic::AtomicBool::new(true);
+    let f = IkBaseline::new(IkOptions::from_task(&task))
+        .plan(&task, Some(&stop))
+        .expect_err("cancelled before the first candidate");
+    assert!(f.reason.contains("cancelled"), "{}", f.reason);
+}
+
+#[test]
+fn invalid_options_are_refused_with_a_sentence() {
+    let task = towel(0.4, 3);
+    let opts = IkOptions {
+        position_step: -1.0,
+        ..IkOptions::from_task(&task)
+    };
+    let f = IkBaseline::new(opts).plan(&task, None).unwrap_err();
+    assert!(f.reason.contains("position_step"), "{}", f.reason);
+}
+
+/// Figures for docs/planner.md: release build,
+/// `cargo test --release --test ik_baseline -- --ignored --nocapture`.
+#[test]
+#[ignore]
+fn figures_feasibility_over_x_f_and_cases() {
+    let cases: Vec<u8> = std::env::var("IK_CASES")
+        .map(|v| v.split(',').filter_map(|c| c.parse().ok()).collect())
+        .unwrap_or(vec![3, 0]);
+    let xs: Vec<f64> = std::env::var("IK_XF")
+        .map(|v| v.split(',').filter_map(|c| c.parse().ok()).collect())
+        .unwrap_or(vec![0.0, 0.2, 0.4, 0.6]);
+    for &case in &cases {
+        for &x_f in &xs {
+            let task = towel(x_f, case);
+            let clock = Instant::now();
+            let r = IkBaseline::new(IkOptions::from_task(&task)).plan(&task, None);
+            let secs = clock.elapsed().as_secs_f64();
+            match r {
+                Ok((plan, stats, report)) => eprintln!(
+                    "case {case} x_f {x_f}: PLAN {secs:.2} s, {} states, {} candidates, valid {}",
+                    plan.states.len(),
+                    stats.starts_tried,
+                    report.valid
+                ),
+                Err(f) => eprintln!(
+                    "case {case} x_f {x_f}: NONE {secs:.2} s, {} candidates: {}\n  dropped: {:#?}",
+                    f.stats.starts_tried, f.reason, f.stats.dropped
+                ),
+            }
+        }
+    }
+}
+
+
+#[test]
+#[ignore]
+fn probe_continuation_end_values() {
+    for x_f in [0.4, 0.2] {
+        let task = towel(x_f, 3);
+        let opts = FoldPlanOptions::from_task(&task);
+        match fold_plan::plan::plan_fold(&task, &opts, None) {
+            Ok((plan, ..)) => {
+                for kind in [StepKind::Grasp, StepKind::Fold, StepKind::Release] {
+                    let (_, s) = plan.step_states(kind).last().unwrap();
+                    let v: Vec<String> = [0usize, 13, 14, 15, 16, 17, 18]
+                        .iter()
+                        .map(|&i| format!("{:.1}", s.x[i].to_degrees()))
+                        .collect();
+                    eprintln!("x_f {x_f} {kind:?} end: torso az1 az2 el1 el2 (deg) df p: {v:?}");
+                }
+            }
+            Err(f) => eprintln!("x_f {x_f}: {}", f.reason),
+        }
+    }
+}
+
+#[test]
+#[ignore]
+fn probe_fine_torso() {
+    let xs: Vec<f64> = std::env::var("IK_XF")
+        .map(|v| v.split(',').filter_map(|c| c.parse().ok()).collect())
+        .unwrap_or(vec![0.4]);
+    for x_f in xs {
+        let task = towel(x_f, 3);
+        let mut o = IkOptions::from_task(&task);
+        if let Ok(t) = std::env::var("IK_TORSO") {
+            o.torso_grid = t.split(',').map(|c| c.parse::<f64>().unwrap().to_radians()).collect();
+        } else {
+            o.torso_grid = (0..=23).map(|i| (115.0 - 5.0 * i as f64).to_radians()).collect();
+            o.elevation_values = 13;
+            o.azimuth_values = 9;
+        }
+        if let Ok(n) = std::env::var("IK_SURV") {
+            o.survivors_per_arm = n.parse().unwrap();
+        }
+        let clock = Instant::now();
+        match IkBaseline::new(o).plan(&task, None) {
+            Ok((plan, stats, _)) => eprintln!("x_f {x_f}: PLAN {:.2} s torso {:.1} az {:.1} {:.1} el {:.1} {:.1} cands {}", clock.elapsed().as_secs_f64(),
+                plan.states[0].x[0].to_degrees(), plan.states.last().unwrap().x[13].to_degrees(), plan.states.last().unwrap().x[14].to_degrees(), plan.states.last().unwrap().x[15].to_degrees(), plan.states.last().unwrap().x[16].to_degrees(), stats.starts_tried),
+            Err(f) => eprintln!("x_f {x_f}: NONE {:.2} s: {}\n {:#?}", clock.elapsed().as_secs_f64(), f.reason, f.stats.dropped),
+        }
+    }
+}
+
+#[test]
+#[ignore]
+fn probe_ik_at_continuation_end() {
+    let task = towel(0.4, 3);
+    let opts = FoldPlanOptions::from_task(&task);
+    let (plan, ..) = fold_plan::plan::plan_fold(&task, &opts, None).unwrap();
+    let robot = task.robot();
+    let mut s = IkScratch::new(robot);
+    let (_, st) = plan.step_states(StepKind::Fold).last().unwrap();
+    let mut x = st.x.clone();
+    if let Ok(v) = std::env::var("IK_SET") {
+        let v: Vec<f64> = v.split(',').map(|c| c.parse::<f64>().unwrap().to_radians()).collect();
+        x[0] = v[0]; x[13] = v[1]; x[14] = v[2]; x[15] = v[3]; x[16] = v[4];
+    }
+    for (k, arm) in arms(robot).iter().enumerate() {
+        let t = task.task_pose(k, &x);
+        let pose = Isometry3::from_parts(
+            Translation3::from(t.position),
+            nalgebra::UnitQuaternion::from_matrix(&t.rotation),
+        );
+        let own = solve_arm_ik(robot, arm, &pose, &x[..13], &IkSolveOptions::default()).is_some();
+        let mut seed = x[..13].to_vec();
+        for &j in arm.joints() {
+            seed[j] = 0.0;
+        }
+        let b = arm_ik_branches(robot, arm, &pose, &seed, 200, 5, 1e-3, &IkSolveOptions::default(), &mut s);
+        let mut rng = ChaCha8Rng::seed_from_u64(1);
+        let mut conv = 0;
+        for _ in 0..200 {
+            let mut sd = seed.clone();
+            for &j in arm.joints() { sd[j] = rng.random_range(robot.lower_limits()[j]..robot.upper_limits()[j]); }
+            if solve_arm_ik(robot, arm, &pose, &sd, &IkSolveOptions::default()).is_some() { conv += 1; }
+        }
+        eprintln!("arm {k}: converged {conv} of 200");
+        eprintln!("arm {k}: own seed {own}, branches from 200 random {} ; true {:.2?}", b.len(), arm.get(&x));
+        for q in &b { eprintln!("   {:.2?}", arm.get(q)); }
+    }
+}
