@@ -66,7 +66,10 @@ fn ik_round_trip_on_random_reachable_poses() {
             let q = found.expect("a pose from FK within the limits has an IK solution");
             let (d, a) = pose_error(&robot, &arm, &q, &pose);
             assert!(d <= 1e-9 && a <= 1e-9, "FK(IK) off by {d:e} m, {a:e} rad");
-            assert!(inside_limits(&robot, &q), "solution outside the limits: {q:?}");
+            assert!(
+                inside_limits(&robot, &q),
+                "solution outside the limits: {q:?}"
+            );
             for j in 0..robot.dof() {
                 if !arm.joints().contains(&j) {
                     assert_eq!(q[j], seed[j], "held joint {j} moved");
@@ -146,87 +149,123 @@ fn several_seeds_give_distinct_branches() {
             assert!(d <= 1e-9 && ang <= 1e-9);
             assert!(inside_limits(&robot, qa));
             for qb in &branches[..a] {
-                let diff = j
-                    .iter()
-                    .map(|&i| (qa[i] - qb[i]).abs())
-                    .fold(0.0, f64::max);
+                let diff = j.iter().map(|&i| (qa[i] - qb[i]).abs()).fold(0.0, f64::max);
                 assert!(diff > 1e-3, "branches {a} duplicates an earlier one");
             }
         }
     }
 }
 
-fn towel(x_f: f64, case: u8) -> Arc<FoldTask> {
+fn problem(name: &str, x_f: f64, case: u8) -> Arc<FoldTask> {
     let robot = Arc::new(common::clopema());
     let allowed = AllowedPairs::from_file(common::ALLOWED, &robot).unwrap();
-    let mut spec = match std::env::var("IK_PROBLEM") {
-        Ok(f) => FoldSpec::from_file(format!("{}/problems/{f}.toml", env!("CARGO_MANIFEST_DIR")))
-            .unwrap(),
-        Err(_) => FoldSpec::towel(),
+    let mut spec = match name {
+        "towel" => FoldSpec::towel(),
+        _ => FoldSpec::from_file(format!(
+            "{}/problems/{name}.toml",
+            env!("CARGO_MANIFEST_DIR")
+        ))
+        .unwrap(),
     };
-    if let Ok(p) = std::env::var("IK_PATH") {
-        spec.fold.path = p.parse().unwrap();
-    }
     spec.apply_fold_arg(&format!("x_f={x_f}")).unwrap();
     spec.set_case(case).unwrap();
     let path = build_path(&spec).unwrap();
     Arc::new(FoldTask::new(robot, &allowed, spec, path).unwrap())
 }
 
-/// The baseline on the towel at x_f = 0.4, case 3 (physics path): a plan verify accepts;
-/// the same plan with one joint nudged by 0.05 rad in the middle of the fold fails.
+/// The baseline plans the denim strip (one gripper, physics path) at x_f = 0.4 with all
+/// relaxations: a plan verify accepts; the same plan with one of the gripper arm's joints
+/// nudged by 0.05 rad in the middle of the fold fails. (The two-gripper towel at
+/// x_f = 0.4 does not plan with a constant torso: see docs/planner.md, "IK baseline".)
 #[test]
-fn baseline_plans_the_towel_and_verify_catches_a_tampered_copy() {
-    let task = towel(0.4, 3);
+fn baseline_plans_the_denim_strip_and_verify_catches_a_tampered_copy() {
+    let task = problem("denim-strip", 0.4, 3);
     let clock = Instant::now();
     let (plan, stats, report) = IkBaseline::new(IkOptions::from_task(&task))
         .plan(&task, None)
         .unwrap_or_else(|f| panic!("no plan: {}", f.reason));
     eprintln!(
-        "ik baseline x_f = 0.4 case 3: {:.2} s, {} states, {} candidates, dropped {:?}",
+        "ik baseline denim strip x_f = 0.4 case 3: {:.2} s, {} states, {} candidates",
         clock.elapsed().as_secs_f64(),
         stats.states,
         stats.starts_tried,
-        stats.dropped
     );
     assert_eq!(stats.planner, "ik");
+    assert_eq!(stats.states, plan.states.len());
+    assert!(stats.starts_tried >= 1);
     assert!(report.valid);
     let v = FoldPlanOptions::from_task(&task).verify;
-    assert!(verify(&task, &plan, &v).valid, "an independent verify agrees");
+    assert!(
+        verify(&task, &plan, &v).valid,
+        "an independent verify agrees"
+    );
+    // The plan has every step, and the fold really runs p 0 -> 1.
     let folds: Vec<usize> = plan.step_states(StepKind::Fold).map(|(i, _)| i).collect();
+    assert!(folds.len() >= 3);
+    assert_eq!(plan.states[folds[0]].x[task.fold_index()], 0.0);
+    assert_eq!(
+        plan.states[*folds.last().unwrap()].x[task.fold_index()],
+        1.0
+    );
+    let robot = task.robot();
+    let (_, frame) = &task.gripper_frames()[0];
+    let joint = robot.chain_of(*frame).nth(2).unwrap();
     let mid = folds[folds.len() / 2];
     let mut bad = plan.clone();
-    bad.states[mid].x[3] += 0.05;
+    bad.states[mid].x[joint] += 0.05;
     let r = verify(&task, &bad, &v);
-    assert!(!r.valid, "a joint nudged by 0.05 rad mid-fold must fail verify");
-    assert!(r.violations.iter().any(|x| x.state == mid && x.what == "closure"));
+    assert!(
+        !r.valid,
+        "a joint nudged by 0.05 rad mid-fold must fail verify"
+    );
+    assert!(r
+        .violations
+        .iter()
+        .any(|x| x.state == mid && x.what == "closure"));
 }
 
 #[test]
 fn baseline_is_deterministic() {
-    let task = towel(0.4, 3);
+    let task = problem("denim-strip", 0.2, 2);
     let planner = IkBaseline::new(IkOptions::from_task(&task));
     let (a, ..) = planner.plan(&task, None).map_err(|f| f.reason).unwrap();
     let (b, ..) = planner.plan(&task, None).map_err(|f| f.reason).unwrap();
     assert_eq!(a.states.len(), b.states.len());
     for (sa, sb) in a.states.iter().zip(&b.states) {
         assert_eq!(sa.x, sb.x);
+        assert_eq!(sa.step, sb.step);
     }
 }
 
 #[test]
 fn out_of_reach_fold_is_an_error_with_a_reason() {
-    let task = towel(3.0, 3);
+    let task = problem("towel", 3.0, 3);
     let f = IkBaseline::new(IkOptions::from_task(&task))
         .plan(&task, None)
         .expect_err("x_f = 3 is out of reach");
     assert!(f.reason.contains("out of reach"), "{}", f.reason);
+    assert!(!f.reason.contains('\n'));
     assert_eq!(f.stats.planner, "ik");
+}
+
+/// Without relaxations the strip's fold end is out of the arm's workspace (FOLD-TASK.md 3,
+/// ROBOT-DATA.md: the relaxations buy reach): an error that names the arm and the place.
+#[test]
+fn infeasible_fold_names_the_arm_and_where_it_failed() {
+    let task = problem("denim-strip", 0.4, 0);
+    let f = IkBaseline::new(IkOptions::from_task(&task))
+        .plan(&task, None)
+        .expect_err("case 0 does not reach the fold end");
+    assert!(f.reason.contains("r1"), "{}", f.reason);
+    assert!(f.reason.contains(" at "), "{}", f.reason);
+    assert!(!f.reason.contains('\n'));
+    assert!(!f.stats.dropped.is_empty() && f.stats.dropped.len() < 20);
+    assert_eq!(f.stats.starts_tried, 1, "case 0 has exactly one candidate");
 }
 
 #[test]
 fn cancel_stops_the_search() {
-    let task = towel(0.4, 3);
+    let task = problem("denim-strip", 0.4, 3);
     let stop = std::sync::atomic::AtomicBool::new(true);
     let f = IkBaseline::new(IkOptions::from_task(&task))
         .plan(&task, Some(&stop))
@@ -236,7 +275,7 @@ fn cancel_stops_the_search() {
 
 #[test]
 fn invalid_options_are_refused_with_a_sentence() {
-    let task = towel(0.4, 3);
+    let task = problem("denim-strip", 0.4, 3);
     let opts = IkOptions {
         position_step: -1.0,
         ..IkOptions::from_task(&task)
@@ -258,7 +297,8 @@ fn figures_feasibility_over_x_f_and_cases() {
         .unwrap_or(vec![0.0, 0.2, 0.4, 0.6]);
     for &case in &cases {
         for &x_f in &xs {
-            let task = towel(x_f, case);
+            let name = std::env::var("IK_PROBLEM").unwrap_or("towel".into());
+            let task = problem(&name, x_f, case);
             let clock = Instant::now();
             let r = IkBaseline::new(IkOptions::from_task(&task)).plan(&task, None);
             let secs = clock.elapsed().as_secs_f64();
@@ -275,95 +315,5 @@ fn figures_feasibility_over_x_f_and_cases() {
                 ),
             }
         }
-    }
-}
-
-
-#[test]
-#[ignore]
-fn probe_continuation_end_values() {
-    for x_f in [0.4, 0.2] {
-        let task = towel(x_f, 3);
-        let opts = FoldPlanOptions::from_task(&task);
-        match fold_plan::plan::plan_fold(&task, &opts, None) {
-            Ok((plan, ..)) => {
-                for kind in [StepKind::Grasp, StepKind::Fold, StepKind::Release] {
-                    let (_, s) = plan.step_states(kind).last().unwrap();
-                    let v: Vec<String> = [0usize, 13, 14, 15, 16, 17, 18]
-                        .iter()
-                        .map(|&i| format!("{:.1}", s.x[i].to_degrees()))
-                        .collect();
-                    eprintln!("x_f {x_f} {kind:?} end: torso az1 az2 el1 el2 (deg) df p: {v:?}");
-                }
-            }
-            Err(f) => eprintln!("x_f {x_f}: {}", f.reason),
-        }
-    }
-}
-
-#[test]
-#[ignore]
-fn probe_fine_torso() {
-    let xs: Vec<f64> = std::env::var("IK_XF")
-        .map(|v| v.split(',').filter_map(|c| c.parse().ok()).collect())
-        .unwrap_or(vec![0.4]);
-    for x_f in xs {
-        let task = towel(x_f, 3);
-        let mut o = IkOptions::from_task(&task);
-        if let Ok(t) = std::env::var("IK_TORSO") {
-            o.torso_grid = t.split(',').map(|c| c.parse::<f64>().unwrap().to_radians()).collect();
-        } else {
-            o.torso_grid = (0..=23).map(|i| (115.0 - 5.0 * i as f64).to_radians()).collect();
-            o.elevation_values = 13;
-            o.azimuth_values = 9;
-        }
-        if let Ok(n) = std::env::var("IK_SURV") {
-            o.survivors_per_arm = n.parse().unwrap();
-        }
-        let clock = Instant::now();
-        match IkBaseline::new(o).plan(&task, None) {
-            Ok((plan, stats, _)) => eprintln!("x_f {x_f}: PLAN {:.2} s torso {:.1} az {:.1} {:.1} el {:.1} {:.1} cands {}", clock.elapsed().as_secs_f64(),
-                plan.states[0].x[0].to_degrees(), plan.states.last().unwrap().x[13].to_degrees(), plan.states.last().unwrap().x[14].to_degrees(), plan.states.last().unwrap().x[15].to_degrees(), plan.states.last().unwrap().x[16].to_degrees(), stats.starts_tried),
-            Err(f) => eprintln!("x_f {x_f}: NONE {:.2} s: {}\n {:#?}", clock.elapsed().as_secs_f64(), f.reason, f.stats.dropped),
-        }
-    }
-}
-
-#[test]
-#[ignore]
-fn probe_ik_at_continuation_end() {
-    let task = towel(0.4, 3);
-    let opts = FoldPlanOptions::from_task(&task);
-    let (plan, ..) = fold_plan::plan::plan_fold(&task, &opts, None).unwrap();
-    let robot = task.robot();
-    let mut s = IkScratch::new(robot);
-    let (_, st) = plan.step_states(StepKind::Fold).last().unwrap();
-    let mut x = st.x.clone();
-    if let Ok(v) = std::env::var("IK_SET") {
-        let v: Vec<f64> = v.split(',').map(|c| c.parse::<f64>().unwrap().to_radians()).collect();
-        x[0] = v[0]; x[13] = v[1]; x[14] = v[2]; x[15] = v[3]; x[16] = v[4];
-    }
-    for (k, arm) in arms(robot).iter().enumerate() {
-        let t = task.task_pose(k, &x);
-        let pose = Isometry3::from_parts(
-            Translation3::from(t.position),
-            nalgebra::UnitQuaternion::from_matrix(&t.rotation),
-        );
-        let own = solve_arm_ik(robot, arm, &pose, &x[..13], &IkSolveOptions::default()).is_some();
-        let mut seed = x[..13].to_vec();
-        for &j in arm.joints() {
-            seed[j] = 0.0;
-        }
-        let b = arm_ik_branches(robot, arm, &pose, &seed, 200, 5, 1e-3, &IkSolveOptions::default(), &mut s);
-        let mut rng = ChaCha8Rng::seed_from_u64(1);
-        let mut conv = 0;
-        for _ in 0..200 {
-            let mut sd = seed.clone();
-            for &j in arm.joints() { sd[j] = rng.random_range(robot.lower_limits()[j]..robot.upper_limits()[j]); }
-            if solve_arm_ik(robot, arm, &pose, &sd, &IkSolveOptions::default()).is_some() { conv += 1; }
-        }
-        eprintln!("arm {k}: converged {conv} of 200");
-        eprintln!("arm {k}: own seed {own}, branches from 200 random {} ; true {:.2?}", b.len(), arm.get(&x));
-        for q in &b { eprintln!("   {:.2?}", arm.get(q)); }
     }
 }

@@ -44,7 +44,10 @@ impl ArmChain {
     /// The arm that moves `frame`: the active joints of its chain except those in `held`
     /// (configuration indices, e.g. the torso). Refused unless exactly six remain.
     pub fn new(robot: &Robot, frame: FrameId, held: &[usize]) -> Result<ArmChain, String> {
-        let joints: Vec<usize> = robot.chain_of(frame).filter(|j| !held.contains(j)).collect();
+        let joints: Vec<usize> = robot
+            .chain_of(frame)
+            .filter(|j| !held.contains(j))
+            .collect();
         let joints: [usize; ARM_DOF] = joints.as_slice().try_into().map_err(|_| {
             format!(
                 "frame '{}' is moved by {} joints besides the held ones; the arm IK needs exactly {ARM_DOF}",
@@ -295,7 +298,11 @@ pub fn solve_arm_ik(
 pub fn fixed_arm_seeds(arm: &ArmChain, seed: &[f64]) -> Vec<[f64; ARM_DOF]> {
     let base = arm.get(seed);
     let mut out = vec![base, [0.0; ARM_DOF]];
-    for s_off in [0.0, -std::f64::consts::FRAC_PI_2, std::f64::consts::FRAC_PI_2] {
+    for s_off in [
+        0.0,
+        -std::f64::consts::FRAC_PI_2,
+        std::f64::consts::FRAC_PI_2,
+    ] {
         for u in [-0.6, 0.9] {
             for (r, b) in [(0.0, 0.6), (1.8, 1.8), (-1.8, 1.8)] {
                 out.push([base[0] + s_off, 0.4, u, r, b, 0.0]);
@@ -348,7 +355,10 @@ pub fn arm_ik_branches(
             continue;
         }
         let new = arm.get(&q);
-        if out.iter().all(|o| max_abs_diff(&arm.get(o), &new) > distinct) {
+        if out
+            .iter()
+            .all(|o| max_abs_diff(&arm.get(o), &new) > distinct)
+        {
             out.push(q.clone());
         }
     }

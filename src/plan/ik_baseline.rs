@@ -494,14 +494,7 @@ impl IkBaseline {
         let mut cands: Vec<(usize, usize, ArmCandidate)> = Vec::new();
         for (ai, &azimuth) in azimuths.iter().enumerate() {
             for (ei, &elevation) in elevations.iter().enumerate() {
-                cands.push((
-                    ai,
-                    ei,
-                    ArmCandidate {
-                        azimuth,
-                        elevation,
-                    },
-                ));
+                cands.push((ai, ei, ArmCandidate { azimuth, elevation }));
             }
         }
         // Most promising first: the nominal values, then growing relaxations.
@@ -552,20 +545,38 @@ impl IkBaseline {
                         search.stats.starts_tried,
                         ti + 1,
                         torsos.len(),
-                        summary(&ctx, &search.farthest, &search.survived, &search.tried, torsos.len())
+                        summary(
+                            &ctx,
+                            &search.farthest,
+                            &search.survived,
+                            &search.tried,
+                            torsos.len()
+                        )
                     );
                     return fail(reason, finish(search.stats, &search.drops));
                 }
             }
         }
         let reason = if search.combos == 0 {
-            summary(&ctx, &search.farthest, &search.survived, &search.tried, torsos.len())
+            summary(
+                &ctx,
+                &search.farthest,
+                &search.survived,
+                &search.tried,
+                torsos.len(),
+            )
         } else {
             format!(
                 "{} complete paths of both arms all failed the final check (last: {}); {}",
                 search.combos,
                 search.last_combined(),
-                summary(&ctx, &search.farthest, &search.survived, &search.tried, torsos.len())
+                summary(
+                    &ctx,
+                    &search.farthest,
+                    &search.survived,
+                    &search.tried,
+                    torsos.len()
+                )
             )
         };
         fail(reason, finish(search.stats, &search.drops))
@@ -664,8 +675,8 @@ impl Search<'_> {
                         }
                     }
                     let kind = f.why.split(" <-> ").next().unwrap_or("").to_string();
-                    let phase = ["the grasp", "the fold", "the release"]
-                        [ctx.points[f.at].phase as usize];
+                    let phase =
+                        ["the grasp", "the fold", "the release"][ctx.points[f.at].phase as usize];
                     self.drops.add(
                         format!("{} in {phase}: {kind}", self.frames[k].0),
                         format!(
@@ -677,7 +688,10 @@ impl Search<'_> {
                             ctx.points[f.at].describe()
                         ),
                     );
-                    if self.farthest[k].as_ref().is_none_or(|b| f.reached > b.reached) {
+                    if self.farthest[k]
+                        .as_ref()
+                        .is_none_or(|b| f.reached > b.reached)
+                    {
                         self.farthest[k] = Some(f);
                     }
                 }
@@ -760,7 +774,10 @@ fn arm_ladder(
         screen_seeds.push(random_arm(&mut rng));
     }
     for i in [
-        ctx.points.iter().rposition(|p| p.phase == 1).unwrap_or(n - 1),
+        ctx.points
+            .iter()
+            .rposition(|p| p.phase == 1)
+            .unwrap_or(n - 1),
         n - 1,
     ] {
         let ok = screen_seeds.iter().any(|sd| {
@@ -867,9 +884,8 @@ fn arm_ladder(
             preds.sort_by(|a, b| a.0.total_cmp(&b.0));
             for (c, j) in preds {
                 let xa = ctx.arm_state(k, torso, &prev[j].0, cand, i - 1, placed);
-                let seg = ctx.segment_collision(&xa, &x, ctx.resolution * 2.0, &|z| {
-                    ctx.arm_collision(k, z)
-                });
+                let seg = ctx
+                    .segment_collision(&xa, &x, ctx.resolution * 2.0, &|z| ctx.arm_collision(k, z));
                 match seg {
                     None => {
                         layer.push((v, c, j));
@@ -938,7 +954,18 @@ fn combine(
         let x = state(pt, &qs);
         if let Some((ppt, px)) = pts.last().cloned() {
             if ppt.phase == pt.phase {
-                refine(ctx, torso, paths, &state, (ppt, &px), (pt, &x), max_step, 0, &mut pts, s)?;
+                refine(
+                    ctx,
+                    torso,
+                    paths,
+                    &state,
+                    (ppt, &px),
+                    (pt, &x),
+                    max_step,
+                    0,
+                    &mut pts,
+                    s,
+                )?;
             }
         }
         pts.push((pt, x));
@@ -1046,7 +1073,10 @@ fn refine(
         if solve_arm_ik_matrix(robot, arm, &pos, &rot, &mut q, &ctx.opts.solve, s)
             != IkStop::Converged
         {
-            return Err(format!("no IK solution when bisecting at {}", mid.describe()));
+            return Err(format!(
+                "no IK solution when bisecting at {}",
+                mid.describe()
+            ));
         }
         qs.push(arm.get(&q));
     }
@@ -1063,7 +1093,29 @@ fn refine(
             ));
         }
     }
-    refine(ctx, torso, paths, state, a, (mid, &xm), max_step, depth + 1, out, s)?;
+    refine(
+        ctx,
+        torso,
+        paths,
+        state,
+        a,
+        (mid, &xm),
+        max_step,
+        depth + 1,
+        out,
+        s,
+    )?;
     out.push((mid, xm.clone()));
-    refine(ctx, torso, paths, state, (mid, &xm), b, max_step, depth + 1, out, s)
+    refine(
+        ctx,
+        torso,
+        paths,
+        state,
+        (mid, &xm),
+        b,
+        max_step,
+        depth + 1,
+        out,
+        s,
+    )
 }

@@ -24,11 +24,11 @@ pub mod verify;
 
 pub use atlas_rrt::AtlasRrt;
 pub use check::{check_path, CheckOptions, CheckReport, Violation};
+pub use fold::{plan_fold, FoldPlanFailure, FoldPlanOptions, FoldPlanStats, SEGMENT_TOLERANCE};
 pub use ik::{
     arm_ik_branches, solve_arm_ik, solve_arm_ik_in, ArmChain, IkScratch, IkSolveOptions, IkStop,
 };
 pub use ik_baseline::{IkBaseline, IkOptions};
-pub use fold::{plan_fold, FoldPlanFailure, FoldPlanOptions, FoldPlanStats, SEGMENT_TOLERANCE};
 pub use projection_rrt::ProjectionRrt;
 pub use space::{EuclideanMetric, Metric, Space, SpaceBuilder, SpaceError, StateValidity};
 pub use stats::{PlannerStats, StopReason};
