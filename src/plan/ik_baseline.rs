@@ -956,7 +956,6 @@ fn combine(
             if ppt.phase == pt.phase {
                 refine(
                     ctx,
-                    torso,
                     paths,
                     &state,
                     (ppt, &px),
@@ -1012,15 +1011,17 @@ fn combine(
     ))
 }
 
+/// Builds the full state at a path point from every arm's joint values.
+type StateFn<'a> = dyn Fn(PathPoint, &[[f64; ARM_DOF]]) -> Vec<f64> + 'a;
+
 /// Inserts IK states between `a` and `b` (same phase) until no joint moves more than
 /// `max_step` between consecutive states; each new state is solved for every arm from
 /// the linear interpolation of its neighbours.
 #[allow(clippy::too_many_arguments)]
 fn refine(
     ctx: &Ctx,
-    torso: f64,
     paths: &[&ArmPath],
-    state: &dyn Fn(PathPoint, &[[f64; ARM_DOF]]) -> Vec<f64>,
+    state: &StateFn,
     a: (PathPoint, &[f64]),
     b: (PathPoint, &[f64]),
     max_step: f64,
@@ -1068,7 +1069,6 @@ fn refine(
             .zip(&b.1[..nr])
             .map(|(x, y)| 0.5 * (x + y))
             .collect();
-        let _ = torso;
         let (pos, rot) = ctx.target(k, &p.cand, mid);
         if solve_arm_ik_matrix(robot, arm, &pos, &rot, &mut q, &ctx.opts.solve, s)
             != IkStop::Converged
@@ -1095,7 +1095,6 @@ fn refine(
     }
     refine(
         ctx,
-        torso,
         paths,
         state,
         a,
@@ -1108,7 +1107,6 @@ fn refine(
     out.push((mid, xm.clone()));
     refine(
         ctx,
-        torso,
         paths,
         state,
         (mid, &xm),
