@@ -169,6 +169,9 @@ fn problem(name: &str, x_f: f64, case: u8) -> Arc<FoldTask> {
     };
     spec.apply_fold_arg(&format!("x_f={x_f}")).unwrap();
     spec.set_case(case).unwrap();
+    if std::env::var("IK_SWAP").is_ok() {
+        spec.grippers.reverse();
+    }
     let path = build_path(&spec).unwrap();
     Arc::new(FoldTask::new(robot, &allowed, spec, path).unwrap())
 }
@@ -285,7 +288,9 @@ fn invalid_options_are_refused_with_a_sentence() {
 }
 
 /// Figures for docs/planner.md: release build,
-/// `cargo test --release --test ik_baseline -- --ignored --nocapture`.
+/// `cargo test --release --test ik_baseline -- --ignored --nocapture`. Environment knobs:
+/// `IK_PROBLEM=denim-strip` (default the towel), `IK_CASES=3,0`, `IK_XF=0,0.2,0.4,0.6`,
+/// `IK_SWAP=1` (grippers in the other order, so the other arm is laddered first).
 #[test]
 #[ignore]
 fn figures_feasibility_over_x_f_and_cases() {
