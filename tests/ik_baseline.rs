@@ -45,7 +45,7 @@ fn ik_round_trip_on_random_reachable_poses() {
     let mut rng = ChaCha8Rng::seed_from_u64(7);
     for arm in arms(&robot) {
         let configs = common::random_configs(&robot, 60, 11 + arm.joints()[0] as u64);
-        let mut solved = 0;
+        let (mut solved, mut direct) = (0, 0);
         for q_ref in &configs {
             let pose = robot.frame_pose(q_ref, arm.frame()).unwrap();
             // A different seed: the reference moved by up to 0.6 rad per arm joint, torso
@@ -55,7 +55,9 @@ fn ik_round_trip_on_random_reachable_poses() {
                 seed[j] += rng.random_range(-0.6..0.6);
             }
             let mut found = solve_arm_ik(&robot, &arm, &pose, &seed, &opts);
-            if found.is_none() {
+            if found.is_some() {
+                direct += 1;
+            } else {
                 // Far from the reference a local method may need another seed; the
                 // fixed-and-random branch search is the fallback the planner uses.
                 let mut s = IkScratch::new(&robot);
@@ -78,6 +80,15 @@ fn ik_round_trip_on_random_reachable_poses() {
             solved += 1;
         }
         assert_eq!(solved, 60);
+        eprintln!(
+            "arm {:?}: {direct} of 60 solved from the perturbed seed directly",
+            arm.frame()
+        );
+        // Up to 0.6 rad per joint off, the local solver itself finds most of them.
+        assert!(
+            direct >= 54,
+            "only {direct} of 60 converged from the perturbed seed"
+        );
     }
 }
 
