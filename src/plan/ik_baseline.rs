@@ -10,22 +10,25 @@
 //!    the grasp, ramped C2-smoothly from 0 to the candidate over the first
 //!    [`IkOptions::elevation_ramp`] of the fold, then constant, held in the release). A
 //!    quantity the task's relaxation case fixes has one value, the fixed one.
-//! 3. Given the torso the two arms are independent, so each arm's (azimuth, elevation)
-//!    candidates are searched on their own: a *ladder graph* per candidate, nodes the IK
-//!    solutions ([`super::ik`]) at each path point (branches from several seeds at the
-//!    first point, each continued from its predecessor, plus fresh seeds per point), edges
-//!    between consecutive points when the largest joint jump is at most
-//!    [`IkOptions::max_joint_jump`] and the straight segment is free of collisions that
-//!    involve this arm (the other arm's links are left out: it is not placed yet), and a
-//!    dynamic programme for the shortest joint-space path through the ladder. A cheap
+//! 3. Given the torso the two arms are independent but for arm-arm collisions, so they are
+//!    searched one after the other: arm 1's (azimuth, elevation) candidates on their own
+//!    (arm 2's links left out of its collision checks: it is not placed yet), then, for
+//!    each surviving arm-1 path (up to [`IkOptions::survivors_per_arm`]), arm 2's
+//!    candidates against that path at the same path points. Each candidate is a *ladder
+//!    graph*: nodes the IK solutions ([`super::ik`]) at each path point (branches from
+//!    several seeds at the first point, each continued from its predecessor, plus
+//!    [`IkOptions::seeds_per_step`] fresh seeds per point), edges between consecutive
+//!    points when the largest joint jump is at most [`IkOptions::max_joint_jump`] and the
+//!    straight segment is free of the collisions checked for this arm, and dynamic
+//!    programming for the shortest joint-space path through the ladder. A cheap
 //!    pre-screen (an IK solution at the end of the fold and of the release) drops hopeless
 //!    candidates before their ladder is built.
-//! 4. Per torso angle, the arms' surviving paths are combined (lowest summed index first),
-//!    joint steps above the plan's maximum are bisected with further IK solutions, and
-//!    the combined path is checked for every collision (arm-arm, links-table) at verify's
-//!    resolution. The approach is a free-space motion from home ([`super::free`]), the
-//!    states are thinned and time-stamped like [`super::plan_fold`]'s, and the first plan
-//!    that [`super::verify`] accepts is returned. Candidates are tried zeros first.
+//! 4. Once every arm has a path, the combined path is bisected with further IK solutions
+//!    until joint steps and chord residuals pass verify's limits, checked for every
+//!    collision (arm-arm, links-table) at verify's resolution, given the approach (a
+//!    free-space motion from home, [`super::free`]), thinned and time-stamped like
+//!    [`super::plan_fold`]'s, and the first plan that [`super::verify`] accepts is
+//!    returned. Candidates are tried zeros first (torso, then azimuth and elevation).
 
 use std::collections::{BTreeMap, HashSet};
 use std::sync::atomic::{AtomicBool, Ordering};
