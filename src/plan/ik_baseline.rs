@@ -27,7 +27,7 @@
 //!    until joint steps and chord residuals pass verify's limits, checked for every
 //!    collision (arm-arm, links-table) at verify's resolution, given the approach (a
 //!    free-space motion from home, [`super::free`]), thinned and time-stamped like
-//!    [`super::plan_fold`]'s, and the first plan that [`super::verify`] accepts is
+//!    [`super::plan_fold`]'s, and the first plan that [`super::verify()`] accepts is
 //!    returned. Candidates are tried zeros first (torso, then azimuth and elevation).
 
 use std::collections::{BTreeMap, HashSet};
@@ -413,7 +413,7 @@ impl IkBaseline {
     }
 
     /// Plans the complete fold of `task` (approach, grasp, fold, release) the IK way;
-    /// the plan returned passes [`verify`] with the task's own options
+    /// the plan returned passes [`verify()`] with the task's own options
     /// ([`FoldPlanOptions::from_task`]). `cancel`, when set, stops the search promptly.
     pub fn plan(
         &self,
