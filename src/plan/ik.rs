@@ -42,7 +42,8 @@ pub struct ArmChain {
 
 impl ArmChain {
     /// The arm that moves `frame`: the active joints of its chain except those in `held`
-    /// (configuration indices, e.g. the torso). Refused unless exactly six remain.
+    /// (configuration indices, e.g. the torso). Refused unless exactly six remain, each
+    /// with finite limits, lower below upper.
     pub fn new(robot: &Robot, frame: FrameId, held: &[usize]) -> Result<ArmChain, String> {
         let joints: Vec<usize> = robot
             .chain_of(frame)
@@ -56,6 +57,18 @@ impl ArmChain {
             )
         })?;
         let (lo, hi) = (robot.lower_limits(), robot.upper_limits());
+        if let Some(&j) = joints
+            .iter()
+            .find(|&&j| !(lo[j].is_finite() && hi[j].is_finite() && lo[j] < hi[j]))
+        {
+            // Seeds are drawn inside the limits: they must bound a non-empty interval.
+            return Err(format!(
+                "joint '{}' has limits [{}, {}]; the arm IK needs finite limits with lower < upper",
+                robot.joint_names()[j],
+                lo[j],
+                hi[j]
+            ));
+        }
         Ok(ArmChain {
             frame,
             joints,
