@@ -6,7 +6,10 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 
 use fold_plan::plan::fold::FoldMethod;
-use fold_plan::plan::{plan_fold, FoldPlanOptions, Plan, PlannerKind, VerifyReport};
+use fold_plan::plan::{
+    plan_fold, FoldPlanFailure, FoldPlanOptions, FoldPlanStats, IkBaseline, IkOptions, Plan,
+    PlannerKind, VerifyReport,
+};
 use fold_plan::robot::FkData;
 use fold_plan::task::{FoldTask, StepKind};
 
@@ -18,8 +21,9 @@ use super::CliError;
 pub struct FoldArgs {
     #[command(flatten)]
     pub problem: ProblemArgs,
-    /// Fold-step planner: atlas-connect, atlas or projection (continuation first, then
-    /// this manifold planner where continuation stops), or continuation alone.
+    /// Planner: atlas-connect, atlas or projection (continuation first, then this
+    /// manifold planner on the fold step where continuation stops), continuation alone,
+    /// or ik (the IK-based baseline: Cartesian path, IK per step, ladder graph).
     #[arg(long, default_value = "atlas-connect")]
     pub planner: String,
     /// Random seed (default: the problem's planner seed).
@@ -48,7 +52,7 @@ pub fn parse_method(name: &str) -> Result<FoldMethod, CliError> {
         "continuation" => FoldMethod::Continuation,
         other => FoldMethod::Manifold(PlannerKind::parse(other).ok_or_else(|| {
             CliError::BadInput(format!(
-                "--planner '{other}': expected atlas-connect, atlas, projection or continuation"
+                "--planner '{other}': expected atlas-connect, atlas, projection, continuation or ik"
             ))
         })?),
     })
@@ -57,8 +61,47 @@ pub fn parse_method(name: &str) -> Result<FoldMethod, CliError> {
 /// Set by SIGINT: planning stops at the next check and nothing is written.
 pub static CANCEL: AtomicBool = AtomicBool::new(false);
 
+/// Plans `task` with the named planner: "ik" (the IK baseline) or a fold method of
+/// [`parse_method`]; `seed` and `time_limit` override the problem's.
+pub fn plan_with(
+    task: &Arc<FoldTask>,
+    planner: &str,
+    seed: Option<u64>,
+    time_limit: Option<f64>,
+) -> Result<PlanOutcome, CliError> {
+    if planner == "ik" {
+        let mut o = IkOptions::from_task(task);
+        if let Some(s) = seed {
+            o.seed = s;
+        }
+        if let Some(t) = time_limit {
+            o.time_limit = t;
+        }
+        let seed = o.seed;
+        return Ok((IkBaseline::new(o).plan(task, Some(&CANCEL)), seed));
+    }
+    let mut opts = FoldPlanOptions::from_task(task);
+    opts.method = parse_method(planner)?;
+    if let Some(s) = seed {
+        opts.seed = s;
+        opts.free.seed = s;
+    }
+    if let Some(t) = time_limit {
+        opts.time_limit = t;
+    }
+    Ok((plan_fold(task, &opts, Some(&CANCEL)), opts.seed))
+}
+
+/// A planner's result and the seed it used.
+pub type PlanOutcome = (
+    Result<(Plan, FoldPlanStats, VerifyReport), FoldPlanFailure>,
+    u64,
+);
+
 pub fn run(args: &FoldArgs) -> Result<(), CliError> {
-    let method = parse_method(&args.planner)?;
+    if args.planner != "ik" {
+        parse_method(&args.planner)?;
+    }
     if let Some(t) = args.time_limit {
         if !(t.is_finite() && t > 0.0) {
             return Err(CliError::BadInput(format!(
@@ -76,16 +119,8 @@ pub fn run(args: &FoldArgs) -> Result<(), CliError> {
     }
     let _ = ctrlc::set_handler(|| CANCEL.store(true, Ordering::SeqCst));
     let task = Arc::new(args.problem.task()?);
-    let mut opts = FoldPlanOptions::from_task(&task);
-    opts.method = method;
-    if let Some(s) = args.seed {
-        opts.seed = s;
-        opts.free.seed = s;
-    }
-    if let Some(t) = args.time_limit {
-        opts.time_limit = t;
-    }
-    let (plan, stats, report) = match plan_fold(&task, &opts, Some(&CANCEL)) {
+    let (outcome, seed) = plan_with(&task, &args.planner, args.seed, args.time_limit)?;
+    let (plan, stats, report) = match outcome {
         Ok(r) => r,
         Err(f) => {
             if CANCEL.load(Ordering::SeqCst) {
@@ -102,14 +137,7 @@ pub fn run(args: &FoldArgs) -> Result<(), CliError> {
     if let Some(out) = &args.out {
         let bytes = match args.format {
             Format::Json => {
-                let doc = plan_json(
-                    &plan,
-                    task.spec(),
-                    opts.seed,
-                    &stats,
-                    &args.planner,
-                    &report,
-                );
+                let doc = plan_json(&plan, task.spec(), seed, &stats, &args.planner, &report);
                 serde_json::to_string_pretty(&doc).expect("plan serialises") + "\n"
             }
             Format::Csv => plan_csv(&plan),

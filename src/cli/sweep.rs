@@ -9,7 +9,7 @@ use fold_plan::plan::sweep::{
     csv, feasible_ranges, grid, parse_range, run_sweep, shard, Attempt, CellResult, SecondAxis,
     SweepSetup,
 };
-use fold_plan::plan::{plan_fold, FoldPlanOptions};
+use fold_plan::plan::{plan_fold, FoldPlanOptions, IkBaseline, IkOptions};
 use fold_plan::task::FoldTask;
 
 use super::fold::CANCEL;
@@ -28,7 +28,8 @@ pub struct SweepArgs {
     /// torso (best fixed azimuth), 3 all.
     #[arg(long, default_value = "0,1,2,3")]
     pub cases: String,
-    /// Planner: atlas (continuation and AtlasRRT-Connect, as the main job).
+    /// Planner: atlas (continuation and AtlasRRT-Connect, as the main job) or ik (the
+    /// IK-based baseline).
     #[arg(long, default_value = "atlas")]
     pub planner: String,
     /// 2D sweep: the fold line's yaw, degrees, start:stop:step.
@@ -123,6 +124,37 @@ pub fn atlas_planner(
     }
 }
 
+/// The IK baseline as a sweep cell's planner (deterministic: its grids are fixed; the
+/// time limit is only a safety cap).
+pub fn ik_planner(time_limit: f64, seed: u64) -> impl Fn(&Arc<FoldTask>) -> Attempt + Sync {
+    move |task: &Arc<FoldTask>| {
+        let mut o = IkOptions::from_task(task);
+        o.seed = seed;
+        o.time_limit = time_limit;
+        match IkBaseline::new(o).plan(task, Some(&CANCEL)) {
+            Ok((plan, _, report)) if report.valid => Ok(plan.states.len()),
+            Ok(_) => Err("the plan failed verify".into()),
+            Err(f) => Err(f.reason),
+        }
+    }
+}
+
+/// A sweep cell's planner by name.
+pub fn cell_planner(
+    name: &str,
+    batches: u64,
+    time_limit: f64,
+    seed: u64,
+) -> Result<Box<dyn Fn(&Arc<FoldTask>) -> Attempt + Sync>, CliError> {
+    match name {
+        "atlas" => Ok(Box::new(atlas_planner(batches, time_limit, seed))),
+        "ik" => Ok(Box::new(ik_planner(time_limit, seed))),
+        other => Err(CliError::BadInput(format!(
+            "--planner '{other}': expected atlas or ik"
+        ))),
+    }
+}
+
 pub fn run(args: &SweepArgs) -> Result<(), CliError> {
     let bad_range = |opt: &str, e: String| CliError::BadInput(format!("--{opt} {e}"));
     let x_f = parse_range(&args.x_f).map_err(|e| bad_range("x-f", e))?;
@@ -141,12 +173,8 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
         ),
         (None, None) => (None, None),
     };
-    if args.planner != "atlas" {
-        return Err(CliError::BadInput(format!(
-            "--planner '{}': expected atlas",
-            args.planner
-        )));
-    }
+    // Checked before any work.
+    let _ = cell_planner(&args.planner, 1, 1.0, 0)?;
     if args.batches == 0 {
         return Err(CliError::BadInput("--batches must be at least 1".into()));
     }
@@ -206,7 +234,7 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
         bar.inc(1);
     };
     let clock = std::time::Instant::now();
-    let planner = atlas_planner(args.batches, args.time_limit, seed);
+    let planner = cell_planner(&args.planner, args.batches, args.time_limit, seed)?;
     let results = run_sweep(&setup, &cells, jobs, &planner, &progress, Some(&CANCEL))
         .map_err(CliError::BadInput)?;
     bar.finish_and_clear();

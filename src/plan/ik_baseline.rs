@@ -486,7 +486,7 @@ impl IkBaseline {
         let azimuths = if r.azimuth {
             grid(r.azimuth_half_range, opts.azimuth_values)
         } else {
-            vec![0.0]
+            vec![r.azimuth_fixed]
         };
         let elevations = if r.elevation {
             grid(r.elevation_half_range, opts.elevation_values)

@@ -1,0 +1,227 @@
+//! Workspace sweeps: grids and ranges, shards, recorded errors, and `fold-plan sweep` as a
+//! user runs it (deterministic CSV, shards that concatenate to the whole, bad input).
+
+mod common;
+
+use std::process::Command;
+use std::sync::Arc;
+
+use fold_plan::collision::AllowedPairs;
+use fold_plan::plan::sweep::{
+    azimuth_grid, csv, feasible_ranges, grid, parse_range, run_cell, shard, CellResult, SecondAxis,
+    SweepSetup,
+};
+use fold_plan::task::FoldSpec;
+
+fn setup(second: Option<SecondAxis>) -> SweepSetup {
+    let robot = Arc::new(common::clopema());
+    let allowed = AllowedPairs::from_file(common::ALLOWED, &robot).unwrap();
+    SweepSetup {
+        robot,
+        allowed,
+        spec: FoldSpec::towel(),
+        second,
+        planner: "test".into(),
+    }
+}
+
+#[test]
+fn ranges_parse_without_drift_and_bad_ones_say_why() {
+    let v = parse_range("-1.0:1.0:0.02").unwrap();
+    assert_eq!(v.len(), 101);
+    assert_eq!(v[0], -1.0);
+    assert_eq!(v[50], 0.0);
+    assert_eq!(v[65], 0.3);
+    assert_eq!(v[100], 1.0);
+    assert_eq!(parse_range("0.4:0.4:0.1").unwrap(), vec![0.4]);
+    for (bad, needle) in [
+        ("0:1:0.3", "does not divide"),
+        ("0:1", "start:stop:step"),
+        ("1:0:0.1", "start <= stop"),
+        ("0:1:-0.1", "positive step"),
+        ("0:x:0.1", "stop 'x'"),
+    ] {
+        let e = parse_range(bad).unwrap_err();
+        assert!(e.contains(needle), "{bad}: {e}");
+    }
+}
+
+#[test]
+fn shards_partition_the_grid() {
+    let x = parse_range("0:1:0.1").unwrap();
+    let second = [0.0, 0.1, 0.2];
+    let cells = grid(&x, Some(&second), &[0, 3]);
+    assert_eq!(cells.len(), 11 * 3 * 2);
+    assert!(cells.iter().enumerate().all(|(i, c)| c.index == i));
+    let mut seen = vec![0; cells.len()];
+    for i in 1..=4 {
+        let part = shard(cells.clone(), i, 4);
+        assert!(part.len() >= cells.len() / 4);
+        for c in part {
+            seen[c.index] += 1;
+        }
+    }
+    assert!(seen.iter().all(|n| *n == 1), "{seen:?}");
+}
+
+fn result(x_f: f64, case: u8, feasible: bool) -> CellResult {
+    CellResult {
+        cell: fold_plan::plan::sweep::Cell {
+            index: 0,
+            x_f,
+            second: None,
+            case,
+        },
+        planner: "test".into(),
+        feasible,
+        reason: if feasible {
+            String::new()
+        } else {
+            "no \"plan\"".into()
+        },
+        seconds: 0.5,
+        states: if feasible { 10 } else { 0 },
+    }
+}
+
+#[test]
+fn feasible_ranges_are_maximal_runs_and_the_csv_has_every_cell() {
+    let feas = [false, true, true, false, true, false, false, true];
+    let results: Vec<CellResult> = feas
+        .iter()
+        .enumerate()
+        .map(|(i, f)| result(i as f64 * 0.1, 3, *f))
+        .rev() // order must not matter
+        .collect();
+    let r = feasible_ranges(&results, 3, None);
+    assert_eq!(r.len(), 3);
+    assert!((r[0].0 - 0.1).abs() < 1e-12 && (r[0].1 - 0.2).abs() < 1e-12);
+    assert!((r[1].0 - 0.4).abs() < 1e-12 && (r[1].1 - 0.4).abs() < 1e-12);
+    assert!((r[2].0 - 0.7).abs() < 1e-12);
+    assert!(feasible_ranges(&results, 0, None).is_empty());
+    let text = csv(&results, None, true);
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines[0], "x_f,case,planner,feasible,reason,seconds,states");
+    assert_eq!(lines.len(), 1 + results.len());
+    // Quotes inside a reason cannot break the quoted field.
+    assert!(lines.iter().any(|l| l.contains("\"no 'plan'\"")), "{text}");
+}
+
+#[test]
+fn a_failing_cell_is_recorded_with_its_error_not_dropped() {
+    let s = setup(Some(SecondAxis::NearSide));
+    let cells = grid(&[0.4], Some(&[5.0]), &[3]);
+    // The garment 5 m away is off the table: a set-up error, recorded.
+    let r = run_cell(&s, &cells[0], &|_t: &Arc<fold_plan::task::FoldTask>| Ok(1));
+    assert!(!r.feasible);
+    assert!(r.reason.starts_with("error: "), "{}", r.reason);
+    // A planner that panics: recorded too.
+    let cells = grid(&[0.4], None, &[3]);
+    let s = setup(None);
+    let r = run_cell(&s, &cells[0], &|_t: &Arc<fold_plan::task::FoldTask>| {
+        panic!("boom")
+    });
+    assert!(!r.feasible);
+    assert!(r.reason.contains("panicked: boom"), "{}", r.reason);
+}
+
+#[test]
+fn case_2_tries_every_fixed_azimuth_and_each_task_holds_it() {
+    let grid_deg: Vec<i64> = azimuth_grid(30f64.to_radians())
+        .iter()
+        .map(|a| a.to_degrees().round() as i64)
+        .collect();
+    assert_eq!(grid_deg, vec![0, 15, -15, 30, -30]);
+    let s = setup(None);
+    let cells = grid(&[0.4], None, &[2]);
+    let seen = std::sync::Mutex::new(Vec::new());
+    let r = run_cell(&s, &cells[0], &|t: &Arc<fold_plan::task::FoldTask>| {
+        let spec = t.spec();
+        assert!(!spec.relax.azimuth && spec.relax.torso && spec.relax.elevation);
+        seen.lock().unwrap().push(spec.relax.azimuth_fixed);
+        if spec.relax.azimuth_fixed < -0.1 {
+            Ok(7)
+        } else {
+            Err("no".into())
+        }
+    });
+    assert_eq!(seen.lock().unwrap().len(), 3);
+    assert!(r.feasible && r.states == 7);
+    assert_eq!(r.reason, "azimuth fixed at -15 deg");
+}
+
+fn sweep(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_fold-plan"))
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .args(["sweep", "--robot", "robots/clopema.urdf", "--quiet"])
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+/// The CSV without the seconds column (the only machine-dependent field).
+fn without_seconds(csv: &str) -> Vec<String> {
+    csv.lines()
+        .map(|l| {
+            // x_f,case,planner,feasible,"reason",seconds,states
+            let (head, tail) = l.rsplit_once(',').unwrap();
+            let (head, _) = head.rsplit_once(',').unwrap();
+            format!("{head},{tail}")
+        })
+        .collect()
+}
+
+#[test]
+fn sweep_csv_is_reproducible_and_shards_concatenate_to_it() {
+    let args = ["--x-f", "0.4:3.0:2.6", "--cases", "0,3", "--jobs", "2"];
+    let (code, first, err) = sweep(&args);
+    assert_eq!(code, 0, "{err}");
+    let rows = without_seconds(&first);
+    assert_eq!(rows.len(), 1 + 4, "{first}");
+    // Case 3 plans the default fold; x_f = 3 is out of reach, with the reason.
+    assert!(rows[2].starts_with("0.4,3,atlas,true,"), "{first}");
+    assert!(
+        rows[3].starts_with("3,0,atlas,false,") && rows[3].contains("bound"),
+        "{first}"
+    );
+    let (_, again, _) = sweep(&args);
+    assert_eq!(rows, without_seconds(&again));
+    let mut joined = vec![rows[0].clone()];
+    for i in 1..=3 {
+        let s = format!("{i}/3");
+        let (code, part, err) = sweep(&[&args[..], &["--shard", &s]].concat());
+        assert_eq!(code, 0, "{err}");
+        joined.extend(without_seconds(&part).into_iter().skip(1));
+    }
+    let mut a = rows[1..].to_vec();
+    let mut b = joined[1..].to_vec();
+    a.sort();
+    b.sort();
+    assert_eq!(a, b);
+}
+
+#[test]
+fn sweep_bad_input_exits_2_naming_it() {
+    for (args, needle) in [
+        (vec!["--x-f", "0:1"], "--x-f"),
+        (
+            vec!["--x-f", "0:1:0.5", "--cases", "0,5"],
+            "'5' is not a case",
+        ),
+        (vec!["--x-f", "0:1:0.5", "--shard", "3/2"], "--shard '3/2'"),
+        (
+            vec!["--x-f", "0:1:0.5", "--planner", "magic"],
+            "--planner 'magic'",
+        ),
+        (vec!["--x-f", "0:1:0.5", "--jobs", "0"], "--jobs"),
+    ] {
+        let (code, _, err) = sweep(&args);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(err.contains(needle), "{args:?}: {err}");
+    }
+}
