@@ -139,13 +139,16 @@ pub fn ik_planner(time_limit: f64, seed: u64) -> impl Fn(&Arc<FoldTask>) -> Atte
     }
 }
 
+/// A planner as a sweep runs it.
+pub type CellPlanner = Box<dyn Fn(&Arc<FoldTask>) -> Attempt + Sync>;
+
 /// A sweep cell's planner by name.
 pub fn cell_planner(
     name: &str,
     batches: u64,
     time_limit: f64,
     seed: u64,
-) -> Result<Box<dyn Fn(&Arc<FoldTask>) -> Attempt + Sync>, CliError> {
+) -> Result<CellPlanner, CliError> {
     match name {
         "atlas" => Ok(Box::new(atlas_planner(batches, time_limit, seed))),
         "ik" => Ok(Box::new(ik_planner(time_limit, seed))),
