@@ -16,13 +16,7 @@ use fold_plan::task::FoldSpec;
 fn setup(second: Option<SecondAxis>) -> SweepSetup {
     let robot = Arc::new(common::clopema());
     let allowed = AllowedPairs::from_file(common::ALLOWED, &robot).unwrap();
-    SweepSetup {
-        robot,
-        allowed,
-        spec: FoldSpec::towel(),
-        second,
-        planner: "test".into(),
-    }
+    SweepSetup::new(robot, allowed, FoldSpec::towel(), second, "test").unwrap()
 }
 
 #[test]
@@ -110,8 +104,8 @@ fn feasible_ranges_are_maximal_runs_and_the_csv_has_every_cell() {
 #[test]
 fn a_failing_cell_is_recorded_with_its_error_not_dropped() {
     let s = setup(Some(SecondAxis::NearSide));
-    let cells = grid(&[0.4], Some(&[5.0]), &[3]);
-    // The garment 5 m away is off the table: a set-up error, recorded.
+    let cells = grid(&[0.4], Some(&[f64::NAN]), &[3]);
+    // A garment distance that is not a number: a set-up error, recorded.
     let r = run_cell(&s, &cells[0], &|_t: &Arc<fold_plan::task::FoldTask>| Ok(1));
     assert!(!r.feasible);
     assert!(r.reason.starts_with("error: "), "{}", r.reason);

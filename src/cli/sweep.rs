@@ -208,13 +208,8 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
     }
     let (robot, allowed, spec) = args.problem.load()?;
     let seed = args.seed.unwrap_or(spec.planner.seed);
-    let setup = SweepSetup {
-        robot,
-        allowed,
-        spec,
-        second,
-        planner: args.planner.clone(),
-    };
+    let setup =
+        SweepSetup::new(robot, allowed, spec, second, &args.planner).map_err(CliError::BadInput)?;
     let _ = ctrlc::set_handler(|| CANCEL.store(true, Ordering::SeqCst));
     let bar = if args.quiet {
         indicatif::ProgressBar::hidden()

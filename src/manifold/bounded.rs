@@ -13,6 +13,36 @@ use super::{project, Constraint, ProjectOptions, ProjectOutcome, ProjectScratch,
 /// Values this close outside a range count as inside (rounding of locked coordinates).
 pub const RANGE_SLACK: f64 = 1e-9;
 
+/// Iterations a projection may go without halving its residual while clearly off the
+/// manifold (||F|| > 1e-6) before it gives up: a target out of reach leaves the residual
+/// on a plateau, and the iterations left would only spend time.
+pub const STALL_ITERATIONS: usize = 15;
+
+/// Tracks progress of a projection off the manifold (see [`STALL_ITERATIONS`]).
+struct Stall {
+    best: f64,
+    since: usize,
+}
+
+impl Stall {
+    fn new() -> Stall {
+        Stall {
+            best: f64::INFINITY,
+            since: 0,
+        }
+    }
+    /// Whether the projection is stuck, given this iteration's residual.
+    fn stuck(&mut self, residual: f64) -> bool {
+        if residual <= 1e-6 || residual < 0.5 * self.best {
+            self.best = self.best.min(residual);
+            self.since = 0;
+            return false;
+        }
+        self.since += 1;
+        self.since >= STALL_ITERATIONS
+    }
+}
+
 /// Options of [`project_bounded`].
 #[derive(Debug, Clone)]
 pub struct BoundedOptions {
@@ -47,6 +77,7 @@ pub fn project_bounded(
         *v = v.clamp(*lo, *hi);
     }
     let mut iterations = 0;
+    let mut stall = Stall::new();
     loop {
         c.eval(x, &mut f);
         let residual = f.iter().map(|v| v * v).sum::<f64>().sqrt();
@@ -64,7 +95,7 @@ pub fn project_bounded(
                 residual,
             };
         }
-        if iterations >= opts.max_iterations {
+        if iterations >= opts.max_iterations || stall.stuck(residual) {
             return ProjectOutcome {
                 reason: ProjectStop::IterationLimit,
                 iterations,
@@ -152,6 +183,7 @@ pub fn project_centred(
     let mut f = vec![0.0; m];
     let mut j = DMatrix::zeros(m, n);
     let mut iterations = 0;
+    let mut stall = Stall::new();
     let in_range = |x: &[f64]| {
         x.iter()
             .zip(lower.iter().zip(upper))
@@ -175,7 +207,7 @@ pub fn project_centred(
                 residual,
             };
         }
-        if iterations >= opts.max_iterations {
+        if iterations >= opts.max_iterations || (!on && stall.stuck(residual)) {
             let reason = if on {
                 ProjectStop::OutOfRange
             } else {

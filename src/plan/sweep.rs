@@ -17,6 +17,7 @@ use std::time::Instant;
 use rayon::prelude::*;
 
 use crate::collision::AllowedPairs;
+use crate::garment::FoldPath;
 use crate::robot::Robot;
 use crate::task::{build_path, FoldSpec, FoldTask};
 
@@ -174,6 +175,30 @@ pub struct SweepSetup {
     pub second: Option<SecondAxis>,
     /// Planner name for the CSV.
     pub planner: String,
+    /// The fold path in the fold plane: it depends on the garment and the path model,
+    /// not on where the fold line lies or on the case, so one serves every cell.
+    path: Arc<dyn FoldPath>,
+}
+
+impl SweepSetup {
+    /// Solves the base problem's fold path once.
+    pub fn new(
+        robot: Arc<Robot>,
+        allowed: AllowedPairs,
+        spec: FoldSpec,
+        second: Option<SecondAxis>,
+        planner: &str,
+    ) -> Result<SweepSetup, String> {
+        let path = build_path(&spec).map_err(|e| e.to_string())?;
+        Ok(SweepSetup {
+            robot,
+            allowed,
+            spec,
+            second,
+            planner: planner.to_string(),
+            path,
+        })
+    }
 }
 
 /// The task of a cell with the fixed azimuth `azimuth` (case 2), or why it cannot be set
@@ -187,8 +212,13 @@ pub fn cell_task(setup: &SweepSetup, cell: &Cell, azimuth: f64) -> Result<FoldTa
     spec.set_case(cell.case).map_err(|e| e.to_string())?;
     spec.relax.azimuth_fixed = azimuth;
     spec.validate()?;
-    let path = build_path(&spec).map_err(|e| e.to_string())?;
-    FoldTask::new(setup.robot.clone(), &setup.allowed, spec, path).map_err(|e| e.to_string())
+    FoldTask::new(
+        setup.robot.clone(),
+        &setup.allowed,
+        spec,
+        setup.path.clone(),
+    )
+    .map_err(|e| e.to_string())
 }
 
 /// Runs one cell: builds its task(s) and calls `plan` (case 2: once per fixed azimuth of
