@@ -52,6 +52,8 @@ enum Bench {
     Constrained(cli::bench::BenchConstrainedArgs),
     /// The main job's planning time over seeds 1..=runs.
     Fold(cli::bench_fold::BenchFoldArgs),
+    /// The manifold planner against the IK-based baseline on one sweep grid.
+    IkVsAtlas(cli::bench_ik::BenchIkArgs),
 }
 
 fn main() -> ExitCode {
@@ -65,6 +67,7 @@ fn main() -> ExitCode {
         Some(Command::Sweep(args)) => cli::sweep::run(args),
         Some(Command::Bench(Bench::Constrained(args))) => cli::bench::run_constrained(args),
         Some(Command::Bench(Bench::Fold(args))) => cli::bench_fold::run(args),
+        Some(Command::Bench(Bench::IkVsAtlas(args))) => cli::bench_ik::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -106,15 +106,21 @@ fn a_failing_cell_is_recorded_with_its_error_not_dropped() {
     let s = setup(Some(SecondAxis::NearSide));
     let cells = grid(&[0.4], Some(&[f64::NAN]), &[3]);
     // A garment distance that is not a number: a set-up error, recorded.
-    let r = run_cell(&s, &cells[0], &|_t: &Arc<fold_plan::task::FoldTask>| Ok(1));
+    let r =
+        run_cell(&s, &cells[0], &|_t: &Arc<fold_plan::task::FoldTask>,
+                                  _s: f64| {
+            Ok(1)
+        });
     assert!(!r.feasible);
     assert!(r.reason.starts_with("error: "), "{}", r.reason);
     // A planner that panics: recorded too.
     let cells = grid(&[0.4], None, &[3]);
     let s = setup(None);
-    let r = run_cell(&s, &cells[0], &|_t: &Arc<fold_plan::task::FoldTask>| {
-        panic!("boom")
-    });
+    let r =
+        run_cell(&s, &cells[0], &|_t: &Arc<fold_plan::task::FoldTask>,
+                                  _s: f64| {
+            panic!("boom")
+        });
     assert!(!r.feasible);
     assert!(r.reason.contains("panicked: boom"), "{}", r.reason);
 }
@@ -129,16 +135,21 @@ fn case_2_tries_every_fixed_azimuth_and_each_task_holds_it() {
     let s = setup(None);
     let cells = grid(&[0.4], None, &[2]);
     let seen = std::sync::Mutex::new(Vec::new());
-    let r = run_cell(&s, &cells[0], &|t: &Arc<fold_plan::task::FoldTask>| {
-        let spec = t.spec();
-        assert!(!spec.relax.azimuth && spec.relax.torso && spec.relax.elevation);
-        seen.lock().unwrap().push(spec.relax.azimuth_fixed);
-        if spec.relax.azimuth_fixed < -0.1 {
-            Ok(7)
-        } else {
-            Err("no".into())
-        }
-    });
+    let r = run_cell(
+        &s,
+        &cells[0],
+        &|t: &Arc<fold_plan::task::FoldTask>, share: f64| {
+            assert!((share - 0.2).abs() < 1e-12, "share {share}");
+            let spec = t.spec();
+            assert!(!spec.relax.azimuth && spec.relax.torso && spec.relax.elevation);
+            seen.lock().unwrap().push(spec.relax.azimuth_fixed);
+            if spec.relax.azimuth_fixed < -0.1 {
+                Ok(7)
+            } else {
+                Err("no".into())
+            }
+        },
+    );
     assert_eq!(seen.lock().unwrap().len(), 3);
     assert!(r.feasible && r.states == 7);
     assert_eq!(r.reason, "azimuth fixed at -15 deg");
@@ -217,5 +228,42 @@ fn sweep_bad_input_exits_2_naming_it() {
         let (code, _, err) = sweep(&args);
         assert_eq!(code, 2, "{args:?}: {err}");
         assert!(err.contains(needle), "{args:?}: {err}");
+    }
+}
+
+#[test]
+fn bench_ik_vs_atlas_reports_both_planners_per_case() {
+    let out = Command::new(env!("CARGO_BIN_EXE_fold-plan"))
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .args([
+            "bench",
+            "ik-vs-atlas",
+            "--robot",
+            "robots/clopema.urdf",
+            "--problem",
+            "problems/denim-strip.toml",
+            "--x-f",
+            "0.4:0.4:0.1",
+            "--cases",
+            "0,3",
+            "--jobs",
+            "2",
+            "--csv",
+        ])
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(0), "{text}");
+    // Both planners plan the denim strip at 0.4 with every relaxation, neither without.
+    for planner in ["atlas", "ik"] {
+        assert!(
+            text.contains(&format!("| 3 | {planner} | 0.40 | 1 of 1 |")),
+            "{text}"
+        );
+        assert!(
+            text.contains(&format!("| 0 | {planner} | none | 0 of 1 |")),
+            "{text}"
+        );
+        assert!(text.contains(&format!("0.4,3,{planner},true,")), "{text}");
     }
 }

@@ -4,6 +4,7 @@
 
 pub mod bench;
 pub mod bench_fold;
+pub mod bench_ik;
 pub mod fold;
 pub mod garment;
 pub mod output;

@@ -49,8 +49,9 @@ pub struct SweepArgs {
     /// Run only shard i of n (1-based), e.g. 2/8: a deterministic slice of the grid.
     #[arg(long, value_name = "I/N")]
     pub shard: Option<String>,
-    /// Sample batches per cell (the planner's budget of work; deterministic).
-    #[arg(long, default_value_t = 3)]
+    /// Sample batches per cell (the atlas planner's budget of work; deterministic). Case 2
+    /// shares them out over its fixed azimuths (at least one batch each).
+    #[arg(long, default_value_t = 5)]
     pub batches: u64,
     /// Safety wall-clock limit per cell, s (a cell that hits it says so).
     #[arg(long, default_value_t = 20.0)]
@@ -69,7 +70,7 @@ pub struct SweepArgs {
     pub quiet: bool,
 }
 
-fn parse_cases(text: &str) -> Result<Vec<u8>, CliError> {
+pub fn parse_cases(text: &str) -> Result<Vec<u8>, CliError> {
     let mut out = Vec::new();
     for t in text.split(',') {
         let c: u8 = t.trim().parse().ok().filter(|c| *c <= 3).ok_or_else(|| {
@@ -101,17 +102,18 @@ fn parse_shard(text: &str) -> Result<(usize, usize), CliError> {
     Ok((i, n))
 }
 
-/// The planner of a sweep cell: the main job's pipeline with a budget of `batches`.
+/// The planner of a sweep cell: the main job's pipeline with a budget of `batches` (times
+/// the task's share of the cell, at least one batch).
 pub fn atlas_planner(
     batches: u64,
     time_limit: f64,
     seed: u64,
-) -> impl Fn(&Arc<FoldTask>) -> Attempt + Sync {
-    move |task: &Arc<FoldTask>| {
+) -> impl Fn(&Arc<FoldTask>, f64) -> Attempt + Sync {
+    move |task: &Arc<FoldTask>, share: f64| {
         let mut opts = FoldPlanOptions::from_task(task);
         opts.seed = seed;
         opts.free.seed = seed;
-        opts.max_batches = Some(batches);
+        opts.max_batches = Some(((batches as f64 * share).round() as u64).max(1));
         opts.time_limit = time_limit;
         // Deterministic manifold attempts: an iteration budget, the seconds only a cap.
         opts.manifold_iterations = 400;
@@ -126,8 +128,9 @@ pub fn atlas_planner(
 
 /// The IK baseline as a sweep cell's planner (deterministic: its grids are fixed; the
 /// time limit is only a safety cap).
-pub fn ik_planner(time_limit: f64, seed: u64) -> impl Fn(&Arc<FoldTask>) -> Attempt + Sync {
-    move |task: &Arc<FoldTask>| {
+/// Its grids are the same whatever the share: a fixed azimuth is one value of the grid.
+pub fn ik_planner(time_limit: f64, seed: u64) -> impl Fn(&Arc<FoldTask>, f64) -> Attempt + Sync {
+    move |task: &Arc<FoldTask>, _share: f64| {
         let mut o = IkOptions::from_task(task);
         o.seed = seed;
         o.time_limit = time_limit;
@@ -140,7 +143,7 @@ pub fn ik_planner(time_limit: f64, seed: u64) -> impl Fn(&Arc<FoldTask>) -> Atte
 }
 
 /// A planner as a sweep runs it.
-pub type CellPlanner = Box<dyn Fn(&Arc<FoldTask>) -> Attempt + Sync>;
+pub type CellPlanner = Box<dyn Fn(&Arc<FoldTask>, f64) -> Attempt + Sync>;
 
 /// A sweep cell's planner by name.
 pub fn cell_planner(
@@ -293,49 +296,62 @@ pub fn summary(
         out.push_str("---|");
     }
     out.push_str("---|---|---|---|\n");
+    let mut planners: Vec<&str> = Vec::new();
+    for r in results {
+        if !planners.contains(&r.planner.as_str()) {
+            planners.push(&r.planner);
+        }
+    }
     for &case in cases {
-        for &s in &seconds {
-            let row: Vec<&CellResult> = results
-                .iter()
-                .filter(|r| r.cell.case == case && r.cell.second == s)
-                .collect();
-            if row.is_empty() {
-                continue;
-            }
-            let ranges = feasible_ranges(results, case, s);
-            let text = if ranges.is_empty() {
-                "none".to_string()
-            } else {
-                ranges
+        for &planner in &planners {
+            for &s in &seconds {
+                let mine: Vec<CellResult> = results
                     .iter()
-                    .map(|(a, b)| {
-                        if a == b {
-                            format!("{a:.2}")
-                        } else {
-                            format!("{a:.2}..{b:.2}")
-                        }
-                    })
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            };
-            let mut t: Vec<f64> = row.iter().map(|r| r.seconds).collect();
-            t.sort_by(|a, b| a.total_cmp(b));
-            let median = t[t.len() / 2];
-            let max = t[t.len() - 1];
-            let n_ok = row.iter().filter(|r| r.feasible).count();
-            out.push_str(&format!("| {case} | {} |", row[0].planner));
-            if let (Some(a), Some(v)) = (second, s) {
-                let v = if a == SecondAxis::Yaw {
-                    v.to_degrees()
+                    .filter(|r| r.planner == planner)
+                    .cloned()
+                    .collect();
+                let row: Vec<&CellResult> = mine
+                    .iter()
+                    .filter(|r| r.cell.case == case && r.cell.second == s)
+                    .collect();
+                if row.is_empty() {
+                    continue;
+                }
+                let ranges = feasible_ranges(&mine, case, s);
+                let text = if ranges.is_empty() {
+                    "none".to_string()
                 } else {
-                    v
+                    ranges
+                        .iter()
+                        .map(|(a, b)| {
+                            if a == b {
+                                format!("{a:.2}")
+                            } else {
+                                format!("{a:.2}..{b:.2}")
+                            }
+                        })
+                        .collect::<Vec<_>>()
+                        .join(", ")
                 };
-                out.push_str(&format!(" {v:.3} |"));
+                let mut t: Vec<f64> = row.iter().map(|r| r.seconds).collect();
+                t.sort_by(|a, b| a.total_cmp(b));
+                let median = t[t.len() / 2];
+                let max = t[t.len() - 1];
+                let n_ok = row.iter().filter(|r| r.feasible).count();
+                out.push_str(&format!("| {case} | {} |", row[0].planner));
+                if let (Some(a), Some(v)) = (second, s) {
+                    let v = if a == SecondAxis::Yaw {
+                        v.to_degrees()
+                    } else {
+                        v
+                    };
+                    out.push_str(&format!(" {v:.3} |"));
+                }
+                out.push_str(&format!(
+                    " {text} | {n_ok} of {} | {median:.3} | {max:.3} |\n",
+                    row.len()
+                ));
             }
-            out.push_str(&format!(
-                " {text} | {n_ok} of {} | {median:.3} | {max:.3} |\n",
-                row.len()
-            ));
         }
     }
     out

@@ -222,11 +222,13 @@ pub fn cell_task(setup: &SweepSetup, cell: &Cell, azimuth: f64) -> Result<FoldTa
 }
 
 /// Runs one cell: builds its task(s) and calls `plan` (case 2: once per fixed azimuth of
-/// [`azimuth_grid`] until one plans). Errors and panics become infeasible cells whose
-/// reason says so.
+/// [`azimuth_grid`] until one plans). `plan` gets the task and its share of the cell's
+/// budget (1, or 1 / the number of fixed azimuths in case 2, so that every case spends
+/// the same effort per cell). Errors and panics become infeasible cells whose reason says
+/// so.
 pub fn run_cell<P>(setup: &SweepSetup, cell: &Cell, plan: &P) -> CellResult
 where
-    P: Fn(&Arc<FoldTask>) -> Attempt + Sync,
+    P: Fn(&Arc<FoldTask>, f64) -> Attempt + Sync,
 {
     let clock = Instant::now();
     let azimuths = if cell.case == 2 {
@@ -236,12 +238,13 @@ where
     };
     let mut reasons = Vec::new();
     let mut outcome = None;
+    let share = 1.0 / azimuths.len() as f64;
     for &a in &azimuths {
         let attempt = match cell_task(setup, cell, a) {
             Err(e) => Err(format!("error: {e}")),
             Ok(task) => {
                 let task = Arc::new(task);
-                match catch_unwind(AssertUnwindSafe(|| plan(&task))) {
+                match catch_unwind(AssertUnwindSafe(|| plan(&task, share))) {
                     Ok(r) => r,
                     Err(p) => {
                         let msg = p
@@ -317,7 +320,7 @@ pub fn run_sweep<P, F>(
     cancel: Option<&AtomicBool>,
 ) -> Result<Option<Vec<CellResult>>, String>
 where
-    P: Fn(&Arc<FoldTask>) -> Attempt + Sync,
+    P: Fn(&Arc<FoldTask>, f64) -> Attempt + Sync,
     F: Fn(&CellResult) + Sync,
 {
     let pool = rayon::ThreadPoolBuilder::new()
