@@ -463,7 +463,7 @@ fn thin(task: &FoldTask, part: &[Vec<f64>], v: &VerifyOptions, nr: usize) -> Vec
         if jump > v.max_joint_step {
             return false;
         }
-        let k = ((jump / v.resolution).ceil() as usize).max(1);
+        let k = super::verify::segment_points(a, b, v.resolution);
         let mut z = a.to_vec();
         for m in 1..k {
             let t = m as f64 / k as f64;

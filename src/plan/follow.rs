@@ -210,16 +210,10 @@ pub fn follow_coordinate(
 /// samples the segments at other points, where ||F|| may be a little higher.
 pub const SEGMENT_SAFETY: f64 = 0.9;
 
-/// The largest ||F|| on the straight segment a -> b, sampled at joint-space `resolution`
-/// (at least 4 interior points, so the peak of the chord error is not missed).
+/// The largest ||F|| on the straight segment a -> b, sampled as verify samples it
+/// ([`super::verify::segment_points`]) and at no fewer than 4 interior points.
 pub fn segment_residual(task: &FoldTask, a: &[f64], b: &[f64], resolution: f64) -> f64 {
-    let nr = task.robot().dof();
-    let span = a[..nr]
-        .iter()
-        .zip(&b[..nr])
-        .map(|(p, q)| (p - q).abs())
-        .fold(0.0, f64::max);
-    let n = ((span / resolution).ceil() as usize).max(5);
+    let n = super::verify::segment_points(a, b, resolution).max(5);
     let mut z = a.to_vec();
     let mut worst = 0.0f64;
     for k in 1..n {

@@ -53,6 +53,21 @@ fn order(k: StepKind) -> u8 {
     }
 }
 
+/// Into how many parts a straight segment a -> b is cut for its checks: its largest
+/// change in any coordinate (robot joints in rad, virtual joints in rad, progress in
+/// units of its 0..1 range) over `resolution`, and at least 2, so the midpoint is always
+/// looked at. Counting the virtual coordinates matters: the joints can barely move while
+/// the fold progress, and with it the prescribed pose, runs on (near a rest point of the
+/// physics path), and the chord then leaves the manifold between two close joint states.
+pub fn segment_points(a: &[f64], b: &[f64], resolution: f64) -> usize {
+    let span = a
+        .iter()
+        .zip(b)
+        .map(|(p, q)| (p - q).abs())
+        .fold(0.0, f64::max);
+    ((span / resolution).ceil() as usize).max(2)
+}
+
 /// Checks `plan` against `task`.
 pub fn verify(task: &FoldTask, plan: &Plan, opts: &VerifyOptions) -> VerifyReport {
     let mut v: Vec<VerifyViolation> = Vec::new();
@@ -298,7 +313,7 @@ pub fn verify(task: &FoldTask, plan: &Plan, opts: &VerifyOptions) -> VerifyRepor
             }
         }
         let closed = task.step(b.step).closed && task.step(a.step).closed;
-        let k = ((jump / opts.resolution).ceil() as usize).max(1);
+        let k = segment_points(&a.x, &b.x, opts.resolution);
         let mut z = a.x.clone();
         for m in 1..k {
             let t = m as f64 / k as f64;

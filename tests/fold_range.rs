@@ -1,0 +1,89 @@
+//! Issue 6: verified plans for folding-line positions across the feasible range and for
+//! every path model. The planner's budget is counted in sample batches, not seconds, so the
+//! outcome is the same on a slow debug build as on a release build.
+
+mod common;
+
+use std::sync::Arc;
+
+use fold_plan::collision::AllowedPairs;
+use fold_plan::plan::{plan_fold, verify, FoldPlanOptions, VerifyOptions};
+use fold_plan::task::{build_path, FoldSpec, FoldTask, PathKind, StepKind};
+
+fn task(problem: Option<&str>, path: PathKind, x_f: f64) -> Arc<FoldTask> {
+    let robot = Arc::new(common::clopema());
+    let allowed = AllowedPairs::from_file(common::ALLOWED, &robot).unwrap();
+    let mut spec = match problem {
+        Some(p) => FoldSpec::from_file(format!("{}/{p}", env!("CARGO_MANIFEST_DIR"))).unwrap(),
+        None => FoldSpec::towel(),
+    };
+    spec.fold.path = path;
+    spec.fold.x_f = x_f;
+    let path = build_path(&spec).unwrap();
+    Arc::new(FoldTask::new(robot, &allowed, spec, path).unwrap())
+}
+
+fn plans_and_verifies(problem: Option<&str>, path: PathKind, x_f: f64) {
+    let t = task(problem, path, x_f);
+    let mut opts = FoldPlanOptions::from_task(&t);
+    opts.max_batches = Some(10);
+    opts.time_limit = 600.0;
+    opts.manifold_iterations = 400;
+    opts.manifold_seconds = 60.0;
+    let name = format!("{problem:?} {path:?} x_f = {x_f}");
+    let (plan, _, report) =
+        plan_fold(&t, &opts, None).unwrap_or_else(|f| panic!("{name}: no plan: {}", f.reason));
+    assert!(report.valid, "{name}: {:?}", report.violations);
+    // Checked again at twice verify's resolution: the closure along every segment, ranges,
+    // locks, progress, collisions.
+    let finer = VerifyOptions {
+        resolution: opts.verify.resolution / 2.0,
+        ..opts.verify.clone()
+    };
+    let again = verify(&t, &plan, &finer);
+    assert!(
+        again.valid,
+        "{name} at the finer resolution: {:?}",
+        again.violations
+    );
+    // The plan folds: p runs from 0 to 1 and the release ends with the finger out.
+    let p: Vec<f64> = plan
+        .step_states(StepKind::Fold)
+        .map(|(_, s)| s.x[t.fold_index()])
+        .collect();
+    assert!(
+        p[0].abs() < 1e-9 && (p[p.len() - 1] - 1.0).abs() < 1e-9,
+        "{name}"
+    );
+    let last = plan.states.last().unwrap();
+    assert_eq!(last.step, StepKind::Release);
+    assert!(last.x[t.grasp_index()].abs() < 1e-9, "{name}");
+}
+
+#[test]
+fn towel_linear_path_across_its_range() {
+    for x_f in [0.3, 0.45] {
+        plans_and_verifies(None, PathKind::Linear, x_f);
+    }
+}
+
+#[test]
+fn towel_circular_path_across_its_range() {
+    for x_f in [0.3, 0.45] {
+        plans_and_verifies(None, PathKind::Circular, x_f);
+    }
+}
+
+#[test]
+fn towel_physics_path_across_its_range() {
+    for x_f in [0.3, 0.45] {
+        plans_and_verifies(None, PathKind::Physics, x_f);
+    }
+}
+
+#[test]
+fn denim_strip_physics_path_across_its_range() {
+    for x_f in [-0.8, 0.0, 0.6] {
+        plans_and_verifies(Some("problems/denim-strip.toml"), PathKind::Physics, x_f);
+    }
+}
