@@ -267,3 +267,46 @@ fn bench_ik_vs_atlas_reports_both_planners_per_case() {
         assert!(text.contains(&format!("0.4,3,{planner},true,")), "{text}");
     }
 }
+
+#[test]
+fn a_2d_sweep_adds_its_axis_and_draws_one_map_per_case() {
+    let dir = std::env::temp_dir().join(format!("fold-plan-sweep2d-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (csv_path, svg_path) = (dir.join("s.csv"), dir.join("s.svg"));
+    let (code, _, err) = sweep(&[
+        "--problem",
+        "problems/denim-strip.toml",
+        "--x-f",
+        "0.4:0.4:0.1",
+        "--yaw",
+        "-10:10:20",
+        "--cases",
+        "0,3",
+        "--jobs",
+        "2",
+        "--out",
+        csv_path.to_str().unwrap(),
+        "--svg",
+        svg_path.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let text = std::fs::read_to_string(&csv_path).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(
+        lines[0],
+        "x_f,case,planner,feasible,reason,seconds,states,yaw"
+    );
+    assert_eq!(lines.len(), 1 + 4, "{text}");
+    // The yaw column is in radians, -10 and +10 degrees.
+    let yaws: Vec<f64> = lines[1..]
+        .iter()
+        .map(|l| l.rsplit(',').next().unwrap().parse().unwrap())
+        .collect();
+    assert!(
+        yaws.iter()
+            .all(|y| (y.abs() - 10f64.to_radians()).abs() < 1e-9),
+        "{yaws:?}"
+    );
+    let svg = std::fs::read_to_string(&svg_path).unwrap();
+    assert!(svg.contains("case 0: no relaxation: feasible cells") && svg.contains("case 3: all"));
+}

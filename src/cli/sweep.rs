@@ -288,7 +288,8 @@ pub fn summary(
     let mut out = String::new();
     out.push_str("| case | planner |");
     if let Some(a) = second {
-        out.push_str(&format!(" {} |", a.name()));
+        let unit = if a == SecondAxis::Yaw { "deg" } else { "m" };
+        out.push_str(&format!(" {} ({unit}) |", a.name()));
     }
     out.push_str(" feasible x_f (m) | cells | median s/cell | max s/cell |\n");
     out.push_str("|---|---|");
@@ -345,7 +346,7 @@ pub fn summary(
                     } else {
                         v
                     };
-                    out.push_str(&format!(" {v:.3} |"));
+                    out.push_str(&format!(" {v:.3} |").replace(".000 |", " |"));
                 }
                 out.push_str(&format!(
                     " {text} | {n_ok} of {} | {median:.3} | {max:.3} |\n",

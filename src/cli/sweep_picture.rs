@@ -87,6 +87,7 @@ where
         .configure_mesh()
         .x_desc("x (m): folding-line position x_f")
         .y_desc("y (m)")
+        .light_line_style(WHITE)
         .draw()
         .map_err(perr)?;
     // The table and the torso.
@@ -115,8 +116,10 @@ where
     let h = half_step(x_f);
     let band = (2.0 * hy - 0.1) / cases.len().max(1) as f64;
     for (k, &case) in cases.iter().enumerate() {
-        let y1 = cy + hy - 0.05 - k as f64 * band;
-        let y0 = y1 - 0.8 * band;
+        // The label in the top third of the band, the feasible cells below it.
+        let top = cy + hy - 0.05 - k as f64 * band;
+        let y1 = top - 0.3 * band;
+        let y0 = top - 0.9 * band;
         let color = COLORS[case as usize % COLORS.len()];
         let cells: Vec<(f64, f64)> = results
             .iter()
@@ -135,7 +138,7 @@ where
         chart
             .draw_series(std::iter::once(Text::new(
                 CASE_NAMES[case as usize % 4].to_string(),
-                (cx - hx + 0.02, y1 - 0.02),
+                (cx - hx + 0.02, top - 0.03),
                 ("sans-serif", 14),
             )))
             .map_err(perr)?;
@@ -200,6 +203,7 @@ where
             .configure_mesh()
             .x_desc("x_f (m)")
             .y_desc(unit)
+            .light_line_style(WHITE)
             .draw()
             .map_err(perr)?;
         let color = COLORS[case as usize % COLORS.len()];
