@@ -128,6 +128,17 @@ pub struct FoldPlanFailure {
     pub stats: Box<FoldPlanStats>,
 }
 
+impl FoldPlanFailure {
+    /// A failure whose stats carry the planning time since `started`.
+    pub fn after(reason: String, mut stats: FoldPlanStats, started: Instant) -> FoldPlanFailure {
+        stats.planning_seconds = started.elapsed().as_secs_f64();
+        FoldPlanFailure {
+            reason,
+            stats: Box::new(stats),
+        }
+    }
+}
+
 /// Plans the complete fold of `task`. `cancel`, when set, stops the search promptly.
 pub fn plan_fold(
     task: &Arc<FoldTask>,
@@ -139,13 +150,8 @@ pub fn plan_fold(
         planner: "continuation".into(),
         ..Default::default()
     };
-    let fail = |reason: String, mut stats: FoldPlanStats| {
-        stats.planning_seconds = clock.elapsed().as_secs_f64();
-        Err(FoldPlanFailure {
-            reason,
-            stats: Box::new(stats),
-        })
-    };
+    let fail =
+        |reason: String, stats: FoldPlanStats| Err(FoldPlanFailure::after(reason, stats, clock));
     if let Some(why) = task.unreachable() {
         return fail(format!("no valid start: {why}"), stats);
     }

@@ -426,12 +426,8 @@ impl IkBaseline {
             planner: "ik".into(),
             ..Default::default()
         };
-        let fail = |reason: String, mut stats: FoldPlanStats| {
-            stats.planning_seconds = clock.elapsed().as_secs_f64();
-            Err(FoldPlanFailure {
-                reason,
-                stats: Box::new(stats),
-            })
+        let fail = |reason: String, stats: FoldPlanStats| {
+            Err(FoldPlanFailure::after(reason, stats, clock))
         };
         if let Err(e) = opts.validate() {
             return fail(format!("invalid IK options: {e}"), stats);

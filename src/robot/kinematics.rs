@@ -82,13 +82,6 @@ impl Robot {
         frame: FrameId,
         out: &mut DMatrix<f64>,
     ) -> Result<(), RobotError> {
-        if out.nrows() != 6 || out.ncols() != self.dof() {
-            return Err(RobotError::JacobianShape {
-                rows: out.nrows(),
-                cols: out.ncols(),
-                expected: self.dof(),
-            });
-        }
         let p_frame = data.poses[frame.0].translation.vector;
         self.point_jacobian(data, frame, &p_frame, out)
     }

@@ -367,13 +367,9 @@ impl FoldTask {
         let nr = self.robot.dof();
         let mut guard = self.scratch.lock().unwrap_or_else(|e| e.into_inner());
         let s = &mut *guard;
-        if s.fk_q.as_slice() != &x[..nr] {
-            if self.robot.forward_kinematics(&x[..nr], &mut s.fk).is_err() {
-                out.fill(f64::NAN);
-                return;
-            }
-            s.fk_q.clear();
-            s.fk_q.extend_from_slice(&x[..nr]);
+        if !self.cached_fk(s, x) {
+            out.fill(f64::NAN);
+            return;
         }
         if let Some(j) = jac.as_deref_mut() {
             j.fill(0.0);
@@ -494,17 +490,26 @@ impl FoldTask {
         self.collision.clearance(&s.fk, &ex, &mut s.col)
     }
 
-    /// min(clearance, cap) at state x, m (see [`CollisionModel::clearance_within`]).
-    pub fn clearance_within(&self, x: &[f64], cap: f64) -> f64 {
+    /// Brings the scratch's forward kinematics to the robot part of x (computing it only
+    /// if x's joints differ from the cached ones); false if FK fails.
+    fn cached_fk(&self, s: &mut Scratch, x: &[f64]) -> bool {
         let nr = self.robot.dof();
-        let mut guard = self.scratch.lock().unwrap_or_else(|e| e.into_inner());
-        let s = &mut *guard;
         if s.fk_q.as_slice() != &x[..nr] {
             s.fk_q.clear();
             if self.robot.forward_kinematics(&x[..nr], &mut s.fk).is_err() {
-                return 0.0;
+                return false;
             }
             s.fk_q.extend_from_slice(&x[..nr]);
+        }
+        true
+    }
+
+    /// min(clearance, cap) at state x, m (see [`CollisionModel::clearance_within`]).
+    pub fn clearance_within(&self, x: &[f64], cap: f64) -> f64 {
+        let mut guard = self.scratch.lock().unwrap_or_else(|e| e.into_inner());
+        let s = &mut *guard;
+        if !self.cached_fk(s, x) {
+            return 0.0;
         }
         let ex = self.exceptions_fk(&s.fk);
         self.collision.clearance_within(&s.fk, &ex, &mut s.col, cap)
@@ -520,12 +525,8 @@ impl FoldTask {
         let nr = self.robot.dof();
         let mut guard = self.scratch.lock().unwrap_or_else(|e| e.into_inner());
         let s = &mut *guard;
-        if s.fk_q.as_slice() != &x[..nr] {
-            s.fk_q.clear();
-            if self.robot.forward_kinematics(&x[..nr], &mut s.fk).is_err() {
-                return 0.0;
-            }
-            s.fk_q.extend_from_slice(&x[..nr]);
+        if !self.cached_fk(s, x) {
+            return 0.0;
         }
         let ex = self.exceptions_fk(&s.fk);
         let Some(w) = self.collision.nearest_points(&s.fk, &ex, &mut s.col, cap) else {
