@@ -310,3 +310,45 @@ fn a_2d_sweep_adds_its_axis_and_draws_one_map_per_case() {
     let svg = std::fs::read_to_string(&svg_path).unwrap();
     assert!(svg.contains("case 0: no relaxation: feasible cells") && svg.contains("case 3: all"));
 }
+
+#[test]
+fn sigint_stops_a_sweep_promptly_without_a_csv() {
+    use std::time::{Duration, Instant};
+    let out = std::env::temp_dir().join(format!("fold-plan-sweep-int-{}.csv", std::process::id()));
+    let mut child = Command::new(env!("CARGO_BIN_EXE_fold-plan"))
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .args([
+            "sweep",
+            "--robot",
+            "robots/clopema.urdf",
+            "--x-f",
+            "-1.0:1.0:0.01",
+            "--jobs",
+            "2",
+            "--out",
+            out.to_str().unwrap(),
+        ])
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(Duration::from_millis(1500));
+    let sent = Instant::now();
+    assert!(Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap()
+        .success());
+    let code = loop {
+        if let Some(s) = child.try_wait().unwrap() {
+            break s.code();
+        }
+        assert!(
+            sent.elapsed() < Duration::from_secs(10),
+            "did not stop within 10 s of SIGINT"
+        );
+        std::thread::sleep(Duration::from_millis(20));
+    };
+    assert_eq!(code, Some(130));
+    assert!(!out.exists(), "no partial CSV");
+}
