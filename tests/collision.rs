@@ -336,18 +336,41 @@ fn box_distance_matches_dense_surface_samples() {
     let mut fk = FkData::new(&robot);
     let n = 24;
     let mut compared = 0;
+    // The table as one more box, placed in the root frame (link index usize::MAX).
+    let table = (
+        usize::MAX,
+        nalgebra::Isometry3::translation(0.0, -1.2, 0.777 / 2.0),
+        parry3d_f64::shape::Cuboid::new(nalgebra::Vector3::new(1.2, 0.45, 0.777 / 2.0).into()),
+    );
+    let world = |fk: &FkData, (l, p, _): &(usize, nalgebra::Isometry3<f64>, _)| {
+        if *l == usize::MAX {
+            *p
+        } else {
+            fk.poses[*l] * p
+        }
+    };
+    let mut with_table = boxes.clone();
+    with_table.push(table);
     for q in common::random_configs(&robot, 3, 21) {
         robot.forward_kinematics(&q, &mut fk).unwrap();
-        for (i, (la, pa, ba)) in boxes.iter().enumerate() {
-            for (lb, pb, bb) in &boxes[i + 1..] {
-                if robot.are_adjacent(*la, *lb) {
+        for (i, a) in with_table.iter().enumerate() {
+            for b in &with_table[i + 1..] {
+                let ((la, _, ba), (lb, _, bb)) = (a, b);
+                if *lb != usize::MAX && robot.are_adjacent(*la, *lb) {
                     continue;
                 }
-                let (wa, wb) = (fk.poses[*la] * pa, fk.poses[*lb] * pb);
+                let (wa, wb) = (world(&fk, a), world(&fk, b));
                 let d = box_distance(&wa, ba, &wb, bb);
                 if d <= 0.0 {
                     continue;
                 }
+                // Sample the smaller box's surface (the grid is finer there), measure to
+                // the other box.
+                let (wa, ba, wb, bb) = if bb.half_extents.length() > ba.half_extents.length() {
+                    (wb, bb, wa, ba)
+                } else {
+                    (wa, ba, wb, bb)
+                };
                 let h = bb.half_extents;
                 let mut sampled = f64::INFINITY;
                 for ax in 0..3 {

@@ -1,6 +1,9 @@
 //! Issue 6: verified plans for folding-line positions across the feasible range and for
 //! every path model. The planner's budget is counted in sample batches, not seconds, so the
-//! outcome is the same on a slow debug build as on a release build.
+//! outcome is the same on a slow debug build as on a release build. The x_f values lie
+//! inside each path's range as measured with the same budget (`fold-plan sweep --path P
+//! --x-f 0.2:0.5:0.02 --cases 3 --batches 10`: linear 0.40..0.46, circular 0.20..0.44,
+//! physics 0.24..0.46 for the towel; docs/benchmarks.md has the denim strip's).
 
 mod common;
 
@@ -62,21 +65,21 @@ fn plans_and_verifies(problem: Option<&str>, path: PathKind, x_f: f64) {
 
 #[test]
 fn towel_linear_path_across_its_range() {
-    for x_f in [0.3, 0.45] {
+    for x_f in [0.4, 0.44] {
         plans_and_verifies(None, PathKind::Linear, x_f);
     }
 }
 
 #[test]
 fn towel_circular_path_across_its_range() {
-    for x_f in [0.3, 0.45] {
+    for x_f in [0.22, 0.42] {
         plans_and_verifies(None, PathKind::Circular, x_f);
     }
 }
 
 #[test]
 fn towel_physics_path_across_its_range() {
-    for x_f in [0.3, 0.45] {
+    for x_f in [0.26, 0.44] {
         plans_and_verifies(None, PathKind::Physics, x_f);
     }
 }
@@ -85,5 +88,32 @@ fn towel_physics_path_across_its_range() {
 fn denim_strip_physics_path_across_its_range() {
     for x_f in [-0.8, 0.0, 0.6] {
         plans_and_verifies(Some("problems/denim-strip.toml"), PathKind::Physics, x_f);
+    }
+}
+
+/// A budget of batches stops the search after that many batches, whatever the clock,
+/// and the reason names it.
+#[test]
+fn a_batch_budget_stops_the_search_and_is_named() {
+    let robot = Arc::new(common::clopema());
+    let allowed = AllowedPairs::from_file(common::ALLOWED, &robot).unwrap();
+    let mut spec = FoldSpec::towel();
+    spec.fold.path = PathKind::Circular;
+    spec.set_case(0).unwrap();
+    let path = build_path(&spec).unwrap();
+    let t = Arc::new(FoldTask::new(robot, &allowed, spec, path).unwrap());
+    for batches in [1, 2] {
+        let mut opts = FoldPlanOptions::from_task(&t);
+        opts.max_batches = Some(batches);
+        opts.time_limit = 600.0;
+        let f = plan_fold(&t, &opts, None).expect_err("case 0 has no towel plan");
+        let name = if batches == 1 {
+            "1 batch)"
+        } else {
+            "2 batches)"
+        };
+        assert!(f.reason.contains(name), "{}", f.reason);
+        assert_eq!(f.stats.end_samples, batches as usize * opts.end_batch);
+        assert_eq!(f.stats.start_samples, batches as usize * opts.start_batch);
     }
 }

@@ -9,7 +9,7 @@ use std::sync::Arc;
 use fold_plan::collision::AllowedPairs;
 use fold_plan::plan::sweep::{
     azimuth_grid, csv, feasible_ranges, grid, parse_range, run_cell, shard, CellResult, SecondAxis,
-    SweepSetup,
+    Share, SweepSetup,
 };
 use fold_plan::task::FoldSpec;
 
@@ -32,7 +32,10 @@ fn ranges_parse_without_drift_and_bad_ones_say_why() {
         ("0:1:0.3", "does not divide"),
         ("0:1", "start:stop:step"),
         ("1:0:0.1", "start <= stop"),
-        ("0:1:-0.1", "positive step"),
+        ("0:1:-0.1", "step of at least 1e-6"),
+        ("0:0:-1", "step of at least 1e-6"),
+        ("1e-10:1e-9:1e-10", "step of at least 1e-6"),
+        ("0:10:1e-5", "at most 100001"),
         ("0:x:0.1", "stop 'x'"),
     ] {
         let e = parse_range(bad).unwrap_err();
@@ -87,12 +90,24 @@ fn feasible_ranges_are_maximal_runs_and_the_csv_has_every_cell() {
         .map(|(i, f)| result(i as f64 * 0.1, 3, *f))
         .rev() // order must not matter
         .collect();
-    let r = feasible_ranges(&results, 3, None);
+    let x: Vec<f64> = (0..8).map(|i| i as f64 * 0.1).collect();
+    let r = feasible_ranges(&results, &x, 3, None);
     assert_eq!(r.len(), 3);
     assert!((r[0].0 - 0.1).abs() < 1e-12 && (r[0].1 - 0.2).abs() < 1e-12);
     assert!((r[1].0 - 0.4).abs() < 1e-12 && (r[1].1 - 0.4).abs() < 1e-12);
     assert!((r[2].0 - 0.7).abs() < 1e-12);
-    assert!(feasible_ranges(&results, 0, None).is_empty());
+    assert!(feasible_ranges(&results, &x, 0, None).is_empty());
+    // A grid value without a result (another shard's cell) breaks a run.
+    let partial: Vec<CellResult> = results
+        .iter()
+        .filter(|r| (r.cell.x_f - 0.1).abs() > 1e-9)
+        .cloned()
+        .collect();
+    let r = feasible_ranges(&partial, &x, 3, None);
+    assert!(
+        (r[0].0 - 0.2).abs() < 1e-12 && (r[0].1 - 0.2).abs() < 1e-12,
+        "{r:?}"
+    );
     let text = csv(&results, None, true);
     let lines: Vec<&str> = text.lines().collect();
     assert_eq!(lines[0], "x_f,case,planner,feasible,reason,seconds,states");
@@ -106,21 +121,21 @@ fn a_failing_cell_is_recorded_with_its_error_not_dropped() {
     let s = setup(Some(SecondAxis::NearSide));
     let cells = grid(&[0.4], Some(&[f64::NAN]), &[3]);
     // A garment distance that is not a number: a set-up error, recorded.
-    let r =
-        run_cell(&s, &cells[0], &|_t: &Arc<fold_plan::task::FoldTask>,
-                                  _s: f64| {
-            Ok(1)
-        });
+    let r = run_cell(
+        &s,
+        &cells[0],
+        &|_t: &Arc<fold_plan::task::FoldTask>, _s: Share| Ok(1),
+    );
     assert!(!r.feasible);
     assert!(r.reason.starts_with("error: "), "{}", r.reason);
     // A planner that panics: recorded too.
     let cells = grid(&[0.4], None, &[3]);
     let s = setup(None);
-    let r =
-        run_cell(&s, &cells[0], &|_t: &Arc<fold_plan::task::FoldTask>,
-                                  _s: f64| {
-            panic!("boom")
-        });
+    let r = run_cell(
+        &s,
+        &cells[0],
+        &|_t: &Arc<fold_plan::task::FoldTask>, _s: Share| panic!("boom"),
+    );
     assert!(!r.feasible);
     assert!(r.reason.contains("panicked: boom"), "{}", r.reason);
 }
@@ -138,8 +153,8 @@ fn case_2_tries_every_fixed_azimuth_and_each_task_holds_it() {
     let r = run_cell(
         &s,
         &cells[0],
-        &|t: &Arc<fold_plan::task::FoldTask>, share: f64| {
-            assert!((share - 0.2).abs() < 1e-12, "share {share}");
+        &|t: &Arc<fold_plan::task::FoldTask>, share: Share| {
+            assert_eq!(share.count, 5);
             let spec = t.spec();
             assert!(!spec.relax.azimuth && spec.relax.torso && spec.relax.elevation);
             seen.lock().unwrap().push(spec.relax.azimuth_fixed);
@@ -294,7 +309,7 @@ fn a_2d_sweep_adds_its_axis_and_draws_one_map_per_case() {
     let lines: Vec<&str> = text.lines().collect();
     assert_eq!(
         lines[0],
-        "x_f,case,planner,feasible,reason,seconds,states,yaw"
+        "x_f,case,planner,feasible,reason,seconds,states,yaw_rad"
     );
     assert_eq!(lines.len(), 1 + 4, "{text}");
     // The yaw column is in radians, -10 and +10 degrees.
@@ -302,11 +317,11 @@ fn a_2d_sweep_adds_its_axis_and_draws_one_map_per_case() {
         .iter()
         .map(|l| l.rsplit(',').next().unwrap().parse().unwrap())
         .collect();
-    assert!(
-        yaws.iter()
-            .all(|y| (y.abs() - 10f64.to_radians()).abs() < 1e-9),
-        "{yaws:?}"
-    );
+    // Grid order: x_f, then yaw (-10 deg before +10 deg), then case.
+    let r = 10f64.to_radians();
+    for (y, want) in yaws.iter().zip([-r, -r, r, r]) {
+        assert!((y - want).abs() < 1e-9, "{yaws:?}");
+    }
     let svg = std::fs::read_to_string(&svg_path).unwrap();
     assert!(svg.contains("case 0: no relaxation: feasible cells") && svg.contains("case 3: all"));
 }
@@ -351,4 +366,39 @@ fn sigint_stops_a_sweep_promptly_without_a_csv() {
     };
     assert_eq!(code, Some(130));
     assert!(!out.exists(), "no partial CSV");
+}
+
+#[test]
+fn shares_of_a_batch_budget_add_up_to_it() {
+    for total in [1u64, 5, 7, 8, 12] {
+        for count in [1usize, 2, 5] {
+            let parts: Vec<u64> = (0..count)
+                .map(|index| Share { index, count }.of(total))
+                .collect();
+            assert!(parts.iter().all(|p| *p >= 1));
+            if total >= count as u64 {
+                assert_eq!(
+                    parts.iter().sum::<u64>(),
+                    total,
+                    "{total} over {count}: {parts:?}"
+                );
+                assert!(parts.iter().max().unwrap() - parts.iter().min().unwrap() <= 1);
+            }
+        }
+    }
+    assert_eq!(Share::WHOLE.of(5), 5);
+}
+
+#[test]
+fn a_sweep_with_an_unwritable_output_stops_before_any_work() {
+    for opt in ["--out", "--svg"] {
+        let start = std::time::Instant::now();
+        let (code, _, err) = sweep(&["--x-f", "-1:1:0.02", opt, "/nonexistent-dir/x"]);
+        assert_eq!(code, 2, "{opt}: {err}");
+        assert!(err.contains(opt) && err.contains("does not exist"), "{err}");
+        assert!(
+            start.elapsed() < std::time::Duration::from_secs(5),
+            "{opt}: checked late"
+        );
+    }
 }

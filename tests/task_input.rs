@@ -57,6 +57,11 @@ fn negative_sizes_and_non_positive_eta_are_refused() {
         ("size = [2.4, 0.9]", "size = [2.4, -0.9]", "table.size[1]"),
         ("thickness = 0.001", "thickness = 0.2", "garment.thickness"),
         ("tolerance = 1e-6", "tolerance = 0.0", "planner.tolerance"),
+        (
+            "azimuth_fixed = 0.0",
+            "azimuth_fixed = 3.0",
+            "relax.azimuth_fixed",
+        ),
     ] {
         assert!(TOWEL_TOML.contains(from), "{from}");
         let e = parse_err(&TOWEL_TOML.replacen(from, to, 1));

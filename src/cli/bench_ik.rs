@@ -90,7 +90,7 @@ pub fn run(args: &BenchIkArgs) -> Result<(), CliError> {
         args.batches
     );
     println!();
-    print!("{}", summary(&all, &cases, None, None));
+    print!("{}", summary(&all, &x_f, &cases, None, None));
     println!();
     for (name, wall) in walls {
         println!("{name}: {} cells in {wall:.1} s wall-clock", cells.len());

@@ -7,7 +7,7 @@ use std::sync::Arc;
 
 use fold_plan::plan::sweep::{
     csv, feasible_ranges, grid, parse_range, run_sweep, shard, Attempt, CellResult, SecondAxis,
-    SweepSetup,
+    Share, SweepSetup,
 };
 use fold_plan::plan::{plan_fold, FoldPlanOptions, IkBaseline, IkOptions};
 use fold_plan::task::FoldTask;
@@ -25,14 +25,15 @@ pub struct SweepArgs {
     #[arg(long = "x-f", value_name = "RANGE", allow_hyphen_values = true)]
     pub x_f: String,
     /// Relaxation cases (FOLD-TASK.md 3): 0 none, 1 elevation + azimuth, 2 elevation +
-    /// torso (best fixed azimuth), 3 all.
+    /// torso with the azimuth fixed (the first of 0, +-15, +-30 deg that plans), 3 all.
     #[arg(long, default_value = "0,1,2,3")]
     pub cases: String,
     /// Planner: atlas (continuation and AtlasRRT-Connect, as the main job) or ik (the
     /// IK-based baseline).
     #[arg(long, default_value = "atlas")]
     pub planner: String,
-    /// 2D sweep: the fold line's yaw, degrees, start:stop:step.
+    /// 2D sweep: the fold line's yaw, degrees, start:stop:step (the CSV's yaw_rad column
+    /// is in radians).
     #[arg(
         long,
         value_name = "RANGE",
@@ -41,7 +42,7 @@ pub struct SweepArgs {
     )]
     pub yaw: Option<String>,
     /// 2D sweep: the garment's near side from the torso axis, m, start:stop:step.
-    #[arg(long, value_name = "RANGE")]
+    #[arg(long, value_name = "RANGE", allow_hyphen_values = true)]
     pub near_side: Option<String>,
     /// Threads (default: all cores).
     #[arg(long)]
@@ -53,7 +54,9 @@ pub struct SweepArgs {
     /// shares them out over its fixed azimuths (at least one batch each).
     #[arg(long, default_value_t = 5)]
     pub batches: u64,
-    /// Safety wall-clock limit per cell, s (a cell that hits it says so).
+    /// Safety wall-clock limit per cell, s (case 2 shares it over its fixed azimuths; a
+    /// cell that hits it says so in its reason, and only such a cell can differ between
+    /// runs).
     #[arg(long, default_value_t = 20.0)]
     pub time_limit: f64,
     /// Sweep seed (default: the problem's planner seed); every cell uses it.
@@ -102,22 +105,23 @@ fn parse_shard(text: &str) -> Result<(usize, usize), CliError> {
     Ok((i, n))
 }
 
-/// The planner of a sweep cell: the main job's pipeline with a budget of `batches` (times
-/// the task's share of the cell, at least one batch).
+/// The planner of a sweep cell: the main job's pipeline with its share of `batches`
+/// sample batches and of the safety `time_limit`.
 pub fn atlas_planner(
     batches: u64,
     time_limit: f64,
     seed: u64,
-) -> impl Fn(&Arc<FoldTask>, f64) -> Attempt + Sync {
-    move |task: &Arc<FoldTask>, share: f64| {
+) -> impl Fn(&Arc<FoldTask>, Share) -> Attempt + Sync {
+    move |task: &Arc<FoldTask>, share: Share| {
         let mut opts = FoldPlanOptions::from_task(task);
         opts.seed = seed;
         opts.free.seed = seed;
-        opts.max_batches = Some(((batches as f64 * share).round() as u64).max(1));
-        opts.time_limit = time_limit;
-        // Deterministic manifold attempts: an iteration budget, the seconds only a cap.
+        opts.max_batches = Some(share.of(batches));
+        opts.time_limit = time_limit * share.fraction();
+        // Deterministic manifold attempts: an iteration budget; the only clock is the
+        // attempt's time limit, which plan_fold names when it stops the search.
         opts.manifold_iterations = 400;
-        opts.manifold_seconds = 2.0;
+        opts.manifold_seconds = opts.time_limit;
         match plan_fold(task, &opts, Some(&CANCEL)) {
             Ok((plan, _, report)) if report.valid => Ok(plan.states.len()),
             Ok(_) => Err("the plan failed verify".into()),
@@ -129,11 +133,11 @@ pub fn atlas_planner(
 /// The IK baseline as a sweep cell's planner (deterministic: its grids are fixed; the
 /// time limit is only a safety cap).
 /// Its grids are the same whatever the share: a fixed azimuth is one value of the grid.
-pub fn ik_planner(time_limit: f64, seed: u64) -> impl Fn(&Arc<FoldTask>, f64) -> Attempt + Sync {
-    move |task: &Arc<FoldTask>, _share: f64| {
+pub fn ik_planner(time_limit: f64, seed: u64) -> impl Fn(&Arc<FoldTask>, Share) -> Attempt + Sync {
+    move |task: &Arc<FoldTask>, share: Share| {
         let mut o = IkOptions::from_task(task);
         o.seed = seed;
-        o.time_limit = time_limit;
+        o.time_limit = time_limit * share.fraction();
         match IkBaseline::new(o).plan(task, Some(&CANCEL)) {
             Ok((plan, _, report)) if report.valid => Ok(plan.states.len()),
             Ok(_) => Err("the plan failed verify".into()),
@@ -143,7 +147,7 @@ pub fn ik_planner(time_limit: f64, seed: u64) -> impl Fn(&Arc<FoldTask>, f64) ->
 }
 
 /// A planner as a sweep runs it.
-pub type CellPlanner = Box<dyn Fn(&Arc<FoldTask>, f64) -> Attempt + Sync>;
+pub type CellPlanner = Box<dyn Fn(&Arc<FoldTask>, Share) -> Attempt + Sync>;
 
 /// A sweep cell's planner by name.
 pub fn cell_planner(
@@ -159,6 +163,29 @@ pub fn cell_planner(
             "--planner '{other}': expected atlas or ik"
         ))),
     }
+}
+
+/// An output path must be a file path in an existing directory: checked before a long
+/// sweep starts, not after it.
+fn writable_target(opt: &str, path: &std::path::Path) -> Result<(), CliError> {
+    if path.is_dir() {
+        return Err(CliError::BadInput(format!(
+            "{opt} {}: is a directory; expected a file path",
+            path.display()
+        )));
+    }
+    let dir = path
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(std::path::Path::new("."));
+    if !dir.is_dir() {
+        return Err(CliError::BadInput(format!(
+            "{opt} {}: the directory {} does not exist",
+            path.display(),
+            dir.display()
+        )));
+    }
+    Ok(())
 }
 
 pub fn run(args: &SweepArgs) -> Result<(), CliError> {
@@ -201,12 +228,9 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
         let (i, n) = parse_shard(s)?;
         cells = shard(cells, i, n);
     }
-    if let Some(out) = &args.out {
-        if out.is_dir() {
-            return Err(CliError::BadInput(format!(
-                "--out {}: is a directory; expected a file path",
-                out.display()
-            )));
+    for (opt, path) in [("--out", &args.out), ("--svg", &args.svg)] {
+        if let Some(p) = path {
+            writable_target(opt, p)?;
         }
     }
     let (robot, allowed, spec) = args.problem.load()?;
@@ -259,9 +283,12 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
             results.len(),
             results.iter().filter(|r| r.feasible).count()
         );
+        if args.shard.is_some() {
+            eprintln!("(one shard: a range spans only this shard's consecutive cells; concatenate the shards for the sweep's ranges)");
+        }
         eprint!(
             "{}",
-            summary(&results, &cases, second_values.as_deref(), second)
+            summary(&results, &x_f, &cases, second_values.as_deref(), second)
         );
         if let Some(p) = &args.out {
             eprintln!("CSV written to {}", p.display());
@@ -277,6 +304,7 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
 /// number of feasible cells and the median / max time per cell.
 pub fn summary(
     results: &[CellResult],
+    x_f: &[f64],
     cases: &[u8],
     second_values: Option<&[f64]>,
     second: Option<SecondAxis>,
@@ -288,8 +316,12 @@ pub fn summary(
     let mut out = String::new();
     out.push_str("| case | planner |");
     if let Some(a) = second {
-        let unit = if a == SecondAxis::Yaw { "deg" } else { "m" };
-        out.push_str(&format!(" {} ({unit}) |", a.name()));
+        let label = if a == SecondAxis::Yaw {
+            "yaw (deg)"
+        } else {
+            "near_side (m)"
+        };
+        out.push_str(&format!(" {label} |"));
     }
     out.push_str(" feasible x_f (m) | cells | median s/cell | max s/cell |\n");
     out.push_str("|---|---|");
@@ -306,19 +338,15 @@ pub fn summary(
     for &case in cases {
         for &planner in &planners {
             for &s in &seconds {
-                let mine: Vec<CellResult> = results
+                let row: Vec<CellResult> = results
                     .iter()
-                    .filter(|r| r.planner == planner)
+                    .filter(|r| r.planner == planner && r.cell.case == case && r.cell.second == s)
                     .cloned()
-                    .collect();
-                let row: Vec<&CellResult> = mine
-                    .iter()
-                    .filter(|r| r.cell.case == case && r.cell.second == s)
                     .collect();
                 if row.is_empty() {
                     continue;
                 }
-                let ranges = feasible_ranges(&mine, case, s);
+                let ranges = feasible_ranges(&row, x_f, case, s);
                 let text = if ranges.is_empty() {
                     "none".to_string()
                 } else {

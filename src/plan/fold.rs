@@ -244,10 +244,12 @@ pub fn plan_fold(
     }
     // "No valid start" only when nothing could be tried from either end; once attempts
     // ran (backward ones need no grasp start), the budget was spent on them.
-    let budget = if batches_left(batch) {
-        format!("{} s", opts.time_limit)
+    // Name what stopped the search: the clock (which can cut a batch short, so a run on
+    // a slower machine may differ) or the batch budget (the same on any machine).
+    let budget = if clock.elapsed().as_secs_f64() >= opts.time_limit {
+        format!("the {} s time limit", opts.time_limit)
     } else {
-        format!("{batch} batches")
+        format!("{batch} batch{}", if batch == 1 { "" } else { "es" })
     };
     let reason = if stats.starts_tried == 0 {
         let f: Vec<String> = failures.iter().map(|(k, c)| format!("{k} {c}")).collect();

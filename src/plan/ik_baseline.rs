@@ -111,10 +111,11 @@ impl Default for IkOptions {
 }
 
 impl IkOptions {
-    /// Defaults with the seed of the task's planner section.
+    /// Defaults with the seed and the time limit of the task's planner section.
     pub fn from_task(task: &FoldTask) -> IkOptions {
         IkOptions {
             seed: task.spec().planner.seed,
+            time_limit: task.spec().planner.time_limit,
             ..Default::default()
         }
     }

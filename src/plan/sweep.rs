@@ -34,7 +34,7 @@ impl SecondAxis {
     /// Column name in the CSV.
     pub fn name(self) -> &'static str {
         match self {
-            SecondAxis::Yaw => "yaw",
+            SecondAxis::Yaw => "yaw_rad",
             SecondAxis::NearSide => "near_side",
         }
     }
@@ -61,6 +61,32 @@ pub struct Cell {
 
 /// What a planner made of one task: the number of plan states, or why there is no plan.
 pub type Attempt = Result<usize, String>;
+
+/// One attempt's part of a cell's budget: attempt `index` of `count` (case 2 makes one
+/// attempt per fixed azimuth; the other cases one).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Share {
+    pub index: usize,
+    pub count: usize,
+}
+
+impl Share {
+    /// The whole budget.
+    pub const WHOLE: Share = Share { index: 0, count: 1 };
+
+    /// This attempt's part of `total` whole units (sample batches): total / count, one
+    /// more for the first total % count attempts, and at least one; the parts add up to
+    /// `total` whenever total >= count.
+    pub fn of(self, total: u64) -> u64 {
+        let n = self.count.max(1) as u64;
+        (total / n + u64::from((self.index as u64) < total % n)).max(1)
+    }
+
+    /// This attempt's part of a continuous budget (seconds).
+    pub fn fraction(self) -> f64 {
+        1.0 / self.count.max(1) as f64
+    }
+}
 
 /// The outcome of one cell.
 #[derive(Debug, Clone, PartialEq)]
@@ -100,15 +126,16 @@ pub fn grid(x_f: &[f64], second: Option<&[f64]>, cases: &[u8]) -> Vec<Cell> {
 
 /// Shard `i` of `n` (1-based): every n-th cell starting at the i-th, so each shard gets a
 /// share of the expensive and the cheap regions of the grid. The shards of one grid are
-/// disjoint and together hold every cell; their CSVs (header once) concatenate to the
-/// whole sweep's.
+/// disjoint and together hold every cell; their CSVs (header once), concatenated and
+/// sorted by x_f, second value and case, are the whole sweep's.
 pub fn shard(cells: Vec<Cell>, i: usize, n: usize) -> Vec<Cell> {
     cells.into_iter().filter(|c| c.index % n == i - 1).collect()
 }
 
 /// Parses an inclusive range "start:stop:step" into its values. The values are
-/// start + k * step (not accumulated, so no drift), k = 0..=round((stop - start) / step);
-/// `stop` must be reached to within 1e-9 of a step.
+/// start + k * step (not accumulated, so no drift), k = 0..=round((stop - start) / step),
+/// rounded to 1e-9; `stop` must be reached to within 1e-6 of a step, and the step must be
+/// at least 1e-6 (so rounding cannot merge two values).
 pub fn parse_range(text: &str) -> Result<Vec<f64>, String> {
     let parts: Vec<&str> = text.split(':').collect();
     let [a, b, s] = parts.as_slice() else {
@@ -124,24 +151,27 @@ pub fn parse_range(text: &str) -> Result<Vec<f64>, String> {
             .ok_or_else(|| format!("'{text}': {what} '{t}' is not a finite number"))
     };
     let (a, b, s) = (num(a, "start")?, num(b, "stop")?, num(s, "step")?);
+    if s < 1e-6 || b < a {
+        return Err(format!(
+            "'{text}': expected start <= stop and a step of at least 1e-6"
+        ));
+    }
     if a == b {
         return Ok(vec![a]);
     }
-    if s <= 0.0 || b < a {
+    let k = (b - a) / s;
+    if k > 100_000.0 {
         return Err(format!(
-            "'{text}': expected start <= stop and a positive step"
+            "'{text}': {:.0} values; at most 100001",
+            k.floor() + 1.0
         ));
     }
-    let k = (b - a) / s;
     let n = k.round();
     if (k - n).abs() > 1e-6 {
         return Err(format!(
             "'{text}': the step {s} does not divide stop - start = {} (that is {k:.4} steps)",
             b - a
         ));
-    }
-    if n > 100_000.0 {
-        return Err(format!("'{text}': {n} values; at most 100000"));
     }
     Ok((0..=n as usize)
         .map(|k| {
@@ -222,13 +252,13 @@ pub fn cell_task(setup: &SweepSetup, cell: &Cell, azimuth: f64) -> Result<FoldTa
 }
 
 /// Runs one cell: builds its task(s) and calls `plan` (case 2: once per fixed azimuth of
-/// [`azimuth_grid`] until one plans). `plan` gets the task and its share of the cell's
-/// budget (1, or 1 / the number of fixed azimuths in case 2, so that every case spends
+/// [`azimuth_grid`] until one plans). `plan` gets the task and its [`Share`] of the cell's
+/// budget (the whole, or one part per fixed azimuth in case 2, so that every case spends
 /// the same effort per cell). Errors and panics become infeasible cells whose reason says
-/// so.
+/// so (in case 2 the first error is the reason, with its azimuth).
 pub fn run_cell<P>(setup: &SweepSetup, cell: &Cell, plan: &P) -> CellResult
 where
-    P: Fn(&Arc<FoldTask>, f64) -> Attempt + Sync,
+    P: Fn(&Arc<FoldTask>, Share) -> Attempt + Sync,
 {
     let clock = Instant::now();
     let azimuths = if cell.case == 2 {
@@ -238,8 +268,11 @@ where
     };
     let mut reasons = Vec::new();
     let mut outcome = None;
-    let share = 1.0 / azimuths.len() as f64;
-    for &a in &azimuths {
+    for (index, &a) in azimuths.iter().enumerate() {
+        let share = Share {
+            index,
+            count: azimuths.len(),
+        };
         let attempt = match cell_task(setup, cell, a) {
             Err(e) => Err(format!("error: {e}")),
             Ok(task) => {
@@ -281,6 +314,17 @@ where
             };
             (true, reason, states)
         }
+        None if reasons.iter().any(|(_, r)| r.starts_with("error: ")) && cell.case == 2 => {
+            let (a, r) = reasons
+                .iter()
+                .find(|(_, r)| r.starts_with("error: "))
+                .expect("checked");
+            (
+                false,
+                format!("{r} (with the azimuth fixed at {:.0} deg)", a.to_degrees()),
+                0,
+            )
+        }
         None if cell.case == 2 && reasons.len() > 1 => {
             let tried: Vec<String> = reasons
                 .iter()
@@ -320,7 +364,7 @@ pub fn run_sweep<P, F>(
     cancel: Option<&AtomicBool>,
 ) -> Result<Option<Vec<CellResult>>, String>
 where
-    P: Fn(&Arc<FoldTask>, f64) -> Attempt + Sync,
+    P: Fn(&Arc<FoldTask>, Share) -> Attempt + Sync,
     F: Fn(&CellResult) + Sync,
 {
     let pool = rayon::ThreadPoolBuilder::new()
@@ -347,7 +391,8 @@ where
 }
 
 /// The CSV of a sweep: `x_f,case,planner,feasible,reason,seconds,states` (then the second
-/// axis's column in a 2D sweep), one row per cell, in grid order. Reasons are quoted.
+/// axis's column in a 2D sweep: `yaw_rad` or `near_side`), one row per cell, in grid
+/// order. Reasons are quoted, on one line, with `"` turned into `'`.
 pub fn csv(results: &[CellResult], second: Option<SecondAxis>, header: bool) -> String {
     let mut out = String::new();
     if header {
@@ -366,7 +411,7 @@ pub fn csv(results: &[CellResult], second: Option<SecondAxis>, header: bool) -> 
             r.cell.case,
             r.planner,
             r.feasible,
-            r.reason.replace('"', "'"),
+            r.reason.replace('"', "'").replace(['\n', '\r'], " "),
             r.seconds,
             r.states
         );
@@ -378,20 +423,26 @@ pub fn csv(results: &[CellResult], second: Option<SecondAxis>, header: bool) -> 
     out
 }
 
-/// The feasible x_f intervals of one case (and second-axis value): maximal runs of
-/// consecutive feasible grid values, as (first, last).
-pub fn feasible_ranges(results: &[CellResult], case: u8, second: Option<f64>) -> Vec<(f64, f64)> {
-    let mut row: Vec<&CellResult> = results
-        .iter()
-        .filter(|r| r.cell.case == case && r.cell.second == second)
-        .collect();
-    row.sort_by(|a, b| a.cell.x_f.total_cmp(&b.cell.x_f));
+/// The feasible x_f intervals of one case (and second-axis value) over the grid `x_f`:
+/// maximal runs of consecutive grid values whose cells were run and are feasible, as
+/// (first, last). A grid value without a result (another shard's) breaks a run.
+pub fn feasible_ranges(
+    results: &[CellResult],
+    x_f: &[f64],
+    case: u8,
+    second: Option<f64>,
+) -> Vec<(f64, f64)> {
+    let feasible = |x: f64| {
+        results.iter().any(|r| {
+            r.feasible && r.cell.case == case && r.cell.second == second && r.cell.x_f == x
+        })
+    };
     let mut out: Vec<(f64, f64)> = Vec::new();
     let mut open: Option<(f64, f64)> = None;
-    for r in row {
-        match (r.feasible, open) {
-            (true, None) => open = Some((r.cell.x_f, r.cell.x_f)),
-            (true, Some((a, _))) => open = Some((a, r.cell.x_f)),
+    for &x in x_f {
+        match (feasible(x), open) {
+            (true, None) => open = Some((x, x)),
+            (true, Some((a, _))) => open = Some((a, x)),
             (false, Some(o)) => {
                 out.push(o);
                 open = None;

@@ -55,8 +55,8 @@ fn order(k: StepKind) -> u8 {
 
 /// Into how many parts a straight segment a -> b is cut for its checks: its largest
 /// change in any coordinate (robot joints in rad, virtual joints in rad, progress in
-/// units of its 0..1 range) over `resolution`, and at least 2, so the midpoint is always
-/// looked at. Counting the virtual coordinates matters: the joints can barely move while
+/// units of its 0..1 range) over `resolution`, rounded up to an even number of at least
+/// 2, so the midpoint is always looked at. Counting the virtual coordinates matters: the joints can barely move while
 /// the fold progress, and with it the prescribed pose, runs on (near a rest point of the
 /// physics path), and the chord then leaves the manifold between two close joint states.
 pub fn segment_points(a: &[f64], b: &[f64], resolution: f64) -> usize {
@@ -65,7 +65,9 @@ pub fn segment_points(a: &[f64], b: &[f64], resolution: f64) -> usize {
         .zip(b)
         .map(|(p, q)| (p - q).abs())
         .fold(0.0, f64::max);
-    ((span / resolution).ceil() as usize).max(2)
+    let k = ((span / resolution).ceil() as usize).max(2);
+    // Even, so that t = 1/2 is one of the points.
+    k + k % 2
 }
 
 /// Checks `plan` against `task`.

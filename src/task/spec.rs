@@ -362,6 +362,12 @@ impl FoldSpec {
         }
         finite("relax.torso_fixed", r.torso_fixed)?;
         finite("relax.azimuth_fixed", r.azimuth_fixed)?;
+        if r.azimuth_fixed.abs() > r.azimuth_half_range + 1e-12 {
+            return Err(format!(
+                "relax.azimuth_fixed = {}: expected within relax.azimuth_half_range = {} of 0 (rad)",
+                r.azimuth_fixed, r.azimuth_half_range
+            ));
+        }
         let p = &self.planner;
         positive("planner.tolerance", p.tolerance)?;
         positive("planner.max_joint_step", p.max_joint_step)?;
