@@ -4,21 +4,16 @@
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::sync::OnceLock;
-use std::time::{Duration, Instant};
+use std::time::Duration;
+
+mod common;
 
 fn bin() -> Command {
-    let mut c = Command::new(env!("CARGO_BIN_EXE_fold-plan"));
-    c.current_dir(env!("CARGO_MANIFEST_DIR"));
-    c
+    common::fold_plan()
 }
 
 fn run(args: &[&str]) -> (i32, String, String) {
-    let out = bin().args(args).output().unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
+    common::run_fold_plan(args)
 }
 
 fn tmp(name: &str) -> PathBuf {
@@ -266,22 +261,7 @@ fn sigint_during_planning_exits_promptly_without_a_file() {
         .spawn()
         .unwrap();
     std::thread::sleep(Duration::from_millis(1500));
-    let sent = Instant::now();
-    let status = Command::new("kill")
-        .args(["-INT", &child.id().to_string()])
-        .status()
-        .unwrap();
-    assert!(status.success());
-    let code = loop {
-        if let Some(s) = child.try_wait().unwrap() {
-            break s.code();
-        }
-        assert!(
-            sent.elapsed() < Duration::from_secs(5),
-            "did not stop within 5 s of SIGINT"
-        );
-        std::thread::sleep(Duration::from_millis(20));
-    };
+    let code = common::interrupt(&mut child, Duration::from_secs(5));
     assert_eq!(code, Some(130));
     assert!(!out.exists(), "no partial file");
 }

@@ -3,7 +3,6 @@
 
 mod common;
 
-use std::process::Command;
 use std::sync::Arc;
 
 use fold_plan::collision::AllowedPairs;
@@ -171,17 +170,8 @@ fn case_2_tries_every_fixed_azimuth_and_each_task_holds_it() {
 }
 
 fn sweep(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_fold-plan"))
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .args(["sweep", "--robot", "robots/clopema.urdf", "--quiet"])
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
+    let base = ["sweep", "--robot", "robots/clopema.urdf", "--quiet"];
+    common::run_fold_plan(&[&base[..], args].concat())
 }
 
 /// The CSV without the seconds column (the only machine-dependent field).
@@ -248,8 +238,7 @@ fn sweep_bad_input_exits_2_naming_it() {
 
 #[test]
 fn bench_ik_vs_atlas_reports_both_planners_per_case() {
-    let out = Command::new(env!("CARGO_BIN_EXE_fold-plan"))
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
+    let out = common::fold_plan()
         .args([
             "bench",
             "ik-vs-atlas",
@@ -328,10 +317,9 @@ fn a_2d_sweep_adds_its_axis_and_draws_one_map_per_case() {
 
 #[test]
 fn sigint_stops_a_sweep_promptly_without_a_csv() {
-    use std::time::{Duration, Instant};
+    use std::time::Duration;
     let out = std::env::temp_dir().join(format!("fold-plan-sweep-int-{}.csv", std::process::id()));
-    let mut child = Command::new(env!("CARGO_BIN_EXE_fold-plan"))
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
+    let mut child = common::fold_plan()
         .args([
             "sweep",
             "--robot",
@@ -348,22 +336,7 @@ fn sigint_stops_a_sweep_promptly_without_a_csv() {
         .spawn()
         .unwrap();
     std::thread::sleep(Duration::from_millis(1500));
-    let sent = Instant::now();
-    assert!(Command::new("kill")
-        .args(["-INT", &child.id().to_string()])
-        .status()
-        .unwrap()
-        .success());
-    let code = loop {
-        if let Some(s) = child.try_wait().unwrap() {
-            break s.code();
-        }
-        assert!(
-            sent.elapsed() < Duration::from_secs(10),
-            "did not stop within 10 s of SIGINT"
-        );
-        std::thread::sleep(Duration::from_millis(20));
-    };
+    let code = common::interrupt(&mut child, Duration::from_secs(10));
     assert_eq!(code, Some(130));
     assert!(!out.exists(), "no partial CSV");
 }

@@ -25,3 +25,41 @@ pub fn random_configs(robot: &Robot, n: usize, seed: u64) -> Vec<Vec<f64>> {
         })
         .collect()
 }
+
+/// The fold-plan binary of this build, run from the crate root.
+pub fn fold_plan() -> std::process::Command {
+    let mut c = std::process::Command::new(env!("CARGO_BIN_EXE_fold-plan"));
+    c.current_dir(env!("CARGO_MANIFEST_DIR"));
+    c
+}
+
+/// Runs fold-plan with `args`: (exit code, stdout, stderr).
+pub fn run_fold_plan(args: &[&str]) -> (i32, String, String) {
+    let out = fold_plan().args(args).output().expect("fold-plan runs");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+/// Sends SIGINT to `child` and waits for it to exit; panics if it takes longer than
+/// `within`. Returns its exit code.
+pub fn interrupt(child: &mut std::process::Child, within: std::time::Duration) -> Option<i32> {
+    let sent = std::time::Instant::now();
+    let status = std::process::Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .expect("kill runs");
+    assert!(status.success());
+    loop {
+        if let Some(s) = child.try_wait().expect("child status") {
+            return s.code();
+        }
+        assert!(
+            sent.elapsed() < within,
+            "did not stop within {within:?} of SIGINT"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+}
