@@ -10,7 +10,7 @@
 //! that owns the point, or creates a chart there.
 use super::postprocess::Refiner;
 use super::projection_rrt::sample_bounds;
-use super::rrt::{Extend, Run, Steer};
+use super::rrt::{edge_ok, Extend, Run, Steer};
 use super::space::Space;
 use super::tree::{Tree, ROOT};
 use super::{Goal, PlanError, PlanResult, PlannerOptions};
@@ -189,15 +189,13 @@ impl Steer for AtlasSteer<'_> {
             if target_is_state {
                 let gap = dist(&self.x_prev, &self.target);
                 if gap <= delta || (nd <= delta && gap <= lambda * delta) {
-                    let ok = space.monotone_ok(&self.x_prev, &self.target, tree.forward)
-                        && space.segment_valid(&self.x_prev, &self.target)
-                        && self.refiner.as_mut().is_none_or(|r| {
-                            if tree.forward {
-                                r.segment_ok(&self.x_prev, &self.target)
-                            } else {
-                                r.segment_ok(&self.target, &self.x_prev)
-                            }
-                        });
+                    let ok = edge_ok(
+                        space,
+                        &mut self.refiner,
+                        &self.x_prev,
+                        &self.target,
+                        tree.forward,
+                    );
                     return if ok {
                         Extend::Reached(last)
                     } else if advanced {
@@ -235,16 +233,13 @@ impl Steer for AtlasSteer<'_> {
                 break;
             }
             if !space.state_ok(&self.x_new)
-                || !space.monotone_ok(&self.x_prev, &self.x_new, tree.forward)
-                || !space.segment_valid(&self.x_prev, &self.x_new)
-                || !self.refiner.as_mut().is_none_or(|r| {
-                    // In path order, as the final refinement will see it.
-                    if tree.forward {
-                        r.segment_ok(&self.x_prev, &self.x_new)
-                    } else {
-                        r.segment_ok(&self.x_new, &self.x_prev)
-                    }
-                })
+                || !edge_ok(
+                    space,
+                    &mut self.refiner,
+                    &self.x_prev,
+                    &self.x_new,
+                    tree.forward,
+                )
             {
                 break;
             }

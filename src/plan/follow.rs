@@ -130,10 +130,7 @@ pub fn follow_coordinate(
             out.reason
         );
         if ok && opts.clearance_margin > 0.0 {
-            let mut held = locks.clone();
-            held.retain(|(j, _)| *j != i);
-            held.push((i, next));
-            ok = improve(task, step, &held, &x, &mut y, opts);
+            ok = improve(task, step, &locks, &x, &mut y, opts, &mut scratch);
         }
         if ok && task.range_violation(step, &y).is_some() {
             // Out of range: pull back inside through the null space.
@@ -270,11 +267,7 @@ fn objective(
     } else {
         grad.fill(0.0);
     }
-    let mut pg = vec![0.0; x.len()];
-    let pen = range_penalty(step, x, Some(&mut pg));
-    for (g, p) in grad.iter_mut().zip(&pg) {
-        *g -= 0.5 * p;
-    }
+    let pen = range_penalty(step, x, Some((grad, -0.5)));
     d / margin + MANIPULABILITY_WEIGHT * manipulability(task, x, j) - 0.5 * pen
 }
 
@@ -291,8 +284,9 @@ fn manipulability(task: &FoldTask, x: &[f64], j: &mut DMatrix<f64>) -> f64 {
 }
 
 /// Sum over coordinates with a finite range of ((u - 0.8) / 0.2)^2 where u > 0.8, u the
-/// distance from the range's centre in half-ranges; its gradient is added to `grad`.
-fn range_penalty(step: &Step, x: &[f64], mut grad: Option<&mut [f64]>) -> f64 {
+/// distance from the range's centre in half-ranges; `grad = Some((g, w))` adds w times its
+/// gradient to g.
+fn range_penalty(step: &Step, x: &[f64], mut grad: Option<(&mut [f64], f64)>) -> f64 {
     let mut pen = 0.0;
     for (k, v) in x.iter().enumerate() {
         let (lo, hi) = (step.lower[k], step.upper[k]);
@@ -302,8 +296,9 @@ fn range_penalty(step: &Step, x: &[f64], mut grad: Option<&mut [f64]>) -> f64 {
             if u > 0.8 {
                 let e = (u - 0.8) / 0.2;
                 pen += e * e;
-                if let Some(g) = grad.as_deref_mut() {
-                    g[k] += 2.0 * e / 0.2 * s.signum() * 2.0 / (hi - lo);
+                if let Some((g, w)) = grad.as_mut() {
+                    let d = 2.0 * e / 0.2 * s.signum() * 2.0 / (hi - lo);
+                    g[k] += *w * d;
                 }
             }
         }
@@ -327,6 +322,7 @@ fn improve(
     prev: &[f64],
     y: &mut Vec<f64>,
     opts: &FollowOptions,
+    scratch: &mut ProjectScratch,
 ) -> bool {
     let margin = opts.clearance_margin;
     let c = WithLocks::new(task, locks);
@@ -337,7 +333,6 @@ fn improve(
         max_step: 0.2,
         ..ProjectOptions::default()
     };
-    let mut scratch = ProjectScratch::for_constraint(&c);
     let mut jc = DMatrix::zeros(m, n);
     let mut jt = DMatrix::zeros(task.codim(), n);
     // The null space of the locked closure at y (it turns little over the few small moves
@@ -354,18 +349,24 @@ fn improve(
     }
     let nr = task.robot().dof();
     let mut g = vec![0.0; n];
+    let mut g1 = vec![0.0; n];
+    let mut probe = vec![0.0; n];
+    let mut grad = DVector::zeros(n);
     let mut f0 = objective(task, step, y, margin, &mut jt, &mut g);
     for _ in 0..3 {
         let h = 1e-3;
-        let mut grad = DVector::zeros(n);
+        grad.fill(0.0);
         for t in &basis {
-            let plus: Vec<f64> = y.iter().zip(t.iter()).map(|(a, b)| a + h * b).collect();
-            let minus: Vec<f64> = y.iter().zip(t.iter()).map(|(a, b)| a - h * b).collect();
-            let dm = (manipulability(task, &plus, &mut jt) - manipulability(task, &minus, &mut jt))
-                / (2.0 * h);
+            let mut m_at = |sign: f64| {
+                for ((p, a), b) in probe.iter_mut().zip(y.iter()).zip(t.iter()) {
+                    *p = a + sign * h * b;
+                }
+                manipulability(task, &probe, &mut jt)
+            };
+            let dm = (m_at(1.0) - m_at(-1.0)) / (2.0 * h);
             let along =
                 t.iter().zip(&g).map(|(a, b)| a * b).sum::<f64>() + MANIPULABILITY_WEIGHT * dm;
-            grad += t * along;
+            grad.axpy(along, t, 1.0);
         }
         let norm = grad.amax();
         if norm < 1e-9 {
@@ -376,10 +377,9 @@ fn improve(
         for (zi, gi) in z.iter_mut().zip(grad.iter()) {
             *zi += alpha * gi;
         }
-        if !project(&c, &mut z, &popts, &mut scratch).converged() {
+        if !project(&c, &mut z, &popts, scratch).converged() {
             return true;
         }
-        let mut g1 = vec![0.0; n];
         let f1 = objective(task, step, &z, margin, &mut jt, &mut g1);
         if f1 <= f0 {
             return true;
@@ -396,7 +396,7 @@ fn improve(
         }
         *y = z;
         f0 = f1;
-        g = g1;
+        std::mem::swap(&mut g, &mut g1);
     }
     true
 }

@@ -3,7 +3,7 @@
 //! Berenson, Srinivasa, Ferguson and Kuffner, ICRA 2009; OMPL
 //! `ProjectedStateSpace`). The baseline the atlas planners are measured against.
 use super::postprocess::Refiner;
-use super::rrt::{Extend, Run, Steer};
+use super::rrt::{edge_ok, Extend, Run, Steer};
 use super::space::Space;
 use super::tree::{Tree, ROOT};
 use super::{Goal, PlanError, PlanResult, PlannerOptions};
@@ -219,15 +219,13 @@ impl Steer for ProjectionSteer<'_> {
         loop {
             let gap = dist(&self.x_prev, &self.target);
             if target_is_state && gap <= delta {
-                let ok = space.monotone_ok(&self.x_prev, &self.target, tree.forward)
-                    && space.segment_valid(&self.x_prev, &self.target)
-                    && self.refiner.as_mut().is_none_or(|r| {
-                        if tree.forward {
-                            r.segment_ok(&self.x_prev, &self.target)
-                        } else {
-                            r.segment_ok(&self.target, &self.x_prev)
-                        }
-                    });
+                let ok = edge_ok(
+                    space,
+                    &mut self.refiner,
+                    &self.x_prev,
+                    &self.target,
+                    tree.forward,
+                );
                 return if ok {
                     Extend::Reached(last)
                 } else if advanced {
@@ -252,16 +250,13 @@ impl Steer for ProjectionSteer<'_> {
             travelled += step;
             if travelled > limit
                 || !space.state_ok(&self.x_new)
-                || !space.monotone_ok(&self.x_prev, &self.x_new, tree.forward)
-                || !space.segment_valid(&self.x_prev, &self.x_new)
-                || !self.refiner.as_mut().is_none_or(|r| {
-                    // In path order, as the final refinement will see it.
-                    if tree.forward {
-                        r.segment_ok(&self.x_prev, &self.x_new)
-                    } else {
-                        r.segment_ok(&self.x_new, &self.x_prev)
-                    }
-                })
+                || !edge_ok(
+                    space,
+                    &mut self.refiner,
+                    &self.x_prev,
+                    &self.x_new,
+                    tree.forward,
+                )
             {
                 break;
             }

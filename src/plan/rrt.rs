@@ -42,6 +42,27 @@ pub(crate) trait Steer {
     fn projections(&self) -> usize;
 }
 
+/// Whether a tree grown in direction `forward` may join `from` to `to`: the progress
+/// coordinates move the right way, the straight segment is valid, and (when the planner
+/// densifies) the final refinement will be able to refine it, checked in path order.
+pub(crate) fn edge_ok(
+    space: &Space,
+    refiner: &mut Option<postprocess::Refiner<'_>>,
+    from: &[f64],
+    to: &[f64],
+    forward: bool,
+) -> bool {
+    space.monotone_ok(from, to, forward)
+        && space.segment_valid(from, to)
+        && refiner.as_mut().is_none_or(|r| {
+            if forward {
+                r.segment_ok(from, to)
+            } else {
+                r.segment_ok(to, from)
+            }
+        })
+}
+
 fn residual(c: &dyn Constraint, x: &[f64]) -> f64 {
     let mut f = vec![0.0; c.codim()];
     c.eval(x, &mut f);
