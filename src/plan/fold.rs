@@ -348,15 +348,7 @@ fn plan_from_end(
     })?;
     grasp.reverse();
     let start = grasp[0].clone();
-    let release_start = fold.last().cloned().expect("non-empty");
-    let release = follow(
-        task,
-        task.step(StepKind::Release),
-        &release_start,
-        &opts.follow,
-    )
-    .map_err(|f| format!("release stopped at d_f = {:.3}: {}", f.progress, f.reason))?;
-    assemble(task, &start, grasp, fold, release, opts, nr)
+    release_and_assemble(task, &start, grasp, fold, opts, nr)
 }
 
 fn plan_from(
@@ -392,6 +384,18 @@ fn plan_from(
             }
         }
     };
+    release_and_assemble(task, start, grasp, fold, opts, nr)
+}
+
+/// The release followed from the end of `fold`, then the whole plan assembled.
+fn release_and_assemble(
+    task: &FoldTask,
+    start: &[f64],
+    grasp: Vec<Vec<f64>>,
+    fold: Vec<Vec<f64>>,
+    opts: &FoldPlanOptions,
+    nr: usize,
+) -> Result<Plan, String> {
     let release_start = fold.last().cloned().expect("follow returns the start");
     let release = follow(
         task,
@@ -463,28 +467,14 @@ fn thin(task: &FoldTask, part: &[Vec<f64>], v: &VerifyOptions, nr: usize) -> Vec
         return part.to_vec();
     }
     let ok = |a: &[f64], b: &[f64]| -> bool {
-        let jump = a[..nr]
-            .iter()
-            .zip(&b[..nr])
-            .map(|(p, q)| (p - q).abs())
-            .fold(0.0, f64::max);
+        let jump = super::max_abs_diff(&a[..nr], &b[..nr]);
         if jump > v.max_joint_step {
             return false;
         }
-        let k = super::verify::segment_points(a, b, v.resolution);
-        let mut z = a.to_vec();
-        for m in 1..k {
-            let t = m as f64 / k as f64;
-            for (zi, (p, q)) in z.iter_mut().zip(a.iter().zip(b)) {
-                *zi = p + (q - p) * t;
-            }
-            if task.residual(&z) > v.segment_tolerance * super::follow::SEGMENT_SAFETY
-                || !task.collision_free(&z)
-            {
-                return false;
-            }
-        }
-        true
+        super::verify::segment_interior(a, b, v.resolution, 2, |_, z| {
+            task.residual(z) <= v.segment_tolerance * super::follow::SEGMENT_SAFETY
+                && task.collision_free(z)
+        })
     };
     let mut out = vec![part[0].clone()];
     let mut i = 0;

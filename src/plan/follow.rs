@@ -161,11 +161,7 @@ pub fn follow_coordinate(
                 task.coordinates()[j]
             ))
         } else {
-            let jump = x[..nr]
-                .iter()
-                .zip(&y[..nr])
-                .map(|(a, b)| (a - b).abs())
-                .fold(0.0, f64::max);
+            let jump = super::max_abs_diff(&x[..nr], &y[..nr]);
             if jump > opts.max_joint_step {
                 Some(format!(
                     "joint step {jump:.4} rad exceeds {}",
@@ -210,27 +206,18 @@ pub const SEGMENT_SAFETY: f64 = 0.9;
 /// The largest ||F|| on the straight segment a -> b, sampled as verify samples it
 /// ([`super::verify::segment_points`]) and at no fewer than 4 interior points.
 pub fn segment_residual(task: &FoldTask, a: &[f64], b: &[f64], resolution: f64) -> f64 {
-    let n = super::verify::segment_points(a, b, resolution).max(5);
-    let mut z = a.to_vec();
     let mut worst = 0.0f64;
-    for k in 1..n {
-        let t = k as f64 / n as f64;
-        for (zi, (p, q)) in z.iter_mut().zip(a.iter().zip(b)) {
-            *zi = p + (q - p) * t;
-        }
-        worst = worst.max(task.residual(&z));
-    }
+    super::verify::segment_interior(a, b, resolution, 5, |_, z| {
+        worst = worst.max(task.residual(z));
+        true
+    });
     worst
 }
 
 /// The first collision on the straight segment a -> b at the resolution, if any.
 pub fn segment_collision(task: &FoldTask, a: &[f64], b: &[f64], resolution: f64) -> Option<String> {
     let nr = task.robot().dof();
-    let span = a[..nr]
-        .iter()
-        .zip(&b[..nr])
-        .map(|(p, q)| (p - q).abs())
-        .fold(0.0, f64::max);
+    let span = super::max_abs_diff(&a[..nr], &b[..nr]);
     let n = ((span / resolution).ceil() as usize).max(1);
     let mut z = a.to_vec();
     for k in 1..=n {
@@ -386,11 +373,7 @@ fn improve(
         }
         // Stay within one joint step of the previous state: the rest of the self-motion
         // happens over the following increments.
-        let jump = prev[..nr]
-            .iter()
-            .zip(&z[..nr])
-            .map(|(a, b)| (a - b).abs())
-            .fold(0.0, f64::max);
+        let jump = super::max_abs_diff(&prev[..nr], &z[..nr]);
         if jump > 0.9 * opts.max_joint_step {
             return true;
         }

@@ -6,6 +6,7 @@ use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 use super::follow::segment_collision;
+use super::max_abs_diff;
 use crate::task::FoldTask;
 
 /// Settings of [`free_motion`].
@@ -84,11 +85,7 @@ pub fn free_motion(
             // Extend ta towards q by one step.
             let near = ta.nearest(&q);
             let base = ta.nodes[near].clone();
-            let d = base
-                .iter()
-                .zip(&q)
-                .map(|(x, y)| (x - y).abs())
-                .fold(0.0, f64::max);
+            let d = max_abs_diff(&base, &q);
             let mut new = q.clone();
             if d > step {
                 for j in 0..nr {
@@ -105,11 +102,7 @@ pub fn free_motion(
             let mut jb = tb.nearest(&new);
             loop {
                 let cur = tb.nodes[jb].clone();
-                let d = cur
-                    .iter()
-                    .zip(&new)
-                    .map(|(x, y)| (x - y).abs())
-                    .fold(0.0, f64::max);
+                let d = max_abs_diff(&cur, &new);
                 let mut nxt = new.clone();
                 if d > step {
                     for j in 0..nr {
@@ -163,11 +156,7 @@ fn shortcut(path: &[Vec<f64>], free: &dyn Fn(&[f64], &[f64]) -> bool) -> Vec<Vec
 pub fn resample(path: &[Vec<f64>], max_step: f64) -> Vec<Vec<f64>> {
     let mut out = vec![path[0].clone()];
     for w in path.windows(2) {
-        let d = w[0]
-            .iter()
-            .zip(&w[1])
-            .map(|(a, b)| (a - b).abs())
-            .fold(0.0, f64::max);
+        let d = max_abs_diff(&w[0], &w[1]);
         let n = ((d / max_step).ceil() as usize).max(1);
         for k in 1..=n {
             let t = k as f64 / n as f64;

@@ -24,6 +24,7 @@ use nalgebra::{DMatrix, Isometry3, Matrix3, Matrix6, Vector3, Vector6};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
+use super::max_abs_diff;
 use crate::robot::{FkData, FrameId, Robot};
 use crate::task::{inverse_left_jacobian, log_so3};
 
@@ -376,14 +377,6 @@ pub fn arm_ik_branches(
         }
     }
     out
-}
-
-/// Largest absolute difference of two equally long vectors.
-pub fn max_abs_diff(a: &[f64], b: &[f64]) -> f64 {
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| (x - y).abs())
-        .fold(0.0, f64::max)
 }
 
 /// Target given as a position and a rotation matrix (the task's [`crate::task::TaskPose`]

@@ -41,9 +41,9 @@ use rand_chacha::ChaCha8Rng;
 
 use super::fold::{assemble, FoldPlanFailure, FoldPlanOptions, FoldPlanStats};
 use super::ik::{
-    fixed_arm_seeds, max_abs_diff, solve_arm_ik_matrix, ArmChain, IkScratch, IkSolveOptions,
-    IkStop, ARM_DOF,
+    fixed_arm_seeds, solve_arm_ik_matrix, ArmChain, IkScratch, IkSolveOptions, IkStop, ARM_DOF,
 };
+use super::max_abs_diff;
 use super::types::Plan;
 use super::verify::{verify, VerifyReport};
 use crate::task::FoldTask;

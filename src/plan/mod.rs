@@ -30,6 +30,15 @@ pub use ik::{
     arm_ik_branches, solve_arm_ik, solve_arm_ik_in, ArmChain, IkScratch, IkSolveOptions, IkStop,
 };
 pub use ik_baseline::{IkBaseline, IkOptions};
+
+/// Largest absolute difference of two equally long vectors (over robot joints: the
+/// joint-space step between two states, the quantity plans bound).
+pub fn max_abs_diff(a: &[f64], b: &[f64]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
+}
 pub use projection_rrt::ProjectionRrt;
 pub use space::{EuclideanMetric, Metric, Space, SpaceBuilder, SpaceError, StateValidity};
 pub use stats::{PlannerStats, StopReason};

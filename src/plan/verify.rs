@@ -60,14 +60,35 @@ fn order(k: StepKind) -> u8 {
 /// the fold progress, and with it the prescribed pose, runs on (near a rest point of the
 /// physics path), and the chord then leaves the manifold between two close joint states.
 pub fn segment_points(a: &[f64], b: &[f64], resolution: f64) -> usize {
-    let span = a
-        .iter()
-        .zip(b)
-        .map(|(p, q)| (p - q).abs())
-        .fold(0.0, f64::max);
+    let span = super::max_abs_diff(a, b);
     let k = ((span / resolution).ceil() as usize).max(2);
     // Even, so that t = 1/2 is one of the points.
     k + k % 2
+}
+
+/// Calls `check(t, z)` at the interior points z = a + t (b - a) of the straight segment
+/// a -> b, cut into [`segment_points`] parts (at least `min_parts`), in order, until a
+/// check returns false; returns whether every check passed. Verify, the thinning of plans
+/// and the continuation all sample segments through this, so they look at the same points.
+pub fn segment_interior(
+    a: &[f64],
+    b: &[f64],
+    resolution: f64,
+    min_parts: usize,
+    mut check: impl FnMut(f64, &[f64]) -> bool,
+) -> bool {
+    let k = segment_points(a, b, resolution).max(min_parts);
+    let mut z = a.to_vec();
+    for m in 1..k {
+        let t = m as f64 / k as f64;
+        for (zi, (p, q)) in z.iter_mut().zip(a.iter().zip(b)) {
+            *zi = p + (q - p) * t;
+        }
+        if !check(t, &z) {
+            return false;
+        }
+    }
+    true
 }
 
 /// Checks `plan` against `task`.
@@ -271,11 +292,7 @@ pub fn verify(task: &FoldTask, plan: &Plan, opts: &VerifyOptions) -> VerifyRepor
     // Segments: joint step, closure along the segment, collision, time and velocity.
     for i in 0..plan.states.len().saturating_sub(1) {
         let (a, b) = (&plan.states[i], &plan.states[i + 1]);
-        let jump = a.x[..nr]
-            .iter()
-            .zip(&b.x[..nr])
-            .map(|(p, q)| (p - q).abs())
-            .fold(0.0, f64::max);
+        let jump = super::max_abs_diff(&a.x[..nr], &b.x[..nr]);
         report.max_joint_step = report.max_joint_step.max(jump);
         if jump > opts.max_joint_step + 1e-9 {
             add(
@@ -315,25 +332,19 @@ pub fn verify(task: &FoldTask, plan: &Plan, opts: &VerifyOptions) -> VerifyRepor
             }
         }
         let closed = task.step(b.step).closed && task.step(a.step).closed;
-        let k = segment_points(&a.x, &b.x, opts.resolution);
-        let mut z = a.x.clone();
-        for m in 1..k {
-            let t = m as f64 / k as f64;
-            for (zi, (p, q)) in z.iter_mut().zip(a.x.iter().zip(&b.x)) {
-                *zi = p + (q - p) * t;
-            }
+        segment_interior(&a.x, &b.x, opts.resolution, 2, |t, z| {
             report.segment_checks += 1;
             if closed {
-                let r = task.residual(&z);
+                let r = task.residual(z);
                 report.max_segment_residual = report.max_segment_residual.max(r);
                 if r > opts.segment_tolerance {
                     add(i, "segment closure", format!("||F|| = {r:.3e} at t = {t:.3} of the segment to state {}, exceeds {:.1e}", i + 1, opts.segment_tolerance), r);
-                    break;
+                    return false;
                 }
             }
-            if !task.collision_free(&z) {
+            if !task.collision_free(z) {
                 let pairs: Vec<String> = task
-                    .colliding_pairs(&z)
+                    .colliding_pairs(z)
                     .iter()
                     .map(|(p, q)| format!("{p} <-> {q}"))
                     .collect();
@@ -347,9 +358,10 @@ pub fn verify(task: &FoldTask, plan: &Plan, opts: &VerifyOptions) -> VerifyRepor
                     ),
                     0.0,
                 );
-                break;
+                return false;
             }
-        }
+            true
+        });
     }
     report.valid = v.is_empty();
     report.violations = v;
