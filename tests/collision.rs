@@ -263,8 +263,9 @@ fn urdf_boxes(robot: &Robot) -> Vec<(usize, nalgebra::Isometry3<f64>, parry3d_f6
 }
 
 /// Exact box-box distance by GJK closest points. (parry's `query::distance` for two
-/// cuboids overestimates the gap in some poses, dimforge/parry#431, by 7 cm on the torso
-/// plate and a turret here; see `box_distance_matches_dense_surface_samples`.)
+/// cuboids overestimates the gap in some poses, dimforge/parry#431: by as much as 9.5 cm
+/// between the torso plate and a turret of this robot; see
+/// `box_distance_matches_dense_surface_samples`.)
 fn box_distance(
     pa: &nalgebra::Isometry3<f64>,
     a: &parry3d_f64::shape::Cuboid,
