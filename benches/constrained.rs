@@ -2,7 +2,7 @@
 use criterion::{criterion_group, criterion_main, Criterion};
 use fold_plan::manifold::{project, ProjectOptions, ProjectScratch};
 use fold_plan::peer;
-use fold_plan::plan::{PlannerKind, PlannerOptions};
+use fold_plan::planner::{PlannerKind, PlannerOptions};
 
 fn bench(c: &mut Criterion) {
     let p = peer::problem("parallel").unwrap();

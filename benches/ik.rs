@@ -3,7 +3,7 @@
 //! cargo bench --bench ik
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use fold_plan::plan::{solve_arm_ik_in, ArmChain, IkScratch, IkSolveOptions, IkStop};
+use fold_plan::robot::ik::{solve_arm_ik_in, ArmChain, IkScratch, IkSolveOptions, IkStop};
 use fold_plan::robot::Robot;
 use std::hint::black_box;
 

@@ -8,6 +8,10 @@ pub mod collision;
 pub mod garment;
 pub mod manifold;
 pub mod peer;
-pub mod plan;
+pub mod planner;
 pub mod robot;
 pub mod task;
+
+pub mod baseline;
+pub mod fold;
+pub mod sweep;

@@ -10,8 +10,8 @@ mod common;
 use std::sync::Arc;
 
 use fold_plan::collision::AllowedPairs;
-use fold_plan::plan::{plan_fold, verify, FoldPlanOptions, VerifyOptions};
-use fold_plan::task::{build_path, FoldSpec, FoldTask, PathKind, StepKind};
+use fold_plan::fold::{plan_fold, verify, BudgetStop, FoldFailure, FoldPlanOptions, VerifyOptions};
+use fold_plan::task::{build_path, FoldSpec, FoldTask, PathKind, RelaxCase, StepKind};
 
 fn task(problem: Option<&str>, path: PathKind, x_f: f64) -> Arc<FoldTask> {
     let robot = Arc::new(common::clopema());
@@ -99,7 +99,7 @@ fn a_batch_budget_stops_the_search_and_is_named() {
     let allowed = AllowedPairs::from_file(common::ALLOWED, &robot).unwrap();
     let mut spec = FoldSpec::towel();
     spec.fold.path = PathKind::Circular;
-    spec.set_case(0).unwrap();
+    spec.set_case(RelaxCase::None);
     let path = build_path(&spec).unwrap();
     let t = Arc::new(FoldTask::new(robot, &allowed, spec, path).unwrap());
     for batches in [1, 2] {
@@ -112,7 +112,14 @@ fn a_batch_budget_stops_the_search_and_is_named() {
         } else {
             "2 batches)"
         };
-        assert!(f.reason.contains(name), "{}", f.reason);
+        assert!(f.reason.to_string().contains(name), "{}", f.reason);
+        let budget = match &f.reason {
+            FoldFailure::NoValidStart { budget, .. } | FoldFailure::BudgetSpent { budget, .. } => {
+                *budget
+            }
+            other => panic!("not a budget stop: {other}"),
+        };
+        assert_eq!(budget, BudgetStop::Batches(batches));
         assert_eq!(f.stats.end_samples, batches as usize * opts.end_batch);
         assert_eq!(f.stats.start_samples, batches as usize * opts.start_batch);
     }

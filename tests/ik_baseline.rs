@@ -7,13 +7,12 @@ mod common;
 use std::sync::Arc;
 use std::time::Instant;
 
+use fold_plan::baseline::{BaselineFailure, IkBaseline, IkOptions, SearchStop};
 use fold_plan::collision::AllowedPairs;
-use fold_plan::plan::{
-    arm_ik_branches, solve_arm_ik, verify, ArmChain, FoldPlanOptions, IkBaseline, IkOptions,
-    IkScratch, IkSolveOptions,
-};
+use fold_plan::fold::{verify, FoldPlanOptions};
+use fold_plan::robot::ik::{arm_ik_branches, solve_arm_ik, ArmChain, IkScratch, IkSolveOptions};
 use fold_plan::robot::Robot;
-use fold_plan::task::{build_path, FoldSpec, FoldTask, StepKind};
+use fold_plan::task::{build_path, FoldSpec, FoldTask, RelaxCase, StepKind};
 use nalgebra::{Isometry3, Translation3};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -178,8 +177,8 @@ fn problem(name: &str, x_f: f64, case: u8) -> Arc<FoldTask> {
         ))
         .unwrap(),
     };
-    spec.apply_fold_arg(&format!("x_f={x_f}")).unwrap();
-    spec.set_case(case).unwrap();
+    spec.fold.x_f = x_f;
+    spec.set_case(RelaxCase::from_number(case).unwrap());
     if std::env::var("IK_SWAP").is_ok() {
         spec.grippers.reverse();
     }
@@ -191,11 +190,21 @@ fn problem(name: &str, x_f: f64, case: u8) -> Arc<FoldTask> {
 /// relaxations: a plan verify accepts; the same plan with one of the gripper arm's joints
 /// nudged by 0.05 rad in the middle of the fold fails. (The two-gripper towel at
 /// x_f = 0.4 does not plan with a constant torso: see docs/planner.md, "IK baseline".)
+/// The baseline's search is deterministic given the time to finish it; the problem files'
+/// 5 s is a wall-clock budget that a loaded 2-core test machine can exceed (the tests run
+/// in parallel), so the tests that expect a plan give it 120 s.
+fn unhurried(task: &FoldTask) -> IkOptions {
+    IkOptions {
+        time_limit: 120.0,
+        ..IkOptions::from_task(task)
+    }
+}
+
 #[test]
 fn baseline_plans_the_denim_strip_and_verify_catches_a_tampered_copy() {
     let task = problem("denim-strip", 0.4, 3);
     let clock = Instant::now();
-    let (plan, stats, report) = IkBaseline::new(IkOptions::from_task(&task))
+    let (plan, stats, report) = IkBaseline::new(unhurried(&task))
         .plan(&task, None)
         .unwrap_or_else(|f| panic!("no plan: {}", f.reason));
     eprintln!(
@@ -241,7 +250,7 @@ fn baseline_plans_the_denim_strip_and_verify_catches_a_tampered_copy() {
 #[test]
 fn baseline_is_deterministic() {
     let task = problem("denim-strip", 0.2, 2);
-    let planner = IkBaseline::new(IkOptions::from_task(&task));
+    let planner = IkBaseline::new(unhurried(&task));
     let (a, ..) = planner.plan(&task, None).map_err(|f| f.reason).unwrap();
     let (b, ..) = planner.plan(&task, None).map_err(|f| f.reason).unwrap();
     assert_eq!(a.states.len(), b.states.len());
@@ -257,8 +266,14 @@ fn out_of_reach_fold_is_an_error_with_a_reason() {
     let f = IkBaseline::new(IkOptions::from_task(&task))
         .plan(&task, None)
         .expect_err("x_f = 3 is out of reach");
-    assert!(f.reason.contains("out of reach"), "{}", f.reason);
-    assert!(!f.reason.contains('\n'));
+    assert!(
+        matches!(f.reason, BaselineFailure::Unreachable(_)),
+        "{}",
+        f.reason
+    );
+    let text = f.reason.to_string();
+    assert!(text.contains("out of reach"), "{text}");
+    assert!(!text.contains('\n'));
     assert_eq!(f.stats.planner, "ik");
 }
 
@@ -270,9 +285,15 @@ fn infeasible_fold_names_the_arm_and_where_it_failed() {
     let f = IkBaseline::new(IkOptions::from_task(&task))
         .plan(&task, None)
         .expect_err("case 0 does not reach the fold end");
-    assert!(f.reason.contains("r1"), "{}", f.reason);
-    assert!(f.reason.contains(" at "), "{}", f.reason);
-    assert!(!f.reason.contains('\n'));
+    assert!(
+        matches!(f.reason, BaselineFailure::NoBranch { .. }),
+        "{}",
+        f.reason
+    );
+    let text = f.reason.to_string();
+    assert!(text.contains("r1"), "{text}");
+    assert!(text.contains(" at "), "{text}");
+    assert!(!text.contains('\n'));
     assert!(!f.stats.dropped.is_empty() && f.stats.dropped.len() < 20);
     assert_eq!(f.stats.starts_tried, 1, "case 0 has exactly one candidate");
 }
@@ -284,7 +305,18 @@ fn cancel_stops_the_search() {
     let f = IkBaseline::new(IkOptions::from_task(&task))
         .plan(&task, Some(&stop))
         .expect_err("cancelled before the first candidate");
-    assert!(f.reason.contains("cancelled"), "{}", f.reason);
+    assert!(
+        matches!(
+            f.reason,
+            BaselineFailure::Stopped {
+                stop: SearchStop::Cancelled,
+                ..
+            }
+        ),
+        "{}",
+        f.reason
+    );
+    assert!(f.reason.to_string().contains("cancelled"), "{}", f.reason);
 }
 
 #[test]
@@ -295,7 +327,15 @@ fn invalid_options_are_refused_with_a_sentence() {
         ..IkOptions::from_task(&task)
     };
     let f = IkBaseline::new(opts).plan(&task, None).unwrap_err();
-    assert!(f.reason.contains("position_step"), "{}", f.reason);
+    match &f.reason {
+        BaselineFailure::InvalidOptions(e) => assert_eq!(e.key, "position_step"),
+        other => panic!("not an options error: {other}"),
+    }
+    assert!(
+        f.reason.to_string().contains("position_step"),
+        "{}",
+        f.reason
+    );
 }
 
 /// Figures for docs/planner.md: release build,

@@ -3,8 +3,9 @@
 //! counts, not times (timings are measured by `fold-plan bench constrained`).
 use fold_plan::manifold::fd_jacobian;
 use fold_plan::peer;
-use fold_plan::plan::check::check_query;
-use fold_plan::plan::{Budget, CheckOptions, PlanError, PlannerKind, PlannerOptions};
+use fold_plan::planner::{
+    check_query, Budget, CheckOptions, PlanError, PlannerKind, PlannerOptions,
+};
 use nalgebra::DMatrix;
 
 fn opts(seed: u64) -> PlannerOptions {

@@ -4,9 +4,9 @@ mod planner_common;
 
 use fold_plan::manifold::{Atlas, AtlasParams, Constraint};
 use fold_plan::peer;
-use fold_plan::plan::check::check_query;
-use fold_plan::plan::postprocess::{resample, shortcut, time_scale};
-use fold_plan::plan::{
+use fold_plan::planner::check_query;
+use fold_plan::planner::postprocess::{resample, shortcut, time_scale};
+use fold_plan::planner::{
     check_path, AtlasRrt, Budget, CheckOptions, Goal, PlanError, PlannerKind, PlannerOptions,
     ProjectionRrt, StopReason, Violation,
 };
@@ -83,7 +83,7 @@ fn goal_sets_are_reached() {
                 rep.ok(),
                 "{} seed {seed}: {:?} {:?}",
                 kind.name(),
-                fold_plan::plan::postprocess::refine(&space, &res.path, None).err(),
+                fold_plan::planner::postprocess::refine(&space, &res.path, None).err(),
                 &rep.violations[..3.min(rep.violations.len())]
             );
         }
@@ -315,7 +315,7 @@ fn nearest_chart_with_locked_coordinates_and_duplicates() {
 
 #[test]
 fn out_of_bounds_and_empty_goal_sets_are_reported() {
-    use fold_plan::plan::GoalSet;
+    use fold_plan::planner::GoalSet;
     use rand_chacha::ChaCha8Rng;
     let space = fold_space();
     let o = opts(0);

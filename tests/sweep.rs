@@ -6,11 +6,11 @@ mod common;
 use std::sync::Arc;
 
 use fold_plan::collision::AllowedPairs;
-use fold_plan::plan::sweep::{
-    azimuth_grid, csv, feasible_ranges, grid, parse_range, run_cell, shard, CellResult, SecondAxis,
-    Share, SweepSetup,
+use fold_plan::sweep::{
+    azimuth_grid, csv, feasible_ranges, grid, grid_values, run_cell, shard, CellFailure,
+    CellResult, RangeError, SecondAxis, Share, SweepSetup,
 };
-use fold_plan::task::FoldSpec;
+use fold_plan::task::{FoldSpec, RelaxCase};
 
 fn setup(second: Option<SecondAxis>) -> SweepSetup {
     let robot = Arc::new(common::clopema());
@@ -19,34 +19,36 @@ fn setup(second: Option<SecondAxis>) -> SweepSetup {
 }
 
 #[test]
-fn ranges_parse_without_drift_and_bad_ones_say_why() {
-    let v = parse_range("-1.0:1.0:0.02").unwrap();
+fn grid_values_do_not_drift_and_bad_ranges_are_typed() {
+    let v = grid_values(-1.0, 1.0, 0.02).unwrap();
     assert_eq!(v.len(), 101);
     assert_eq!(v[0], -1.0);
     assert_eq!(v[50], 0.0);
     assert_eq!(v[65], 0.3);
     assert_eq!(v[100], 1.0);
-    assert_eq!(parse_range("0.4:0.4:0.1").unwrap(), vec![0.4]);
-    for (bad, needle) in [
-        ("0:1:0.3", "does not divide"),
-        ("0:1", "start:stop:step"),
-        ("1:0:0.1", "start <= stop"),
-        ("0:1:-0.1", "step of at least 1e-6"),
-        ("0:0:-1", "step of at least 1e-6"),
-        ("1e-10:1e-9:1e-10", "step of at least 1e-6"),
-        ("0:10:1e-5", "at most 100001"),
-        ("0:x:0.1", "stop 'x'"),
-    ] {
-        let e = parse_range(bad).unwrap_err();
-        assert!(e.contains(needle), "{bad}: {e}");
-    }
+    assert_eq!(grid_values(0.4, 0.4, 0.1).unwrap(), vec![0.4]);
+    assert!(matches!(
+        grid_values(0.0, 1.0, 0.3),
+        Err(RangeError::NotDivisible { .. })
+    ));
+    assert_eq!(grid_values(1.0, 0.0, 0.1), Err(RangeError::Empty));
+    assert_eq!(grid_values(0.0, 1.0, -0.1), Err(RangeError::Empty));
+    assert_eq!(grid_values(0.0, 0.0, -1.0), Err(RangeError::Empty));
+    assert_eq!(grid_values(1e-10, 1e-9, 1e-10), Err(RangeError::Empty));
+    assert!(matches!(
+        grid_values(0.0, 10.0, 1e-5),
+        Err(RangeError::TooMany { .. })
+    ));
+    assert_eq!(grid_values(0.0, f64::NAN, 0.1), Err(RangeError::NotFinite));
+    let e = grid_values(0.0, 1.0, 0.3).unwrap_err().to_string();
+    assert!(e.contains("does not divide"), "{e}");
 }
 
 #[test]
 fn shards_partition_the_grid() {
-    let x = parse_range("0:1:0.1").unwrap();
+    let x = grid_values(0.0, 1.0, 0.1).unwrap();
     let second = [0.0, 0.1, 0.2];
-    let cells = grid(&x, Some(&second), &[0, 3]);
+    let cells = grid(&x, Some(&second), &[RelaxCase::None, RelaxCase::All]);
     assert_eq!(cells.len(), 11 * 3 * 2);
     assert!(cells.iter().enumerate().all(|(i, c)| c.index == i));
     let mut seen = vec![0; cells.len()];
@@ -60,9 +62,9 @@ fn shards_partition_the_grid() {
     assert!(seen.iter().all(|n| *n == 1), "{seen:?}");
 }
 
-fn result(x_f: f64, case: u8, feasible: bool) -> CellResult {
+fn result(x_f: f64, case: RelaxCase, feasible: bool) -> CellResult {
     CellResult {
-        cell: fold_plan::plan::sweep::Cell {
+        cell: fold_plan::sweep::Cell {
             index: 0,
             x_f,
             second: None,
@@ -70,11 +72,8 @@ fn result(x_f: f64, case: u8, feasible: bool) -> CellResult {
         },
         planner: "test".into(),
         feasible,
-        reason: if feasible {
-            String::new()
-        } else {
-            "no \"plan\"".into()
-        },
+        failure: (!feasible).then(|| CellFailure::NoPlan("no \"plan\"".into())),
+        azimuth: None,
         seconds: 0.5,
         states: if feasible { 10 } else { 0 },
     }
@@ -86,23 +85,23 @@ fn feasible_ranges_are_maximal_runs_and_the_csv_has_every_cell() {
     let results: Vec<CellResult> = feas
         .iter()
         .enumerate()
-        .map(|(i, f)| result(i as f64 * 0.1, 3, *f))
+        .map(|(i, f)| result(i as f64 * 0.1, RelaxCase::All, *f))
         .rev() // order must not matter
         .collect();
     let x: Vec<f64> = (0..8).map(|i| i as f64 * 0.1).collect();
-    let r = feasible_ranges(&results, &x, 3, None);
+    let r = feasible_ranges(&results, &x, RelaxCase::All, None);
     assert_eq!(r.len(), 3);
     assert!((r[0].0 - 0.1).abs() < 1e-12 && (r[0].1 - 0.2).abs() < 1e-12);
     assert!((r[1].0 - 0.4).abs() < 1e-12 && (r[1].1 - 0.4).abs() < 1e-12);
     assert!((r[2].0 - 0.7).abs() < 1e-12);
-    assert!(feasible_ranges(&results, &x, 0, None).is_empty());
+    assert!(feasible_ranges(&results, &x, RelaxCase::None, None).is_empty());
     // A grid value without a result (another shard's cell) breaks a run.
     let partial: Vec<CellResult> = results
         .iter()
         .filter(|r| (r.cell.x_f - 0.1).abs() > 1e-9)
         .cloned()
         .collect();
-    let r = feasible_ranges(&partial, &x, 3, None);
+    let r = feasible_ranges(&partial, &x, RelaxCase::All, None);
     assert!(
         (r[0].0 - 0.2).abs() < 1e-12 && (r[0].1 - 0.2).abs() < 1e-12,
         "{r:?}"
@@ -118,7 +117,7 @@ fn feasible_ranges_are_maximal_runs_and_the_csv_has_every_cell() {
 #[test]
 fn a_failing_cell_is_recorded_with_its_error_not_dropped() {
     let s = setup(Some(SecondAxis::NearSide));
-    let cells = grid(&[0.4], Some(&[f64::NAN]), &[3]);
+    let cells = grid(&[0.4], Some(&[f64::NAN]), &[RelaxCase::All]);
     // A garment distance that is not a number: a set-up error, recorded.
     let r = run_cell(
         &s,
@@ -126,9 +125,14 @@ fn a_failing_cell_is_recorded_with_its_error_not_dropped() {
         &|_t: &Arc<fold_plan::task::FoldTask>, _s: Share| Ok(1),
     );
     assert!(!r.feasible);
-    assert!(r.reason.starts_with("error: "), "{}", r.reason);
+    assert!(
+        matches!(r.failure, Some(CellFailure::Setup { .. })),
+        "{:?}",
+        r.failure
+    );
+    assert!(r.reason().starts_with("error: "), "{}", r.reason());
     // A planner that panics: recorded too.
-    let cells = grid(&[0.4], None, &[3]);
+    let cells = grid(&[0.4], None, &[RelaxCase::All]);
     let s = setup(None);
     let r = run_cell(
         &s,
@@ -136,7 +140,12 @@ fn a_failing_cell_is_recorded_with_its_error_not_dropped() {
         &|_t: &Arc<fold_plan::task::FoldTask>, _s: Share| panic!("boom"),
     );
     assert!(!r.feasible);
-    assert!(r.reason.contains("panicked: boom"), "{}", r.reason);
+    assert!(
+        matches!(&r.failure, Some(CellFailure::Panic { message, .. }) if message == "boom"),
+        "{:?}",
+        r.failure
+    );
+    assert!(r.reason().contains("panicked: boom"), "{}", r.reason());
 }
 
 #[test]
@@ -147,7 +156,7 @@ fn case_2_tries_every_fixed_azimuth_and_each_task_holds_it() {
         .collect();
     assert_eq!(grid_deg, vec![0, 15, -15, 30, -30]);
     let s = setup(None);
-    let cells = grid(&[0.4], None, &[2]);
+    let cells = grid(&[0.4], None, &[RelaxCase::ElevationTorso]);
     let seen = std::sync::Mutex::new(Vec::new());
     let r = run_cell(
         &s,
@@ -166,7 +175,7 @@ fn case_2_tries_every_fixed_azimuth_and_each_task_holds_it() {
     );
     assert_eq!(seen.lock().unwrap().len(), 3);
     assert!(r.feasible && r.states == 7);
-    assert_eq!(r.reason, "azimuth fixed at -15 deg");
+    assert_eq!(r.reason(), "azimuth fixed at -15 deg");
 }
 
 fn sweep(args: &[&str]) -> (i32, String, String) {

@@ -184,7 +184,7 @@ fn fixed_relaxations_lock_more_coordinates() {
     let robot = Arc::new(common::clopema());
     let mut spec = FoldSpec::towel();
     spec.fold.path = PathKind::Circular;
-    spec.set_case(0).unwrap();
+    spec.set_case(fold_plan::task::RelaxCase::None);
     let path = build_path(&spec).unwrap();
     let task = FoldTask::new(robot, &AllowedPairs::none(), spec, path).unwrap();
     let x = vec![0.0; 19];
@@ -255,13 +255,21 @@ fn fold_out_of_reach_is_reported_not_searched() {
     let robot = Arc::new(common::clopema());
     let mut spec = FoldSpec::towel();
     spec.fold.path = PathKind::Circular;
-    spec.apply_fold_arg("x_f=3.0").unwrap();
+    spec.fold.x_f = 3.0;
     let path = build_path(&spec).unwrap();
     let task = FoldTask::new(robot, &AllowedPairs::none(), spec, path).unwrap();
     let why = task.unreachable().expect("x_f = 3 is out of reach");
-    assert!(
-        why.contains("out of reach") && why.contains("reach bound"),
+    // The first gripper's first end point is already beyond its bound.
+    assert_eq!(
+        (why.gripper.as_str(), why.point),
+        ("r1", "grasp start"),
         "{why}"
+    );
+    assert!(why.distance > why.bound, "{why}");
+    let text = why.to_string();
+    assert!(
+        text.contains("out of reach") && text.contains("reach bound"),
+        "{text}"
     );
     // Sampling still terminates and reports failures, none valid.
     let r = task.sample_endpoint(Endpoint::GraspStart, 20, 1);

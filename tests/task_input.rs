@@ -69,35 +69,30 @@ fn negative_sizes_and_non_positive_eta_are_refused() {
 }
 
 #[test]
-fn fold_overrides() {
-    let mut s = FoldSpec::towel();
-    s.apply_fold_arg("x_f=0.25,offset=-0.05,yaw=10").unwrap();
-    assert_eq!(s.fold.x_f, 0.25);
-    assert_eq!(s.fold.offset, -0.05);
-    assert!(
-        (s.fold.yaw - 10f64.to_radians()).abs() < 1e-15,
-        "yaw given in degrees"
-    );
-    for (arg, needle) in [
-        ("x_f=0.4,depth=3", "unknown key 'depth'"),
-        ("x_f=abc", "'abc' is not a number"),
-        ("x_f", "not key=value"),
-        ("", "empty"),
-        ("x_f=inf", "not finite"),
+fn command_line_overrides_are_checked_and_eta_needs_the_physics_path() {
+    // The text syntax itself is unit-tested beside the parser (src/cli/syntax.rs); here,
+    // that a bad override stops the command with exit 2 and names the option.
+    let run = common::run_fold_plan;
+    let base = ["task", "--robot", "robots/clopema.urdf", "--tries", "1"];
+    for (extra, needles) in [
+        (
+            &["--fold", "x_f=abc"][..],
+            &["--fold", "'abc' is not a number"][..],
+        ),
+        (&["--relax", "azimuth,twist"], &["--relax", "'twist'"]),
+        (&["--eta", "-1"], &["--eta", "garment.eta"]),
+        (
+            &["--path", "linear", "--eta", "3e4"],
+            &["--eta 3e4", "linear path does not use eta"],
+        ),
+        (&["--path", "spline"], &["--path", "'spline'"]),
     ] {
-        let e = FoldSpec::towel()
-            .apply_fold_arg(arg)
-            .unwrap_err()
-            .to_string();
-        assert!(e.contains("--fold") && e.contains(needle), "{arg}: {e}");
+        let (code, _, err) = run(&[&base[..], extra].concat());
+        assert_eq!(code, 2, "{extra:?}: {err}");
+        for n in needles {
+            assert!(err.contains(n), "{extra:?}: {err}");
+        }
     }
-    let e = FoldSpec::towel()
-        .apply_relax_arg("azimuth,twist")
-        .unwrap_err()
-        .to_string();
-    assert!(e.contains("'twist'"), "{e}");
-    let e = FoldSpec::towel().apply_eta(-1.0).unwrap_err().to_string();
-    assert!(e.contains("--eta") && e.contains("garment.eta"), "{e}");
     assert_eq!("circular".parse::<PathKind>(), Ok(PathKind::Circular));
     assert!("spline"
         .parse::<PathKind>()

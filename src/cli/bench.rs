@@ -3,7 +3,7 @@
 //! length (failures counted at the time limit, as in the reference runs).
 use super::CliError;
 use fold_plan::peer;
-use fold_plan::plan::{check_path, Budget, CheckOptions, PlannerKind, PlannerOptions};
+use fold_plan::planner::{check_path, Budget, CheckOptions, PlannerKind, PlannerOptions};
 
 /// Arguments of `bench constrained`.
 #[derive(clap::Args, Debug, Clone)]
@@ -117,8 +117,8 @@ pub fn run_constrained(args: &BenchConstrainedArgs) -> Result<(), CliError> {
                     checked += 1;
                 }
             }
-            Err(fold_plan::plan::PlanError::BudgetExhausted { stats })
-            | Err(fold_plan::plan::PlanError::ChartLimit { stats }) => {
+            Err(fold_plan::planner::PlanError::BudgetExhausted { stats })
+            | Err(fold_plan::planner::PlanError::ChartLimit { stats }) => {
                 ms.push(args.time_limit.max(elapsed / 1e3) * 1e3);
                 charts.push(stats.charts as f64);
                 nodes.push(stats.nodes as f64);

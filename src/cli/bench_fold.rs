@@ -2,7 +2,7 @@
 
 use std::sync::Arc;
 
-use fold_plan::plan::{plan_fold, FoldPlanOptions};
+use fold_plan::fold::{plan_fold, FoldPlanOptions};
 use serde_json::json;
 
 use super::problem::ProblemArgs;
@@ -37,7 +37,7 @@ pub fn run(args: &BenchFoldArgs) -> Result<(), CliError> {
     for seed in 1..=args.runs {
         let mut opts = FoldPlanOptions::from_task(&task);
         opts.seed = seed;
-        opts.free.seed = seed;
+        opts.approach.seed = seed;
         opts.method = method;
         if let Some(t) = args.time_limit {
             opts.time_limit = t;

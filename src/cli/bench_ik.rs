@@ -5,11 +5,12 @@
 
 use std::sync::atomic::Ordering;
 
-use fold_plan::plan::sweep::{grid, parse_range, run_sweep, CellResult, SweepSetup};
+use fold_plan::sweep::{grid, run_sweep, CellResult, SweepSetup};
 
 use super::fold::CANCEL;
 use super::problem::ProblemArgs;
 use super::sweep::{cell_planner, summary};
+use super::syntax::{parse_cases, parse_range};
 use super::CliError;
 
 #[derive(Debug, Clone, clap::Args)]
@@ -46,7 +47,7 @@ pub struct BenchIkArgs {
 
 pub fn run(args: &BenchIkArgs) -> Result<(), CliError> {
     let x_f = parse_range(&args.x_f).map_err(|e| CliError::BadInput(format!("--x-f {e}")))?;
-    let cases = super::sweep::parse_cases(&args.cases)?;
+    let cases = parse_cases(&args.cases).map_err(CliError::BadInput)?;
     let jobs = match args.jobs {
         Some(0) => return Err(CliError::BadInput("--jobs must be at least 1".into())),
         Some(j) => j,
@@ -65,7 +66,7 @@ pub fn run(args: &BenchIkArgs) -> Result<(), CliError> {
     let mut walls = Vec::new();
     for name in ["atlas", "ik"] {
         let setup = SweepSetup::new(robot.clone(), allowed.clone(), spec.clone(), None, name)
-            .map_err(CliError::BadInput)?;
+            .map_err(super::bad)?;
         let planner = cell_planner(name, args.batches, args.time_limit, seed)?;
         let clock = std::time::Instant::now();
         let results = run_sweep(
@@ -76,7 +77,7 @@ pub fn run(args: &BenchIkArgs) -> Result<(), CliError> {
             &|_r: &CellResult| {},
             Some(&CANCEL),
         )
-        .map_err(CliError::BadInput)?
+        .map_err(|e| CliError::BadInput(format!("--jobs {jobs}: cannot start the threads: {e}")))?
         .ok_or_else(|| CliError::Interrupted("interrupted: the benchmark stopped".into()))?;
         walls.push((name, clock.elapsed().as_secs_f64()));
         all.extend(results);
@@ -97,7 +98,7 @@ pub fn run(args: &BenchIkArgs) -> Result<(), CliError> {
     }
     if args.csv {
         println!();
-        print!("{}", fold_plan::plan::sweep::csv(&all, None, true));
+        print!("{}", fold_plan::sweep::csv(&all, None, true));
     }
     Ok(())
 }

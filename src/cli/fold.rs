@@ -5,11 +5,11 @@ use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 
-use fold_plan::plan::fold::FoldMethod;
-use fold_plan::plan::{
-    plan_fold, FoldPlanFailure, FoldPlanOptions, FoldPlanStats, IkBaseline, IkOptions, Plan,
-    PlannerKind, VerifyReport,
+use fold_plan::baseline::{IkBaseline, IkOptions};
+use fold_plan::fold::{
+    plan_fold, FoldMethod, FoldPlanFailure, FoldPlanOptions, Plan, Planned, VerifyReport,
 };
+use fold_plan::planner::PlannerKind;
 use fold_plan::robot::FkData;
 use fold_plan::task::{FoldTask, StepKind};
 
@@ -78,25 +78,26 @@ pub fn plan_with(
             o.time_limit = t;
         }
         let seed = o.seed;
-        return Ok((IkBaseline::new(o).plan(task, Some(&CANCEL)), seed));
+        let outcome = IkBaseline::new(o).plan(task, Some(&CANCEL));
+        return Ok((outcome.map_err(|f| f.map_reason(|r| r.to_string())), seed));
     }
     let mut opts = FoldPlanOptions::from_task(task);
     opts.method = parse_method(planner)?;
     if let Some(s) = seed {
-        opts.seed = s;
-        opts.free.seed = s;
+        opts = opts.with_seed(s);
     }
     if let Some(t) = time_limit {
         opts.time_limit = t;
     }
-    Ok((plan_fold(task, &opts, Some(&CANCEL)), opts.seed))
+    let outcome = plan_fold(task, &opts, Some(&CANCEL));
+    Ok((
+        outcome.map_err(|f| f.map_reason(|r| r.to_string())),
+        opts.seed,
+    ))
 }
 
-/// A planner's result and the seed it used.
-pub type PlanOutcome = (
-    Result<(Plan, FoldPlanStats, VerifyReport), FoldPlanFailure>,
-    u64,
-);
+/// A planner's result (its reason as text) and the seed it used.
+pub type PlanOutcome = (Result<Planned, FoldPlanFailure<String>>, u64);
 
 pub fn run(args: &FoldArgs) -> Result<(), CliError> {
     if args.planner != "ik" {

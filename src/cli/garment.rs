@@ -4,10 +4,10 @@
 //! `--length` is always the **whole garment length** along the folding direction; the
 //! fold is in the middle, so the moving part is L = length / 2 (towel: `--length 0.59`).
 
+use super::plot::{garment_polyline, heat_map, lines, path_points, Series};
 use super::CliError;
 use clap::{Args, Subcommand, ValueEnum};
 use fold_plan::garment::displacement::{displacement_table, log_grid};
-use fold_plan::garment::plot::{garment_polyline, heat_map, lines, path_points, Series};
 use fold_plan::garment::{
     design_for_hm, design_for_range, estimate_eta, hm, CircularPath, FoldPath, FoldPhases,
     FoldedState, GarmentError, LinearPath, PhysicsPath, Strip,

@@ -9,10 +9,12 @@ pub mod fold;
 pub mod garment;
 pub mod output;
 pub mod picture;
+pub mod plot;
 pub mod problem;
 pub mod robot;
 pub mod sweep;
 pub mod sweep_picture;
+pub mod syntax;
 pub mod task;
 pub mod verify;
 

@@ -5,7 +5,7 @@
 use std::io::Write;
 use std::path::Path;
 
-use fold_plan::plan::{FoldPlanStats, Plan, VerifyReport};
+use fold_plan::fold::{FoldPlanStats, Plan, VerifyReport};
 use fold_plan::task::FoldSpec;
 use serde_json::json;
 

@@ -6,7 +6,7 @@
 
 use std::path::Path;
 
-use fold_plan::plan::Plan;
+use fold_plan::fold::Plan;
 use fold_plan::robot::FkData;
 use fold_plan::task::{FoldTask, StepKind};
 use plotters::prelude::*;
@@ -14,7 +14,7 @@ use plotters::prelude::*;
 use super::output::write_atomic;
 use super::CliError;
 
-use fold_plan::garment::plot::COLORS;
+use super::plot::COLORS;
 
 fn perr<E: std::fmt::Display>(e: E) -> CliError {
     CliError::Io(format!("drawing the picture: {e}"))

@@ -8,6 +8,7 @@ use fold_plan::collision::AllowedPairs;
 use fold_plan::robot::Robot;
 use fold_plan::task::{build_path, FoldSpec, FoldTask, PathKind};
 
+use super::syntax::{parse_eta, parse_fold, parse_relax};
 use super::{bad, load_robot, CliError};
 
 #[derive(Debug, Clone, clap::Args)]
@@ -36,14 +37,25 @@ pub struct ProblemArgs {
 }
 
 impl ProblemArgs {
-    /// The checked spec with every override applied.
+    /// The spec of the problem file (or the towel) with every override applied. The
+    /// overrides are checked as they are parsed; the whole spec is checked once, when the
+    /// task is built.
     pub fn spec(&self) -> Result<FoldSpec, CliError> {
         let mut spec = match &self.problem {
             Some(p) => FoldSpec::from_file(p).map_err(bad)?,
             None => FoldSpec::towel(),
         };
         if let Some(f) = &self.fold {
-            spec.apply_fold_arg(f).map_err(bad)?;
+            let f = parse_fold(f).map_err(CliError::BadInput)?;
+            if let Some(v) = f.x_f {
+                spec.fold.x_f = v;
+            }
+            if let Some(v) = f.offset {
+                spec.fold.offset = v;
+            }
+            if let Some(v) = f.yaw {
+                spec.fold.yaw = v;
+            }
         }
         if let Some(p) = &self.path {
             spec.fold.path = p
@@ -51,13 +63,19 @@ impl ProblemArgs {
                 .map_err(|e| CliError::BadInput(format!("--path: {e}")))?;
         }
         if let Some(e) = &self.eta {
-            let v: f64 = e.trim().parse().map_err(|_| {
-                CliError::BadInput(format!("--eta: '{e}' is not a number; expected a positive weight-to-stiffness ratio in m^-3"))
-            })?;
-            spec.apply_eta(v).map_err(bad)?;
+            spec.garment.eta = parse_eta(e).map_err(CliError::BadInput)?;
+            if spec.fold.path != PathKind::Physics {
+                return Err(CliError::BadInput(format!(
+                    "--eta {e}: the {} path does not use eta; only the physics path does (--path physics)",
+                    spec.fold.path
+                )));
+            }
         }
         if let Some(r) = &self.relax {
-            spec.apply_relax_arg(r).map_err(bad)?;
+            let (a, e, t) = parse_relax(r).map_err(CliError::BadInput)?;
+            spec.relax.azimuth = a;
+            spec.relax.elevation = e;
+            spec.relax.torso = t;
         }
         Ok(spec)
     }

@@ -3,18 +3,17 @@
 
 use std::path::PathBuf;
 use std::sync::atomic::Ordering;
-use std::sync::Arc;
 
-use fold_plan::plan::sweep::{
-    csv, feasible_ranges, grid, parse_range, run_sweep, shard, Attempt, CellResult, SecondAxis,
-    Share, SweepSetup,
+use fold_plan::sweep::{
+    baseline_planner, csv, feasible_ranges, grid, pipeline_planner, run_sweep, shard, CellPlanner,
+    CellResult, SecondAxis, SweepSetup,
 };
-use fold_plan::plan::{plan_fold, FoldPlanOptions, IkBaseline, IkOptions};
-use fold_plan::task::FoldTask;
+use fold_plan::task::RelaxCase;
 
 use super::fold::CANCEL;
 use super::output::write_atomic;
 use super::problem::ProblemArgs;
+use super::syntax::{parse_cases, parse_range, parse_shard};
 use super::CliError;
 
 #[derive(Debug, Clone, clap::Args)]
@@ -73,82 +72,6 @@ pub struct SweepArgs {
     pub quiet: bool,
 }
 
-pub fn parse_cases(text: &str) -> Result<Vec<u8>, CliError> {
-    let mut out = Vec::new();
-    for t in text.split(',') {
-        let c: u8 = t.trim().parse().ok().filter(|c| *c <= 3).ok_or_else(|| {
-            CliError::BadInput(format!(
-                "--cases '{text}': '{t}' is not a case; expected a list of 0, 1, 2, 3"
-            ))
-        })?;
-        if !out.contains(&c) {
-            out.push(c);
-        }
-    }
-    Ok(out)
-}
-
-fn parse_shard(text: &str) -> Result<(usize, usize), CliError> {
-    let bad = || {
-        CliError::BadInput(format!(
-            "--shard '{text}': expected i/n with 1 <= i <= n, e.g. 2/8"
-        ))
-    };
-    let (i, n) = text.split_once('/').ok_or_else(bad)?;
-    let (i, n): (usize, usize) = (
-        i.trim().parse().map_err(|_| bad())?,
-        n.trim().parse().map_err(|_| bad())?,
-    );
-    if i == 0 || n == 0 || i > n {
-        return Err(bad());
-    }
-    Ok((i, n))
-}
-
-/// The planner of a sweep cell: the main job's pipeline with its share of `batches`
-/// sample batches and of the safety `time_limit`.
-pub fn atlas_planner(
-    batches: u64,
-    time_limit: f64,
-    seed: u64,
-) -> impl Fn(&Arc<FoldTask>, Share) -> Attempt + Sync {
-    move |task: &Arc<FoldTask>, share: Share| {
-        let mut opts = FoldPlanOptions::from_task(task);
-        opts.seed = seed;
-        opts.free.seed = seed;
-        opts.max_batches = Some(share.of(batches));
-        opts.time_limit = time_limit * share.fraction();
-        // Deterministic manifold attempts: an iteration budget; the only clock is the
-        // attempt's time limit, which plan_fold names when it stops the search.
-        opts.manifold_iterations = 400;
-        opts.manifold_seconds = opts.time_limit;
-        match plan_fold(task, &opts, Some(&CANCEL)) {
-            Ok((plan, _, report)) if report.valid => Ok(plan.states.len()),
-            Ok(_) => Err("the plan failed verify".into()),
-            Err(f) => Err(f.reason),
-        }
-    }
-}
-
-/// The IK baseline as a sweep cell's planner (deterministic: its grids are fixed; the
-/// time limit is only a safety cap).
-/// Its grids are the same whatever the share: a fixed azimuth is one value of the grid.
-pub fn ik_planner(time_limit: f64, seed: u64) -> impl Fn(&Arc<FoldTask>, Share) -> Attempt + Sync {
-    move |task: &Arc<FoldTask>, share: Share| {
-        let mut o = IkOptions::from_task(task);
-        o.seed = seed;
-        o.time_limit = time_limit * share.fraction();
-        match IkBaseline::new(o).plan(task, Some(&CANCEL)) {
-            Ok((plan, _, report)) if report.valid => Ok(plan.states.len()),
-            Ok(_) => Err("the plan failed verify".into()),
-            Err(f) => Err(f.reason),
-        }
-    }
-}
-
-/// A planner as a sweep runs it.
-pub type CellPlanner = Box<dyn Fn(&Arc<FoldTask>, Share) -> Attempt + Sync>;
-
 /// A sweep cell's planner by name.
 pub fn cell_planner(
     name: &str,
@@ -157,8 +80,8 @@ pub fn cell_planner(
     seed: u64,
 ) -> Result<CellPlanner, CliError> {
     match name {
-        "atlas" => Ok(Box::new(atlas_planner(batches, time_limit, seed))),
-        "ik" => Ok(Box::new(ik_planner(time_limit, seed))),
+        "atlas" => Ok(pipeline_planner(batches, time_limit, seed, Some(&CANCEL))),
+        "ik" => Ok(baseline_planner(time_limit, seed, Some(&CANCEL))),
         other => Err(CliError::BadInput(format!(
             "--planner '{other}': expected atlas or ik"
         ))),
@@ -191,7 +114,7 @@ fn writable_target(opt: &str, path: &std::path::Path) -> Result<(), CliError> {
 pub fn run(args: &SweepArgs) -> Result<(), CliError> {
     let bad_range = |opt: &str, e: String| CliError::BadInput(format!("--{opt} {e}"));
     let x_f = parse_range(&args.x_f).map_err(|e| bad_range("x-f", e))?;
-    let cases = parse_cases(&args.cases)?;
+    let cases = parse_cases(&args.cases).map_err(CliError::BadInput)?;
     let (second, second_values) = match (&args.yaw, &args.near_side) {
         (Some(y), _) => {
             let v = parse_range(y).map_err(|e| bad_range("yaw", e))?;
@@ -225,7 +148,7 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
     let mut cells = grid(&x_f, second_values.as_deref(), &cases);
     let whole = cells.len();
     if let Some(s) = &args.shard {
-        let (i, n) = parse_shard(s)?;
+        let (i, n) = parse_shard(s).map_err(CliError::BadInput)?;
         cells = shard(cells, i, n);
     }
     for (opt, path) in [("--out", &args.out), ("--svg", &args.svg)] {
@@ -235,8 +158,7 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
     }
     let (robot, allowed, spec) = args.problem.load()?;
     let seed = args.seed.unwrap_or(spec.planner.seed);
-    let setup =
-        SweepSetup::new(robot, allowed, spec, second, &args.planner).map_err(CliError::BadInput)?;
+    let setup = SweepSetup::new(robot, allowed, spec, second, &args.planner).map_err(super::bad)?;
     let _ = ctrlc::set_handler(|| CANCEL.store(true, Ordering::SeqCst));
     let bar = if args.quiet {
         indicatif::ProgressBar::hidden()
@@ -261,7 +183,7 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
     let clock = std::time::Instant::now();
     let planner = cell_planner(&args.planner, args.batches, args.time_limit, seed)?;
     let results = run_sweep(&setup, &cells, jobs, &planner, &progress, Some(&CANCEL))
-        .map_err(CliError::BadInput)?;
+        .map_err(|e| CliError::BadInput(format!("--jobs {jobs}: cannot start the threads: {e}")))?;
     bar.finish_and_clear();
     let Some(results) = results else {
         return Err(CliError::Interrupted(
@@ -305,7 +227,7 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
 pub fn summary(
     results: &[CellResult],
     x_f: &[f64],
-    cases: &[u8],
+    cases: &[RelaxCase],
     second_values: Option<&[f64]>,
     second: Option<SecondAxis>,
 ) -> String {

@@ -6,8 +6,9 @@
 
 use std::path::Path;
 
-use fold_plan::garment::plot::COLORS;
-use fold_plan::plan::sweep::{CellResult, SecondAxis, SweepSetup};
+use super::plot::COLORS;
+use fold_plan::sweep::{CellResult, SecondAxis, SweepSetup};
+use fold_plan::task::RelaxCase;
 use plotters::prelude::*;
 
 use super::output::write_atomic;
@@ -107,8 +108,8 @@ where
         .label("torso axis")
         .legend(|(x, y)| Circle::new((x + 10, y), 5, BLACK.stroke_width(2)));
     // One band per case across the table's depth.
-    let cases: Vec<u8> = {
-        let mut c: Vec<u8> = results.iter().map(|r| r.cell.case).collect();
+    let cases: Vec<RelaxCase> = {
+        let mut c: Vec<RelaxCase> = results.iter().map(|r| r.cell.case).collect();
         c.sort();
         c.dedup();
         c
@@ -120,7 +121,7 @@ where
         let top = cy + hy - 0.05 - k as f64 * band;
         let y1 = top - 0.3 * band;
         let y0 = top - 0.9 * band;
-        let color = COLORS[case as usize % COLORS.len()];
+        let color = COLORS[usize::from(case.number()) % COLORS.len()];
         let cells: Vec<(f64, f64)> = results
             .iter()
             .filter(|r| r.cell.case == case && r.feasible)
@@ -133,11 +134,11 @@ where
                     .map(|(a, b)| Rectangle::new([(*a, y0), (*b, y1)], color.filled())),
             )
             .map_err(perr)?
-            .label(CASE_NAMES[case as usize % 4])
+            .label(CASE_NAMES[usize::from(case.number())])
             .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 20, y + 5)], color.filled()));
         chart
             .draw_series(std::iter::once(Text::new(
-                CASE_NAMES[case as usize % 4].to_string(),
+                CASE_NAMES[usize::from(case.number())].to_string(),
                 (cx - hx + 0.02, top - 0.03),
                 ("sans-serif", 14),
             )))
@@ -163,8 +164,8 @@ fn maps<DB: DrawingBackend>(
 where
     DB::ErrorType: 'static,
 {
-    let cases: Vec<u8> = {
-        let mut c: Vec<u8> = results.iter().map(|r| r.cell.case).collect();
+    let cases: Vec<RelaxCase> = {
+        let mut c: Vec<RelaxCase> = results.iter().map(|r| r.cell.case).collect();
         c.sort();
         c.dedup();
         c
@@ -191,7 +192,7 @@ where
     for (panel, &case) in panels.iter().zip(&cases) {
         let mut chart = ChartBuilder::on(panel)
             .caption(
-                format!("{}: feasible cells", CASE_NAMES[case as usize % 4]),
+                format!("{}: feasible cells", CASE_NAMES[usize::from(case.number())]),
                 ("sans-serif", 16),
             )
             .margin(10)
@@ -206,7 +207,7 @@ where
             .light_line_style(WHITE)
             .draw()
             .map_err(perr)?;
-        let color = COLORS[case as usize % COLORS.len()];
+        let color = COLORS[usize::from(case.number()) % COLORS.len()];
         chart
             .draw_series(results.iter().filter(|r| r.cell.case == case).map(|r| {
                 let s = show(r.cell.second.unwrap_or(0.0));

@@ -47,7 +47,7 @@ fn steps_json(task: &FoldTask) -> Vec<serde_json::Value> {
 pub fn run(args: &TaskArgs) -> Result<(), CliError> {
     let task = args.problem.task()?;
     let seed = args.seed.unwrap_or(task.spec().planner.seed);
-    let unreachable = task.unreachable();
+    let unreachable = task.unreachable().map(|u| u.to_string());
     let (start, goal) = (
         task.sample_endpoint(Endpoint::GraspStart, args.tries, seed),
         task.sample_endpoint(Endpoint::FoldEnd, args.tries, seed.wrapping_add(1)),

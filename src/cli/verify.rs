@@ -3,7 +3,7 @@
 
 use std::path::PathBuf;
 
-use fold_plan::plan::{verify, Plan, PlanState, VerifyOptions, SEGMENT_TOLERANCE};
+use fold_plan::fold::{verify, Plan, PlanState, VerifyOptions, SEGMENT_TOLERANCE};
 use fold_plan::task::FoldSpec;
 use serde::Deserialize;
 

@@ -19,4 +19,3 @@ pub mod displacement;
 pub use displacement::{displacement, displacement_detail, displacement_table, Design, Execution};
 pub mod design;
 pub use design::{design_for_hm, design_for_range, DesignChoice};
-pub mod plot;

@@ -70,6 +70,33 @@ pub fn fd_jacobian(c: &dyn Constraint, x: &[f64], out: &mut DMatrix<f64>) {
     fd_jacobian_into(&eval, x, out, &mut xbuf, &mut fp, &mut fm);
 }
 
+/// The constraint of free space: no equation (codim 0), so every state lies on the
+/// manifold and a straight segment stays on it. Lets the generic planners plan free-space
+/// motions (the fold's approach) on the same [`Space`](crate::planner::Space) machinery.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Unconstrained {
+    n: usize,
+}
+
+impl Unconstrained {
+    /// Free space of dimension `n`.
+    pub fn new(n: usize) -> Self {
+        Self { n }
+    }
+}
+
+impl Constraint for Unconstrained {
+    fn ambient_dim(&self) -> usize {
+        self.n
+    }
+    fn codim(&self) -> usize {
+        0
+    }
+    fn eval(&self, _x: &[f64], _out: &mut [f64]) {}
+    /// J is 0 x n.
+    fn jacobian(&self, _x: &[f64], _out: &mut DMatrix<f64>) {}
+}
+
 /// A constraint augmented with locked coordinates: x[i] - v_i = 0 for each lock.
 ///
 /// Locks are how the planner holds a coordinate constant (the azimuth during the

@@ -20,7 +20,7 @@ pub mod project;
 pub use atlas::Atlas;
 pub use bounded::{project_bounded, project_centred, project_weighted, BoundedOptions, Scaled};
 pub use chart::{Chart, ChartScratch, Halfspace};
-pub use constraint::{fd_jacobian, fd_jacobian_into, Constraint, WithLocks};
+pub use constraint::{fd_jacobian, fd_jacobian_into, Constraint, Unconstrained, WithLocks};
 pub use error::{ChartError, ParamsError};
 pub use index::PointIndex;
 pub use params::AtlasParams;

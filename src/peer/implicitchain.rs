@@ -3,7 +3,7 @@
 //! extra = 1).
 use super::PeerProblem;
 use crate::manifold::Constraint;
-use crate::plan::Space;
+use crate::planner::Space;
 use nalgebra::DMatrix;
 use std::sync::Arc;
 

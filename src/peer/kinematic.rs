@@ -2,7 +2,7 @@
 //! (OMPL `ConstrainedPlanningKinematicChain` with `KinematicChainSpace`).
 use super::PeerProblem;
 use crate::manifold::{fd_jacobian_into, Constraint};
-use crate::plan::{Metric, Space};
+use crate::planner::{Metric, Space};
 use nalgebra::DMatrix;
 use std::f64::consts::PI;
 use std::sync::Arc;

@@ -10,7 +10,7 @@ pub mod parallel;
 pub mod sphere;
 pub mod torus;
 
-use crate::plan::{Goal, Space};
+use crate::planner::{Goal, Space};
 use thiserror::Error;
 
 /// A planning query: a space, a start and a goal.

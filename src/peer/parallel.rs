@@ -2,7 +2,7 @@
 //! `ConstrainedPlanningImplicitParallel`, links = 3, chains = 4).
 use super::PeerProblem;
 use crate::manifold::Constraint;
-use crate::plan::Space;
+use crate::planner::Space;
 use nalgebra::{DMatrix, Rotation3, Unit, Vector3};
 use std::f64::consts::PI;
 use std::sync::Arc;

@@ -1,7 +1,7 @@
 //! sphere: a point on S^2 through three slits (OMPL `ConstrainedPlanningSphere`).
 use super::PeerProblem;
 use crate::manifold::Constraint;
-use crate::plan::Space;
+use crate::planner::Space;
 use nalgebra::DMatrix;
 use std::sync::Arc;
 

@@ -5,7 +5,7 @@
 //! rendered as 16 x 16 blocks (cells, passages, walls, pillars; about half black).
 use super::PeerProblem;
 use crate::manifold::Constraint;
-use crate::plan::Space;
+use crate::planner::Space;
 use nalgebra::DMatrix;
 use std::f64::consts::TAU;
 use std::sync::Arc;

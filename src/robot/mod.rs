@@ -1,14 +1,17 @@
 //! The robot: an immutable kinematic model loaded from URDF, forward kinematics of every
-//! link in one pass into caller-owned scratch, and geometric frame Jacobians.
+//! link in one pass into caller-owned scratch, geometric frame Jacobians, the SO(3) maps
+//! of the pose residual and numerical arm inverse kinematics.
 //!
 //! The model ([`Robot`]) is shared and never changes after loading; the per-thread
 //! scratch ([`FkData`]) holds the link poses of one configuration. This is the
 //! model/data split of Pinocchio (`forwardKinematics(model, data, q)`).
 
 mod error;
+pub mod ik;
 mod kinematics;
 mod load;
 mod model;
+pub mod so3;
 
 pub use error::RobotError;
 pub use kinematics::FkData;

@@ -13,8 +13,6 @@ pub enum TaskError {
     Parse { origin: String, message: String },
     #[error("problem file {origin}: {what}")]
     Invalid { origin: String, what: String },
-    #[error("{option}: {what}")]
-    BadOverride { option: String, what: String },
     #[error("gripper '{gripper}': {source}")]
     Frame {
         gripper: String,

@@ -5,12 +5,13 @@ use std::sync::{Arc, Mutex};
 
 use nalgebra::{DMatrix, Matrix3, Rotation3, UnitQuaternion, Vector3};
 
-use super::chain::{inverse_left_jacobian, log_so3, GripperChain, TaskGeometry};
+use super::chain::{GripperChain, TaskGeometry};
 use super::spec::{Corner, FoldSpec};
 use super::TaskError;
 use crate::collision::{AllowedPairs, CollisionModel, CollisionScratch, EnvObject, Exceptions};
 use crate::garment::FoldPath;
 use crate::manifold::Constraint;
+use crate::robot::so3::{inverse_left_jacobian, log_so3};
 use crate::robot::{FkData, FrameId, Robot};
 
 /// How far below the table top the tool centre point may be while the finger's table

@@ -10,13 +10,13 @@ mod spec;
 
 use std::sync::Arc;
 
-pub use chain::{inverse_left_jacobian, log_so3, TaskGeometry, TaskPose};
+pub use chain::{TaskGeometry, TaskPose};
 pub use error::TaskError;
 pub use fold_task::{FoldTask, Lock, Step, StepKind};
-pub use sample::{Endpoint, SampleFailure, SampleReport};
+pub use sample::{Endpoint, SampleFailure, SampleReport, Unreachable};
 pub use spec::{
-    Corner, FoldLineSpec, FoldSpec, GarmentSpec, GripperSpec, PathKind, PlannerSpec, RelaxSpec,
-    TableSpec, ToolSpec, TOWEL_TOML,
+    Corner, FoldLineSpec, FoldSpec, GarmentSpec, GripperSpec, PathKind, PlannerSpec, RelaxCase,
+    RelaxSpec, TableSpec, ToolSpec, TOWEL_TOML,
 };
 
 use crate::garment::{CircularPath, FoldPath, LinearPath, PhysicsPath, Strip};

@@ -247,7 +247,7 @@ impl FoldTask {
                 let dp = (pose.translation.vector - target.position).norm();
                 let r =
                     pose.rotation.to_rotation_matrix().into_inner() * target.rotation.transpose();
-                let da = super::chain::log_so3(&r).norm();
+                let da = crate::robot::so3::log_so3(&r).norm();
                 let score = dp + 0.3 * da;
                 if score < best.0 {
                     best = (score, q.clone());
@@ -311,11 +311,36 @@ impl FoldTask {
     }
 }
 
+/// Proof that no state of a task exists: a gripper's end point beyond its arm's reach.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Unreachable {
+    /// The gripper.
+    pub gripper: String,
+    /// Which end point: "grasp start", "grasp end" or "fold end".
+    pub point: &'static str,
+    /// Its distance from the anchor, m.
+    pub distance: f64,
+    /// The link the arm hangs from.
+    pub anchor: String,
+    /// The arm's reach bound from the anchor, m.
+    pub bound: f64,
+}
+
+impl std::fmt::Display for Unreachable {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "the fold is out of reach: gripper {}'s {} lies {:.3} m from {} (the link its arm hangs from), beyond the arm's reach bound of {:.3} m",
+            self.gripper, self.point, self.distance, self.anchor, self.bound
+        )
+    }
+}
+
 impl FoldTask {
-    /// A reason why no state of the task can exist, if a cheap geometric bound proves it:
-    /// a gripper's grasp or fold end point lies beyond the reach bound of its arm
+    /// Why no state of the task can exist, if a cheap geometric bound proves it: a
+    /// gripper's grasp or fold end point lies beyond the reach bound of its arm
     /// ([`crate::robot::Robot::reach_bound`]).
-    pub fn unreachable(&self) -> Option<String> {
+    pub fn unreachable(&self) -> Option<Unreachable> {
         let robot = self.robot();
         let mut fk = crate::robot::FkData::new(robot);
         let zero = vec![0.0; robot.dof()];
@@ -334,10 +359,13 @@ impl FoldTask {
                 let target = self.task_pose(k, &x).position;
                 let d = (target - centre).norm();
                 if d > bound {
-                    return Some(format!(
-                        "the fold is out of reach: gripper {name}'s {what} lies {d:.3} m from {} (the link its arm hangs from), beyond the arm's reach bound of {bound:.3} m",
-                        robot.frame_name(anchor)
-                    ));
+                    return Some(Unreachable {
+                        gripper: name.clone(),
+                        point: what,
+                        distance: d,
+                        anchor: robot.frame_name(anchor).to_string(),
+                        bound,
+                    });
                 }
             }
         }

@@ -1,6 +1,6 @@
 //! `FoldSpec`: a fold problem as read from `problems/*.toml` (serde, unknown keys refused)
-//! and checked, plus the command-line overrides (`--fold x_f=0.4,offset=..,yaw=..`,
-//! `--path`, `--eta`, `--relax`) applied to the same checked structure.
+//! and checked. The command line's overrides are parsed by the CLI and set as typed
+//! values on the same structure.
 //!
 //! All values are SI (metres, radians, m^-3); degrees appear only at the CLI surface.
 
@@ -376,98 +376,71 @@ impl FoldSpec {
         Ok(())
     }
 
-    /// Applies `--fold x_f=0.4[,offset=..,yaw=..]`: x_f and offset in metres, yaw in
-    /// degrees (the only place degrees appear). Unknown keys and non-numbers are errors.
-    pub fn apply_fold_arg(&mut self, arg: &str) -> Result<(), TaskError> {
-        let bad = |what: String| TaskError::BadOverride {
-            option: "--fold".into(),
-            what,
-        };
-        if arg.trim().is_empty() {
-            return Err(bad(
-                "empty; expected x_f=<metres>[,offset=<metres>][,yaw=<degrees>]".into(),
-            ));
-        }
-        for item in arg.split(',') {
-            let (key, value) = item.split_once('=').ok_or_else(|| {
-                bad(format!(
-                    "'{item}' is not key=value; expected x_f=<metres>[,offset=<metres>][,yaw=<degrees>]"
-                ))
-            })?;
-            let (key, value) = (key.trim(), value.trim());
-            let v: f64 = value
-                .parse()
-                .map_err(|_| bad(format!("{key}='{value}' is not a number")))?;
-            if !v.is_finite() {
-                return Err(bad(format!("{key}={value} is not finite")));
-            }
-            match key {
-                "x_f" => self.fold.x_f = v,
-                "offset" => self.fold.offset = v,
-                "yaw" => self.fold.yaw = v.to_radians(),
-                _ => {
-                    return Err(bad(format!(
-                        "unknown key '{key}'; expected x_f (m), offset (m) or yaw (degrees)"
-                    )))
-                }
-            }
-        }
-        self.validate().map_err(bad)
-    }
-
-    /// Applies `--relax azimuth,elevation,torso` or `--relax none`.
-    pub fn apply_relax_arg(&mut self, arg: &str) -> Result<(), TaskError> {
-        let (mut a, mut e, mut t) = (false, false, false);
-        if arg.trim() != "none" {
-            for item in arg.split(',') {
-                match item.trim() {
-                    "azimuth" => a = true,
-                    "elevation" => e = true,
-                    "torso" => t = true,
-                    other => {
-                        return Err(TaskError::BadOverride {
-                            option: "--relax".into(),
-                            what: format!(
-                                "unknown relaxation '{other}'; expected a comma list of azimuth, elevation, torso, or none"
-                            ),
-                        })
-                    }
-                }
-            }
-        }
+    /// Turns on the relaxations of `case` and off the others (the fixed values stay).
+    pub fn set_case(&mut self, case: RelaxCase) {
+        let (a, e, t) = case.relaxations();
         self.relax.azimuth = a;
         self.relax.elevation = e;
         self.relax.torso = t;
-        Ok(())
+    }
+}
+
+/// The relaxation cases of FOLD-TASK.md 3 and the published workspace study.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+pub enum RelaxCase {
+    /// 0: nothing relaxed (the rigid gripper orientation of the original procedure).
+    None,
+    /// 1: elevation and azimuth relaxed, torso fixed.
+    ElevationAzimuth,
+    /// 2: elevation and torso relaxed, azimuth fixed (a sweep tries a grid of fixed
+    /// values).
+    ElevationTorso,
+    /// 3: elevation, azimuth and torso relaxed.
+    All,
+}
+
+impl RelaxCase {
+    /// The four cases in order 0..=3.
+    pub const ALL: [RelaxCase; 4] = [
+        RelaxCase::None,
+        RelaxCase::ElevationAzimuth,
+        RelaxCase::ElevationTorso,
+        RelaxCase::All,
+    ];
+
+    /// The case's number in FOLD-TASK.md 3 (0..=3).
+    pub fn number(self) -> u8 {
+        match self {
+            RelaxCase::None => 0,
+            RelaxCase::ElevationAzimuth => 1,
+            RelaxCase::ElevationTorso => 2,
+            RelaxCase::All => 3,
+        }
     }
 
-    /// Applies `--eta`.
-    pub fn apply_eta(&mut self, eta: f64) -> Result<(), TaskError> {
-        self.garment.eta = eta;
-        self.validate().map_err(|what| TaskError::BadOverride {
-            option: "--eta".into(),
-            what,
-        })
+    /// The case numbered `n`, if 0..=3.
+    pub fn from_number(n: u8) -> Option<RelaxCase> {
+        RelaxCase::ALL.get(usize::from(n)).copied()
     }
 
-    /// The relaxation case of FOLD-TASK.md 3 / the workspace study: 0 none, 1 elevation +
-    /// azimuth (torso fixed), 2 elevation + torso (azimuth fixed), 3 all.
-    pub fn set_case(&mut self, case: u8) -> Result<(), TaskError> {
-        let (a, e, t) = match case {
-            0 => (false, false, false),
-            1 => (true, true, false),
-            2 => (false, true, true),
-            3 => (true, true, true),
-            _ => {
-                return Err(TaskError::BadOverride {
-                    option: "case".into(),
-                    what: format!("{case}: expected 0, 1, 2 or 3"),
-                })
-            }
-        };
-        self.relax.azimuth = a;
-        self.relax.elevation = e;
-        self.relax.torso = t;
-        Ok(())
+    /// Which of (azimuth, elevation, torso) the case relaxes.
+    pub fn relaxations(self) -> (bool, bool, bool) {
+        match self {
+            RelaxCase::None => (false, false, false),
+            RelaxCase::ElevationAzimuth => (true, true, false),
+            RelaxCase::ElevationTorso => (false, true, true),
+            RelaxCase::All => (true, true, true),
+        }
+    }
+
+    /// Whether the azimuth is fixed at a searched value (case 2).
+    pub fn fixes_azimuth(self) -> bool {
+        self == RelaxCase::ElevationTorso
+    }
+}
+
+impl std::fmt::Display for RelaxCase {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}", self.number())
     }
 }

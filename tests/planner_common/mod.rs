@@ -1,7 +1,7 @@
 //! Shared fixtures of the integration tests.
 #![allow(dead_code)]
 use fold_plan::manifold::Constraint;
-use fold_plan::plan::{Goal, GoalSet, Space};
+use fold_plan::planner::{Goal, GoalSet, Space};
 use nalgebra::DMatrix;
 use rand::RngExt;
 use rand_chacha::ChaCha8Rng;

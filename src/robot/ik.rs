@@ -1,6 +1,6 @@
 //! Numerical inverse kinematics of one 6-joint arm with the rest of the robot held
 //! (the torso and the other arm), for the IK-based baseline planner
-//! ([`super::ik_baseline`], FOLD-TASK.md 5).
+//! ([`crate::baseline`], FOLD-TASK.md 5).
 //!
 //! Why numerical and not closed form: the MA1400 wrist is not spherical (the B and T axes
 //! are 30 mm apart, ROBOT-DATA.md), so the textbook decoupling into a position problem for
@@ -24,9 +24,8 @@ use nalgebra::{DMatrix, Isometry3, Matrix3, Matrix6, Vector3, Vector6};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-use super::max_abs_diff;
-use crate::robot::{FkData, FrameId, Robot};
-use crate::task::{inverse_left_jacobian, log_so3};
+use super::so3::{inverse_left_jacobian, log_so3};
+use super::{FkData, FrameId, Robot};
 
 /// Number of joints of an arm the solver handles (the MA1400: S, L, U, R, B, T).
 pub const ARM_DOF: usize = 6;
@@ -41,34 +40,57 @@ pub struct ArmChain {
     upper: [f64; ARM_DOF],
 }
 
+/// Why a frame's chain cannot be solved by the arm IK.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ArmChainError {
+    /// Not exactly [`ARM_DOF`] joints move the frame besides the held ones.
+    #[error("frame '{frame}' is moved by {count} joints besides the held ones; the arm IK needs exactly 6")]
+    JointCount {
+        /// The frame.
+        frame: String,
+        /// Joints that move it.
+        count: usize,
+    },
+    /// A joint of the arm has no finite, non-empty range (seeds are drawn inside it).
+    #[error("joint '{joint}' has limits [{lower}, {upper}]; the arm IK needs finite limits with lower < upper")]
+    Limits {
+        /// The joint.
+        joint: String,
+        /// Its lower limit.
+        lower: f64,
+        /// Its upper limit.
+        upper: f64,
+    },
+}
+
 impl ArmChain {
     /// The arm that moves `frame`: the active joints of its chain except those in `held`
     /// (configuration indices, e.g. the torso). Refused unless exactly six remain, each
     /// with finite limits, lower below upper.
-    pub fn new(robot: &Robot, frame: FrameId, held: &[usize]) -> Result<ArmChain, String> {
+    pub fn new(robot: &Robot, frame: FrameId, held: &[usize]) -> Result<ArmChain, ArmChainError> {
         let joints: Vec<usize> = robot
             .chain_of(frame)
             .filter(|j| !held.contains(j))
             .collect();
-        let joints: [usize; ARM_DOF] = joints.as_slice().try_into().map_err(|_| {
-            format!(
-                "frame '{}' is moved by {} joints besides the held ones; the arm IK needs exactly {ARM_DOF}",
-                robot.frame_name(frame),
-                joints.len()
-            )
-        })?;
+        let joints: [usize; ARM_DOF] =
+            joints
+                .as_slice()
+                .try_into()
+                .map_err(|_| ArmChainError::JointCount {
+                    frame: robot.frame_name(frame).to_string(),
+                    count: joints.len(),
+                })?;
         let (lo, hi) = (robot.lower_limits(), robot.upper_limits());
         if let Some(&j) = joints
             .iter()
             .find(|&&j| !(lo[j].is_finite() && hi[j].is_finite() && lo[j] < hi[j]))
         {
             // Seeds are drawn inside the limits: they must bound a non-empty interval.
-            return Err(format!(
-                "joint '{}' has limits [{}, {}]; the arm IK needs finite limits with lower < upper",
-                robot.joint_names()[j],
-                lo[j],
-                hi[j]
-            ));
+            return Err(ArmChainError::Limits {
+                joint: robot.joint_names()[j].to_string(),
+                lower: lo[j],
+                upper: hi[j],
+            });
         }
         Ok(ArmChain {
             frame,
@@ -324,8 +346,8 @@ pub fn fixed_arm_seeds(arm: &ArmChain, seed: &[f64]) -> Vec<[f64; ARM_DOF]> {
         }
     }
     for v in out.iter_mut() {
-        for i in 0..ARM_DOF {
-            v[i] = v[i].clamp(arm.lower[i], arm.upper[i]);
+        for ((x, lo), hi) in v.iter_mut().zip(&arm.lower).zip(&arm.upper) {
+            *x = x.clamp(*lo, *hi);
         }
     }
     out
@@ -371,7 +393,7 @@ pub fn arm_ik_branches(
         let new = arm.get(&q);
         if out
             .iter()
-            .all(|o| max_abs_diff(&arm.get(o), &new) > distinct)
+            .all(|o| joint_distance(&arm.get(o), &new) > distinct)
         {
             out.push(q.clone());
         }
@@ -379,8 +401,13 @@ pub fn arm_ik_branches(
     out
 }
 
-/// Target given as a position and a rotation matrix (the task's [`crate::task::TaskPose`]
-/// form), solved in place like [`solve_arm_ik_in`].
+/// Largest joint difference of two arm configurations, rad.
+pub fn joint_distance(a: &[f64; ARM_DOF], b: &[f64; ARM_DOF]) -> f64 {
+    (Vector6::from(*a) - Vector6::from(*b)).amax()
+}
+
+/// Target given as a position and a rotation matrix (the form of the fold task's
+/// gripper poses), solved in place like [`solve_arm_ik_in`].
 pub fn solve_arm_ik_matrix(
     robot: &Robot,
     arm: &ArmChain,

@@ -2,6 +2,7 @@
 //! monotone coordinates and validity on every state and along every straight
 //! (short-way) segment at the check resolution. Shares no code with the planners
 //! beyond the [`Space`] description.
+use super::motion::SegmentWalk;
 use super::space::Space;
 use serde::{Deserialize, Serialize};
 
@@ -10,8 +11,8 @@ use serde::{Deserialize, Serialize};
 pub struct CheckOptions {
     /// Tolerance on ||F|| at states and along segments.
     pub tolerance: f64,
-    /// Spacing of the check points along a segment (validity: interior points at
-    /// this spacing; ||F||: the same points and at least the midpoint).
+    /// Resolution of the segment checks (the points of the one motion rule,
+    /// [`super::motion`]).
     pub resolution: f64,
     /// Optional maximum joint step between consecutive states.
     pub max_step: Option<f64>,
@@ -180,7 +181,8 @@ pub fn check_path(space: &Space, path: &[Vec<f64>], opts: &CheckOptions) -> Chec
             push(&mut rep, Violation::InvalidState { state: i });
         }
     }
-    let mut buf = vec![0.0; n];
+    let mut delta = vec![0.0; n];
+    let mut walk = SegmentWalk::new(n);
     for (s, w) in path.windows(2).enumerate() {
         let (a, b) = (&w[0], &w[1]);
         for &j in space.monotone() {
@@ -200,17 +202,12 @@ pub fn check_path(space: &Space, path: &[Vec<f64>], opts: &CheckOptions) -> Chec
                 push(&mut rep, Violation::StepTooLarge { segment: s, step });
             }
         }
-        // Validity: interior points at spacing <= resolution (none for a segment
-        // no longer than the resolution, the usual discrete motion check).
-        // Constraint: the same points, and always at least the midpoint, since
-        // the chord of a curved manifold leaves it most there.
-        let len = space.segment_length(a, b);
-        let steps = (len / opts.resolution).ceil() as usize;
-        for k in 1..steps.max(2) {
-            let t = k as f64 / steps.max(2) as f64;
-            space.interpolate(a, b, t, &mut buf);
+        // The points of the one motion rule (super::motion): ||F|| and validity at
+        // each, every point looked at (the report lists every violation).
+        space.difference(a, b, &mut delta);
+        walk.interior_along(a, &delta, opts.resolution, 2, |t, z| {
             rep.segment_points += 1;
-            let r = res(&buf);
+            let r = res(z);
             rep.max_segment_residual = rep.max_segment_residual.max(r);
             if !(r <= opts.tolerance) {
                 push(
@@ -222,14 +219,11 @@ pub fn check_path(space: &Space, path: &[Vec<f64>], opts: &CheckOptions) -> Chec
                     },
                 );
             }
-        }
-        for k in 1..steps {
-            let t = k as f64 / steps as f64;
-            space.interpolate(a, b, t, &mut buf);
-            if !space.is_valid(&buf) {
+            if !space.is_valid(z) {
                 push(&mut rep, Violation::InvalidSegment { segment: s, t });
             }
-        }
+            true
+        });
     }
     rep
 }

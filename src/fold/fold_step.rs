@@ -2,20 +2,85 @@
 //! RRT-Connect): the task becomes a [`Space`] (the fold step's ranges, its locks, the
 //! monotone progress p, collision validity) and the end of the fold a [`GoalSet`].
 
+use std::fmt;
 use std::sync::Arc;
 
 use rand_chacha::ChaCha8Rng;
 
-use super::postprocess::resample;
-use super::{Budget, Goal, GoalSet, PlannerKind, PlannerOptions, Space};
 use crate::manifold::{
     project, project_centred, BoundedOptions, Constraint, ProjectOptions, ProjectScratch, WithLocks,
 };
+use crate::planner::postprocess::{resample, PostError};
+use crate::planner::{
+    Budget, Goal, GoalSet, PlanError, PlannerKind, PlannerOptions, Space, SpaceError,
+};
 use crate::task::{Endpoint, FoldTask, StepKind};
 
-/// ||F|| the generic planners keep along their straight segments for the fold task; the
-/// returned states are then projected to the plan tolerance.
+/// ||F|| the generic planners keep along their straight segments for the fold task (the
+/// reference setting of the standard problems, PEER-PROBLEMS.md); the returned states are
+/// then projected to the plan tolerance.
 pub const ATLAS_TOLERANCE: f64 = 1e-4;
+
+/// Tolerance of the projection of a goal sample onto the fold end (tighter than the
+/// plan's: the goal is a state of the plan).
+pub const GOAL_TOLERANCE: f64 = 1e-9;
+
+/// Iteration limit of that projection (it starts from a random state).
+pub const GOAL_ITERATIONS: usize = 80;
+
+/// Largest Newton step of that projection.
+pub const GOAL_MAX_STEP: f64 = 0.3;
+
+/// Iteration limit of the final tightening of each state to the plan tolerance (from a
+/// state within [`ATLAS_TOLERANCE`]: a few iterations suffice).
+pub const TIGHTEN_ITERATIONS: usize = 30;
+
+/// Why the fold step could not be planned on its manifold.
+#[derive(Debug, Clone, PartialEq)]
+pub enum FoldStepFailure {
+    /// The fold step's space could not be built.
+    Space(SpaceError),
+    /// The planner found no path.
+    Planner {
+        /// Which planner.
+        kind: PlannerKind,
+        /// Why.
+        error: PlanError,
+    },
+    /// Its path could not be resampled to the joint step.
+    Resample {
+        /// Which planner.
+        kind: PlannerKind,
+        /// Why.
+        error: PostError,
+    },
+    /// A state of its path did not tighten to the plan tolerance.
+    Tighten {
+        /// Which planner.
+        kind: PlannerKind,
+        /// The tolerance.
+        tolerance: f64,
+    },
+}
+
+impl fmt::Display for FoldStepFailure {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            FoldStepFailure::Space(e) => write!(f, "fold space: {e}"),
+            FoldStepFailure::Planner { kind, error } => write!(f, "{} fold: {error}", kind.name()),
+            FoldStepFailure::Resample { kind, error } => {
+                write!(f, "{} fold: resampling: {error}", kind.name())
+            }
+            FoldStepFailure::Tighten { kind, tolerance } => write!(
+                f,
+                "{} fold: a state did not tighten to {tolerance:e}",
+                kind.name()
+            ),
+        }
+    }
+}
+
+impl std::error::Error for FoldStepFailure {}
 
 /// States at the end of the fold with the given locks (the azimuths of the grasp).
 struct FoldEnd {
@@ -44,9 +109,9 @@ impl GoalSet for FoldEnd {
             hi[i] = v;
         }
         let opts = BoundedOptions {
-            tolerance: 1e-9,
-            max_iterations: 80,
-            max_step: 0.3,
+            tolerance: GOAL_TOLERANCE,
+            max_iterations: GOAL_ITERATIONS,
+            max_step: GOAL_MAX_STEP,
         };
         if !project_centred(&c, &mut x, &lo, &hi, &opts).converged() {
             return false;
@@ -76,7 +141,7 @@ pub fn fold_on_manifold(
     seed: u64,
     max_joint_step: f64,
     tolerance: f64,
-) -> Result<Vec<Vec<f64>>, String> {
+) -> Result<Vec<Vec<f64>>, FoldStepFailure> {
     let step = task.step(StepKind::Fold).clone();
     let locks = step.lock_values(start);
     let validity = {
@@ -92,7 +157,7 @@ pub fn fold_on_manifold(
     for &(i, v) in &locks {
         builder = builder.lock(i, v);
     }
-    let space = builder.build().map_err(|e| format!("fold space: {e}"))?;
+    let space = builder.build().map_err(FoldStepFailure::Space)?;
     let goal = Goal::Set(Arc::new(FoldEnd {
         task: task.clone(),
         locks: locks.clone(),
@@ -106,13 +171,13 @@ pub fn fold_on_manifold(
     };
     let result = kind
         .plan(&space, start, &goal, &opts)
-        .map_err(|e| format!("{} fold: {e}", kind.name()))?;
+        .map_err(|error| FoldStepFailure::Planner { kind, error })?;
     let path = resample(&space, &result.path, max_joint_step)
-        .map_err(|e| format!("{} fold: resampling: {e}", kind.name()))?;
+        .map_err(|error| FoldStepFailure::Resample { kind, error })?;
     // Tighten every state to the plan tolerance with p held.
     let popts = ProjectOptions {
         tolerance,
-        max_iterations: 30,
+        max_iterations: TIGHTEN_ITERATIONS,
         ..ProjectOptions::default()
     };
     let mut out = Vec::with_capacity(path.len());
@@ -122,10 +187,7 @@ pub fn fold_on_manifold(
         let c = WithLocks::new(task.as_ref(), &l);
         let mut s = ProjectScratch::for_constraint(&c);
         if !project(&c, &mut x, &popts, &mut s).converged() {
-            return Err(format!(
-                "{} fold: a state did not tighten to {tolerance:e}",
-                kind.name()
-            ));
+            return Err(FoldStepFailure::Tighten { kind, tolerance });
         }
         out.push(x);
     }

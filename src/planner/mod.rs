@@ -1,49 +1,34 @@
-//! Planners on a [`Space`]: AtlasRRT (single tree and connect, Jaillet and Porta,
-//! T-RO 2013) and a projection RRT-Connect (CBiRRT-like; Berenson et al., ICRA
-//! 2009), post-processing that keeps paths on the manifold, and an independent
+//! Generic constrained planning on a [`Space`]: AtlasRRT (single tree and connect,
+//! Jaillet and Porta, T-RO 2013), a projection RRT-Connect (CBiRRT-like; Berenson et
+//! al., ICRA 2009), post-processing that keeps paths on the manifold, and an independent
 //! path check.
+//!
+//! Owns: the planning space (constraint, bounds, locks, wrapped and monotone
+//! coordinates, validity, metric), the search trees, the planners, their options and
+//! typed failures. Knows nothing of robots, garments or folds: it must never import
+//! `task`, `robot`, `garment`, `collision`, `fold`, `baseline`, `sweep` or the CLI
+//! (`tests/architecture.rs` enforces this). Its only dependency inside the crate is
+//! [`crate::manifold`].
 // Numeric kernels index several arrays in lockstep, and `!(a <= b)` is the
 // deliberate NaN-rejecting form of a tolerance test.
 #![allow(clippy::needless_range_loop, clippy::neg_cmp_op_on_partial_ord)]
 pub mod atlas_rrt;
-pub mod check;
-pub mod fold;
-pub mod fold_atlas;
-pub mod follow;
-pub mod free;
-pub mod ik;
-pub mod ik_baseline;
+pub mod geodesic;
+pub mod motion;
+pub mod path_check;
 pub mod postprocess;
 pub mod projection_rrt;
 mod rrt;
 pub mod space;
 pub mod stats;
-pub mod sweep;
 mod tree;
-pub mod types;
-pub mod verify;
 
 pub use atlas_rrt::AtlasRrt;
-pub use check::{check_path, CheckOptions, CheckReport, Violation};
-pub use fold::{plan_fold, FoldPlanFailure, FoldPlanOptions, FoldPlanStats, SEGMENT_TOLERANCE};
-pub use ik::{
-    arm_ik_branches, solve_arm_ik, solve_arm_ik_in, ArmChain, IkScratch, IkSolveOptions, IkStop,
-};
-pub use ik_baseline::{IkBaseline, IkOptions};
-
-/// Largest absolute difference of two equally long vectors (over robot joints: the
-/// joint-space step between two states, the quantity plans bound).
-pub fn max_abs_diff(a: &[f64], b: &[f64]) -> f64 {
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| (x - y).abs())
-        .fold(0.0, f64::max)
-}
+pub use motion::{max_abs_diff, segment_interior, segment_parts, SegmentWalk};
+pub use path_check::{check_path, check_query, CheckOptions, CheckReport, Violation};
 pub use projection_rrt::ProjectionRrt;
 pub use space::{EuclideanMetric, Metric, Space, SpaceBuilder, SpaceError, StateValidity};
 pub use stats::{PlannerStats, StopReason};
-pub use types::{Plan, PlanState};
-pub use verify::{verify, VerifyOptions, VerifyReport, VerifyViolation};
 
 use crate::manifold::{AtlasParams, ChartError, ParamsError};
 use rand_chacha::ChaCha8Rng;

@@ -2,7 +2,8 @@
 //! projected interpolation, refinement to a maximum joint step (and to the
 //! constraint tolerance along straight segments), and time scaling under joint
 //! velocity limits.
-use super::projection_rrt::{projected_geodesic, StepScratch};
+use super::geodesic::{projected_geodesic, StepScratch};
+use super::motion::SegmentWalk;
 use super::space::Space;
 use crate::manifold::{project, Constraint, ProjectOptions, ProjectScratch, WithLocks};
 use rand::{RngExt, SeedableRng};
@@ -55,6 +56,7 @@ pub struct Refiner<'a> {
     popts: ProjectOptions,
     f: Vec<f64>,
     buf: Vec<f64>,
+    walk: SegmentWalk,
     max_step: Option<f64>,
 }
 
@@ -77,6 +79,7 @@ impl<'a> Refiner<'a> {
             },
             f: vec![0.0; space.constraint().codim()],
             buf: vec![0.0; n],
+            walk: SegmentWalk::new(n),
             max_step,
         }
     }
@@ -88,25 +91,21 @@ impl<'a> Refiner<'a> {
     }
 
     /// True if the straight segment a-b needs splitting: a joint step above the
-    /// limit, or ||F|| above the tolerance at a check point (resolution spacing,
-    /// at least the midpoint).
+    /// limit, or ||F|| above the tolerance at a point of the one motion rule.
     fn needs_split(&mut self, a: &[f64], b: &[f64]) -> bool {
         if let Some(s) = self.max_step {
             if self.space.max_joint_step(a, b) > s {
                 return true;
             }
         }
-        let len = self.space.segment_length(a, b);
-        let steps = ((len / self.space.resolution()).ceil() as usize).max(2);
         let tol = self.space.tolerance();
-        for j in 1..steps {
-            self.space
-                .interpolate(a, b, j as f64 / steps as f64, &mut self.buf);
-            if residual(self.space.constraint(), &self.buf, &mut self.f) > tol {
-                return true;
-            }
-        }
-        false
+        self.space.difference(a, b, &mut self.buf);
+        let (c, f) = (self.space.constraint(), &mut self.f);
+        !self
+            .walk
+            .interior_along(a, &self.buf, self.space.resolution(), 2, |_, z| {
+                residual(c, z, f) <= tol
+            })
     }
 
     fn refine(
@@ -146,8 +145,8 @@ impl<'a> Refiner<'a> {
         if !self.space.state_ok(&mid)
             || !self.space.monotone_ok(a, &mid, true)
             || !self.space.monotone_ok(&mid, b, true)
-            || !self.space.motion_valid(a, &mid)
-            || !self.space.motion_valid(&mid, b)
+            || !self.space.segment_valid(a, &mid)
+            || !self.space.segment_valid(&mid, b)
         {
             return Err(PostError::InvalidMidpoint { segment: seg });
         }
@@ -232,6 +231,56 @@ pub fn shortcut(
         }
     }
     refine(space, &p, None)
+}
+
+/// How [`thin`] looks for the next state to keep.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Scan {
+    /// From the far end of the path backwards: the farthest later state whose segment is
+    /// accepted (the shortest result; O(n^2) checks, for short paths such as a tree's).
+    Farthest,
+    /// Forwards until the first refusal: O(n) checks, for long dense paths (a
+    /// continuation's states).
+    Forward,
+}
+
+/// Greedy thinning: keeps the first state, then from each kept state the next kept one is
+/// the latest state found by `scan` whose straight segment `keep(a, b)` accepts (the
+/// immediate successor if none), until the last state, which is always kept. With a
+/// `keep` that is the check a plan must pass, no interior state of the result can be
+/// dropped without failing it (for [`Scan::Forward`]), so deleting a state of the result
+/// is caught by that check.
+pub fn thin(
+    path: &[Vec<f64>],
+    scan: Scan,
+    mut keep: impl FnMut(&[f64], &[f64]) -> bool,
+) -> Vec<Vec<f64>> {
+    if path.len() <= 2 {
+        return path.to_vec();
+    }
+    let mut out = vec![path[0].clone()];
+    let mut i = 0;
+    while i + 1 < path.len() {
+        let j = match scan {
+            Scan::Farthest => {
+                let mut j = path.len() - 1;
+                while j > i + 1 && !keep(&path[i], &path[j]) {
+                    j -= 1;
+                }
+                j
+            }
+            Scan::Forward => {
+                let mut j = i + 1;
+                while j + 1 < path.len() && keep(&path[i], &path[j + 1]) {
+                    j += 1;
+                }
+                j
+            }
+        };
+        out.push(path[j].clone());
+        i = j;
+    }
+    out
 }
 
 /// A time-parametrised path.

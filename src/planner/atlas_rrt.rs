@@ -8,8 +8,8 @@
 //! valid, monotone, and the segment valid. When the new point leaves C's validity
 //! region (epsilon, alpha, rho, or C's polytope) the extension moves to the chart
 //! that owns the point, or creates a chart there.
+use super::geodesic::{dist, sample_bounds};
 use super::postprocess::Refiner;
-use super::projection_rrt::sample_bounds;
 use super::rrt::{edge_ok, Extend, Run, Steer};
 use super::space::Space;
 use super::tree::{Tree, ROOT};
@@ -58,14 +58,6 @@ impl AtlasRrt {
             run.single(&mut steer, start, goal)
         }
     }
-}
-
-fn dist(a: &[f64], b: &[f64]) -> f64 {
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| (x - y) * (x - y))
-        .sum::<f64>()
-        .sqrt()
 }
 
 struct AtlasSteer<'a> {

@@ -4,6 +4,7 @@
 //! Locked coordinates are handled as extra equality constraints x_i = v_i
 //! ([`WithLocks`]): they are not free, the tangent space has no component along
 //! them, and projection keeps them at their value exactly.
+use super::motion::SegmentWalk;
 use crate::manifold::{Constraint, WithLocks};
 use std::f64::consts::PI;
 use std::sync::Arc;
@@ -522,44 +523,16 @@ impl Space {
         }
     }
 
-    /// True if every interior point of the straight segment a-b at the check
-    /// resolution is valid, and always at least its midpoint (the end points are
-    /// checked separately). Checking the midpoint of short steps too is stricter
-    /// than the usual discrete motion check; it is what lets post-processing insert
-    /// projected midpoints that are valid.
+    /// True if every interior point of the straight (short-way) segment a-b is valid,
+    /// at the points of the one motion rule ([`super::motion`]) at the space's
+    /// resolution; the end points are checked separately, as states.
     pub fn segment_valid(&self, a: &[f64], b: &[f64]) -> bool {
         if self.validity.is_none() {
             return true;
         }
-        let len = self.segment_length(a, b);
-        let steps = ((len / self.resolution).ceil() as usize).max(2);
-        let mut stack = [0.0; 64];
-        let mut heap = Vec::new();
-        let buf: &mut [f64] = if a.len() <= 64 {
-            &mut stack[..a.len()]
-        } else {
-            heap.resize(a.len(), 0.0);
-            &mut heap
-        };
-        (1..steps).all(|j| {
-            self.interpolate(a, b, j as f64 / steps as f64, buf);
-            self.is_valid(buf)
-        })
-    }
-
-    /// The usual discrete motion check (what [`check_path`](super::check_path)
-    /// applies): interior points of a-b at spacing <= resolution, none for a
-    /// segment no longer than the resolution.
-    pub fn motion_valid(&self, a: &[f64], b: &[f64]) -> bool {
-        if self.validity.is_none() {
-            return true;
-        }
-        let steps = (self.segment_length(a, b) / self.resolution).ceil() as usize;
-        let mut buf = vec![0.0; a.len()];
-        (1..steps).all(|j| {
-            self.interpolate(a, b, j as f64 / steps as f64, &mut buf);
-            self.is_valid(&buf)
-        })
+        let mut d = vec![0.0; a.len()];
+        self.difference(a, b, &mut d);
+        SegmentWalk::new(a.len()).interior_along(a, &d, self.resolution, 2, |_, z| self.is_valid(z))
     }
 
     /// Distance between two states under the metric (allocates).

@@ -1,8 +1,7 @@
 //! SVG pictures of the garment model (plotters, SVG backend only).
 
-use super::displacement::DisplacementRow;
-use super::path::{FoldPath, PathPose};
-use super::phases::FoldPhases;
+use fold_plan::garment::displacement::DisplacementRow;
+use fold_plan::garment::{FoldPath, FoldPhases, PathPose};
 use plotters::prelude::*;
 use std::path::Path;
 

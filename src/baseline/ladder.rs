@@ -1,0 +1,257 @@
+//! One arm's ladder graph: IK branches at every path point, edges with bounded joint
+//! jumps and collision-free segments, and the shortest joint-space path through it by
+//! dynamic programming.
+
+use std::fmt;
+
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+use super::candidates::ArmCandidate;
+use super::context::{Ctx, Pair};
+use crate::robot::ik::{
+    fixed_arm_seeds, joint_distance, solve_arm_ik_matrix, IkScratch, IkStop, ARM_DOF,
+};
+
+/// The ladder checks its edges at twice verify's resolution: a cheap screen (the combined
+/// path is checked again at verify's resolution before it is accepted).
+pub const LADDER_RESOLUTION_FACTOR: f64 = 2.0;
+
+/// A surviving arm path: joint values per path point.
+#[derive(Debug, Clone)]
+pub struct ArmPath {
+    /// The candidate it was laddered for.
+    pub cand: ArmCandidate,
+    /// Arm joint values per path point.
+    pub q: Vec<[f64; ARM_DOF]>,
+}
+
+/// Why an arm's ladder ended at a path point.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ArmStop {
+    /// No IK solution there (from any seed).
+    NoIk,
+    /// Solutions, but none within the joint jump (rad) of the previous layer's.
+    JointJump(f64),
+    /// Every solution, or every edge to it, collides (the last pair found).
+    Collision(Pair),
+    /// The time limit or a cancel.
+    Stopped,
+}
+
+impl ArmStop {
+    /// The kind of stop without its data (the key under which drops are counted).
+    pub fn kind(&self) -> String {
+        match self {
+            ArmStop::Collision((a, _)) => format!("collision {a}"),
+            other => other.to_string(),
+        }
+    }
+}
+
+impl fmt::Display for ArmStop {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ArmStop::NoIk => f.write_str("no IK solution"),
+            ArmStop::JointJump(limit) => write!(f, "joint jump above {limit} rad"),
+            ArmStop::Collision((a, b)) => write!(f, "collision {a} <-> {b}"),
+            ArmStop::Stopped => f.write_str("stopped: time limit or cancel"),
+        }
+    }
+}
+
+/// Why an arm candidate failed, and where.
+#[derive(Debug, Clone)]
+pub struct ArmFail {
+    /// The path point where it failed.
+    pub at: usize,
+    /// How far its ladder got (0 for a pre-screen failure).
+    pub reached: usize,
+    /// Why.
+    pub why: ArmStop,
+}
+
+/// The ladder of one arm and candidate: IK branches at every path point, edges with
+/// bounded joint jumps and collision-free segments, the shortest joint-space path.
+pub(crate) fn arm_ladder(
+    ctx: &Ctx,
+    k: usize,
+    torso: f64,
+    cand: &ArmCandidate,
+    placed: &[ArmPath],
+    rng_seed: u64,
+    s: &mut IkScratch,
+) -> Result<ArmPath, ArmFail> {
+    let robot = ctx.task.robot();
+    let arm = &ctx.arms[k];
+    let opts = ctx.opts;
+    let n = ctx.points.len();
+    let mut q = vec![0.0; robot.dof()];
+    if let Some(t) = ctx.torso {
+        q[t] = torso;
+    }
+    let base = q.clone();
+    let mut rng = ChaCha8Rng::seed_from_u64(rng_seed);
+    let solve = |q: &mut Vec<f64>, i: usize, s: &mut IkScratch| -> bool {
+        let (pos, rot) = ctx.target(k, cand, ctx.points[i]);
+        solve_arm_ik_matrix(robot, arm, &pos, &rot, q, &opts.solve, s) == IkStop::Converged
+    };
+    let random_arm = |rng: &mut ChaCha8Rng| -> [f64; ARM_DOF] {
+        let (lo, hi) = arm.limits();
+        std::array::from_fn(|i| rng.random_range(lo[i]..hi[i]))
+    };
+    // Pre-screen: an IK solution must exist at the ends of the fold and of the release.
+    let mut screen_seeds = fixed_arm_seeds(arm, &base);
+    for _ in 0..opts.start_seeds {
+        screen_seeds.push(random_arm(&mut rng));
+    }
+    for i in [
+        ctx.points
+            .iter()
+            .rposition(|p| p.phase == 1)
+            .unwrap_or(n - 1),
+        n - 1,
+    ] {
+        let ok = screen_seeds.iter().any(|sd| {
+            q.copy_from_slice(&base);
+            arm.set(&mut q, sd);
+            solve(&mut q, i, s)
+        });
+        if !ok {
+            return Err(ArmFail {
+                at: i,
+                reached: 0,
+                why: ArmStop::NoIk,
+            });
+        }
+    }
+    // Layers: (joint values, cost, back pointer).
+    let mut layers: Vec<Vec<([f64; ARM_DOF], f64, usize)>> = Vec::with_capacity(n);
+    let mut first = Vec::new();
+    let mut seeds = fixed_arm_seeds(arm, &base);
+    for _ in 0..opts.start_seeds {
+        seeds.push(random_arm(&mut rng));
+    }
+    let mut last_why = ArmStop::NoIk;
+    for sd in &seeds {
+        q.copy_from_slice(&base);
+        arm.set(&mut q, sd);
+        if !solve(&mut q, 0, s) {
+            continue;
+        }
+        let v = arm.get(&q);
+        if first
+            .iter()
+            .any(|(o, _, _): &([f64; ARM_DOF], f64, usize)| joint_distance(o, &v) <= opts.distinct)
+        {
+            continue;
+        }
+        let x = ctx.arm_state(k, torso, &v, cand, 0, placed);
+        if let Some(pair) = ctx.arm_collision(k, &x) {
+            last_why = ArmStop::Collision(pair);
+            continue;
+        }
+        first.push((v, 0.0, 0));
+    }
+    if first.is_empty() {
+        return Err(ArmFail {
+            at: 0,
+            reached: 0,
+            why: last_why,
+        });
+    }
+    first.truncate(opts.max_branches);
+    layers.push(first);
+    for i in 1..n {
+        if i % 32 == 0 && ctx.stop().is_some() {
+            return Err(ArmFail {
+                at: i,
+                reached: i,
+                why: ArmStop::Stopped,
+            });
+        }
+        let prev = &layers[i - 1];
+        let mut found: Vec<[f64; ARM_DOF]> = Vec::new();
+        let mut try_seed = |sd: &[f64; ARM_DOF], s: &mut IkScratch| {
+            q.copy_from_slice(&base);
+            arm.set(&mut q, sd);
+            if solve(&mut q, i, s) {
+                let v = arm.get(&q);
+                if found.iter().all(|o| joint_distance(o, &v) > opts.distinct) {
+                    found.push(v);
+                }
+            }
+        };
+        for (pq, _, _) in prev {
+            try_seed(pq, s);
+        }
+        for _ in 0..opts.seeds_per_step {
+            let sd = random_arm(&mut rng);
+            try_seed(&sd, s);
+        }
+        let mut layer = Vec::new();
+        let mut why = if found.is_empty() {
+            ArmStop::NoIk
+        } else {
+            ArmStop::JointJump(opts.max_joint_jump)
+        };
+        for v in found {
+            let mut preds: Vec<(f64, usize)> = prev
+                .iter()
+                .enumerate()
+                .filter(|(_, (pq, _, _))| joint_distance(pq, &v) <= opts.max_joint_jump)
+                .map(|(j, (pq, c, _))| {
+                    let d: f64 = pq.iter().zip(&v).map(|(a, b)| (a - b) * (a - b)).sum();
+                    (c + d.sqrt(), j)
+                })
+                .collect();
+            if preds.is_empty() {
+                continue;
+            }
+            let x = ctx.arm_state(k, torso, &v, cand, i, placed);
+            if let Some(pair) = ctx.arm_collision(k, &x) {
+                why = ArmStop::Collision(pair);
+                continue;
+            }
+            preds.sort_by(|a, b| a.0.total_cmp(&b.0));
+            for (c, j) in preds {
+                let xa = ctx.arm_state(k, torso, &prev[j].0, cand, i - 1, placed);
+                let seg =
+                    ctx.segment_check(&xa, &x, LADDER_RESOLUTION_FACTOR * ctx.resolution, |z| {
+                        ctx.arm_collision(k, z)
+                    });
+                match seg {
+                    None => {
+                        layer.push((v, c, j));
+                        break;
+                    }
+                    Some(pair) => why = ArmStop::Collision(pair),
+                }
+            }
+        }
+        if layer.is_empty() {
+            return Err(ArmFail {
+                at: i,
+                reached: i,
+                why,
+            });
+        }
+        layer.sort_by(|a, b| a.1.total_cmp(&b.1));
+        layer.truncate(opts.max_branches);
+        layers.push(layer);
+    }
+    // Back-track the cheapest path.
+    let mut out = vec![[0.0; ARM_DOF]; n];
+    let last = &layers[n - 1];
+    let mut j = (0..last.len())
+        .min_by(|&a, &b| last[a].1.total_cmp(&last[b].1))
+        .unwrap_or(0);
+    for i in (0..n).rev() {
+        out[i] = layers[i][j].0;
+        j = layers[i][j].2;
+    }
+    Ok(ArmPath {
+        cand: *cand,
+        q: out,
+    })
+}

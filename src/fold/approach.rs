@@ -1,0 +1,149 @@
+//! Free-space motion of the robot joints (the approach): the straight joint-space segment
+//! if it is free, else the generic projection RRT-Connect ([`ProjectionRrt`]; LaValle and
+//! Kuffner 2000) on an unconstrained space of the robot joints, shortcut and resampled.
+//! Free means collision free with a clearance of [`APPROACH_CLEARANCE`] (or less where an
+//! end state has less). The virtual coordinates stay at the goal's values.
+
+use std::fmt;
+use std::sync::Arc;
+
+use crate::manifold::{AtlasParams, Unconstrained};
+use crate::planner::postprocess::{resample, thin, PostError, Scan};
+use crate::planner::{Budget, Goal, PlanError, PlannerOptions, ProjectionRrt, Space, SpaceError};
+use crate::task::FoldTask;
+
+/// Geodesic step of the approach's RRT-Connect, rad (Euclidean over the robot joints):
+/// long, since free space has no curvature to follow and the segment check works at the
+/// check resolution anyway; the earlier joint-space RRT used the same 0.3.
+pub const APPROACH_STEP: f64 = 0.3;
+
+/// Iterations of the approach's RRT-Connect before it gives up (the earlier joint-space
+/// RRT's budget; an approach that needs more is a sign of a start that cannot be reached
+/// from home, which the next start attempt is better spent on).
+pub const APPROACH_ITERATIONS: usize = 2000;
+
+/// Clearance the approach keeps, m, where its end states allow it (the clearance it
+/// requires is the smaller of this and its end states' clearances). At the check
+/// resolution of 0.01 rad a link point 1 m from a moving joint moves 1 cm between check
+/// points, so 1 cm at the check points keeps the outer links free between them. Without
+/// it an approach passed 8 um from contact at a check point and touched between two of
+/// them, which verify at a finer resolution found (tests/fold_range.rs, towel, x_f =
+/// 0.26).
+pub const APPROACH_CLEARANCE: f64 = 0.01;
+
+/// Settings of [`free_motion`].
+#[derive(Debug, Clone)]
+pub struct ApproachOptions {
+    /// Joint-space resolution of segment collision checks, rad.
+    pub check_resolution: f64,
+    /// Largest joint step between consecutive states of the result, rad.
+    pub max_joint_step: f64,
+    /// Seed of the RRT-Connect.
+    pub seed: u64,
+    /// Iteration budget of the RRT-Connect.
+    pub iterations: usize,
+}
+
+/// Why no free-space motion was found.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ApproachFailure {
+    /// The joint space could not be set up (bad limits or resolution).
+    Space(SpaceError),
+    /// The planner found no path (or refused the start or goal).
+    Planner(PlanError),
+    /// The path could not be resampled to the joint step.
+    Resample(PostError),
+}
+
+impl fmt::Display for ApproachFailure {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ApproachFailure::Space(e) => write!(f, "the joint space: {e}"),
+            ApproachFailure::Planner(e) => write!(f, "no collision-free joint-space motion: {e}"),
+            ApproachFailure::Resample(e) => write!(f, "resampling the motion: {e}"),
+        }
+    }
+}
+
+impl std::error::Error for ApproachFailure {}
+
+/// Bounds of the approach's joint space: the joint limits; a joint without finite limits
+/// (continuous) is searched over one turn around zero, widened to hold both ends.
+fn bounds(task: &FoldTask, from: &[f64], to: &[f64]) -> (Vec<f64>, Vec<f64>) {
+    let robot = task.robot();
+    let (mut lo, mut hi) = (robot.lower_limits(), robot.upper_limits());
+    for j in 0..lo.len() {
+        if !lo[j].is_finite() {
+            lo[j] = (-std::f64::consts::PI).min(from[j]).min(to[j]);
+        }
+        if !hi[j].is_finite() {
+            hi[j] = std::f64::consts::PI.max(from[j]).max(to[j]);
+        }
+    }
+    (lo, hi)
+}
+
+/// A collision-free joint-space path from `from` to `to` (full states; only the robot
+/// joints differ), or why none was found.
+pub fn free_motion(
+    task: &Arc<FoldTask>,
+    from: &[f64],
+    to: &[f64],
+    opts: &ApproachOptions,
+) -> Result<Vec<Vec<f64>>, ApproachFailure> {
+    let nr = task.robot().dof();
+    let (lower, upper) = bounds(task, from, to);
+    let tail: Vec<f64> = to[nr..].to_vec();
+    let required = APPROACH_CLEARANCE
+        .min(task.clearance_within(from, APPROACH_CLEARANCE))
+        .min(task.clearance_within(to, APPROACH_CLEARANCE));
+    let validity = {
+        let task = task.clone();
+        let tail = tail.clone();
+        move |q: &[f64]| {
+            let mut x = q.to_vec();
+            x.extend_from_slice(&tail);
+            task.collision_free(&x)
+                && (required <= 0.0 || task.clearance_within(&x, required) >= required)
+        }
+    };
+    let space = Space::builder(Arc::new(Unconstrained::new(nr)))
+        .bounds(lower, upper)
+        .validity(validity)
+        .resolution(opts.check_resolution)
+        .build()
+        .map_err(ApproachFailure::Space)?;
+    let (q_from, q_to) = (&from[..nr], &to[..nr]);
+    let path = if space.segment_valid(q_from, q_to) {
+        vec![q_from.to_vec(), q_to.to_vec()]
+    } else {
+        let planner = ProjectionRrt::new(PlannerOptions {
+            params: AtlasParams {
+                delta: APPROACH_STEP,
+                ..AtlasParams::default()
+            },
+            budget: Budget {
+                seconds: f64::INFINITY,
+                iterations: opts.iterations,
+                ..Budget::default()
+            },
+            seed: opts.seed,
+            densify: false,
+            ..PlannerOptions::default()
+        });
+        let found = planner
+            .plan(&space, q_from, &Goal::State(q_to.to_vec()))
+            .map_err(ApproachFailure::Planner)?;
+        thin(&found.path, Scan::Farthest, |a, b| {
+            space.segment_valid(a, b)
+        })
+    };
+    let path = resample(&space, &path, opts.max_joint_step).map_err(ApproachFailure::Resample)?;
+    Ok(path
+        .into_iter()
+        .map(|mut q| {
+            q.extend_from_slice(&tail);
+            q
+        })
+        .collect())
+}

@@ -1,0 +1,351 @@
+//! The whole fold: approach, grasp, fold, release, planned, time-stamped and verified.
+//!
+//! The closed-chain steps are planned by continuation along their progress coordinate
+//! ([`super::continuation`]) from seeded start states of the grasp and, backwards, from
+//! seeded states at the end of the fold; the approach is a free-space motion from the
+//! home configuration. An attempt whose chain cannot be followed through is dropped and
+//! the next tried, until one plan passes [`super::verify()`] or the budget is spent.
+
+use std::collections::BTreeMap;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
+use std::time::Instant;
+
+use super::approach::free_motion;
+use super::continuation::{follow, follow_coordinate, FollowFailure, SEGMENT_SAFETY};
+use super::failure::{
+    AttemptFailure, BudgetStop, Direction, FoldFailure, FoldPlanFailure, FoldPlanStats, FollowPart,
+};
+use super::fold_step::fold_on_manifold;
+use super::options::{FoldMethod, FoldPlanOptions, END_SEED_STRIDE, START_SEED_STRIDE};
+use super::plan::{time_stamps, Plan, PlanState};
+use super::verify::{verify, VerifyOptions, VerifyReport};
+use crate::planner::postprocess::{thin, Scan};
+use crate::planner::{max_abs_diff, segment_interior, Budget};
+use crate::task::{Endpoint, FoldTask, StepKind};
+
+/// A verified plan, what the search did, and verify's report.
+pub type Planned = (Plan, FoldPlanStats, VerifyReport);
+
+/// Plans the complete fold of `task`. `cancel`, when set, stops the search promptly.
+pub fn plan_fold(
+    task: &Arc<FoldTask>,
+    opts: &FoldPlanOptions,
+    cancel: Option<&AtomicBool>,
+) -> Result<Planned, FoldPlanFailure> {
+    let clock = Instant::now();
+    let mut stats = FoldPlanStats {
+        planner: "continuation".into(),
+        ..Default::default()
+    };
+    let fail = |reason: FoldFailure, stats: FoldPlanStats| {
+        Err(FoldPlanFailure::after(reason, stats, clock))
+    };
+    if let Some(why) = task.unreachable() {
+        return fail(FoldFailure::Unreachable(why), stats);
+    }
+    let cancelled = || cancel.is_some_and(|c| c.load(Ordering::Relaxed));
+    let out_of_time = || clock.elapsed().as_secs_f64() >= opts.time_limit || cancelled();
+    let mut batch = 0u64;
+    let mut failures = BTreeMap::<String, usize>::new();
+    let mut last: Option<AttemptFailure> = None;
+    // A planned attempt is returned only if verify accepts it; otherwise why is recorded.
+    let mut accept = |attempt: Result<Plan, AttemptFailure>,
+                      direction: Direction,
+                      stats: &mut FoldPlanStats|
+     -> Option<Planned> {
+        let why = match attempt {
+            Ok(plan) => {
+                let t = Instant::now();
+                let report = verify(task, &plan, &opts.verify);
+                stats.verify_seconds += t.elapsed().as_secs_f64();
+                if report.valid {
+                    stats.planning_seconds = clock.elapsed().as_secs_f64();
+                    stats.states = plan.states.len();
+                    return Some((plan, stats.clone(), report));
+                }
+                let first = &report.violations[0];
+                AttemptFailure::Verify {
+                    direction,
+                    state: first.state,
+                    step: plan.states[first.state.min(plan.states.len() - 1)].step,
+                    what: first.what.clone(),
+                    detail: first.detail.clone(),
+                }
+            }
+            Err(why) => why,
+        };
+        stats.dropped.push(why.to_string());
+        last = Some(why);
+        None
+    };
+    let batches_left = |batch: u64| opts.max_batches.is_none_or(|m| batch < m);
+    while clock.elapsed().as_secs_f64() < opts.time_limit && batches_left(batch) {
+        if cancelled() {
+            return fail(FoldFailure::Cancelled, stats);
+        }
+        // Backward: from seeded states at the end of the fold.
+        let t = Instant::now();
+        let ends = task.sample_endpoint(
+            Endpoint::FoldEnd,
+            opts.end_batch,
+            opts.seed.wrapping_mul(END_SEED_STRIDE).wrapping_add(batch),
+        );
+        batch += 1;
+        stats.sampling_seconds += t.elapsed().as_secs_f64();
+        stats.end_samples += ends.tries;
+        stats.end_valid += ends.valid;
+        for end in ends.states.iter().take(opts.backward_per_batch) {
+            if out_of_time() {
+                break;
+            }
+            stats.starts_tried += 1;
+            let attempt = plan_from_end(task, end, opts);
+            if let Some(done) = accept(attempt, Direction::Backward, &mut stats) {
+                return Ok(done);
+            }
+        }
+        // Forward: from seeded grasp starts.
+        let t = Instant::now();
+        let report = task.sample_endpoint(
+            Endpoint::GraspStart,
+            opts.start_batch,
+            opts.seed
+                .wrapping_mul(START_SEED_STRIDE)
+                .wrapping_add(batch),
+        );
+        stats.sampling_seconds += t.elapsed().as_secs_f64();
+        stats.start_samples += report.tries;
+        stats.start_valid += report.valid;
+        for (k, c) in &report.failures {
+            *failures.entry(k.clone()).or_insert(0) += c;
+        }
+        for start in report.states {
+            if out_of_time() {
+                break;
+            }
+            stats.starts_tried += 1;
+            let seed = opts.seed.wrapping_add(stats.starts_tried as u64);
+            let attempt = plan_from(task, &start, opts, seed);
+            if let Some(done) = accept(attempt, Direction::Forward, &mut stats) {
+                return Ok(done);
+            }
+        }
+    }
+    if cancelled() {
+        return fail(FoldFailure::Cancelled, stats);
+    }
+    let budget = if clock.elapsed().as_secs_f64() >= opts.time_limit {
+        BudgetStop::TimeLimit(opts.time_limit)
+    } else {
+        BudgetStop::Batches(batch)
+    };
+    // "No valid start" only when nothing could be tried from either end; once attempts
+    // ran (backward ones need no grasp start), the budget was spent on them.
+    let reason = if stats.starts_tried == 0 {
+        FoldFailure::NoValidStart {
+            start_samples: stats.start_samples,
+            failures,
+            end_valid: stats.end_valid,
+            end_samples: stats.end_samples,
+            budget,
+        }
+    } else {
+        FoldFailure::BudgetSpent {
+            budget,
+            start_valid: stats.start_valid,
+            start_samples: stats.start_samples,
+            end_valid: stats.end_valid,
+            end_samples: stats.end_samples,
+            attempts: stats.starts_tried,
+            last: last.map(|l| l.to_string()),
+        }
+    };
+    fail(reason, stats)
+}
+
+fn follow_failure(part: FollowPart) -> impl Fn(FollowFailure) -> AttemptFailure {
+    move |failure| AttemptFailure::Follow { part, failure }
+}
+
+/// Plans backwards from a state at the end of the fold: the fold followed back to p = 0,
+/// the elevations brought to zero there (the grasp holds the finger flat), the grasp
+/// followed back to d_f = 0; then the release forwards and the approach.
+fn plan_from_end(
+    task: &Arc<FoldTask>,
+    end: &[f64],
+    opts: &FoldPlanOptions,
+) -> Result<Plan, AttemptFailure> {
+    let fold_step = task.step(StepKind::Fold);
+    let mut fold = follow_coordinate(
+        task,
+        fold_step,
+        end,
+        task.fold_index(),
+        0.0,
+        &[],
+        &opts.follow,
+    )
+    .map_err(follow_failure(FollowPart::Fold(Direction::Backward)))?;
+    fold.reverse();
+    // At p = 0: each elevation to zero, as a self-motion at constant progress. The states
+    // run from the fold's first state to a state with flat elevations; reversed, they
+    // lead from the grasp end into the fold.
+    let mut x = fold[0].clone();
+    let mut flatten: Vec<Vec<f64>> = vec![x.clone()];
+    let mut flat: Vec<(usize, f64)> = Vec::new();
+    for k in 0..task.gripper_count() {
+        let i = task.elevation_index(k);
+        if x[i].abs() > 1e-12 {
+            let part = follow_coordinate(task, fold_step, &x, i, 0.0, &flat, &opts.follow)
+                .map_err(follow_failure(FollowPart::Flatten(k)))?;
+            x = part.last().cloned().expect("follow returns the start");
+            flatten.extend(part.into_iter().skip(1));
+        }
+        flat.push((i, 0.0));
+    }
+    flatten.reverse();
+    flatten.pop();
+    flatten.extend(fold);
+    let fold = flatten;
+    let grasp_end = fold[0].clone();
+    let mut grasp = follow_coordinate(
+        task,
+        task.step(StepKind::Grasp),
+        &grasp_end,
+        task.grasp_index(),
+        0.0,
+        &[],
+        &opts.follow,
+    )
+    .map_err(follow_failure(FollowPart::Grasp(Direction::Backward)))?;
+    grasp.reverse();
+    release_and_assemble(task, grasp, fold, opts)
+}
+
+fn plan_from(
+    task: &Arc<FoldTask>,
+    start: &[f64],
+    opts: &FoldPlanOptions,
+    seed: u64,
+) -> Result<Plan, AttemptFailure> {
+    let grasp = follow(task, task.step(StepKind::Grasp), start, &opts.follow)
+        .map_err(follow_failure(FollowPart::Grasp(Direction::Forward)))?;
+    let fold_start = grasp.last().cloned().expect("follow returns the start");
+    let fold = match follow(task, task.step(StepKind::Fold), &fold_start, &opts.follow) {
+        Ok(f) => f,
+        Err(continuation) => match opts.method {
+            FoldMethod::Continuation => {
+                return Err(AttemptFailure::Follow {
+                    part: FollowPart::Fold(Direction::Forward),
+                    failure: continuation,
+                })
+            }
+            FoldMethod::Manifold(kind) => fold_on_manifold(
+                task,
+                kind,
+                &fold_start,
+                Budget {
+                    seconds: opts.manifold_seconds,
+                    iterations: opts.manifold_iterations,
+                    ..Budget::default()
+                },
+                seed,
+                opts.follow.max_joint_step,
+                opts.follow.tolerance,
+            )
+            .map_err(|planner| AttemptFailure::FoldStep {
+                continuation,
+                planner: Box::new(planner),
+            })?,
+        },
+    };
+    release_and_assemble(task, grasp, fold, opts)
+}
+
+/// The release followed from the end of `fold`, then the whole plan assembled.
+fn release_and_assemble(
+    task: &Arc<FoldTask>,
+    grasp: Vec<Vec<f64>>,
+    fold: Vec<Vec<f64>>,
+    opts: &FoldPlanOptions,
+) -> Result<Plan, AttemptFailure> {
+    let release_start = fold.last().cloned().expect("follow returns the start");
+    let release = follow(
+        task,
+        task.step(StepKind::Release),
+        &release_start,
+        &opts.follow,
+    )
+    .map_err(follow_failure(FollowPart::Release))?;
+    assemble(task, grasp, fold, release, opts)
+}
+
+/// The plan from its closed-chain parts: the approach from home (all robot joints at
+/// zero) to the first grasp state, each closed-chain part thinned ([`thin_step`]), time
+/// stamps at the options' velocity fraction.
+pub fn assemble(
+    task: &Arc<FoldTask>,
+    grasp: Vec<Vec<f64>>,
+    fold: Vec<Vec<f64>>,
+    release: Vec<Vec<f64>>,
+    opts: &FoldPlanOptions,
+) -> Result<Plan, AttemptFailure> {
+    let nr = task.robot().dof();
+    let start = grasp[0].clone();
+    let mut home = start.clone();
+    home[..nr].fill(0.0);
+    let approach = free_motion(task, &home, &start, &opts.approach)
+        .map_err(|e| AttemptFailure::Approach(Box::new(e)))?;
+    let mut states = Vec::new();
+    for (kind, part) in [
+        (StepKind::Approach, approach),
+        (StepKind::Grasp, grasp),
+        (StepKind::Fold, fold),
+        (StepKind::Release, release),
+    ] {
+        let part = if kind == StepKind::Approach {
+            part
+        } else {
+            thin_step(task, &part, &opts.verify)
+        };
+        for x in part {
+            states.push(PlanState {
+                step: kind,
+                x,
+                t: 0.0,
+            });
+        }
+    }
+    time_stamps(
+        &mut states,
+        nr,
+        &task.robot().velocity_limits(),
+        opts.velocity_fraction,
+    );
+    Ok(Plan {
+        coordinates: task.coordinates().to_vec(),
+        robot_joints: task
+            .robot()
+            .joint_names()
+            .iter()
+            .map(|s| s.to_string())
+            .collect(),
+        states,
+    })
+}
+
+/// Greedy thinning of a closed-chain step's states ([`thin`], forward scan): from each
+/// kept state, the next kept one is the farthest whose straight segment still passes
+/// verify's checks (joint step, closure along the segment with the continuation's
+/// safety margin, collision). The plan gets shorter, and no interior state can be dropped
+/// without breaking a check (so a deleted state is caught by verify).
+pub fn thin_step(task: &FoldTask, part: &[Vec<f64>], v: &VerifyOptions) -> Vec<Vec<f64>> {
+    let nr = task.robot().dof();
+    thin(part, Scan::Forward, |a, b| {
+        max_abs_diff(&a[..nr], &b[..nr]) <= v.max_joint_step
+            && segment_interior(a, b, v.resolution, 2, |_, z| {
+                task.residual(z) <= v.segment_tolerance * SEGMENT_SAFETY && task.collision_free(z)
+            })
+    })
+}

@@ -1,0 +1,195 @@
+//! The continuation's self-motion: at constant progress, the redundant coordinates of the
+//! chain are moved along the null space of the locked closure to increase clearance, keep
+//! the robot part away from singular configurations and keep coordinates off the ends of
+//! their ranges (gradient ascent on [`objective`]).
+
+use nalgebra::{DMatrix, DVector};
+
+use super::continuation::FollowOptions;
+use crate::manifold::{project, Constraint, ProjectOptions, ProjectScratch, WithLocks};
+use crate::planner::max_abs_diff;
+use crate::task::{FoldTask, Step};
+
+/// Weight of the manipulability term of the objective (the clearance term has weight 1).
+/// Set in the first tranche; no measurement of the choice was recorded.
+pub const MANIPULABILITY_WEIGHT: f64 = 0.2;
+
+/// Weight of the range penalty of the objective.
+pub const RANGE_WEIGHT: f64 = 0.5;
+
+/// Where the range penalty starts, in half-ranges from the centre of a range (0.8: the
+/// outer tenth of the range at either end).
+pub const RANGE_PENALTY_START: f64 = 0.8;
+
+/// Manipulability assigned to a singular robot Jacobian (log scale: far below any
+/// regular configuration's, so a move away from it is always an improvement).
+pub const SINGULAR_MANIPULABILITY: f64 = -10.0;
+
+/// Gradient steps of one self-motion (the rest happens over the following increments).
+pub const SELF_MOTION_STEPS: usize = 3;
+
+/// Central-difference step of the manipulability's gradient along the null space.
+pub const MANIPULABILITY_FD_STEP: f64 = 1e-3;
+
+/// Length of one gradient step, in joint steps (its largest joint change).
+pub const SELF_MOTION_STEP: f64 = 0.2;
+
+/// The self-motion keeps within this many joint steps of the previous state, so that the
+/// increment still passes the joint-step check.
+pub const SELF_MOTION_REACH: f64 = 0.9;
+
+/// Relative eigenvalue threshold below which a direction of J^T J is in its null space.
+pub const NULL_SPACE_THRESHOLD: f64 = 1e-10;
+
+/// Newton settings of the re-projection after each move (as the continuation's).
+fn reprojection(opts: &FollowOptions) -> ProjectOptions {
+    ProjectOptions {
+        tolerance: opts.tolerance,
+        max_iterations: super::continuation::PROJECT_ITERATIONS,
+        max_step: super::continuation::PROJECT_MAX_STEP,
+        ..ProjectOptions::default()
+    }
+}
+
+/// Objective of the self-motion: clearance up to the margin, plus the log of the robot
+/// part's manipulability (keeps the arms away from singular wrists, where following needs
+/// huge joint motions), minus a penalty for coordinates near the ends of their ranges.
+/// Returns the value; `grad` gets the analytic gradient of the clearance and range terms
+/// (the clearance's from the closest points of the nearest pair; the manipulability's is
+/// left to the caller).
+pub fn objective(
+    task: &FoldTask,
+    step: &Step,
+    x: &[f64],
+    margin: f64,
+    j: &mut DMatrix<f64>,
+    grad: &mut [f64],
+) -> f64 {
+    let d = task.clearance_gradient(x, margin, grad);
+    if d < margin {
+        grad.iter_mut().for_each(|v| *v /= margin);
+    } else {
+        grad.fill(0.0);
+    }
+    let pen = range_penalty(step, x, Some((grad, -RANGE_WEIGHT)));
+    d / margin + MANIPULABILITY_WEIGHT * manipulability(task, x, j) - RANGE_WEIGHT * pen
+}
+
+/// Mean log of the singular values of the robot columns of J (log det(J_r J_r^T) / 2m);
+/// `j` is codim x ambient scratch (12 x 19 for CloPeMa with two grippers).
+pub fn manipulability(task: &FoldTask, x: &[f64], j: &mut DMatrix<f64>) -> f64 {
+    let nr = task.robot().dof();
+    let m = task.codim();
+    task.jacobian(x, j);
+    let jr = j.columns(0, nr);
+    match (jr * jr.transpose()).cholesky() {
+        Some(ch) => ch.l().diagonal().iter().map(|d| d.ln()).sum::<f64>() / m as f64,
+        None => SINGULAR_MANIPULABILITY,
+    }
+}
+
+/// Sum over coordinates with a finite range of ((u - u0) / (1 - u0))^2 where u > u0, u the
+/// distance from the range's centre in half-ranges and u0 = [`RANGE_PENALTY_START`];
+/// `grad = Some((g, w))` adds w times its gradient to g.
+pub fn range_penalty(step: &Step, x: &[f64], mut grad: Option<(&mut [f64], f64)>) -> f64 {
+    let u0 = RANGE_PENALTY_START;
+    let width = 1.0 - u0;
+    let mut pen = 0.0;
+    for (k, v) in x.iter().enumerate() {
+        let (lo, hi) = (step.lower[k], step.upper[k]);
+        if lo.is_finite() && hi.is_finite() && hi > lo {
+            let s = 2.0 * (v - lo) / (hi - lo) - 1.0;
+            let u = s.abs();
+            if u > u0 {
+                let e = (u - u0) / width;
+                pen += e * e;
+                if let Some((g, w)) = grad.as_mut() {
+                    let d = 2.0 * e / width * s.signum() * 2.0 / (hi - lo);
+                    g[k] += *w * d;
+                }
+            }
+        }
+    }
+    pen
+}
+
+/// Moves y in the null space of the locked closure (progress held) by gradient ascent on
+/// [`objective`]: the clearance and range terms by their analytic gradients, the
+/// manipulability by central differences along the null-space basis. Re-projects after
+/// every move and keeps within [`SELF_MOTION_REACH`] joint steps of `prev`; a move that
+/// does not improve the objective, does not re-project or reaches too far is not taken.
+pub fn improve(
+    task: &FoldTask,
+    step: &Step,
+    locks: &[(usize, f64)],
+    prev: &[f64],
+    y: &mut Vec<f64>,
+    opts: &FollowOptions,
+    scratch: &mut ProjectScratch,
+) {
+    let margin = opts.clearance_margin;
+    let c = WithLocks::new(task, locks);
+    let (m, n) = (c.codim(), c.ambient_dim());
+    let popts = reprojection(opts);
+    let mut jc = DMatrix::zeros(m, n);
+    let mut jt = DMatrix::zeros(task.codim(), n);
+    // The null space of the locked closure at y (it turns little over the few small moves
+    // below; each move is projected back anyway).
+    c.jacobian(y, &mut jc);
+    let eig = (jc.transpose() * &jc).symmetric_eigen();
+    let scale = eig.eigenvalues.max().max(1e-300);
+    let basis: Vec<DVector<f64>> = (0..n)
+        .filter(|&k| eig.eigenvalues[k] <= NULL_SPACE_THRESHOLD * scale)
+        .map(|k| eig.eigenvectors.column(k).into_owned())
+        .collect();
+    if basis.is_empty() {
+        return;
+    }
+    let nr = task.robot().dof();
+    let mut g = vec![0.0; n];
+    let mut g1 = vec![0.0; n];
+    let mut probe = vec![0.0; n];
+    let mut grad = DVector::zeros(n);
+    let mut f0 = objective(task, step, y, margin, &mut jt, &mut g);
+    let h = MANIPULABILITY_FD_STEP;
+    for _ in 0..SELF_MOTION_STEPS {
+        grad.fill(0.0);
+        for t in &basis {
+            let mut m_at = |sign: f64| {
+                for ((p, a), b) in probe.iter_mut().zip(y.iter()).zip(t.iter()) {
+                    *p = a + sign * h * b;
+                }
+                manipulability(task, &probe, &mut jt)
+            };
+            let dm = (m_at(1.0) - m_at(-1.0)) / (2.0 * h);
+            let along =
+                t.iter().zip(&g).map(|(a, b)| a * b).sum::<f64>() + MANIPULABILITY_WEIGHT * dm;
+            grad.axpy(along, t, 1.0);
+        }
+        let norm = grad.amax();
+        if norm < 1e-9 {
+            return;
+        }
+        let alpha = (SELF_MOTION_STEP * opts.max_joint_step) / norm;
+        let mut z = y.clone();
+        for (zi, gi) in z.iter_mut().zip(grad.iter()) {
+            *zi += alpha * gi;
+        }
+        if !project(&c, &mut z, &popts, scratch).converged() {
+            return;
+        }
+        let f1 = objective(task, step, &z, margin, &mut jt, &mut g1);
+        if f1 <= f0 {
+            return;
+        }
+        // Stay within one joint step of the previous state: the rest of the self-motion
+        // happens over the following increments.
+        let jump = max_abs_diff(&prev[..nr], &z[..nr]);
+        if jump > SELF_MOTION_REACH * opts.max_joint_step {
+            return;
+        }
+        *y = z;
+        f0 = f1;
+        std::mem::swap(&mut g, &mut g1);
+    }
+}

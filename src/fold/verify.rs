@@ -1,0 +1,349 @@
+//! The independent validity check of a plan (FOLD-TASK.md 4). It trusts nothing the
+//! planner computed: closure residuals, ranges, locks, progress, collisions and joint steps
+//! are recomputed from the states alone, with the task's own kinematics and collision
+//! model, at a resolution finer than the planner's. Segments are looked at at the points
+//! of the one motion rule ([`crate::planner::motion`]).
+
+use serde::{Deserialize, Serialize};
+
+use super::continuation::pair_list;
+use super::plan::{Plan, PlanState};
+use crate::planner::{max_abs_diff, segment_interior};
+use crate::task::{FoldTask, Lock, StepKind};
+
+/// What verify checks against.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct VerifyOptions {
+    /// ||F|| at every state of a closed-chain step.
+    pub tolerance: f64,
+    /// ||F|| anywhere on the straight segment between consecutive states.
+    pub segment_tolerance: f64,
+    /// Joint-space resolution of segment checks, rad.
+    pub resolution: f64,
+    /// Largest joint step between consecutive states, rad.
+    pub max_joint_step: f64,
+}
+
+/// One violation: which state (or the segment from it to the next), what, by how much.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct VerifyViolation {
+    /// The state (or the first state of the segment).
+    pub state: usize,
+    /// The kind of check ("closure", "segment collision", ...).
+    pub what: String,
+    /// What was found.
+    pub detail: String,
+    /// By how much the limit is exceeded (0 where there is no amount).
+    pub amount: f64,
+}
+
+/// The verdict and its evidence.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct VerifyReport {
+    /// No violation.
+    pub valid: bool,
+    /// States checked.
+    pub states: usize,
+    /// Segment points checked.
+    pub segment_checks: usize,
+    /// Largest ||F|| at a closed-chain state.
+    pub max_residual: f64,
+    /// Largest ||F|| inside a closed-chain segment.
+    pub max_segment_residual: f64,
+    /// Largest joint step between consecutive states, rad.
+    pub max_joint_step: f64,
+    /// Smallest clearance over the collision-free states, m.
+    pub min_clearance: f64,
+    /// The options checked against.
+    pub options: VerifyOptions,
+    /// Everything wrong.
+    pub violations: Vec<VerifyViolation>,
+}
+
+/// The steps in plan order.
+const STEPS: [StepKind; 4] = [
+    StepKind::Approach,
+    StepKind::Grasp,
+    StepKind::Fold,
+    StepKind::Release,
+];
+
+fn order(k: StepKind) -> usize {
+    STEPS.iter().position(|s| *s == k).unwrap_or(0)
+}
+
+/// The report under construction.
+struct Checker<'a> {
+    task: &'a FoldTask,
+    plan: &'a Plan,
+    opts: &'a VerifyOptions,
+    report: VerifyReport,
+}
+
+impl Checker<'_> {
+    fn add(&mut self, state: usize, what: &str, detail: String, amount: f64) {
+        self.report.violations.push(VerifyViolation {
+            state,
+            what: what.to_string(),
+            detail,
+            amount,
+        });
+    }
+
+    fn name(&self, j: usize) -> &str {
+        &self.task.coordinates()[j]
+    }
+
+    /// The plan's coordinates are the task's and every state has that many finite values;
+    /// false stops the check (nothing else can be read).
+    fn shape(&mut self) -> bool {
+        let task = self.task;
+        if self.plan.coordinates != task.coordinates() {
+            let detail = format!(
+                "the plan's coordinates {:?} are not the task's {:?}",
+                self.plan.coordinates,
+                task.coordinates()
+            );
+            self.add(0, "coordinates", detail, 0.0);
+            return false;
+        }
+        if self.plan.states.is_empty() {
+            self.add(0, "empty", "the plan has no states".into(), 0.0);
+            return false;
+        }
+        let n = task.coordinates().len();
+        for (i, s) in self.plan.states.iter().enumerate() {
+            if s.x.len() != n || s.x.iter().any(|x| !x.is_finite()) {
+                let detail = format!("expected {n} finite coordinates, got {} values", s.x.len());
+                self.add(i, "state", detail, 0.0);
+                return false;
+            }
+        }
+        true
+    }
+
+    /// Steps in order, each present.
+    fn step_order(&mut self) {
+        let plan = self.plan;
+        for (i, w) in plan.states.windows(2).enumerate() {
+            let (a, b) = (order(w[0].step), order(w[1].step));
+            if b < a || b > a + 1 {
+                let detail = format!("{} follows {}", w[1].step.name(), w[0].step.name());
+                self.add(i + 1, "step order", detail, 0.0);
+            }
+        }
+        for kind in STEPS {
+            if plan.step_states(kind).next().is_none() {
+                let detail = format!("the plan has no {} states", kind.name());
+                self.add(0, "missing step", detail, 0.0);
+            }
+        }
+    }
+
+    /// Locks, ranges, closure and collision at every state of `kind`, and its progress;
+    /// returns the step's last state (what the next step inherits), if it has states.
+    fn step(&mut self, kind: StepKind, prev_last: Option<&[f64]>) -> Option<usize> {
+        let (task, plan) = (self.task, self.plan);
+        let step = task.step(kind);
+        let idx: Vec<usize> = plan.step_states(kind).map(|(i, _)| i).collect();
+        let (&first, &last) = (idx.first()?, idx.last()?);
+        // Locks: held values, and inherited values equal to the end of the step before.
+        let mut reference = plan.states[first].x.clone();
+        for (j, l) in step.locks.iter().enumerate() {
+            if let (Lock::Inherited, Some(p)) = (l, prev_last) {
+                reference[j] = p[j];
+            }
+        }
+        let locks = step.lock_values(&reference);
+        for &i in &idx {
+            self.state(kind, i, &locks);
+        }
+        if let Some(p) = step.progress {
+            self.progress(kind, &idx, p, step.increasing);
+        }
+        Some(last)
+    }
+
+    fn state(&mut self, kind: StepKind, i: usize, locks: &[(usize, f64)]) {
+        let task = self.task;
+        let step = task.step(kind);
+        let x = &self.plan.states[i].x;
+        for &(j, val) in locks {
+            let d = (x[j] - val).abs();
+            if d > 1e-9 {
+                let detail = format!(
+                    "{} = {} in the {} step, held at {val}",
+                    self.name(j),
+                    x[j],
+                    kind.name()
+                );
+                self.add(i, "lock", detail, d);
+            }
+        }
+        if let Some((j, val, lo, hi)) = task.range_violation(step, x) {
+            let detail = format!(
+                "{} = {val} outside [{lo}, {hi}] in the {} step",
+                self.name(j),
+                kind.name()
+            );
+            self.add(i, "range", detail, (val - val.clamp(lo, hi)).abs());
+        }
+        if step.closed {
+            let r = task.residual(x);
+            self.report.max_residual = self.report.max_residual.max(r);
+            if r > self.opts.tolerance {
+                let detail = format!("||F|| = {r:.3e} exceeds {:.1e}", self.opts.tolerance);
+                self.add(i, "closure", detail, r);
+            }
+        }
+        if task.collision_free(x) {
+            let c = task.clearance(x).distance;
+            self.report.min_clearance = self.report.min_clearance.min(c);
+        } else {
+            self.add(i, "collision", pair_list(&task.colliding_pairs(x)), 0.0);
+        }
+    }
+
+    /// Progress monotone, and the step's end values reached.
+    fn progress(&mut self, kind: StepKind, idx: &[usize], p: usize, increasing: bool) {
+        let states = &self.plan.states;
+        for w in idx.windows(2) {
+            let d = states[w[1]].x[p] - states[w[0]].x[p];
+            if (increasing && d < -1e-12) || (!increasing && d > 1e-12) {
+                let detail = format!(
+                    "{} moves {} by {d:.3e} in the {} step",
+                    self.name(p),
+                    if increasing { "back" } else { "forward" },
+                    kind.name()
+                );
+                self.add(w[1], "progress", detail, d.abs());
+            }
+        }
+        let (s0, s1) = if increasing { (0.0, 1.0) } else { (1.0, 0.0) };
+        let (first, last) = (idx[0], idx[idx.len() - 1]);
+        for (i, want, what) in [(first, s0, "starts"), (last, s1, "ends")] {
+            let value = states[i].x[p];
+            let d = (value - want).abs();
+            if d > 1e-9 {
+                let detail = format!(
+                    "the {} step {what} at {} = {value}, expected {want}",
+                    kind.name(),
+                    self.name(p)
+                );
+                self.add(i, "progress", detail, d);
+            }
+        }
+    }
+
+    /// Joint step, time and velocity, closure and collision along the segment i -> i + 1.
+    fn segment(&mut self, i: usize, v_max: &[f64]) {
+        let (task, opts) = (self.task, self.opts);
+        let nr = task.robot().dof();
+        let (a, b): (&PlanState, &PlanState) = (&self.plan.states[i], &self.plan.states[i + 1]);
+        let jump = max_abs_diff(&a.x[..nr], &b.x[..nr]);
+        self.report.max_joint_step = self.report.max_joint_step.max(jump);
+        if jump > opts.max_joint_step + 1e-9 {
+            let detail = format!(
+                "a joint moves {jump:.4} rad to state {}, more than {}",
+                i + 1,
+                opts.max_joint_step
+            );
+            self.add(i, "joint step", detail, jump);
+        }
+        let dt = b.t - a.t;
+        if dt < 0.0 {
+            self.add(
+                i + 1,
+                "time",
+                format!("time goes back by {:.3e} s", -dt),
+                -dt,
+            );
+        } else {
+            for (j, &limit) in v_max.iter().enumerate().take(nr) {
+                let d = (b.x[j] - a.x[j]).abs();
+                let speed = d / dt.max(1e-300);
+                if speed > limit * (1.0 + 1e-9) && d > 1e-12 {
+                    let detail =
+                        format!("{} moves at {speed:.3} rad/s, limit {limit}", self.name(j));
+                    self.add(i, "velocity", detail, speed - limit);
+                }
+            }
+        }
+        let closed = task.step(b.step).closed && task.step(a.step).closed;
+        let mut found: Option<(&str, String, f64)> = None;
+        let report = &mut self.report;
+        segment_interior(&a.x, &b.x, opts.resolution, 2, |t, z| {
+            report.segment_checks += 1;
+            if closed {
+                let r = task.residual(z);
+                report.max_segment_residual = report.max_segment_residual.max(r);
+                if r > opts.segment_tolerance {
+                    found = Some((
+                        "segment closure",
+                        format!(
+                            "||F|| = {r:.3e} at t = {t:.3} of the segment to state {}, exceeds {:.1e}",
+                            i + 1,
+                            opts.segment_tolerance
+                        ),
+                        r,
+                    ));
+                    return false;
+                }
+            }
+            if !task.collision_free(z) {
+                found = Some((
+                    "segment collision",
+                    format!(
+                        "at t = {t:.3} of the segment to state {}: {}",
+                        i + 1,
+                        pair_list(&task.colliding_pairs(z))
+                    ),
+                    0.0,
+                ));
+                return false;
+            }
+            true
+        });
+        if let Some((what, detail, amount)) = found {
+            self.add(i, what, detail, amount);
+        }
+    }
+}
+
+/// Checks `plan` against `task`: the shape of the plan, the order of its steps, every
+/// state (locks, ranges, closure, collision, progress) and every segment (joint step,
+/// time and velocity, closure and collision at the points of the one motion rule).
+pub fn verify(task: &FoldTask, plan: &Plan, opts: &VerifyOptions) -> VerifyReport {
+    let mut c = Checker {
+        task,
+        plan,
+        opts,
+        report: VerifyReport {
+            valid: false,
+            states: plan.states.len(),
+            segment_checks: 0,
+            max_residual: 0.0,
+            max_segment_residual: 0.0,
+            max_joint_step: 0.0,
+            min_clearance: f64::INFINITY,
+            options: opts.clone(),
+            violations: vec![],
+        },
+    };
+    if c.shape() {
+        c.step_order();
+        let mut prev_last: Option<usize> = None;
+        for kind in STEPS {
+            let prev = prev_last.map(|i| plan.states[i].x.as_slice());
+            if let Some(last) = c.step(kind, prev) {
+                prev_last = Some(last);
+            }
+        }
+        let v_max = task.robot().velocity_limits();
+        for i in 0..plan.states.len().saturating_sub(1) {
+            c.segment(i, &v_max);
+        }
+    }
+    c.report.valid = c.report.violations.is_empty();
+    c.report
+}
