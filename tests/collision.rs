@@ -399,3 +399,51 @@ fn box_distance_matches_dense_surface_samples() {
     }
     assert!(compared > 30, "{compared} pairs compared");
 }
+
+/// The padded model keeps its promise against the clearance (GJK closest points, checked
+/// above against a brute force): where the model padded by p is free, every pair that
+/// counts is at least p apart; and every state with a clearance of p * sqrt(3) or more is
+/// free in it (the bound of growing boxes by p / 2 on every side). A negative padding is
+/// refused.
+#[test]
+fn padding_keeps_pairs_apart_by_at_least_the_padding() {
+    let (robot, model) = setup();
+    let mut fk = FkData::new(&robot);
+    let mut s = model.scratch();
+    let mut ps = model.scratch();
+    let ex = Exceptions::none();
+    let (mut flagged_free, mut free_kept) = (0, 0);
+    for p in [0.01, 0.05] {
+        let padded = model.padded(p).unwrap();
+        for q in common::random_configs(&robot, 300, 21) {
+            robot.forward_kinematics(&q, &mut fk).unwrap();
+            let c = model.clearance(&fk, &ex, &mut s).distance;
+            let free = padded.is_free(&fk, &ex, &mut ps);
+            if free {
+                assert!(c >= p, "padded free at clearance {c} < padding {p}");
+                free_kept += 1;
+            }
+            if c >= p * 3f64.sqrt() {
+                assert!(free, "clearance {c} >= sqrt(3) * {p}, yet padded not free");
+            }
+            if !free && model.is_free(&fk, &ex, &mut s) {
+                flagged_free += 1;
+            }
+        }
+    }
+    // Both sides of the test happened: free states kept, and free states flagged.
+    assert!(
+        free_kept > 10 && flagged_free > 10,
+        "{free_kept} {flagged_free}"
+    );
+    assert!(model.padded(-0.01).is_err());
+    assert!(model.padded(f64::NAN).is_err());
+    let zero = model.padded(0.0).unwrap();
+    for q in common::random_configs(&robot, 50, 22) {
+        robot.forward_kinematics(&q, &mut fk).unwrap();
+        assert_eq!(
+            zero.is_free(&fk, &ex, &mut ps),
+            model.is_free(&fk, &ex, &mut s)
+        );
+    }
+}

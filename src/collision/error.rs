@@ -35,3 +35,20 @@ pub enum CollisionError {
     #[error("unknown environment object '{name}' in a collision exception")]
     UnknownObject { name: String },
 }
+
+/// Why a collision model could not be padded ([`super::CollisionModel::padded`]).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum PaddingError {
+    /// The padding is negative or not a number.
+    #[error("collision padding {padding} m: expected a finite distance >= 0")]
+    BadPadding {
+        /// The padding given.
+        padding: f64,
+    },
+    /// A shape kind that cannot be grown.
+    #[error("'{body}': its collision shape cannot be padded (boxes, spheres, capsules and cylinders can)")]
+    CannotPad {
+        /// The link or environment object.
+        body: String,
+    },
+}

@@ -11,6 +11,6 @@ mod model;
 mod query;
 
 pub use allowed::AllowedPairs;
-pub use error::CollisionError;
+pub use error::{CollisionError, PaddingError};
 pub use model::{CollisionModel, EnvObject, Exceptions};
 pub use query::{Clearance, CollisionScratch, SegmentCheck, Witness};

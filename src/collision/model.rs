@@ -4,7 +4,7 @@
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 use parry3d_f64::shape::SharedShape;
 
-use super::{AllowedPairs, CollisionError};
+use super::{AllowedPairs, CollisionError, PaddingError};
 use crate::robot::{Geometry, Robot};
 
 /// One collision shape attached to a robot link.
@@ -274,6 +274,44 @@ impl CollisionModel {
             self_pairs,
             env,
         })
+    }
+
+    /// The same model with every body and environment object grown by `padding / 2` on
+    /// every side (boxes by their half-extents, spheres and capsules by their radius,
+    /// cylinders by both): where the padded model is free, every pair that counts is at
+    /// least `padding` apart. Conservative: a pair of boxes between `padding` and
+    /// `padding * sqrt(3)` apart (corner to corner) may be flagged. Padding is what
+    /// free-space motions keep, so that the stretch between two check points cannot
+    /// reach into contact (MoveIt's link padding, in distance rather than scale).
+    pub fn padded(&self, padding: f64) -> Result<CollisionModel, PaddingError> {
+        if !(padding.is_finite() && padding >= 0.0) {
+            return Err(PaddingError::BadPadding { padding });
+        }
+        let d = padding / 2.0;
+        let grow = |shape: &SharedShape, what: &dyn Fn() -> String| {
+            if let Some(c) = shape.as_cuboid() {
+                let h = c.half_extents;
+                Ok(SharedShape::cuboid(h.x + d, h.y + d, h.z + d))
+            } else if let Some(b) = shape.as_ball() {
+                Ok(SharedShape::ball(b.radius + d))
+            } else if let Some(c) = shape.as_capsule() {
+                Ok(SharedShape::capsule(c.segment.a, c.segment.b, c.radius + d))
+            } else if let Some(c) = shape.as_cylinder() {
+                Ok(SharedShape::cylinder(c.half_height + d, c.radius + d))
+            } else {
+                Err(PaddingError::CannotPad { body: what() })
+            }
+        };
+        let mut out = self.clone();
+        for b in out.bodies.iter_mut() {
+            b.shape = grow(&b.shape, &|| self.link_names[b.link].clone())?;
+            b.radius += d;
+        }
+        for e in out.env.iter_mut() {
+            e.shape = grow(&e.shape, &|| e.name.clone())?;
+            e.radius += d;
+        }
+        Ok(out)
     }
 
     /// Whether links `a` and `b` (indices) never count as colliding.

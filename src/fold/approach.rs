@@ -1,14 +1,15 @@
 //! Free-space motion of the robot joints (the approach): the straight joint-space segment
 //! if it is free, else the generic projection RRT-Connect ([`ProjectionRrt`]; LaValle and
 //! Kuffner 2000) on an unconstrained space of the robot joints, shortcut and resampled.
-//! Free means collision free with a clearance of [`APPROACH_CLEARANCE`] (or less where an
-//! end state has less). The virtual coordinates stay at the goal's values.
+//! Free means free in the task's collision model padded by [`APPROACH_PADDING`] (less
+//! where an end state has less clearance). The virtual coordinates stay at the goal's values.
 
 use std::fmt;
 use std::sync::Arc;
 
+use crate::collision::PaddingError;
 use crate::manifold::{AtlasParams, Unconstrained};
-use crate::planner::postprocess::{resample, thin, PostError, Scan};
+use crate::planner::postprocess::{subdivide, thin, Scan};
 use crate::planner::{Budget, Goal, PlanError, PlannerOptions, ProjectionRrt, Space, SpaceError};
 use crate::task::FoldTask;
 
@@ -22,14 +23,14 @@ pub const APPROACH_STEP: f64 = 0.3;
 /// from home, which the next start attempt is better spent on).
 pub const APPROACH_ITERATIONS: usize = 2000;
 
-/// Clearance the approach keeps, m, where its end states allow it (the clearance it
-/// requires is the smaller of this and its end states' clearances). At the check
-/// resolution of 0.01 rad a link point 1 m from a moving joint moves 1 cm between check
-/// points, so 1 cm at the check points keeps the outer links free between them. Without
-/// it an approach passed 8 um from contact at a check point and touched between two of
-/// them, which verify at a finer resolution found (tests/fold_range.rs, towel, x_f =
-/// 0.26).
-pub const APPROACH_CLEARANCE: f64 = 0.01;
+/// Collision padding of the approach, m, where its end states allow it
+/// ([`crate::collision::CollisionModel::padded`]: every pair that counts stays at least this far apart). At
+/// the check resolution of 0.01 rad a link point 1 m from a moving joint moves 1 cm
+/// between check points, so 1 cm of padding at the check points keeps the outer links
+/// free between them. Without it an approach passed 8 um from contact at a check point
+/// and touched between two of them, which verify at a finer resolution found
+/// (tests/fold_range.rs, towel, x_f = 0.26).
+pub const APPROACH_PADDING: f64 = 0.01;
 
 /// Settings of [`free_motion`].
 #[derive(Debug, Clone)]
@@ -49,18 +50,18 @@ pub struct ApproachOptions {
 pub enum ApproachFailure {
     /// The joint space could not be set up (bad limits or resolution).
     Space(SpaceError),
+    /// The collision model could not be padded.
+    Padding(PaddingError),
     /// The planner found no path (or refused the start or goal).
     Planner(PlanError),
-    /// The path could not be resampled to the joint step.
-    Resample(PostError),
 }
 
 impl fmt::Display for ApproachFailure {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             ApproachFailure::Space(e) => write!(f, "the joint space: {e}"),
+            ApproachFailure::Padding(e) => write!(f, "padding the collision model: {e}"),
             ApproachFailure::Planner(e) => write!(f, "no collision-free joint-space motion: {e}"),
-            ApproachFailure::Resample(e) => write!(f, "resampling the motion: {e}"),
         }
     }
 }
@@ -94,17 +95,22 @@ pub fn free_motion(
     let nr = task.robot().dof();
     let (lower, upper) = bounds(task, from, to);
     let tail: Vec<f64> = to[nr..].to_vec();
-    let required = APPROACH_CLEARANCE
-        .min(task.clearance_within(from, APPROACH_CLEARANCE))
-        .min(task.clearance_within(to, APPROACH_CLEARANCE));
+    // The padding the end states allow: a padded pair of boxes may be flagged up to
+    // sqrt(3) times the padding apart, so an end state with clearance c allows c / sqrt(3).
+    let allowed =
+        |x: &[f64]| task.clearance_within(x, APPROACH_PADDING * 3f64.sqrt()) / 3f64.sqrt();
+    let padding = APPROACH_PADDING.min(allowed(from)).min(allowed(to));
+    let model = task
+        .collision()
+        .padded(padding)
+        .map_err(ApproachFailure::Padding)?;
     let validity = {
         let task = task.clone();
         let tail = tail.clone();
         move |q: &[f64]| {
             let mut x = q.to_vec();
             x.extend_from_slice(&tail);
-            task.collision_free(&x)
-                && (required <= 0.0 || task.clearance_within(&x, required) >= required)
+            task.collision_free_in(&model, &x)
         }
     };
     let space = Space::builder(Arc::new(Unconstrained::new(nr)))
@@ -138,7 +144,7 @@ pub fn free_motion(
             space.segment_valid(a, b)
         })
     };
-    let path = resample(&space, &path, opts.max_joint_step).map_err(ApproachFailure::Resample)?;
+    let path = subdivide(&space, &path, opts.max_joint_step);
     Ok(path
         .into_iter()
         .map(|mut q| {

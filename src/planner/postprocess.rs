@@ -185,6 +185,30 @@ pub fn resample(
     refine(space, path, Some(max_step))
 }
 
+/// Subdivision of straight segments: each segment a -> b of `path` gets evenly spaced
+/// states on it (short way round for wrapped coordinates) so that no coordinate moves
+/// more than `max_step` between consecutive states. The motion does not change (the
+/// states lie on the segments), so nothing is re-checked: for spaces whose straight
+/// segments are the motion (unconstrained ones), after the segments were checked.
+/// Codimension > 0 needs [`resample`], which projects its new states.
+pub fn subdivide(space: &Space, path: &[Vec<f64>], max_step: f64) -> Vec<Vec<f64>> {
+    let Some(first) = path.first() else {
+        return Vec::new();
+    };
+    let mut out = vec![first.clone()];
+    let mut x = vec![0.0; space.dim()];
+    for w in path.windows(2) {
+        let parts = ((space.max_joint_step(&w[0], &w[1]) / max_step).ceil() as usize).max(1);
+        for k in 1..parts {
+            space.interpolate(&w[0], &w[1], k as f64 / parts as f64, &mut x);
+            space.wrap(&mut x);
+            out.push(x.clone());
+        }
+        out.push(w[1].clone());
+    }
+    out
+}
+
 fn path_length(space: &Space, p: &[Vec<f64>]) -> f64 {
     p.windows(2)
         .map(|w| space.segment_length(&w[0], &w[1]))

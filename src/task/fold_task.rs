@@ -464,6 +464,22 @@ impl FoldTask {
         self.collision.is_free(&s.fk, &ex, &mut s.col)
     }
 
+    /// Whether the robot part of state x is free of collision in `model`, a variant of the
+    /// task's own collision model (a padded one: [`CollisionModel::padded`]), with the
+    /// task's exceptions.
+    pub fn collision_free_in(&self, model: &CollisionModel, x: &[f64]) -> bool {
+        let nr = self.robot.dof();
+        let mut guard = self.scratch.lock().unwrap_or_else(|e| e.into_inner());
+        let s = &mut *guard;
+        if self.robot.forward_kinematics(&x[..nr], &mut s.fk).is_err() {
+            return false;
+        }
+        s.fk_q.clear();
+        s.fk_q.extend_from_slice(&x[..nr]);
+        let ex = self.exceptions_fk(&s.fk);
+        model.is_free(&s.fk, &ex, &mut s.col)
+    }
+
     /// The colliding pairs of state x (with its exceptions), by name.
     pub fn colliding_pairs(&self, x: &[f64]) -> Vec<(String, String)> {
         let nr = self.robot.dof();
