@@ -29,10 +29,11 @@ fn closure(c: &mut Criterion) {
     let x = goal.states[0].clone();
     let mut f = vec![0.0; 12];
     let mut j = DMatrix::zeros(12, 19);
+    let mut ws = task.workspace();
     c.bench_function("task_F_plus_J", |b| {
         b.iter(|| {
-            task.eval(black_box(&x), &mut f);
-            task.jacobian(black_box(&x), &mut j);
+            task.eval(black_box(&x), &mut f, &mut ws);
+            task.jacobian(black_box(&x), &mut j, &mut ws);
         })
     });
     let locks = task.step(StepKind::Fold).lock_values(&x);

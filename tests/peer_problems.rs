@@ -61,14 +61,17 @@ fn standard_problems_are_well_formed() {
         let p = peer::problem(name).unwrap();
         for (what, x) in [("start", &p.start), ("goal", &p.goal)] {
             assert!(p.space.residual(x) < 1e-12, "{name} {what} on manifold");
-            assert!(p.space.state_ok(x), "{name} {what} valid");
+            assert!(
+                p.space.state_ok(x, &mut p.space.scratch()),
+                "{name} {what} valid"
+            );
         }
         let c = p.space.constraint();
         // Analytic Jacobians equal central finite differences at start and goal.
         for x in [&p.start, &p.goal] {
             let mut ja = DMatrix::zeros(c.codim(), c.ambient_dim());
             let mut jf = DMatrix::zeros(c.codim(), c.ambient_dim());
-            c.jacobian(x, &mut ja);
+            c.jacobian(x, &mut ja, &mut c.workspace());
             fd_jacobian(c, x, &mut jf);
             assert!((&ja - &jf).amax() < 1e-6, "{name}: {}", (&ja - &jf).amax());
         }
@@ -94,7 +97,7 @@ fn parallel_jacobian_matches_fd_at_random_points() {
             .collect();
         let mut ja = DMatrix::zeros(17, 36);
         let mut jf = DMatrix::zeros(17, 36);
-        c.jacobian(&x, &mut ja);
+        c.jacobian(&x, &mut ja, &mut c.workspace());
         fd_jacobian(c, &x, &mut jf);
         assert!((&ja - &jf).amax() < 1e-6);
     }

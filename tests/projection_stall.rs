@@ -3,7 +3,7 @@
 //! projection that makes steady progress from far away is not cut off.
 
 use fold_plan::manifold::{
-    project_bounded, project_centred, BoundedOptions, Constraint, ProjectStop,
+    project_bounded, project_centred, BoundedOptions, Constraint, ProjectStop, Workspace,
 };
 use nalgebra::DMatrix;
 
@@ -19,10 +19,10 @@ impl Constraint for Sphere {
     fn codim(&self) -> usize {
         1
     }
-    fn eval(&self, x: &[f64], out: &mut [f64]) {
+    fn eval(&self, x: &[f64], out: &mut [f64], _ws: &mut Workspace) {
         out[0] = x.iter().map(|v| v * v).sum::<f64>() - self.r2;
     }
-    fn jacobian(&self, x: &[f64], out: &mut DMatrix<f64>) {
+    fn jacobian(&self, x: &[f64], out: &mut DMatrix<f64>, _ws: &mut Workspace) {
         for i in 0..3 {
             out[(0, i)] = 2.0 * x[i];
         }

@@ -34,7 +34,7 @@ fn manifold_states(task: &FoldTask, seed: u64) -> Vec<(StepKind, Vec<f64>)> {
         let mut found = 0;
         for _ in 0..200 {
             let mut x = task.random_state(which, &mut rng);
-            match task.project_endpoint(which, &mut x) {
+            match task.project_endpoint(which, &mut x, &mut task.scratch()) {
                 Ok(()) | Err(SampleFailure::Collision) => {
                     let kind = if which == Endpoint::FoldEnd {
                         StepKind::Fold
@@ -85,15 +85,16 @@ fn fd_jacobian(c: &dyn Constraint, x: &[f64]) -> DMatrix<f64> {
     let (m, n) = (c.codim(), c.ambient_dim());
     let mut j = DMatrix::zeros(m, n);
     let (mut fp, mut fm) = (vec![0.0; m], vec![0.0; m]);
+    let mut ws = c.workspace();
     // 1e-7: at p = 0 the paths continue linearly below 0 (C1, not C2), and a central
     // difference straddling that join has an error of order h * curvature.
     let h = 1e-7;
     for i in 0..n {
         let mut y = x.to_vec();
         y[i] = x[i] + h;
-        c.eval(&y, &mut fp);
+        c.eval(&y, &mut fp, &mut ws);
         y[i] = x[i] - h;
-        c.eval(&y, &mut fm);
+        c.eval(&y, &mut fm, &mut ws);
         for r in 0..m {
             j[(r, i)] = (fp[r] - fm[r]) / (2.0 * h);
         }
@@ -127,11 +128,13 @@ fn analytic_jacobian_equals_central_differences_in_every_step() {
     for path in [PathKind::Circular, PathKind::Linear, PathKind::Physics] {
         let task = towel(path);
         let states = manifold_states(&task, 5);
+        let mut ts = task.scratch();
+        let mut ws = task.workspace();
         let mut seen = std::collections::HashSet::new();
         let mut rng = ChaCha8Rng::seed_from_u64(9);
         for (kind, x) in &states {
             seen.insert(*kind);
-            assert!(task.residual(x) < 1e-8, "state on the manifold");
+            assert!(task.residual(x, &mut ts) < 1e-8, "state on the manifold");
             // At the state, and at a perturbed (off-manifold) state: the Jacobian is exact
             // everywhere, not only on the manifold.
             let mut xp = x.clone();
@@ -140,7 +143,7 @@ fn analytic_jacobian_equals_central_differences_in_every_step() {
             }
             for y in [x, &xp] {
                 let mut j = DMatrix::zeros(12, 19);
-                task.jacobian(y, &mut j);
+                task.jacobian(y, &mut j, &mut ws);
                 let fd = fd_jacobian(&task, y);
                 let rel = (&j - &fd).norm() / j.norm();
                 assert!(
@@ -160,7 +163,7 @@ fn full_row_rank_and_tangent_dimension() {
     let task = towel(PathKind::Circular);
     for (kind, x) in manifold_states(&task, 6) {
         let mut j = DMatrix::zeros(12, 19);
-        task.jacobian(&x, &mut j);
+        task.jacobian(&x, &mut j, &mut task.workspace());
         let sv = j.clone().svd(false, false).singular_values;
         let rank = sv.iter().filter(|s| **s > 1e-8 * sv[0]).count();
         assert_eq!(rank, 12, "{kind:?}: singular values {sv:?}");
@@ -170,7 +173,7 @@ fn full_row_rank_and_tangent_dimension() {
         let locks = step.lock_values(&x);
         let c = WithLocks::new(&task, &locks);
         let mut jl = DMatrix::zeros(c.codim(), 19);
-        c.jacobian(&x, &mut jl);
+        c.jacobian(&x, &mut jl, &mut c.workspace());
         let svl = jl.svd(false, false).singular_values;
         let rank_l = svl.iter().filter(|s| **s > 1e-8 * svl[0]).count();
         assert_eq!(rank_l, 12 + locks.len(), "{kind:?}");
@@ -225,7 +228,7 @@ fn projection_from_perturbations_converges_fast_and_says_why() {
                 o.reason,
                 o.iterations
             );
-            assert!(task.residual(&y) < 1e-10);
+            assert!(task.residual(&y, &mut task.scratch()) < 1e-10);
             iterations.push(o.iterations);
         }
     }
@@ -242,9 +245,10 @@ fn towel_at_0_4_has_valid_start_and_goal_states() {
     assert!(start.valid >= 1, "start: {start:?}");
     let goal = task.sample_endpoint(Endpoint::FoldEnd, 300, 1);
     assert!(goal.valid >= 1, "goal: {goal:?}");
+    let mut ts = task.scratch();
     for x in start.states.iter().chain(&goal.states) {
-        assert!(task.residual(x) <= 1e-9);
-        assert!(task.collision_free(x));
+        assert!(task.residual(x, &mut ts) <= 1e-9);
+        assert!(task.collision_free(x, &mut ts));
     }
     assert_eq!(start.tries, 1500);
     assert_eq!(start.valid + start.failures.values().sum::<usize>(), 1500);
@@ -291,13 +295,14 @@ fn clearance_gradient_equals_central_differences() {
     let configs = common::random_configs(task.robot(), 400, 77);
     let (mut tried, mut matched) = (0, 0);
     let mut worst = Vec::new();
+    let mut ts = task.scratch();
     for q in configs {
         let mut x = vec![0.0; task.ambient_dim()];
         x[..nr].copy_from_slice(&q);
         let mut g = vec![0.0; x.len()];
-        let d = task.clearance_gradient(&x, cap, &mut g);
+        let d = task.clearance_gradient(&x, cap, &mut g, &mut ts);
         assert!(
-            (d - task.clearance_within(&x, cap)).abs() < 1e-12,
+            (d - task.clearance_within(&x, cap, &mut ts)).abs() < 1e-12,
             "value differs from clearance_within"
         );
         if !(0.01..cap - 0.01).contains(&d) {
@@ -310,7 +315,9 @@ fn clearance_gradient_equals_central_differences() {
             let (mut a, mut b) = (x.clone(), x.clone());
             a[j] += h;
             b[j] -= h;
-            let fd = (task.clearance_within(&a, cap) - task.clearance_within(&b, cap)) / (2.0 * h);
+            let fd = (task.clearance_within(&a, cap, &mut ts)
+                - task.clearance_within(&b, cap, &mut ts))
+                / (2.0 * h);
             err = err.max((fd - g[j]).abs());
         }
         assert!(g[nr..].iter().all(|v| *v == 0.0));

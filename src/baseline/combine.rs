@@ -241,7 +241,7 @@ impl Bisection<'_, '_> {
                 for (zi, (p, q)) in z.iter_mut().zip(a.1.iter().zip(b.1)) {
                     *zi = p + (q - p) * t;
                 }
-                worst = worst.max(ctx.task.residual(&z));
+                worst = worst.max(ctx.residual(&z));
             }
             worst
         } else {

@@ -1,6 +1,7 @@
 //! What every part of the baseline's search shares: the task, the arms, the path points,
 //! the clock, and the states and checks built from them.
 
+use std::cell::RefCell;
 use std::collections::HashSet;
 use std::fmt;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -13,7 +14,7 @@ use super::ladder::ArmPath;
 use super::IkOptions;
 use crate::planner::segment_interior;
 use crate::robot::ik::{ArmChain, ARM_DOF};
-use crate::task::FoldTask;
+use crate::task::{FoldTask, TaskScratch};
 
 /// Why the search stopped before it had tried every candidate.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -49,6 +50,9 @@ pub(crate) struct Ctx<'a> {
     pub chord_tolerance: f64,
     pub clock: Instant,
     pub cancel: Option<&'a AtomicBool>,
+    /// The task's scratch (the search is single-threaded; a cell so that the checks can
+    /// take `&self`).
+    pub scratch: RefCell<TaskScratch>,
 }
 
 impl Ctx<'_> {
@@ -109,18 +113,25 @@ impl Ctx<'_> {
     /// The first collision of state x that involves arm k (pairs with the links of arms
     /// not placed yet ignored).
     pub fn arm_collision(&self, k: usize, x: &[f64]) -> Option<Pair> {
-        if self.task.collision_free(x) {
+        let s = &mut self.scratch.borrow_mut();
+        if self.task.collision_free(x, s) {
             return None;
         }
         self.task
-            .colliding_pairs(x)
+            .colliding_pairs(x, s)
             .into_iter()
             .find(|(a, b)| !self.others[k].contains(a) && !self.others[k].contains(b))
     }
 
+    /// ||F(x)||.
+    pub fn residual(&self, x: &[f64]) -> f64 {
+        self.task.residual(x, &mut self.scratch.borrow_mut())
+    }
+
     /// Every colliding pair of state x, if any.
     pub fn any_collision(&self, x: &[f64]) -> Option<Vec<Pair>> {
-        (!self.task.collision_free(x)).then(|| self.task.colliding_pairs(x))
+        let s = &mut self.scratch.borrow_mut();
+        (!self.task.collision_free(x, s)).then(|| self.task.colliding_pairs(x, s))
     }
 
     /// The first finding of `check` at the interior points of the straight segment

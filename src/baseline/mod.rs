@@ -30,6 +30,7 @@
 //!    [`crate::fold::plan_fold`]'s, and the first plan that [`crate::fold::verify()`] accepts is
 //!    returned. Candidates are tried zeros first (torso, then azimuth and elevation).
 
+use std::cell::RefCell;
 use std::collections::HashSet;
 use std::fmt;
 use std::sync::atomic::AtomicBool;
@@ -396,6 +397,7 @@ impl IkBaseline {
             chord_tolerance: CHORD_TOLERANCE_FACTOR * fopts.verify.segment_tolerance,
             clock,
             cancel,
+            scratch: RefCell::new(task.scratch()),
         };
         let mut search = Search {
             ctx: &ctx,

@@ -13,6 +13,8 @@ use crate::planner::postprocess::{subdivide, thin, Scan};
 use crate::planner::{Budget, Goal, PlanError, PlannerOptions, ProjectionRrt, Space, SpaceError};
 use crate::task::FoldTask;
 
+use super::validity::FreeInModel;
+
 /// Geodesic step of the approach's RRT-Connect, rad (Euclidean over the robot joints):
 /// long, since free space has no curvature to follow and the segment check works at the
 /// check resolution anyway; the earlier joint-space RRT used the same 0.3.
@@ -97,21 +99,19 @@ pub fn free_motion(
     let tail: Vec<f64> = to[nr..].to_vec();
     // The padding the end states allow: a padded pair of boxes may be flagged up to
     // sqrt(3) times the padding apart, so an end state with clearance c allows c / sqrt(3).
-    let allowed =
-        |x: &[f64]| task.clearance_within(x, APPROACH_PADDING * 3f64.sqrt()) / 3f64.sqrt();
+    let mut ts = task.scratch();
+    let root3 = 3f64.sqrt();
+    let mut allowed =
+        |x: &[f64]| task.clearance_within(x, APPROACH_PADDING * root3, &mut ts) / root3;
     let padding = APPROACH_PADDING.min(allowed(from)).min(allowed(to));
     let model = task
         .collision()
         .padded(padding)
         .map_err(ApproachFailure::Padding)?;
-    let validity = {
-        let task = task.clone();
-        let tail = tail.clone();
-        move |q: &[f64]| {
-            let mut x = q.to_vec();
-            x.extend_from_slice(&tail);
-            task.collision_free_in(&model, &x)
-        }
+    let validity = FreeInModel {
+        task: task.clone(),
+        model,
+        tail: tail.clone(),
     };
     let space = Space::builder(Arc::new(Unconstrained::new(nr)))
         .bounds(lower, upper)
@@ -120,7 +120,8 @@ pub fn free_motion(
         .build()
         .map_err(ApproachFailure::Space)?;
     let (q_from, q_to) = (&from[..nr], &to[..nr]);
-    let path = if space.segment_valid(q_from, q_to) {
+    let mut scratch = space.scratch();
+    let path = if space.segment_valid(q_from, q_to, &mut scratch) {
         vec![q_from.to_vec(), q_to.to_vec()]
     } else {
         let planner = ProjectionRrt::new(PlannerOptions {
@@ -141,7 +142,7 @@ pub fn free_motion(
             .plan(&space, q_from, &Goal::State(q_to.to_vec()))
             .map_err(ApproachFailure::Planner)?;
         thin(&found.path, Scan::Farthest, |a, b| {
-            space.segment_valid(a, b)
+            space.segment_valid(a, b, &mut scratch)
         })
     };
     let path = subdivide(&space, &path, opts.max_joint_step);

@@ -13,7 +13,7 @@ use crate::manifold::{
     ProjectStop, WithLocks,
 };
 use crate::planner::{max_abs_diff, segment_interior};
-use crate::task::{FoldTask, Step};
+use crate::task::{FoldTask, Step, TaskScratch};
 
 use super::self_motion::improve;
 
@@ -81,6 +81,14 @@ pub struct FollowOptions {
     /// Clearance the continuation tries to keep, m: below it the state is moved in the
     /// self-motion of the chain (progress held) to increase clearance and stay off limits.
     pub clearance_margin: f64,
+}
+
+/// The continuation's scratch: its projections' and the task's.
+pub struct FollowScratch {
+    /// Buffers of the increments' projections.
+    pub project: ProjectScratch,
+    /// The task's queries.
+    pub task: TaskScratch,
 }
 
 /// Why the smallest increment was refused.
@@ -279,7 +287,10 @@ pub fn follow_coordinate(
     // Every increment holds the same locks (the step's, and the followed coordinate), so
     // one scratch serves the whole continuation.
     base.retain(|(j, _)| *j != i);
-    let mut scratch = ProjectScratch::new(task.ambient_dim(), task.codim() + base.len() + 1);
+    let mut scratch = FollowScratch {
+        project: ProjectScratch::new(task.ambient_dim(), task.codim() + base.len() + 1),
+        task: task.scratch(),
+    };
     while (end - x[i]) * dir > 1e-12 {
         let next = if (end - x[i]) * dir <= h {
             end
@@ -291,7 +302,7 @@ pub fn follow_coordinate(
         let c = WithLocks::new(task, &locks);
         let mut y = x.clone();
         y[i] = next;
-        let out = project_weighted(&c, &mut y, &weights, &wopts, &mut scratch);
+        let out = project_weighted(&c, &mut y, &weights, &wopts, &mut scratch.project);
         let mut refusal = (!out.converged()).then_some(StepRefusal::NoProjection(out.reason));
         if refusal.is_none() && opts.clearance_margin > 0.0 {
             improve(task, step, &locks, &x, &mut y, opts, &mut scratch);
@@ -314,7 +325,7 @@ pub fn follow_coordinate(
             for &(j, v) in &locks {
                 y[j] = v;
             }
-            refusal = check_increment(task, step, &x, &y, opts, nr, chord_limit);
+            refusal = check_increment(task, step, &x, &y, opts, nr, chord_limit, &mut scratch.task);
         }
         match refusal {
             None => {
@@ -338,6 +349,7 @@ pub fn follow_coordinate(
 
 /// The checks of one increment x -> y, in order: range, joint step, chord error, then
 /// collision at y and at the interior points of the segment.
+#[allow(clippy::too_many_arguments)]
 fn check_increment(
     task: &FoldTask,
     step: &Step,
@@ -346,6 +358,7 @@ fn check_increment(
     opts: &FollowOptions,
     nr: usize,
     chord_limit: f64,
+    s: &mut TaskScratch,
 ) -> Option<StepRefusal> {
     if let Some(why) = range_refusal(task, step, y, out_of_range) {
         return Some(why);
@@ -357,28 +370,34 @@ fn check_increment(
             limit: opts.max_joint_step,
         });
     }
-    let error = segment_residual(task, x, y, opts.check_resolution / 2.0);
+    let error = segment_residual(task, x, y, opts.check_resolution / 2.0, s);
     if error > chord_limit {
         return Some(StepRefusal::ChordError {
             error,
             limit: chord_limit,
         });
     }
-    if !task.collision_free(y) {
+    if !task.collision_free(y, s) {
         return Some(StepRefusal::Collision {
-            pairs: task.colliding_pairs(y),
+            pairs: task.colliding_pairs(y, s),
         });
     }
-    segment_collision(task, x, y, opts.check_resolution)
+    segment_collision(task, x, y, opts.check_resolution, s)
         .map(|pairs| StepRefusal::Collision { pairs })
 }
 
 /// The largest ||F|| on the straight segment a -> b at the points of the one motion rule
 /// ([`crate::planner::motion`]) at `resolution`, in at least [`CHORD_MIN_PARTS`] parts.
-pub fn segment_residual(task: &FoldTask, a: &[f64], b: &[f64], resolution: f64) -> f64 {
+pub fn segment_residual(
+    task: &FoldTask,
+    a: &[f64],
+    b: &[f64],
+    resolution: f64,
+    s: &mut TaskScratch,
+) -> f64 {
     let mut worst = 0.0f64;
     segment_interior(a, b, resolution, CHORD_MIN_PARTS, |_, z| {
-        worst = worst.max(task.residual(z));
+        worst = worst.max(task.residual(z, s));
         true
     });
     worst
@@ -391,13 +410,14 @@ pub fn segment_collision(
     a: &[f64],
     b: &[f64],
     resolution: f64,
+    s: &mut TaskScratch,
 ) -> Option<Vec<(String, String)>> {
     let mut hit = None;
     segment_interior(a, b, resolution, 2, |_, z| {
-        if task.collision_free(z) {
+        if task.collision_free(z, s) {
             return true;
         }
-        hit = Some(task.colliding_pairs(z));
+        hit = Some(task.colliding_pairs(z, s));
         false
     });
     hit

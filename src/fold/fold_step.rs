@@ -16,6 +16,8 @@ use crate::planner::{
 };
 use crate::task::{Endpoint, FoldTask, StepKind};
 
+use super::validity::CollisionFree;
+
 /// ||F|| the generic planners keep along their straight segments for the fold task (the
 /// reference setting of the standard problems, PEER-PROBLEMS.md); the returned states are
 /// then projected to the plan tolerance.
@@ -121,7 +123,7 @@ impl GoalSet for FoldEnd {
             .task
             .range_violation(self.task.step(StepKind::Fold), &x)
             .is_some()
-            || !self.task.collision_free(&x)
+            || !self.task.collision_free(&x, &mut self.task.scratch())
         {
             return false;
         }
@@ -144,10 +146,7 @@ pub fn fold_on_manifold(
 ) -> Result<Vec<Vec<f64>>, FoldStepFailure> {
     let step = task.step(StepKind::Fold).clone();
     let locks = step.lock_values(start);
-    let validity = {
-        let t = task.clone();
-        move |x: &[f64]| t.collision_free(x)
-    };
+    let validity = CollisionFree { task: task.clone() };
     let mut builder = Space::builder(task.clone() as Arc<dyn Constraint>)
         .bounds(step.lower.clone(), step.upper.clone())
         .monotone(task.fold_index())

@@ -342,10 +342,12 @@ pub fn assemble(
 /// without breaking a check (so a deleted state is caught by verify).
 pub fn thin_step(task: &FoldTask, part: &[Vec<f64>], v: &VerifyOptions) -> Vec<Vec<f64>> {
     let nr = task.robot().dof();
+    let mut s = task.scratch();
     thin(part, Scan::Forward, |a, b| {
         max_abs_diff(&a[..nr], &b[..nr]) <= v.max_joint_step
             && segment_interior(a, b, v.resolution, 2, |_, z| {
-                task.residual(z) <= v.segment_tolerance * SEGMENT_SAFETY && task.collision_free(z)
+                task.residual(z, &mut s) <= v.segment_tolerance * SEGMENT_SAFETY
+                    && task.collision_free(z, &mut s)
             })
     })
 }

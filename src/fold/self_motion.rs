@@ -5,10 +5,10 @@
 
 use nalgebra::{DMatrix, DVector};
 
-use super::continuation::FollowOptions;
-use crate::manifold::{project, Constraint, ProjectOptions, ProjectScratch, WithLocks};
+use super::continuation::{FollowOptions, FollowScratch};
+use crate::manifold::{project, Constraint, ProjectOptions, WithLocks};
 use crate::planner::max_abs_diff;
-use crate::task::{FoldTask, Step};
+use crate::task::{FoldTask, Step, TaskScratch};
 
 /// Weight of the manipulability term of the objective (the clearance term has weight 1).
 /// Set in the first tranche; no measurement of the choice was recorded.
@@ -64,23 +64,29 @@ pub fn objective(
     margin: f64,
     j: &mut DMatrix<f64>,
     grad: &mut [f64],
+    s: &mut TaskScratch,
 ) -> f64 {
-    let d = task.clearance_gradient(x, margin, grad);
+    let d = task.clearance_gradient(x, margin, grad, s);
     if d < margin {
         grad.iter_mut().for_each(|v| *v /= margin);
     } else {
         grad.fill(0.0);
     }
     let pen = range_penalty(step, x, Some((grad, -RANGE_WEIGHT)));
-    d / margin + MANIPULABILITY_WEIGHT * manipulability(task, x, j) - RANGE_WEIGHT * pen
+    d / margin + MANIPULABILITY_WEIGHT * manipulability(task, x, j, s) - RANGE_WEIGHT * pen
 }
 
 /// Mean log of the singular values of the robot columns of J (log det(J_r J_r^T) / 2m);
 /// `j` is codim x ambient scratch (12 x 19 for CloPeMa with two grippers).
-pub fn manipulability(task: &FoldTask, x: &[f64], j: &mut DMatrix<f64>) -> f64 {
+pub fn manipulability(
+    task: &FoldTask,
+    x: &[f64],
+    j: &mut DMatrix<f64>,
+    s: &mut TaskScratch,
+) -> f64 {
     let nr = task.robot().dof();
     let m = task.codim();
-    task.jacobian(x, j);
+    task.jacobian_with(x, j, s);
     let jr = j.columns(0, nr);
     match (jr * jr.transpose()).cholesky() {
         Some(ch) => ch.l().diagonal().iter().map(|d| d.ln()).sum::<f64>() / m as f64,
@@ -125,8 +131,9 @@ pub fn improve(
     prev: &[f64],
     y: &mut Vec<f64>,
     opts: &FollowOptions,
-    scratch: &mut ProjectScratch,
+    scratch: &mut FollowScratch,
 ) {
+    let ts = &mut scratch.task;
     let margin = opts.clearance_margin;
     let c = WithLocks::new(task, locks);
     let (m, n) = (c.codim(), c.ambient_dim());
@@ -134,8 +141,13 @@ pub fn improve(
     let mut jc = DMatrix::zeros(m, n);
     let mut jt = DMatrix::zeros(task.codim(), n);
     // The null space of the locked closure at y (it turns little over the few small moves
-    // below; each move is projected back anyway).
-    c.jacobian(y, &mut jc);
+    // below; each move is projected back anyway): J of the task, then a unit row per lock.
+    task.jacobian_with(y, &mut jt, ts);
+    let mt = task.codim();
+    jc.view_mut((0, 0), (mt, n)).copy_from(&jt);
+    for (r, &(i, _)) in locks.iter().enumerate() {
+        jc[(mt + r, i)] = 1.0;
+    }
     let eig = (jc.transpose() * &jc).symmetric_eigen();
     let scale = eig.eigenvalues.max().max(1e-300);
     let basis: Vec<DVector<f64>> = (0..n)
@@ -150,7 +162,7 @@ pub fn improve(
     let mut g1 = vec![0.0; n];
     let mut probe = vec![0.0; n];
     let mut grad = DVector::zeros(n);
-    let mut f0 = objective(task, step, y, margin, &mut jt, &mut g);
+    let mut f0 = objective(task, step, y, margin, &mut jt, &mut g, ts);
     let h = MANIPULABILITY_FD_STEP;
     for _ in 0..SELF_MOTION_STEPS {
         grad.fill(0.0);
@@ -159,7 +171,7 @@ pub fn improve(
                 for ((p, a), b) in probe.iter_mut().zip(y.iter()).zip(t.iter()) {
                     *p = a + sign * h * b;
                 }
-                manipulability(task, &probe, &mut jt)
+                manipulability(task, &probe, &mut jt, ts)
             };
             let dm = (m_at(1.0) - m_at(-1.0)) / (2.0 * h);
             let along =
@@ -175,10 +187,10 @@ pub fn improve(
         for (zi, gi) in z.iter_mut().zip(grad.iter()) {
             *zi += alpha * gi;
         }
-        if !project(&c, &mut z, &popts, scratch).converged() {
+        if !project(&c, &mut z, &popts, &mut scratch.project).converged() {
             return;
         }
-        let f1 = objective(task, step, &z, margin, &mut jt, &mut g1);
+        let f1 = objective(task, step, &z, margin, &mut jt, &mut g1, ts);
         if f1 <= f0 {
             return;
         }

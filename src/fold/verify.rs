@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 use super::continuation::pair_list;
 use super::plan::{Plan, PlanState};
 use crate::planner::{max_abs_diff, segment_interior};
-use crate::task::{FoldTask, Lock, StepKind};
+use crate::task::{FoldTask, Lock, StepKind, TaskScratch};
 
 /// What verify checks against.
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -78,6 +78,7 @@ struct Checker<'a> {
     plan: &'a Plan,
     opts: &'a VerifyOptions,
     report: VerifyReport,
+    scratch: TaskScratch,
 }
 
 impl Checker<'_> {
@@ -189,18 +190,19 @@ impl Checker<'_> {
             self.add(i, "range", detail, (val - val.clamp(lo, hi)).abs());
         }
         if step.closed {
-            let r = task.residual(x);
+            let r = task.residual(x, &mut self.scratch);
             self.report.max_residual = self.report.max_residual.max(r);
             if r > self.opts.tolerance {
                 let detail = format!("||F|| = {r:.3e} exceeds {:.1e}", self.opts.tolerance);
                 self.add(i, "closure", detail, r);
             }
         }
-        if task.collision_free(x) {
-            let c = task.clearance(x).distance;
+        if task.collision_free(x, &mut self.scratch) {
+            let c = task.clearance(x, &mut self.scratch).distance;
             self.report.min_clearance = self.report.min_clearance.min(c);
         } else {
-            self.add(i, "collision", pair_list(&task.colliding_pairs(x)), 0.0);
+            let pairs = task.colliding_pairs(x, &mut self.scratch);
+            self.add(i, "collision", pair_list(&pairs), 0.0);
         }
     }
 
@@ -271,11 +273,11 @@ impl Checker<'_> {
         }
         let closed = task.step(b.step).closed && task.step(a.step).closed;
         let mut found: Option<(&str, String, f64)> = None;
-        let report = &mut self.report;
+        let (report, scratch) = (&mut self.report, &mut self.scratch);
         segment_interior(&a.x, &b.x, opts.resolution, 2, |t, z| {
             report.segment_checks += 1;
             if closed {
-                let r = task.residual(z);
+                let r = task.residual(z, scratch);
                 report.max_segment_residual = report.max_segment_residual.max(r);
                 if r > opts.segment_tolerance {
                     found = Some((
@@ -290,13 +292,13 @@ impl Checker<'_> {
                     return false;
                 }
             }
-            if !task.collision_free(z) {
+            if !task.collision_free(z, scratch) {
                 found = Some((
                     "segment collision",
                     format!(
                         "at t = {t:.3} of the segment to state {}: {}",
                         i + 1,
-                        pair_list(&task.colliding_pairs(z))
+                        pair_list(&task.colliding_pairs(z, scratch))
                     ),
                     0.0,
                 ));
@@ -329,6 +331,7 @@ pub fn verify(task: &FoldTask, plan: &Plan, opts: &VerifyOptions) -> VerifyRepor
             options: opts.clone(),
             violations: vec![],
         },
+        scratch: task.scratch(),
     };
     if c.shape() {
         c.step_order();

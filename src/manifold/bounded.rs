@@ -6,9 +6,9 @@
 
 use nalgebra::{DMatrix, DVector};
 
-use std::sync::Mutex;
-
-use super::{project, Constraint, ProjectOptions, ProjectOutcome, ProjectScratch, ProjectStop};
+use super::{
+    project, Constraint, ProjectOptions, ProjectOutcome, ProjectScratch, ProjectStop, Workspace,
+};
 
 /// Values this close outside a range count as inside (rounding of locked coordinates).
 pub const RANGE_SLACK: f64 = 1e-9;
@@ -73,13 +73,14 @@ pub fn project_bounded(
     let (n, m) = (c.ambient_dim(), c.codim());
     let mut f = vec![0.0; m];
     let mut j = DMatrix::zeros(m, n);
+    let mut ws = c.workspace();
     for (v, (lo, hi)) in x.iter_mut().zip(lower.iter().zip(upper)) {
         *v = v.clamp(*lo, *hi);
     }
     let mut iterations = 0;
     let mut stall = Stall::new();
     loop {
-        c.eval(x, &mut f);
+        c.eval(x, &mut f, &mut ws);
         let residual = f.iter().map(|v| v * v).sum::<f64>().sqrt();
         if !residual.is_finite() {
             return ProjectOutcome {
@@ -103,7 +104,7 @@ pub fn project_bounded(
             };
         }
         iterations += 1;
-        c.jacobian(x, &mut j);
+        c.jacobian(x, &mut j, &mut ws);
         let fv = DVector::from_column_slice(&f);
         let mut frozen = vec![false; n];
         let mut dx = DVector::zeros(n);
@@ -182,6 +183,7 @@ pub fn project_centred(
     let (n, m) = (c.ambient_dim(), c.codim());
     let mut f = vec![0.0; m];
     let mut j = DMatrix::zeros(m, n);
+    let mut ws = c.workspace();
     let mut iterations = 0;
     let mut stall = Stall::new();
     let in_range = |x: &[f64]| {
@@ -190,7 +192,7 @@ pub fn project_centred(
             .all(|(v, (lo, hi))| *v >= *lo - RANGE_SLACK && *v <= *hi + RANGE_SLACK)
     };
     loop {
-        c.eval(x, &mut f);
+        c.eval(x, &mut f, &mut ws);
         let residual = f.iter().map(|v| v * v).sum::<f64>().sqrt();
         if !residual.is_finite() {
             return ProjectOutcome {
@@ -220,7 +222,7 @@ pub fn project_centred(
             };
         }
         iterations += 1;
-        c.jacobian(x, &mut j);
+        c.jacobian(x, &mut j, &mut ws);
         let jjt = &j * j.transpose();
         let scale = jjt.diagonal().max().max(1e-300);
         let Some(chol) = (jjt + DMatrix::identity(m, m) * (1e-12 * scale)).cholesky() else {
@@ -292,8 +294,12 @@ pub fn project_centred(
 pub struct Scaled<'a> {
     inner: &'a dyn Constraint,
     scale: Vec<f64>,
-    // x = s * y for the wrapped calls; the trait takes &self.
-    x: Mutex<Vec<f64>>,
+}
+
+/// The workspace of [`Scaled`]: the wrapped constraint's, and x = s * y.
+struct ScaledWork {
+    inner: Workspace,
+    x: Vec<f64>,
 }
 
 impl<'a> Scaled<'a> {
@@ -302,15 +308,18 @@ impl<'a> Scaled<'a> {
         Self {
             inner,
             scale: weights.iter().map(|w| w.sqrt()).collect(),
-            x: Mutex::new(vec![0.0; weights.len()]),
         }
     }
 
-    fn unscaled<'b>(&self, y: &[f64], x: &'b mut [f64]) -> &'b [f64] {
-        for ((xi, yi), si) in x.iter_mut().zip(y).zip(&self.scale) {
-            *xi = yi * si;
-        }
-        x
+    /// x = s * y into the workspace; returns it with the wrapped constraint's workspace.
+    fn unscaled<'w>(&self, y: &[f64], ws: &'w mut Workspace) -> (&'w [f64], &'w mut Workspace) {
+        let w = ws.get(|| ScaledWork {
+            inner: self.inner.workspace(),
+            x: Vec::new(),
+        });
+        w.x.clear();
+        w.x.extend(y.iter().zip(&self.scale).map(|(yi, si)| yi * si));
+        (&w.x, &mut w.inner)
     }
 }
 
@@ -321,13 +330,19 @@ impl Constraint for Scaled<'_> {
     fn codim(&self) -> usize {
         self.inner.codim()
     }
-    fn eval(&self, y: &[f64], out: &mut [f64]) {
-        let mut x = self.x.lock().unwrap_or_else(|e| e.into_inner());
-        self.inner.eval(self.unscaled(y, &mut x), out);
+    fn workspace(&self) -> Workspace {
+        Workspace::with(ScaledWork {
+            inner: self.inner.workspace(),
+            x: vec![0.0; self.scale.len()],
+        })
     }
-    fn jacobian(&self, y: &[f64], out: &mut DMatrix<f64>) {
-        let mut x = self.x.lock().unwrap_or_else(|e| e.into_inner());
-        self.inner.jacobian(self.unscaled(y, &mut x), out);
+    fn eval(&self, y: &[f64], out: &mut [f64], ws: &mut Workspace) {
+        let (x, inner) = self.unscaled(y, ws);
+        self.inner.eval(x, out, inner);
+    }
+    fn jacobian(&self, y: &[f64], out: &mut DMatrix<f64>, ws: &mut Workspace) {
+        let (x, inner) = self.unscaled(y, ws);
+        self.inner.jacobian(x, out, inner);
         for (mut col, s) in out.column_iter_mut().zip(&self.scale) {
             col *= *s;
         }

@@ -7,7 +7,7 @@
 //! (projection along the normal space of the chart, eq. 3 of the paper).
 //! psi_inverse(x) = Phi_c^T (x - x_c). The chart's domain is bounded by the
 //! half-spaces that separate it from its neighbours (the polytope P_c).
-use super::constraint::Constraint;
+use super::constraint::{Constraint, Workspace};
 use super::error::ChartError;
 use super::linalg::lu_solve;
 use super::project::{ProjectOptions, ProjectOutcome, ProjectStop};
@@ -42,10 +42,12 @@ pub struct ChartScratch {
     jac: DMatrix<f64>,
     a: Vec<f64>,
     b: Vec<f64>,
+    ws: Workspace,
 }
 
 impl ChartScratch {
-    /// Buffers for ambient dimension n and codimension m.
+    /// Buffers for ambient dimension n and codimension m (the constraint's workspace is
+    /// made on first use).
     pub fn new(n: usize, m: usize) -> Self {
         Self {
             n,
@@ -54,6 +56,7 @@ impl ChartScratch {
             jac: DMatrix::zeros(m, n),
             a: vec![0.0; n * n],
             b: vec![0.0; n],
+            ws: Workspace::new(),
         }
     }
 }
@@ -93,13 +96,14 @@ impl Chart {
             });
         }
         let mut f = vec![0.0; m];
-        c.eval(centre, &mut f);
+        let mut ws = c.workspace();
+        c.eval(centre, &mut f, &mut ws);
         let residual = norm(&f);
         if !(residual <= tolerance) {
             return Err(ChartError::OffManifold { residual });
         }
         let mut jac = DMatrix::zeros(m, n);
-        c.jacobian(centre, &mut jac);
+        c.jacobian(centre, &mut jac, &mut ws);
         let scale = jac.amax().max(1e-300);
         let (basis, pivot) = tangent_basis(&jac);
         if !(pivot > 1e-10 * scale) {
@@ -172,7 +176,7 @@ impl Chart {
         self.phi(u, x);
         let mut iterations = 0;
         loop {
-            c.eval(x, &mut s.f);
+            c.eval(x, &mut s.f, &mut s.ws);
             let rf = norm(&s.f);
             let mut rt2 = 0.0;
             for j in 0..k {
@@ -206,7 +210,7 @@ impl Chart {
                 };
             }
             iterations += 1;
-            c.jacobian(x, &mut s.jac);
+            c.jacobian(x, &mut s.jac, &mut s.ws);
             for r in 0..m {
                 s.b[r] = -s.f[r];
                 for col in 0..n {
@@ -293,7 +297,7 @@ mod tests {
         let gram = b.transpose() * b;
         assert!((gram - DMatrix::<f64>::identity(2, 2)).norm() < 1e-12);
         let mut j = DMatrix::zeros(1, 3);
-        Sphere.jacobian(&x, &mut j);
+        Sphere.jacobian(&x, &mut j, &mut Workspace::new());
         assert!((j * b).norm() < 1e-12);
     }
 

@@ -1,12 +1,58 @@
-//! The implicit constraint F: R^n -> R^m whose zero set is the manifold.
+//! The implicit constraint F: R^n -> R^m whose zero set is the manifold, and the
+//! caller-owned [`Workspace`] its evaluations use.
 use nalgebra::DMatrix;
-use std::sync::Mutex;
+use std::any::Any;
+
+/// Caller-owned scratch of a constraint's evaluations (what Pinocchio calls `Data`): a
+/// constraint is an immutable model shared between threads, and whatever it needs to
+/// evaluate F and J (cached forward kinematics, buffers of a wrapped constraint) lives in
+/// a workspace that each thread owns and passes in. Type-erased, so that `dyn Constraint`
+/// works; a constraint that needs nothing ignores it.
+#[derive(Default)]
+pub struct Workspace(Option<Box<dyn Any + Send>>);
+
+impl std::fmt::Debug for Workspace {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(if self.0.is_some() {
+            "Workspace(..)"
+        } else {
+            "Workspace(empty)"
+        })
+    }
+}
+
+impl Workspace {
+    /// An empty workspace (filled on first use).
+    pub fn new() -> Self {
+        Self(None)
+    }
+
+    /// A workspace holding `value`.
+    pub fn with<T: Any + Send>(value: T) -> Self {
+        Self(Some(Box::new(value)))
+    }
+
+    /// The scratch of type `T`, made by `init` if the workspace is empty or holds another
+    /// type (so a workspace is never misread: at worst it is rebuilt).
+    pub fn get<T: Any + Send>(&mut self, init: impl FnOnce() -> T) -> &mut T {
+        if !self.0.as_ref().is_some_and(|b| b.is::<T>()) {
+            self.0 = Some(Box::new(init()));
+        }
+        self.0
+            .as_mut()
+            .and_then(|b| b.downcast_mut::<T>())
+            .expect("the workspace holds a T")
+    }
+}
 
 /// An implicit constraint F(x) = 0 with F: R^n -> R^m (n = ambient, m = codim).
 ///
 /// The manifold {x : F(x) = 0} has dimension k = n - m where J has full row rank.
 /// Example: the unit sphere in R^3 is n = 3, m = 1, k = 2, J is 1 x 3; the fold task
 /// for CloPeMa with two grippers is n = 19, m = 12, k = 7, J is 12 x 19.
+///
+/// The constraint is immutable; `eval` and `jacobian` take the caller's [`Workspace`]
+/// (from [`Constraint::workspace`], or an empty one, which they fill on first use).
 pub trait Constraint: Send + Sync {
     /// Ambient dimension n (length of a state).
     fn ambient_dim(&self) -> usize;
@@ -16,12 +62,23 @@ pub trait Constraint: Send + Sync {
     fn manifold_dim(&self) -> usize {
         self.ambient_dim() - self.codim()
     }
+    /// A fresh workspace for this constraint (default: empty).
+    fn workspace(&self) -> Workspace {
+        Workspace::new()
+    }
     /// F(x) into `out` (`out.len() == codim`).
-    fn eval(&self, x: &[f64], out: &mut [f64]);
+    fn eval(&self, x: &[f64], out: &mut [f64], ws: &mut Workspace);
     /// J(x) = dF/dx into `out`, an m x n matrix pre-sized by the caller
     /// (sphere: 1 x 3). Constraints without an analytic Jacobian call
     /// [`fd_jacobian_into`].
-    fn jacobian(&self, x: &[f64], out: &mut DMatrix<f64>);
+    fn jacobian(&self, x: &[f64], out: &mut DMatrix<f64>, ws: &mut Workspace);
+}
+
+/// ||F(x)|| with a fresh workspace (allocates; for checks and tests, not inner loops).
+pub fn residual_norm(c: &dyn Constraint, x: &[f64]) -> f64 {
+    let mut f = vec![0.0; c.codim()];
+    c.eval(x, &mut f, &mut c.workspace());
+    f.iter().map(|a| a * a).sum::<f64>().sqrt()
 }
 
 /// Relative finite-difference step used by [`fd_jacobian_into`].
@@ -66,7 +123,8 @@ pub fn fd_jacobian(c: &dyn Constraint, x: &[f64], out: &mut DMatrix<f64>) {
     let mut xbuf = vec![0.0; n];
     let mut fp = vec![0.0; m];
     let mut fm = vec![0.0; m];
-    let eval = |y: &[f64], o: &mut [f64]| c.eval(y, o);
+    let ws = std::cell::RefCell::new(c.workspace());
+    let eval = |y: &[f64], o: &mut [f64]| c.eval(y, o, &mut ws.borrow_mut());
     fd_jacobian_into(&eval, x, out, &mut xbuf, &mut fp, &mut fm);
 }
 
@@ -92,9 +150,9 @@ impl Constraint for Unconstrained {
     fn codim(&self) -> usize {
         0
     }
-    fn eval(&self, _x: &[f64], _out: &mut [f64]) {}
+    fn eval(&self, _x: &[f64], _out: &mut [f64], _ws: &mut Workspace) {}
     /// J is 0 x n.
-    fn jacobian(&self, _x: &[f64], _out: &mut DMatrix<f64>) {}
+    fn jacobian(&self, _x: &[f64], _out: &mut DMatrix<f64>, _ws: &mut Workspace) {}
 }
 
 /// A constraint augmented with locked coordinates: x[i] - v_i = 0 for each lock.
@@ -106,19 +164,33 @@ impl Constraint for Unconstrained {
 pub struct WithLocks<'a> {
     inner: &'a dyn Constraint,
     locks: Vec<(usize, f64)>,
-    // Scratch for the inner Jacobian (m x n); the trait takes &self.
-    scratch: Mutex<DMatrix<f64>>,
+}
+
+/// The workspace of [`WithLocks`]: the wrapped constraint's, and its Jacobian (m x n).
+struct LockedWork {
+    inner: Workspace,
+    jac: DMatrix<f64>,
 }
 
 impl<'a> WithLocks<'a> {
     /// Wraps `inner` with the given (index, value) locks.
     pub fn new(inner: &'a dyn Constraint, locks: &[(usize, f64)]) -> Self {
-        let (m, n) = (inner.codim(), inner.ambient_dim());
         Self {
             inner,
             locks: locks.to_vec(),
-            scratch: Mutex::new(DMatrix::zeros(m, n)),
         }
+    }
+
+    fn work<'w>(&self, ws: &'w mut Workspace) -> &'w mut LockedWork {
+        let (m, n) = (self.inner.codim(), self.inner.ambient_dim());
+        let w = ws.get(|| LockedWork {
+            inner: self.inner.workspace(),
+            jac: DMatrix::zeros(m, n),
+        });
+        if w.jac.shape() != (m, n) {
+            w.jac = DMatrix::zeros(m, n);
+        }
+        w
     }
 
     /// The wrapped constraint.
@@ -144,23 +216,29 @@ impl Constraint for WithLocks<'_> {
     fn codim(&self) -> usize {
         self.inner.codim() + self.locks.len()
     }
-    fn eval(&self, x: &[f64], out: &mut [f64]) {
+    fn workspace(&self) -> Workspace {
+        Workspace::with(LockedWork {
+            inner: self.inner.workspace(),
+            jac: DMatrix::zeros(self.inner.codim(), self.inner.ambient_dim()),
+        })
+    }
+    fn eval(&self, x: &[f64], out: &mut [f64], ws: &mut Workspace) {
         let m = self.inner.codim();
-        self.inner.eval(x, &mut out[..m]);
+        self.inner.eval(x, &mut out[..m], &mut self.work(ws).inner);
         for (r, &(i, v)) in self.locks.iter().enumerate() {
             out[m + r] = x[i] - v;
         }
     }
-    fn jacobian(&self, x: &[f64], out: &mut DMatrix<f64>) {
+    fn jacobian(&self, x: &[f64], out: &mut DMatrix<f64>, ws: &mut Workspace) {
         let m = self.inner.codim();
+        let w = self.work(ws);
         if self.locks.is_empty() {
-            self.inner.jacobian(x, out);
+            self.inner.jacobian(x, out, &mut w.inner);
             return;
         }
-        let mut s = self.scratch.lock().unwrap_or_else(|e| e.into_inner());
-        self.inner.jacobian(x, &mut s);
+        self.inner.jacobian(x, &mut w.jac, &mut w.inner);
         out.fill(0.0);
-        out.view_mut((0, 0), (m, x.len())).copy_from(&*s);
+        out.view_mut((0, 0), (m, x.len())).copy_from(&w.jac);
         for (r, &(i, _)) in self.locks.iter().enumerate() {
             out[(m + r, i)] = 1.0;
         }
@@ -180,7 +258,7 @@ pub(crate) mod tests {
         let x = [0.3, -0.5, 0.8];
         let mut ja = DMatrix::zeros(1, 3);
         let mut jf = DMatrix::zeros(1, 3);
-        Sphere.jacobian(&x, &mut ja);
+        Sphere.jacobian(&x, &mut ja, &mut Workspace::new());
         fd_jacobian(&Sphere, &x, &mut jf);
         assert!((ja - jf).norm() < 1e-8);
     }
@@ -192,10 +270,11 @@ pub(crate) mod tests {
         assert_eq!(c.manifold_dim(), 1);
         let x = [0.3, -0.5, 0.8];
         let mut f = [0.0; 2];
-        c.eval(&x, &mut f);
+        let mut ws = c.workspace();
+        c.eval(&x, &mut f, &mut ws);
         assert!((f[1] - 0.3).abs() < 1e-15);
         let mut j = DMatrix::zeros(2, 3);
-        c.jacobian(&x, &mut j);
+        c.jacobian(&x, &mut j, &mut ws);
         assert_eq!(j[(1, 2)], 1.0);
         assert_eq!(j[(1, 0)], 0.0);
         let mut jf = DMatrix::zeros(2, 3);

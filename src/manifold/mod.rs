@@ -20,7 +20,9 @@ pub mod project;
 pub use atlas::Atlas;
 pub use bounded::{project_bounded, project_centred, project_weighted, BoundedOptions, Scaled};
 pub use chart::{Chart, ChartScratch, Halfspace};
-pub use constraint::{fd_jacobian, fd_jacobian_into, Constraint, Unconstrained, WithLocks};
+pub use constraint::{
+    fd_jacobian, fd_jacobian_into, residual_norm, Constraint, Unconstrained, WithLocks, Workspace,
+};
 pub use error::{ChartError, ParamsError};
 pub use index::PointIndex;
 pub use params::AtlasParams;

@@ -4,7 +4,7 @@
 //! dx = -J^+ F = -Q R^{-T} F from a Householder QR of J^T (Kingston et al., IJRR
 //! 2019, eq. 5; the same step as OMPL's `Constraint::project`), limits |dx|, and
 //! stops with a typed reason. Nothing is allocated inside the loop.
-use super::constraint::Constraint;
+use super::constraint::{Constraint, Workspace};
 use super::linalg::{householder_qr, min_norm_solve};
 use nalgebra::DMatrix;
 use serde::{Deserialize, Serialize};
@@ -85,10 +85,12 @@ pub struct ProjectScratch {
     rdiag: Vec<f64>,
     dx: Vec<f64>,
     neg_f: Vec<f64>,
+    ws: Workspace,
 }
 
 impl ProjectScratch {
-    /// Buffers for a constraint of ambient dimension `n` and codimension `m`.
+    /// Buffers for a constraint of ambient dimension `n` and codimension `m` (the
+    /// constraint's workspace is made on first use).
     pub fn new(n: usize, m: usize) -> Self {
         Self {
             n,
@@ -100,12 +102,15 @@ impl ProjectScratch {
             rdiag: vec![0.0; m],
             dx: vec![0.0; n],
             neg_f: vec![0.0; m],
+            ws: Workspace::new(),
         }
     }
 
-    /// Buffers sized for `c`.
+    /// Buffers sized for `c`, with its workspace.
     pub fn for_constraint(c: &dyn Constraint) -> Self {
-        Self::new(c.ambient_dim(), c.codim())
+        let mut s = Self::new(c.ambient_dim(), c.codim());
+        s.ws = c.workspace();
+        s
     }
 }
 
@@ -126,7 +131,7 @@ pub fn project(
     debug_assert_eq!(m, c.codim());
     let mut iterations = 0;
     if m > n {
-        c.eval(x, &mut scratch.f);
+        c.eval(x, &mut scratch.f, &mut scratch.ws);
         return ProjectOutcome {
             reason: ProjectStop::Singular,
             iterations,
@@ -134,7 +139,7 @@ pub fn project(
         };
     }
     loop {
-        c.eval(x, &mut scratch.f);
+        c.eval(x, &mut scratch.f, &mut scratch.ws);
         let residual = norm(&scratch.f);
         if !residual.is_finite() {
             return ProjectOutcome {
@@ -167,7 +172,7 @@ pub fn project(
             };
         }
         iterations += 1;
-        c.jacobian(x, &mut scratch.jac);
+        c.jacobian(x, &mut scratch.jac, &mut scratch.ws);
         // A = J^T, column-major n x m: column i is row i of J.
         let mut scale: f64 = 0.0;
         for i in 0..m {

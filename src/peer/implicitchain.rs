@@ -2,7 +2,7 @@
 //! sphere (OMPL `ConstrainedPlanningImplicitChain`, links = 5, obstacles = 0,
 //! extra = 1).
 use super::PeerProblem;
-use crate::manifold::Constraint;
+use crate::manifold::{Constraint, Workspace};
 use crate::planner::Space;
 use nalgebra::DMatrix;
 use std::sync::Arc;
@@ -43,7 +43,7 @@ impl Constraint for ImplicitChain {
     fn codim(&self) -> usize {
         self.links + 1
     }
-    fn eval(&self, x: &[f64], out: &mut [f64]) {
+    fn eval(&self, x: &[f64], out: &mut [f64], _ws: &mut Workspace) {
         for i in 1..=self.links {
             let (a, b) = (joint(x, i - 1), joint(x, i));
             let d = ((b[0] - a[0]).powi(2) + (b[1] - a[1]).powi(2) + (b[2] - a[2]).powi(2)).sqrt();
@@ -52,7 +52,7 @@ impl Constraint for ImplicitChain {
         let t = joint(x, self.links);
         out[self.links] = (t[0] * t[0] + t[1] * t[1] + t[2] * t[2]).sqrt() - self.radius();
     }
-    fn jacobian(&self, x: &[f64], out: &mut DMatrix<f64>) {
+    fn jacobian(&self, x: &[f64], out: &mut DMatrix<f64>, _ws: &mut Workspace) {
         out.fill(0.0);
         for i in 1..=self.links {
             let (a, b) = (joint(x, i - 1), joint(x, i));

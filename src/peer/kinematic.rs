@@ -1,7 +1,7 @@
 //! kinematic: a planar 5-link chain whose tip stays on the line y = L
 //! (OMPL `ConstrainedPlanningKinematicChain` with `KinematicChainSpace`).
 use super::PeerProblem;
-use crate::manifold::{fd_jacobian_into, Constraint};
+use crate::manifold::{fd_jacobian_into, Constraint, Workspace};
 use crate::planner::{Metric, Space};
 use nalgebra::DMatrix;
 use std::f64::consts::PI;
@@ -35,7 +35,7 @@ impl Constraint for ChainConstraint {
     fn codim(&self) -> usize {
         1
     }
-    fn eval(&self, x: &[f64], out: &mut [f64]) {
+    fn eval(&self, x: &[f64], out: &mut [f64], _ws: &mut Workspace) {
         let mut phi = 0.0;
         let mut y = 0.0;
         for &t in &x[..self.links] {
@@ -44,10 +44,10 @@ impl Constraint for ChainConstraint {
         }
         out[0] = y - self.length;
     }
-    fn jacobian(&self, x: &[f64], out: &mut DMatrix<f64>) {
+    fn jacobian(&self, x: &[f64], out: &mut DMatrix<f64>, _ws: &mut Workspace) {
         let mut xb = [0.0; MAX_LINKS];
         let (mut fp, mut fm) = ([0.0; 1], [0.0; 1]);
-        let eval = |y: &[f64], o: &mut [f64]| self.eval(y, o);
+        let eval = |y: &[f64], o: &mut [f64]| self.eval(y, o, &mut Workspace::new());
         fd_jacobian_into(&eval, x, out, &mut xb[..self.links], &mut fp, &mut fm);
     }
 }

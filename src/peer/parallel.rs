@@ -1,7 +1,7 @@
 //! parallel: 4 chains of 3 unit links closed through a platform (OMPL
 //! `ConstrainedPlanningImplicitParallel`, links = 3, chains = 4).
 use super::PeerProblem;
-use crate::manifold::Constraint;
+use crate::manifold::{Constraint, Workspace};
 use crate::planner::Space;
 use nalgebra::{DMatrix, Rotation3, Unit, Vector3};
 use std::f64::consts::PI;
@@ -56,7 +56,7 @@ impl Constraint for ParallelConstraint {
     fn codim(&self) -> usize {
         self.links * self.chains + self.chains + 1
     }
-    fn eval(&self, x: &[f64], out: &mut [f64]) {
+    fn eval(&self, x: &[f64], out: &mut [f64], _ws: &mut Workspace) {
         let mut r = 0;
         for c in 0..self.chains {
             let mut prev = self.bases[c];
@@ -77,7 +77,7 @@ impl Constraint for ParallelConstraint {
         }
         out[r] = (t[3] - t[0]).dot(&(t[1] - t[0]).cross(&(t[2] - t[0])));
     }
-    fn jacobian(&self, x: &[f64], out: &mut DMatrix<f64>) {
+    fn jacobian(&self, x: &[f64], out: &mut DMatrix<f64>, _ws: &mut Workspace) {
         out.fill(0.0);
         let mut r = 0;
         for c in 0..self.chains {

@@ -1,6 +1,6 @@
 //! sphere: a point on S^2 through three slits (OMPL `ConstrainedPlanningSphere`).
 use super::PeerProblem;
-use crate::manifold::Constraint;
+use crate::manifold::{Constraint, Workspace};
 use crate::planner::Space;
 use nalgebra::DMatrix;
 use std::sync::Arc;
@@ -15,10 +15,10 @@ impl Constraint for SphereConstraint {
     fn codim(&self) -> usize {
         1
     }
-    fn eval(&self, x: &[f64], out: &mut [f64]) {
+    fn eval(&self, x: &[f64], out: &mut [f64], _ws: &mut Workspace) {
         out[0] = (x[0] * x[0] + x[1] * x[1] + x[2] * x[2]).sqrt() - 1.0;
     }
-    fn jacobian(&self, x: &[f64], out: &mut DMatrix<f64>) {
+    fn jacobian(&self, x: &[f64], out: &mut DMatrix<f64>, _ws: &mut Workspace) {
         let r = (x[0] * x[0] + x[1] * x[1] + x[2] * x[2]).sqrt();
         for j in 0..3 {
             out[(0, j)] = x[j] / r;

@@ -4,7 +4,7 @@
 //! depth-first maze on an 8 x 8 cell grid that wraps in both torus angles,
 //! rendered as 16 x 16 blocks (cells, passages, walls, pillars; about half black).
 use super::PeerProblem;
-use crate::manifold::Constraint;
+use crate::manifold::{Constraint, Workspace};
 use crate::planner::Space;
 use nalgebra::DMatrix;
 use std::f64::consts::TAU;
@@ -31,12 +31,12 @@ impl Constraint for TorusConstraint {
     fn codim(&self) -> usize {
         1
     }
-    fn eval(&self, x: &[f64], out: &mut [f64]) {
+    fn eval(&self, x: &[f64], out: &mut [f64], _ws: &mut Workspace) {
         let c = core(x);
         let d = ((x[0] - c[0]).powi(2) + (x[1] - c[1]).powi(2) + (x[2] - c[2]).powi(2)).sqrt();
         out[0] = d - INNER;
     }
-    fn jacobian(&self, x: &[f64], out: &mut DMatrix<f64>) {
+    fn jacobian(&self, x: &[f64], out: &mut DMatrix<f64>, _ws: &mut Workspace) {
         let c = core(x);
         let d = [x[0] - c[0], x[1] - c[1], x[2] - c[2]];
         let n = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();

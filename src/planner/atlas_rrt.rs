@@ -11,7 +11,7 @@
 use super::geodesic::{dist, sample_bounds};
 use super::postprocess::Refiner;
 use super::rrt::{edge_ok, Extend, Run, Steer};
-use super::space::Space;
+use super::space::{Space, SpaceScratch};
 use super::tree::{Tree, ROOT};
 use super::{Goal, PlanError, PlanResult, PlannerOptions};
 use crate::manifold::{Atlas, ChartScratch, Constraint, ProjectOptions, WithLocks};
@@ -73,6 +73,7 @@ struct AtlasSteer<'a> {
     limit_hit: bool,
     projections: usize,
     refiner: Option<Refiner<'a>>,
+    scratch: SpaceScratch,
     u: Vec<f64>,
     ut: Vec<f64>,
     unew: Vec<f64>,
@@ -108,6 +109,7 @@ impl<'a> AtlasSteer<'a> {
             limit_hit: false,
             projections: 0,
             refiner: opts.densify.then(|| Refiner::new(space, None)),
+            scratch: space.scratch(),
             u: vec![0.0; k],
             ut: vec![0.0; k],
             unew: vec![0.0; k],
@@ -183,6 +185,7 @@ impl Steer for AtlasSteer<'_> {
                 if gap <= delta || (nd <= delta && gap <= lambda * delta) {
                     let ok = edge_ok(
                         space,
+                        &mut self.scratch,
                         &mut self.refiner,
                         &self.x_prev,
                         &self.target,
@@ -224,9 +227,10 @@ impl Steer for AtlasSteer<'_> {
             if travelled > limit {
                 break;
             }
-            if !space.state_ok(&self.x_new)
+            if !space.state_ok(&self.x_new, &mut self.scratch)
                 || !edge_ok(
                     space,
+                    &mut self.scratch,
                     &mut self.refiner,
                     &self.x_prev,
                     &self.x_new,

@@ -2,7 +2,7 @@
 //! `ProjectedStateSpace`, not in a planner): a step of at most delta from a state towards a
 //! target, projected onto the manifold, and a whole projected geodesic between two states.
 //! Planners extend with it and post-processing shortcuts with it.
-use super::space::Space;
+use super::space::{Space, SpaceScratch};
 use crate::manifold::{project, Constraint, ProjectOptions, ProjectScratch};
 use rand::RngExt;
 use rand_chacha::ChaCha8Rng;
@@ -28,10 +28,11 @@ pub fn dist(a: &[f64], b: &[f64]) -> f64 {
         .sqrt()
 }
 
-/// Buffers of [`geodesic_step`].
+/// Buffers of [`geodesic_step`] and [`projected_geodesic`].
 pub struct StepScratch {
     project: ProjectScratch,
     opts: ProjectOptions,
+    space: SpaceScratch,
 }
 
 impl StepScratch {
@@ -45,6 +46,7 @@ impl StepScratch {
                 tolerance: space.tolerance(),
                 ..Default::default()
             },
+            space: space.scratch(),
         }
     }
 }
@@ -105,7 +107,9 @@ pub fn projected_geodesic(
     let mut travelled = 0.0;
     loop {
         if dist(&x, &target) <= delta {
-            if space.monotone_ok(&x, &target, true) && space.segment_valid(&x, &target) {
+            if space.monotone_ok(&x, &target, true)
+                && space.segment_valid(&x, &target, &mut s.space)
+            {
                 out.push(b.to_vec());
                 return Some(out);
             }
@@ -114,9 +118,9 @@ pub fn projected_geodesic(
         let step = geodesic_step(system, &x, &target, delta, lambda, &mut y, s)?;
         travelled += step;
         if travelled > limit
-            || !space.state_ok(&y)
+            || !space.state_ok(&y, &mut s.space)
             || !space.monotone_ok(&x, &y, true)
-            || !space.segment_valid(&x, &y)
+            || !space.segment_valid(&x, &y, &mut s.space)
         {
             return None;
         }

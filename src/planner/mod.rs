@@ -27,7 +27,9 @@ pub use atlas_rrt::AtlasRrt;
 pub use motion::{max_abs_diff, segment_interior, segment_parts, SegmentWalk};
 pub use path_check::{check_path, check_query, CheckOptions, CheckReport, Violation};
 pub use projection_rrt::ProjectionRrt;
-pub use space::{EuclideanMetric, Metric, Space, SpaceBuilder, SpaceError, StateValidity};
+pub use space::{
+    EuclideanMetric, Metric, Space, SpaceBuilder, SpaceError, SpaceScratch, StateValidity,
+};
 pub use stats::{PlannerStats, StopReason};
 
 use crate::manifold::{AtlasParams, ChartError, ParamsError};

@@ -147,10 +147,12 @@ pub fn check_path(space: &Space, path: &[Vec<f64>], opts: &CheckOptions) -> Chec
     let n = space.dim();
     let c = space.constraint();
     let mut f = vec![0.0; c.codim()];
+    let mut ws = c.workspace();
     let mut res = |x: &[f64]| {
-        c.eval(x, &mut f);
+        c.eval(x, &mut f, &mut ws);
         f.iter().map(|a| a * a).sum::<f64>().sqrt()
     };
+    let mut scratch = space.scratch();
     for (i, x) in path.iter().enumerate() {
         if x.len() != n {
             push(&mut rep, Violation::Dimension { state: i });
@@ -177,7 +179,7 @@ pub fn check_path(space: &Space, path: &[Vec<f64>], opts: &CheckOptions) -> Chec
                 push(&mut rep, Violation::LockMoved { state: i, coord: j });
             }
         }
-        if !space.is_valid(x) {
+        if !space.is_valid(x, &mut scratch) {
             push(&mut rep, Violation::InvalidState { state: i });
         }
     }
@@ -219,7 +221,7 @@ pub fn check_path(space: &Space, path: &[Vec<f64>], opts: &CheckOptions) -> Chec
                     },
                 );
             }
-            if !space.is_valid(z) {
+            if !space.is_valid(z, &mut scratch) {
                 push(&mut rep, Violation::InvalidSegment { segment: s, t });
             }
             true

@@ -5,7 +5,8 @@
 use super::geodesic::{projected_geodesic, StepScratch};
 use super::motion::SegmentWalk;
 use super::space::Space;
-use crate::manifold::{project, Constraint, ProjectOptions, ProjectScratch, WithLocks};
+use super::space::SpaceScratch;
+use crate::manifold::{project, Constraint, ProjectOptions, ProjectScratch, WithLocks, Workspace};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
@@ -40,8 +41,8 @@ pub enum PostError {
     },
 }
 
-fn residual(c: &dyn Constraint, x: &[f64], f: &mut [f64]) -> f64 {
-    c.eval(x, f);
+fn residual(c: &dyn Constraint, x: &[f64], f: &mut [f64], ws: &mut Workspace) -> f64 {
+    c.eval(x, f, ws);
     f.iter().map(|a| a * a).sum::<f64>().sqrt()
 }
 
@@ -57,6 +58,9 @@ pub struct Refiner<'a> {
     f: Vec<f64>,
     buf: Vec<f64>,
     walk: SegmentWalk,
+    /// The user constraint's workspace.
+    ws: Workspace,
+    scratch: SpaceScratch,
     max_step: Option<f64>,
 }
 
@@ -80,6 +84,8 @@ impl<'a> Refiner<'a> {
             f: vec![0.0; space.constraint().codim()],
             buf: vec![0.0; n],
             walk: SegmentWalk::new(n),
+            ws: space.constraint().workspace(),
+            scratch: space.scratch(),
             max_step,
         }
     }
@@ -100,11 +106,11 @@ impl<'a> Refiner<'a> {
         }
         let tol = self.space.tolerance();
         self.space.difference(a, b, &mut self.buf);
-        let (c, f) = (self.space.constraint(), &mut self.f);
+        let (c, f, ws) = (self.space.constraint(), &mut self.f, &mut self.ws);
         !self
             .walk
             .interior_along(a, &self.buf, self.space.resolution(), 2, |_, z| {
-                residual(c, z, f) <= tol
+                residual(c, z, f, ws) <= tol
             })
     }
 
@@ -142,11 +148,11 @@ impl<'a> Refiner<'a> {
             return Err(PostError::Projection { segment: seg });
         }
         self.space.wrap(&mut mid);
-        if !self.space.state_ok(&mid)
+        if !self.space.state_ok(&mid, &mut self.scratch)
             || !self.space.monotone_ok(a, &mid, true)
             || !self.space.monotone_ok(&mid, b, true)
-            || !self.space.segment_valid(a, &mid)
-            || !self.space.segment_valid(&mid, b)
+            || !self.space.segment_valid(a, &mid, &mut self.scratch)
+            || !self.space.segment_valid(&mid, b, &mut self.scratch)
         {
             return Err(PostError::InvalidMidpoint { segment: seg });
         }

@@ -5,7 +5,7 @@
 use super::geodesic::{dist, geodesic_step, sample_bounds, StepScratch};
 use super::postprocess::Refiner;
 use super::rrt::{edge_ok, Extend, Run, Steer};
-use super::space::Space;
+use super::space::{Space, SpaceScratch};
 use super::tree::{Tree, ROOT};
 use super::{Goal, PlanError, PlanResult, PlannerOptions};
 use crate::manifold::WithLocks;
@@ -46,6 +46,7 @@ struct ProjectionSteer<'a> {
     scratch: StepScratch,
     projections: usize,
     refiner: Option<Refiner<'a>>,
+    space_scratch: SpaceScratch,
     x_prev: Vec<f64>,
     x_new: Vec<f64>,
     target: Vec<f64>,
@@ -62,6 +63,7 @@ impl<'a> ProjectionSteer<'a> {
             scratch: StepScratch::new(space),
             projections: 0,
             refiner: opts.densify.then(|| Refiner::new(space, None)),
+            space_scratch: space.scratch(),
             x_prev: vec![0.0; n],
             x_new: vec![0.0; n],
             target: vec![0.0; n],
@@ -104,6 +106,7 @@ impl Steer for ProjectionSteer<'_> {
             if target_is_state && gap <= delta {
                 let ok = edge_ok(
                     space,
+                    &mut self.space_scratch,
                     &mut self.refiner,
                     &self.x_prev,
                     &self.target,
@@ -132,9 +135,10 @@ impl Steer for ProjectionSteer<'_> {
             };
             travelled += step;
             if travelled > limit
-                || !space.state_ok(&self.x_new)
+                || !space.state_ok(&self.x_new, &mut self.space_scratch)
                 || !edge_ok(
                     space,
+                    &mut self.space_scratch,
                     &mut self.refiner,
                     &self.x_prev,
                     &self.x_new,

@@ -4,10 +4,11 @@
 //! budget, path assembly, densification) lives here.
 use super::postprocess;
 use super::space::Space;
+use super::space::SpaceScratch;
 use super::stats::{PlannerStats, StopReason};
 use super::tree::Tree;
 use super::{Goal, PlanError, PlanResult, PlannerOptions};
-use crate::manifold::{project, Constraint, ProjectOptions, ProjectScratch};
+use crate::manifold::{project, residual_norm, ProjectOptions, ProjectScratch};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::time::Instant;
@@ -47,13 +48,14 @@ pub(crate) trait Steer {
 /// densifies) the final refinement will be able to refine it, checked in path order.
 pub(crate) fn edge_ok(
     space: &Space,
+    scratch: &mut SpaceScratch,
     refiner: &mut Option<postprocess::Refiner<'_>>,
     from: &[f64],
     to: &[f64],
     forward: bool,
 ) -> bool {
     space.monotone_ok(from, to, forward)
-        && space.segment_valid(from, to)
+        && space.segment_valid(from, to, scratch)
         && refiner.as_mut().is_none_or(|r| {
             if forward {
                 r.segment_ok(from, to)
@@ -63,14 +65,17 @@ pub(crate) fn edge_ok(
         })
 }
 
-fn residual(c: &dyn Constraint, x: &[f64]) -> f64 {
-    let mut f = vec![0.0; c.codim()];
-    c.eval(x, &mut f);
-    f.iter().map(|a| a * a).sum::<f64>().sqrt()
-}
+/// Draws from a goal set per goal root wanted before giving up (a goal set whose samples
+/// fail 49 times in 50 still gives its roots).
+const GOAL_TRIES_PER_SAMPLE: usize = 50;
 
 /// Checks a start or goal state; returns the typed reason it cannot be used.
-fn validate_state(space: &Space, x: &[f64], is_start: bool) -> Result<(), PlanError> {
+fn validate_state(
+    space: &Space,
+    x: &[f64],
+    is_start: bool,
+    scratch: &mut SpaceScratch,
+) -> Result<(), PlanError> {
     let what = if is_start { "start" } else { "goal" };
     if x.len() != space.dim() {
         return Err(PlanError::DimensionMismatch {
@@ -79,8 +84,7 @@ fn validate_state(space: &Space, x: &[f64], is_start: bool) -> Result<(), PlanEr
             got: x.len(),
         });
     }
-    let sys = space.system();
-    let r = residual(&sys, x);
+    let r = residual_norm(&space.system(), x);
     if !(r <= space.tolerance()) {
         return Err(if is_start {
             PlanError::StartOffManifold { residual: r }
@@ -101,7 +105,7 @@ fn validate_state(space: &Space, x: &[f64], is_start: bool) -> Result<(), PlanEr
             }
         });
     }
-    if !space.is_valid(x) {
+    if !space.is_valid(x, scratch) {
         return Err(if is_start {
             PlanError::StartInvalid
         } else {
@@ -129,6 +133,7 @@ fn sample_goals(
     };
     let mut out = Vec::new();
     let mut x = vec![0.0; space.dim()];
+    let mut scratch = space.scratch();
     for _ in 0..tries {
         if out.len() >= wanted {
             break;
@@ -139,7 +144,10 @@ fn sample_goals(
         if !project(&sys, &mut x, &popts, &mut ps).converged() {
             continue;
         }
-        if space.state_ok(&x) && space.monotone_ok(start, &x, true) && set.is_satisfied(&x) {
+        if space.state_ok(&x, &mut scratch)
+            && space.monotone_ok(start, &x, true)
+            && set.is_satisfied(&x)
+        {
             out.push(x.clone());
         }
     }
@@ -210,10 +218,11 @@ impl Run<'_> {
         rng: &mut ChaCha8Rng,
     ) -> Result<Vec<Vec<f64>>, PlanError> {
         self.opts.params.validate()?;
-        validate_state(self.space, start, true)?;
+        let mut scratch = self.space.scratch();
+        validate_state(self.space, start, true, &mut scratch)?;
         match goal {
             Goal::State(g) => {
-                validate_state(self.space, g, false)?;
+                validate_state(self.space, g, false, &mut scratch)?;
                 for &i in self.space.monotone() {
                     if g[i] < start[i] {
                         return Err(PlanError::GoalBehindStart { coord: i });
@@ -222,7 +231,7 @@ impl Run<'_> {
                 Ok(vec![g.clone()])
             }
             Goal::Set(set) => {
-                let tries = 50 * self.opts.goal_samples.max(1);
+                let tries = GOAL_TRIES_PER_SAMPLE * self.opts.goal_samples.max(1);
                 let g = sample_goals(
                     self.space,
                     &**set,

@@ -5,22 +5,37 @@
 //! ([`WithLocks`]): they are not free, the tangent space has no component along
 //! them, and projection keeps them at their value exactly.
 use super::motion::SegmentWalk;
-use crate::manifold::{Constraint, WithLocks};
+use crate::manifold::{residual_norm, Constraint, WithLocks, Workspace};
 use std::f64::consts::PI;
 use std::sync::Arc;
 use thiserror::Error;
 
-/// Whether a state is valid (collision free, ...). Any `Fn(&[f64]) -> bool`
-/// that is `Send + Sync` is one.
+/// Whether a state is valid (collision free, ...). Any `Fn(&[f64]) -> bool` that is
+/// `Send + Sync` is one. Like a [`Constraint`], the predicate is immutable and takes the
+/// caller's [`Workspace`] for whatever it needs per thread (cached kinematics, say).
 pub trait StateValidity: Send + Sync {
+    /// A fresh workspace for `is_valid` (default: empty).
+    fn workspace(&self) -> Workspace {
+        Workspace::new()
+    }
     /// True if the state `x` (ambient coordinates, wrapped angles in range) is valid.
-    fn is_valid(&self, x: &[f64]) -> bool;
+    fn is_valid(&self, x: &[f64], ws: &mut Workspace) -> bool;
 }
 
 impl<F: Fn(&[f64]) -> bool + Send + Sync> StateValidity for F {
-    fn is_valid(&self, x: &[f64]) -> bool {
+    fn is_valid(&self, x: &[f64], _ws: &mut Workspace) -> bool {
         self(x)
     }
+}
+
+/// Per-thread scratch of a [`Space`]'s validity queries: the predicate's workspace and
+/// the buffers of wrapping and segment walks. Made by [`Space::scratch`].
+#[derive(Debug)]
+pub struct SpaceScratch {
+    validity: Workspace,
+    walk: SegmentWalk,
+    delta: Vec<f64>,
+    wrapped: Vec<f64>,
 }
 
 /// A distance for nearest-neighbour search, computed on cached features.
@@ -397,9 +412,21 @@ impl Space {
 
     /// ||F(x)|| of the user's constraint (allocates; for checks, not inner loops).
     pub fn residual(&self, x: &[f64]) -> f64 {
-        let mut f = vec![0.0; self.constraint.codim()];
-        self.constraint.eval(x, &mut f);
-        f.iter().map(|a| a * a).sum::<f64>().sqrt()
+        residual_norm(&*self.constraint, x)
+    }
+
+    /// Scratch for this space's validity queries (one per thread).
+    pub fn scratch(&self) -> SpaceScratch {
+        let n = self.dim();
+        SpaceScratch {
+            validity: self
+                .validity
+                .as_ref()
+                .map_or_else(Workspace::new, |v| v.workspace()),
+            walk: SegmentWalk::new(n),
+            delta: vec![0.0; n],
+            wrapped: vec![0.0; n],
+        }
     }
 
     /// First coordinate outside its bounds (wrapped coordinates never are).
@@ -417,29 +444,26 @@ impl Space {
     }
 
     /// The validity predicate, applied to `x` with wrapped angles brought in range.
-    pub fn is_valid(&self, x: &[f64]) -> bool {
+    pub fn is_valid(&self, x: &[f64], s: &mut SpaceScratch) -> bool {
+        self.valid_with(x, &mut s.validity, &mut s.wrapped)
+    }
+
+    fn valid_with(&self, x: &[f64], ws: &mut Workspace, wrapped: &mut Vec<f64>) -> bool {
         let Some(v) = &self.validity else {
             return true;
         };
         if !self.any_wrapped {
-            return v.is_valid(x);
+            return v.is_valid(x, ws);
         }
-        let mut buf = [0.0; 64];
-        if x.len() <= 64 {
-            let b = &mut buf[..x.len()];
-            b.copy_from_slice(x);
-            self.wrap(b);
-            v.is_valid(b)
-        } else {
-            let mut b = x.to_vec();
-            self.wrap(&mut b);
-            v.is_valid(&b)
-        }
+        wrapped.clear();
+        wrapped.extend_from_slice(x);
+        self.wrap(wrapped);
+        v.is_valid(wrapped, ws)
     }
 
     /// In bounds, locks held and valid.
-    pub fn state_ok(&self, x: &[f64]) -> bool {
-        self.out_of_bounds(x).is_none() && self.lock_violated(x).is_none() && self.is_valid(x)
+    pub fn state_ok(&self, x: &[f64], s: &mut SpaceScratch) -> bool {
+        self.out_of_bounds(x).is_none() && self.lock_violated(x).is_none() && self.is_valid(x, s)
     }
 
     /// Monotone rule of an edge: with `forward`, child_i >= parent_i for every
@@ -526,13 +550,17 @@ impl Space {
     /// True if every interior point of the straight (short-way) segment a-b is valid,
     /// at the points of the one motion rule ([`super::motion`]) at the space's
     /// resolution; the end points are checked separately, as states.
-    pub fn segment_valid(&self, a: &[f64], b: &[f64]) -> bool {
+    pub fn segment_valid(&self, a: &[f64], b: &[f64], s: &mut SpaceScratch) -> bool {
         if self.validity.is_none() {
             return true;
         }
-        let mut d = vec![0.0; a.len()];
-        self.difference(a, b, &mut d);
-        SegmentWalk::new(a.len()).interior_along(a, &d, self.resolution, 2, |_, z| self.is_valid(z))
+        s.delta.resize(a.len(), 0.0);
+        self.difference(a, b, &mut s.delta);
+        let (ws, wrapped) = (&mut s.validity, &mut s.wrapped);
+        s.walk
+            .interior_along(a, &s.delta, self.resolution, 2, |_, z| {
+                self.valid_with(z, ws, wrapped)
+            })
     }
 
     /// Distance between two states under the metric (allocates).

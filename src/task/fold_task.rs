@@ -1,99 +1,28 @@
 //! `FoldTask`: the closed chain robot + garment path + virtual joints as a
 //! [`Constraint`] (FOLD-TASK.md 1-4).
 
-use std::sync::{Arc, Mutex};
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::Arc;
 
 use nalgebra::{DMatrix, Matrix3, Rotation3, UnitQuaternion, Vector3};
 
 use super::chain::{GripperChain, TaskGeometry};
+use super::queries::TaskScratch;
 use super::spec::{Corner, FoldSpec};
+use super::steps::{Lock, Step, StepKind};
 use super::TaskError;
-use crate::collision::{AllowedPairs, CollisionModel, CollisionScratch, EnvObject, Exceptions};
+use crate::collision::{AllowedPairs, CollisionModel, EnvObject};
 use crate::garment::FoldPath;
-use crate::manifold::Constraint;
+use crate::manifold::{Constraint, Workspace};
 use crate::robot::so3::{inverse_left_jacobian, log_so3};
-use crate::robot::{FkData, FrameId, Robot};
+use crate::robot::{FrameId, Robot};
+
+/// Source of [`FoldTask`] ids.
+static NEXT_TASK_ID: AtomicU64 = AtomicU64::new(1);
 
 /// How far below the table top the tool centre point may be while the finger's table
 /// contact is excepted, m (the finger is pressed on the table, not through it).
 pub const FINGER_BELOW_TOP: f64 = 0.005;
-
-/// The steps of a fold (FOLD-TASK.md 3).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum StepKind {
-    /// Free-space motion to the start of the grasp slide.
-    Approach,
-    /// d_f 0 -> 1: the finger slides under the edge.
-    Grasp,
-    /// p 0 -> 1 along the fold path.
-    Fold,
-    /// d_f 1 -> 0 at p = 1: the finger withdraws from under the laid edge.
-    Release,
-}
-
-impl StepKind {
-    pub fn name(self) -> &'static str {
-        match self {
-            StepKind::Approach => "approach",
-            StepKind::Grasp => "grasp",
-            StepKind::Fold => "fold",
-            StepKind::Release => "release",
-        }
-    }
-}
-
-/// How a coordinate behaves within a step.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Lock {
-    /// Free within the step's range.
-    Free,
-    /// Held at this value.
-    At(f64),
-    /// Held at the value it has at the start of the step (the azimuth during the fold).
-    Inherited,
-}
-
-/// One step: ranges and locks of every coordinate, and the progress coordinate that must
-/// move monotonically (grasp: d_f up; fold: p up; release: d_f down).
-#[derive(Debug, Clone)]
-pub struct Step {
-    pub kind: StepKind,
-    pub lower: Vec<f64>,
-    pub upper: Vec<f64>,
-    pub locks: Vec<Lock>,
-    /// Index of the monotone progress coordinate, if any.
-    pub progress: Option<usize>,
-    /// Whether the progress coordinate increases (else it decreases).
-    pub increasing: bool,
-    /// Whether the closure constraint applies (grasp, fold and release; the approach is a
-    /// free-space motion of the robot joints).
-    pub closed: bool,
-}
-
-impl Step {
-    /// (index, value) of every lock for a step that starts at `start`.
-    pub fn lock_values(&self, start: &[f64]) -> Vec<(usize, f64)> {
-        self.locks
-            .iter()
-            .enumerate()
-            .filter_map(|(i, l)| match l {
-                Lock::Free => None,
-                Lock::At(v) => Some((i, *v)),
-                Lock::Inherited => Some((i, start[i])),
-            })
-            .collect()
-    }
-}
-
-struct Scratch {
-    fk: FkData,
-    /// The robot configuration whose kinematics `fk` holds (projection evaluates F and J
-    /// at the same x: the second call reuses the first's forward kinematics).
-    fk_q: Vec<f64>,
-    jac: DMatrix<f64>,
-    col: CollisionScratch,
-}
 
 /// The fold task: variables, steps, closure F(x) = 0 with analytic Jacobian, validity.
 ///
@@ -111,7 +40,8 @@ pub struct FoldTask {
     names: Vec<String>,
     steps: Vec<Step>,
     table: usize,
-    scratch: Mutex<Scratch>,
+    /// Unique per task: a scratch made for another task is rebuilt, never misread.
+    id: u64,
 }
 
 impl std::fmt::Debug for FoldTask {
@@ -189,12 +119,6 @@ impl FoldTask {
         names.push("grasp".into());
         names.push("fold".into());
         let table_index = collision.object_index("table").expect("table was added");
-        let scratch = Mutex::new(Scratch {
-            fk: FkData::new(&robot),
-            fk_q: Vec::new(),
-            jac: DMatrix::zeros(6, robot.dof()),
-            col: collision.scratch(),
-        });
         let mut task = FoldTask {
             robot,
             collision,
@@ -205,7 +129,7 @@ impl FoldTask {
             names,
             steps: Vec::new(),
             table: table_index,
-            scratch,
+            id: NEXT_TASK_ID.fetch_add(1, Ordering::Relaxed),
         };
         task.steps = task.build_steps();
         Ok(task)
@@ -291,6 +215,18 @@ impl FoldTask {
         vec![approach, grasp, fold, release]
     }
 
+    /// This task's id (scratch made for it carries it).
+    pub(crate) fn id(&self) -> u64 {
+        self.id
+    }
+    /// Index of the table among the collision model's environment objects.
+    pub(crate) fn table_index(&self) -> usize {
+        self.table
+    }
+    /// The grippers: name, tool frame, finger link index, chain.
+    pub(crate) fn grippers(&self) -> &[(String, FrameId, usize, GripperChain)] {
+        &self.grippers
+    }
     pub fn robot(&self) -> &Robot {
         &self.robot
     }
@@ -364,10 +300,14 @@ impl FoldTask {
         )
     }
 
-    fn closure(&self, x: &[f64], out: &mut [f64], mut jac: Option<&mut DMatrix<f64>>) {
+    pub(crate) fn closure(
+        &self,
+        x: &[f64],
+        out: &mut [f64],
+        mut jac: Option<&mut DMatrix<f64>>,
+        s: &mut TaskScratch,
+    ) {
         let nr = self.robot.dof();
-        let mut guard = self.scratch.lock().unwrap_or_else(|e| e.into_inner());
-        let s = &mut *guard;
         if !self.cached_fk(s, x) {
             out.fill(f64::NAN);
             return;
@@ -422,158 +362,6 @@ impl FoldTask {
         }
     }
 
-    /// ||F(x)||.
-    pub fn residual(&self, x: &[f64]) -> f64 {
-        let mut f = vec![0.0; self.codim()];
-        self.eval(x, &mut f);
-        f.iter().map(|v| v * v).sum::<f64>().sqrt()
-    }
-
-    /// Collision exceptions for the kinematics in `fk`: a gripper's finger link may touch
-    /// the table while its tool centre point (by forward kinematics, so this holds on and
-    /// off the manifold) is within `tool.table_contact_height` of the table top.
-    fn exceptions_fk(&self, fk: &FkData) -> Exceptions {
-        let mut ex = Exceptions::none();
-        let pose_fold_world = self.geometry.pose_world_fold.inverse();
-        for (_, frame, finger, _) in &self.grippers {
-            let p = nalgebra::Point3::from(fk.pose(*frame).translation.vector);
-            let h = (pose_fold_world * p).z;
-            // Only near the top, not below it: a tool centre point under the table top is a
-            // gripper through the table, and that collision counts.
-            if h < self.spec.tool.table_contact_height && h > -FINGER_BELOW_TOP {
-                ex.ignore.push((*finger, self.table));
-            }
-        }
-        ex
-    }
-
-    /// Whether the robot part of state x is free of collision. The finger links may
-    /// touch the table while their tool centre point is within
-    /// `tool.table_contact_height` of the table top (the grasp slide, the start and end of
-    /// the fold, the release).
-    pub fn collision_free(&self, x: &[f64]) -> bool {
-        let nr = self.robot.dof();
-        let mut guard = self.scratch.lock().unwrap_or_else(|e| e.into_inner());
-        let s = &mut *guard;
-        if self.robot.forward_kinematics(&x[..nr], &mut s.fk).is_err() {
-            return false;
-        }
-        s.fk_q.clear();
-        s.fk_q.extend_from_slice(&x[..nr]);
-        let ex = self.exceptions_fk(&s.fk);
-        self.collision.is_free(&s.fk, &ex, &mut s.col)
-    }
-
-    /// Whether the robot part of state x is free of collision in `model`, a variant of the
-    /// task's own collision model (a padded one: [`CollisionModel::padded`]), with the
-    /// task's exceptions.
-    pub fn collision_free_in(&self, model: &CollisionModel, x: &[f64]) -> bool {
-        let nr = self.robot.dof();
-        let mut guard = self.scratch.lock().unwrap_or_else(|e| e.into_inner());
-        let s = &mut *guard;
-        if self.robot.forward_kinematics(&x[..nr], &mut s.fk).is_err() {
-            return false;
-        }
-        s.fk_q.clear();
-        s.fk_q.extend_from_slice(&x[..nr]);
-        let ex = self.exceptions_fk(&s.fk);
-        model.is_free(&s.fk, &ex, &mut s.col)
-    }
-
-    /// The colliding pairs of state x (with its exceptions), by name.
-    pub fn colliding_pairs(&self, x: &[f64]) -> Vec<(String, String)> {
-        let nr = self.robot.dof();
-        let mut guard = self.scratch.lock().unwrap_or_else(|e| e.into_inner());
-        let s = &mut *guard;
-        if self.robot.forward_kinematics(&x[..nr], &mut s.fk).is_err() {
-            return vec![];
-        }
-        s.fk_q.clear();
-        s.fk_q.extend_from_slice(&x[..nr]);
-        let ex = self.exceptions_fk(&s.fk);
-        self.collision.colliding_pairs(&s.fk, &ex, &mut s.col)
-    }
-
-    /// Minimum clearance of state x (with its exceptions), m.
-    pub fn clearance(&self, x: &[f64]) -> crate::collision::Clearance {
-        let nr = self.robot.dof();
-        let mut guard = self.scratch.lock().unwrap_or_else(|e| e.into_inner());
-        let s = &mut *guard;
-        s.fk_q.clear();
-        if self.robot.forward_kinematics(&x[..nr], &mut s.fk).is_ok() {
-            s.fk_q.extend_from_slice(&x[..nr]);
-        }
-        let ex = self.exceptions_fk(&s.fk);
-        self.collision.clearance(&s.fk, &ex, &mut s.col)
-    }
-
-    /// Brings the scratch's forward kinematics to the robot part of x (computing it only
-    /// if x's joints differ from the cached ones); false if FK fails.
-    fn cached_fk(&self, s: &mut Scratch, x: &[f64]) -> bool {
-        let nr = self.robot.dof();
-        if s.fk_q.as_slice() != &x[..nr] {
-            s.fk_q.clear();
-            if self.robot.forward_kinematics(&x[..nr], &mut s.fk).is_err() {
-                return false;
-            }
-            s.fk_q.extend_from_slice(&x[..nr]);
-        }
-        true
-    }
-
-    /// min(clearance, cap) at state x, m (see [`CollisionModel::clearance_within`]).
-    pub fn clearance_within(&self, x: &[f64], cap: f64) -> f64 {
-        let mut guard = self.scratch.lock().unwrap_or_else(|e| e.into_inner());
-        let s = &mut *guard;
-        if !self.cached_fk(s, x) {
-            return 0.0;
-        }
-        let ex = self.exceptions_fk(&s.fk);
-        self.collision.clearance_within(&s.fk, &ex, &mut s.col, cap)
-    }
-
-    /// min(clearance, cap) at state x and its gradient with respect to the robot joints
-    /// (written to `grad[..dof]`; the rest of `grad` is zeroed): the derivative of the
-    /// distance between the closest points of the nearest pair, n . (J_b - J_a) with n the
-    /// unit vector from a's point to b's. Zero gradient when every pair is beyond the cap
-    /// or the nearest pair overlaps.
-    pub fn clearance_gradient(&self, x: &[f64], cap: f64, grad: &mut [f64]) -> f64 {
-        grad.fill(0.0);
-        let nr = self.robot.dof();
-        let mut guard = self.scratch.lock().unwrap_or_else(|e| e.into_inner());
-        let s = &mut *guard;
-        if !self.cached_fk(s, x) {
-            return 0.0;
-        }
-        let ex = self.exceptions_fk(&s.fk);
-        let Some(w) = self.collision.nearest_points(&s.fk, &ex, &mut s.col, cap) else {
-            return cap;
-        };
-        let Some((pa, pb)) = w.points else {
-            return w.distance;
-        };
-        let gap = pb - pa;
-        if gap.norm() < 1e-12 {
-            return w.distance;
-        }
-        let n = gap / gap.norm();
-        for (link, point, sign) in [(Some(w.link), pa, -1.0), (w.other_link, pb, 1.0)] {
-            let Some(l) = link else { continue };
-            if self
-                .robot
-                .point_jacobian(&s.fk, FrameId(l), &point, &mut s.jac)
-                .is_err()
-            {
-                continue;
-            }
-            for (c, g) in grad.iter_mut().enumerate().take(nr) {
-                let v = s.jac.fixed_view::<3, 1>(0, c);
-                *g += sign * n.dot(&v);
-            }
-        }
-        w.distance
-    }
-
     /// The first coordinate of x outside the ranges of `step`, as (index, value, lower,
     /// upper).
     pub fn range_violation(&self, step: &Step, x: &[f64]) -> Option<(usize, f64, f64, f64)> {
@@ -582,11 +370,6 @@ impl FoldTask {
             let slack = crate::manifold::bounded::RANGE_SLACK;
             (!(x[i] >= lo - slack && x[i] <= hi + slack)).then_some((i, x[i], lo, hi))
         })
-    }
-
-    /// Whether state x is valid in `step`: inside its ranges and collision free.
-    pub fn is_valid(&self, step: &Step, x: &[f64]) -> bool {
-        self.range_violation(step, x).is_none() && self.collision_free(x)
     }
 }
 
@@ -597,18 +380,23 @@ impl Constraint for FoldTask {
     fn codim(&self) -> usize {
         6 * self.grippers.len()
     }
-    fn eval(&self, x: &[f64], out: &mut [f64]) {
-        self.closure(x, out, None);
+    /// A [`TaskScratch`].
+    fn workspace(&self) -> Workspace {
+        Workspace::with(self.scratch())
+    }
+    fn eval(&self, x: &[f64], out: &mut [f64], ws: &mut Workspace) {
+        self.closure(x, out, None, self.scratch_in(ws));
     }
     /// J = dF/dx, codim x ambient (CloPeMa with two grippers: 12 x 19).
-    fn jacobian(&self, x: &[f64], out: &mut DMatrix<f64>) {
+    fn jacobian(&self, x: &[f64], out: &mut DMatrix<f64>, ws: &mut Workspace) {
         let mut f = [0.0; 12];
         let m = self.codim();
+        let s = self.scratch_in(ws);
         if m <= 12 {
-            self.closure(x, &mut f[..m], Some(out));
+            self.closure(x, &mut f[..m], Some(out), s);
         } else {
             let mut v = vec![0.0; m];
-            self.closure(x, &mut v, Some(out));
+            self.closure(x, &mut v, Some(out), s);
         }
     }
 }

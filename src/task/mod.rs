@@ -5,19 +5,23 @@
 mod chain;
 mod error;
 mod fold_task;
+mod queries;
 mod sample;
 mod spec;
+mod steps;
 
 use std::sync::Arc;
 
 pub use chain::{TaskGeometry, TaskPose};
 pub use error::TaskError;
-pub use fold_task::{FoldTask, Lock, Step, StepKind};
+pub use fold_task::{FoldTask, FINGER_BELOW_TOP};
+pub use queries::TaskScratch;
 pub use sample::{Endpoint, SampleFailure, SampleReport, Unreachable};
 pub use spec::{
     Corner, FoldLineSpec, FoldSpec, GarmentSpec, GripperSpec, PathKind, PlannerSpec, RelaxCase,
     RelaxSpec, TableSpec, ToolSpec, TOWEL_TOML,
 };
+pub use steps::{Lock, Step, StepKind};
 
 use crate::garment::{CircularPath, FoldPath, LinearPath, PhysicsPath, Strip};
 

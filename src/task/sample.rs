@@ -7,7 +7,9 @@ use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
 
-use super::fold_task::{FoldTask, Lock, StepKind};
+use super::fold_task::FoldTask;
+use super::queries::TaskScratch;
+use super::steps::{Lock, StepKind};
 use crate::manifold::{
     project_bounded, project_centred, BoundedOptions, Constraint, ProjectStop, WithLocks,
 };
@@ -108,7 +110,12 @@ impl FoldTask {
     }
 
     /// Projects x onto the endpoint's manifold and classifies the result.
-    pub fn project_endpoint(&self, which: Endpoint, x: &mut [f64]) -> Result<(), SampleFailure> {
+    pub fn project_endpoint(
+        &self,
+        which: Endpoint,
+        x: &mut [f64],
+        s: &mut TaskScratch,
+    ) -> Result<(), SampleFailure> {
         let locks = self.endpoint_locks(which);
         let c = WithLocks::new(self, &locks);
         let kind = match which {
@@ -162,7 +169,7 @@ impl FoldTask {
         if self.range_violation(&step, x).is_some() {
             return Err(SampleFailure::JointLimit);
         }
-        if !self.collision_free(x) {
+        if !self.collision_free(x, s) {
             return Err(SampleFailure::Collision);
         }
         Ok(())
@@ -262,6 +269,7 @@ impl FoldTask {
     /// Tries `tries` seeded samples of `which` and reports how many became valid states
     /// and why the others failed.
     pub fn sample_endpoint(&self, which: Endpoint, tries: usize, seed: u64) -> SampleReport {
+        let mut scratch = self.scratch();
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
         let mut report = SampleReport {
             tries,
@@ -273,7 +281,7 @@ impl FoldTask {
         };
         for _ in 0..tries {
             let mut x = self.random_state(which, &mut rng);
-            match self.project_endpoint(which, &mut x) {
+            match self.project_endpoint(which, &mut x, &mut scratch) {
                 Ok(()) => {
                     report.valid += 1;
                     report.states.push(x);
@@ -297,7 +305,7 @@ impl FoldTask {
                         }
                     }
                     if reason == SampleFailure::Collision {
-                        for (a, b) in self.colliding_pairs(&x) {
+                        for (a, b) in self.colliding_pairs(&x, &mut scratch) {
                             *report
                                 .collision_pairs
                                 .entry(format!("{a} <-> {b}"))

@@ -1,6 +1,6 @@
 //! Shared fixtures of the integration tests.
 #![allow(dead_code)]
-use fold_plan::manifold::Constraint;
+use fold_plan::manifold::{Constraint, Workspace};
 use fold_plan::planner::{Goal, GoalSet, Space};
 use nalgebra::DMatrix;
 use rand::RngExt;
@@ -19,11 +19,11 @@ impl Constraint for FoldLike {
     fn codim(&self) -> usize {
         2
     }
-    fn eval(&self, x: &[f64], out: &mut [f64]) {
+    fn eval(&self, x: &[f64], out: &mut [f64], _ws: &mut Workspace) {
         out[0] = x[0] * x[0] + x[1] * x[1] + x[2] * x[2] - 1.0;
         out[1] = x[2] - 1.6 * (x[4] - 0.5);
     }
-    fn jacobian(&self, x: &[f64], out: &mut DMatrix<f64>) {
+    fn jacobian(&self, x: &[f64], out: &mut DMatrix<f64>, _ws: &mut Workspace) {
         out.fill(0.0);
         out[(0, 0)] = 2.0 * x[0];
         out[(0, 1)] = 2.0 * x[1];
