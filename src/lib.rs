@@ -1,3 +1,4 @@
+#![warn(missing_docs)]
 //! fold-plan: plans robotic garment folds for a (dual-arm) robot as paths on the manifold
 //! of a closed kinematic chain (robot + garment path + virtual relaxation joints).
 //!

@@ -189,9 +189,9 @@ fn segment_check_finds_a_collision_between_free_endpoints() {
         }
         other => panic!("expected a collision, got {other:?}"),
     }
-    // Free endpoints, colliding middle: r1 swings its forearm down (U joint) from a free
-    // raised pose to a free lowered pose through the folded-in collision with its own base;
-    // found by scanning two-joint poses, the segment check must see the middle.
+    // Free endpoints and midpoint, colliding elsewhere: r1 swings its forearm down (U joint)
+    // from a free raised pose to a free lowered pose through the folded-in collision with
+    // its own base; found by scanning two-joint poses, the segment check must see it.
     let (l, u) = (
         robot.joint_index("r1_joint_l").unwrap(),
         robot.joint_index("r1_joint_u").unwrap(),
@@ -205,8 +205,10 @@ fn segment_check_finds_a_collision_between_free_endpoints() {
                 q0[u] = b;
                 let mut q1 = q0.clone();
                 q1[u] = c;
+                let mid: Vec<f64> = q0.iter().zip(&q1).map(|(a, b)| 0.5 * (a + b)).collect();
                 if !pairs_at(&robot, &model, &q0, &ex).is_empty()
                     || !pairs_at(&robot, &model, &q1, &ex).is_empty()
+                    || !pairs_at(&robot, &model, &mid, &ex).is_empty()
                 {
                     continue;
                 }
@@ -222,17 +224,18 @@ fn segment_check_finds_a_collision_between_free_endpoints() {
     }
     let (q0, q1, t) = found.expect("a segment with free endpoints through a collision");
     assert!(t > 0.0 && t < 1.0, "t = {t}");
-    // A coarse resolution (one step) misses it: the resolution is what finds it.
+    // A coarse resolution (the ends and the midpoint, which every check looks at) misses
+    // it: the resolution is what finds it.
     assert!(matches!(
         model
             .check_segment(&robot, &q0, &q1, 10.0, &ex, &mut fk, &mut s)
             .unwrap(),
-        SegmentCheck::Free { states: 2 }
+        SegmentCheck::Free { states: 3 }
     ));
     let r = model
         .check_segment(&robot, &zero, &zero, 0.01, &ex, &mut fk, &mut s)
         .unwrap();
-    assert_eq!(r, SegmentCheck::Free { states: 2 });
+    assert_eq!(r, SegmentCheck::Free { states: 3 });
     // Resolution: states are no more than 0.01 rad apart.
     let mut q1 = zero.clone();
     q1[1] = 0.5;

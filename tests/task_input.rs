@@ -150,3 +150,44 @@ fn task_command_exit_codes() {
         .iter()
         .any(|n| n == "r1_azimuth"));
 }
+
+/// A task is built from its spec and a fold path; a path made for another model, another
+/// moving length or another eta is refused, not silently used.
+#[test]
+fn a_fold_path_that_is_not_the_problems_is_refused() {
+    let robot = Arc::new(common::clopema());
+    let allowed = AllowedPairs::none();
+    let spec = FoldSpec::towel();
+    assert_eq!(spec.fold.path, PathKind::Physics);
+    let right = build_path(&spec).unwrap();
+    assert!(FoldTask::new(robot.clone(), &allowed, spec.clone(), right.clone()).is_ok());
+    // The same physics path for a garment of another eta.
+    let mut other = spec.clone();
+    other.garment.eta *= 2.0;
+    let e = FoldTask::new(robot.clone(), &allowed, other, right.clone())
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("garment.eta") && e.contains("solved for eta"),
+        "{e}"
+    );
+    // A circular path for a problem that asks for the physics one.
+    let mut circular = spec.clone();
+    circular.fold.path = PathKind::Circular;
+    let wrong_kind = build_path(&circular).unwrap();
+    let e = FoldTask::new(robot.clone(), &allowed, spec.clone(), wrong_kind)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("fold.path = physics") && e.contains("Circular"),
+        "{e}"
+    );
+    // A circular path of another moving length.
+    let mut longer = circular.clone();
+    longer.fold.moving_length = Some(0.2);
+    let short = build_path(&longer).unwrap();
+    let e = FoldTask::new(robot, &allowed, circular, short)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("moving length"), "{e}");
+}

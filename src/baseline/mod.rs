@@ -86,6 +86,7 @@ pub struct IkOptions {
     pub survivors_per_arm: usize,
     /// Wall-clock limit, s.
     pub time_limit: f64,
+    /// Seed of the random IK seeds.
     pub seed: u64,
     /// The IK solver's settings.
     pub solve: IkSolveOptions,
@@ -288,7 +289,7 @@ impl IkBaseline {
     }
 
     /// Plans the complete fold of `task` (approach, grasp, fold, release) the IK way;
-    /// the plan returned passes [`verify()`] with the task's own options
+    /// the plan returned passes [`crate::fold::verify()`] with the task's own options
     /// ([`FoldPlanOptions::from_task`]). `cancel`, when set, stops the search promptly.
     pub fn plan(
         &self,

@@ -26,6 +26,7 @@ struct Pair {
 /// Link pairs (by link index) that never count as colliding, with the reason for each.
 #[derive(Debug, Clone, Default)]
 pub struct AllowedPairs {
+    /// Each allowed pair: (link index, link index, the reason it may touch).
     pub pairs: Vec<(usize, usize, String)>,
 }
 

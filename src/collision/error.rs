@@ -3,37 +3,75 @@ use std::path::PathBuf;
 /// Why a collision model could not be built.
 #[derive(Debug, thiserror::Error)]
 pub enum CollisionError {
+    /// Mesh collision geometry (not read).
     #[error(
         "link '{link}': mesh collision geometry '{filename}' is not supported (fold-plan reads no mesh files); replace it with box, cylinder, capsule or sphere elements"
     )]
-    Mesh { link: String, filename: String },
+    Mesh {
+        /// The link.
+        link: String,
+        /// The mesh file.
+        filename: String,
+    },
+    /// The allowed-pairs file could not be read.
     #[error("cannot read allowed-pairs file {path}: {source}")]
     Io {
+        /// The file.
         path: PathBuf,
+        /// Why.
         #[source]
         source: std::io::Error,
     },
+    /// The allowed-pairs file is not valid TOML or has an unknown key.
     #[error("allowed-pairs file {origin}: {message}")]
-    Parse { origin: String, message: String },
+    Parse {
+        /// The file or text named.
+        origin: String,
+        /// The parser's message.
+        message: String,
+    },
+    /// An allowed pair names a link the robot does not have.
     #[error("allowed-pairs file {origin}: pair {index} names link '{link}', which the robot does not have")]
     UnknownLink {
+        /// The file or text named.
         origin: String,
+        /// The pair, 0-based.
         index: usize,
+        /// The link.
         link: String,
     },
+    /// An allowed pair without its reason.
     #[error("allowed-pairs file {origin}: pair {index} ('{a}', '{b}') gives no reason; every allowed pair must say why")]
     NoReason {
+        /// The file or text named.
         origin: String,
+        /// The pair, 0-based.
         index: usize,
+        /// Its first link.
         a: String,
+        /// Its second link.
         b: String,
     },
+    /// An environment object out of range.
     #[error("environment object '{name}': {what}")]
-    BadEnvironment { name: String, what: String },
+    BadEnvironment {
+        /// The name given.
+        name: String,
+        /// What is wrong and what was expected.
+        what: String,
+    },
+    /// An exception names a link the robot does not have.
     #[error("unknown link '{name}' in a collision exception")]
-    UnknownLink2 { name: String },
+    UnknownLink2 {
+        /// The name given.
+        name: String,
+    },
+    /// An exception names an environment object the model does not have.
     #[error("unknown environment object '{name}' in a collision exception")]
-    UnknownObject { name: String },
+    UnknownObject {
+        /// The name given.
+        name: String,
+    },
 }
 
 /// Why a collision model could not be padded ([`super::CollisionModel::padded`]).

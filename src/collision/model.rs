@@ -22,7 +22,9 @@ pub(crate) struct Body {
 /// A fixed obstacle of the environment, in the robot's root frame.
 #[derive(Clone)]
 pub struct EnvObject {
+    /// The object's name (collision reports and exceptions use it).
     pub name: String,
+    /// Pose of the shape in the robot's root frame.
     pub pose_root_shape: Isometry3<f64>,
     pub(crate) shape: SharedShape,
     pub(crate) radius: f64,

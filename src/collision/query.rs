@@ -5,6 +5,7 @@ use parry3d_f64::math::Pose;
 use parry3d_f64::query::{self, ClosestPoints};
 
 use super::model::{CollisionModel, Exceptions};
+use crate::planner::motion::{max_abs_diff, segment_parts};
 use crate::robot::{FkData, Robot, RobotError};
 
 /// Per-thread scratch of the collision queries (world poses of the bodies).
@@ -46,11 +47,16 @@ enum Body {
 /// Outcome of a straight-segment check in joint space.
 #[derive(Debug, Clone, PartialEq)]
 pub enum SegmentCheck {
-    /// Every state at the resolution is free; `states` were checked.
-    Free { states: usize },
+    /// Every state at the resolution is free.
+    Free {
+        /// States checked.
+        states: usize,
+    },
     /// The first colliding state, at fraction `t` of the segment, and its pairs.
     Collides {
+        /// Fraction of the segment at the first colliding state.
         t: f64,
+        /// The colliding pairs there, by name.
         pairs: Vec<(String, String)>,
     },
 }
@@ -299,9 +305,10 @@ impl CollisionModel {
         (best.max(0.0), pair)
     }
 
-    /// Checks the straight joint-space segment from `q0` to `q1`: the states at
-    /// `t = k / n`, `k = 0..=n`, with `n` the smallest count such that no joint moves more
-    /// than `resolution` (rad or m) between checked states. `fk` is scratch.
+    /// Checks the straight joint-space segment from `q0` to `q1`: its end states and the
+    /// interior points of the one motion rule ([`crate::planner::motion`]): `t = k / n`,
+    /// `k = 0..=n`, with `n` the smallest even count, at least 2, such that no joint moves
+    /// more than `resolution` (rad or m) between checked states. `fk` is scratch.
     #[allow(clippy::too_many_arguments)]
     pub fn check_segment(
         &self,
@@ -323,16 +330,7 @@ impl CollisionModel {
                 },
             });
         }
-        let span = q0
-            .iter()
-            .zip(q1)
-            .map(|(a, b)| (b - a).abs())
-            .fold(0.0, f64::max);
-        let n = if resolution > 0.0 && span.is_finite() {
-            ((span / resolution).ceil() as usize).max(1)
-        } else {
-            1
-        };
+        let n = segment_parts(max_abs_diff(q0, q1), resolution, 2);
         let mut q = vec![0.0; q0.len()];
         for k in 0..=n {
             let t = k as f64 / n as f64;

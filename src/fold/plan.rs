@@ -7,6 +7,7 @@ use crate::task::StepKind;
 /// One state of a plan.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct PlanState {
+    /// The step the state belongs to.
     pub step: StepKind,
     /// All planning coordinates, in the order of [`Plan::coordinates`].
     pub x: Vec<f64>,
@@ -21,6 +22,7 @@ pub struct Plan {
     pub coordinates: Vec<String>,
     /// The robot joint names (the first `robot_joints.len()` coordinates).
     pub robot_joints: Vec<String>,
+    /// The states, in order.
     pub states: Vec<PlanState>,
 }
 

@@ -14,7 +14,9 @@ pub mod continuation;
 pub mod phases;
 pub use phases::{FoldPhases, Phase, PhaseState};
 pub mod path;
-pub use path::{resample_by_arc_length, CircularPath, FoldPath, LinearPath, PathPose, PhysicsPath};
+pub use path::{
+    resample_by_arc_length, CircularPath, FoldPath, LinearPath, PathModel, PathPose, PhysicsPath,
+};
 pub mod displacement;
 pub use displacement::{displacement, displacement_detail, displacement_table, Design, Execution};
 pub mod design;

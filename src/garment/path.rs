@@ -47,6 +47,23 @@ pub trait FoldPath: Send + Sync {
     fn derivative(&self, p: f64) -> PathPose;
     /// Length L of the moving part, metres.
     fn length_moving(&self) -> f64;
+    /// Which model made the path, with its material parameter (so that a task can check
+    /// that its path is the one its problem asks for).
+    fn model(&self) -> PathModel;
+}
+
+/// The model of a [`FoldPath`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum PathModel {
+    /// [`LinearPath`].
+    Linear,
+    /// [`CircularPath`].
+    Circular,
+    /// [`PhysicsPath`] for the weight-to-stiffness ratio eta, m^-3.
+    Physics {
+        /// eta, m^-3.
+        eta: f64,
+    },
 }
 
 fn check_xf_l(x_f: f64, l: f64) -> Result<(), GarmentError> {
@@ -106,6 +123,9 @@ impl FoldPath for LinearPath {
     fn length_moving(&self) -> f64 {
         self.l
     }
+    fn model(&self) -> PathModel {
+        PathModel::Linear
+    }
 }
 
 /// Rigid fold about a hinge in the folding line (GARMENT-MODEL.md 3): half circle of
@@ -144,6 +164,9 @@ impl FoldPath for CircularPath {
     }
     fn length_moving(&self) -> f64 {
         self.l
+    }
+    fn model(&self) -> PathModel {
+        PathModel::Circular
     }
 }
 
@@ -359,6 +382,9 @@ impl FoldPath for PhysicsPath {
     }
     fn length_moving(&self) -> f64 {
         self.l
+    }
+    fn model(&self) -> PathModel {
+        PathModel::Physics { eta: self.eta }
     }
 }
 

@@ -46,7 +46,9 @@ impl Stall {
 /// Options of [`project_bounded`].
 #[derive(Debug, Clone)]
 pub struct BoundedOptions {
+    /// Tolerance on ||F(x)||.
     pub tolerance: f64,
+    /// Iteration limit.
     pub max_iterations: usize,
     /// Largest |dx|_inf per iteration.
     pub max_step: f64,
@@ -289,7 +291,7 @@ pub fn project_centred(
 
 /// A constraint seen in scaled coordinates y with x = s * y (elementwise). Newton's
 /// minimum-norm step in y is the weighted minimum-norm step in x with weights s_i^2, so
-/// [`project`] on this wrapper is a weighted projection without a second Newton loop.
+/// [`project()`] on this wrapper is a weighted projection without a second Newton loop.
 /// Dimensions as the wrapped constraint.
 pub struct Scaled<'a> {
     inner: &'a dyn Constraint,
@@ -352,7 +354,7 @@ impl Constraint for Scaled<'_> {
 /// Newton projection with weighted minimum-norm steps: each step minimises
 /// sum_i dx_i^2 / w_i subject to J dx = -F. A small weight makes a coordinate expensive to
 /// move (a relaxation that should only be used where the joints cannot do the work).
-/// [`project`] on [`Scaled`]; `scratch` sized for `c`, no allocation.
+/// [`project()`] on [`Scaled`]; `scratch` sized for `c`, no allocation.
 pub fn project_weighted(
     c: &dyn Constraint,
     x: &mut [f64],

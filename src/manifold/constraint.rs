@@ -155,7 +155,7 @@ impl Constraint for Unconstrained {
     fn jacobian(&self, _x: &[f64], _out: &mut DMatrix<f64>, _ws: &mut Workspace) {}
 }
 
-/// A constraint augmented with locked coordinates: x[i] - v_i = 0 for each lock.
+/// A constraint augmented with locked coordinates: `x[i] - v_i = 0` for each lock.
 ///
 /// Locks are how the planner holds a coordinate constant (the azimuth during the
 /// fold): they become extra rows e_i^T of the Jacobian, so the tangent space has

@@ -21,17 +21,21 @@ pub enum JointKind {
 /// (URDF `<origin>`); the child link frame equals the joint frame moved by the joint value.
 #[derive(Debug, Clone)]
 pub struct Joint {
+    /// The joint's name.
     pub name: String,
+    /// How it moves.
     pub kind: JointKind,
     /// Index into [`Robot::links`].
     pub parent: usize,
     /// Index into [`Robot::links`].
     pub child: usize,
+    /// Pose of the joint frame in the parent link frame (URDF `<origin>`).
     pub origin: Isometry3<f64>,
     /// Unit axis in the joint frame (URDF `<axis>`, default +x as in the URDF spec).
     pub axis: Unit<Vector3<f64>>,
     /// Position limits in rad or m (`-inf`/`+inf` for continuous joints).
     pub lower: f64,
+    /// Upper position limit in rad or m (`+inf` for continuous joints).
     pub upper: f64,
     /// Velocity limit in rad/s or m/s (`+inf` when the URDF gives none).
     pub velocity: f64,
@@ -44,23 +48,31 @@ pub struct Joint {
 pub enum Geometry {
     /// Full edge lengths (URDF `<box size>`).
     Box {
+        /// Full edge lengths, m.
         size: Vector3<f64>,
     },
     /// Along the local z axis (URDF convention).
     Cylinder {
+        /// Radius, m.
         radius: f64,
+        /// Length along z, m.
         length: f64,
     },
     /// Along the local z axis; `length` is the distance between the cap centres.
     Capsule {
+        /// Radius of the cylinder part and the caps, m.
         radius: f64,
+        /// Distance between the cap centres, m.
         length: f64,
     },
+    /// A sphere about the link frame's origin (shifted by the element's origin).
     Sphere {
+        /// Radius, m.
         radius: f64,
     },
     /// Kept as given; the collision model decides whether it can use it.
     Mesh {
+        /// The mesh file as the URDF names it.
         filename: String,
     },
 }
@@ -68,18 +80,22 @@ pub enum Geometry {
 /// One URDF `<collision>` element.
 #[derive(Debug, Clone)]
 pub struct CollisionElement {
+    /// The element's name, if the URDF gives one.
     pub name: Option<String>,
     /// Pose of the geometry in the link frame.
     pub origin: Isometry3<f64>,
+    /// The primitive.
     pub geometry: Geometry,
 }
 
 /// One link (rigid body, and a frame that can be looked up by name).
 #[derive(Debug, Clone)]
 pub struct Link {
+    /// The link's name (also its frame's).
     pub name: String,
     /// The joint whose child this link is, `None` for the root.
     pub parent_joint: Option<usize>,
+    /// Its collision elements.
     pub collision: Vec<CollisionElement>,
 }
 

@@ -22,7 +22,7 @@ pub fn log_so3(r: &Matrix3<f64>) -> Vector3<f64> {
 }
 
 /// Inverse of the left Jacobian of SO(3) at rotation vector e:
-/// d log(exp([w]x) R) = J_l^{-1}(log R) w.
+/// `d log(exp([w]x) R) = J_l^{-1}(log R) w`.
 pub fn inverse_left_jacobian(e: &Vector3<f64>) -> Matrix3<f64> {
     let th = e.norm();
     let k = e.cross_matrix();

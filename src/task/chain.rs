@@ -49,14 +49,19 @@ pub struct TaskGeometry {
 /// Task pose of one gripper and its derivatives (all in base_link).
 #[derive(Debug, Clone)]
 pub struct TaskPose {
+    /// Tool centre point in base_link, m.
     pub position: Vector3<f64>,
+    /// Tool orientation in base_link.
     pub rotation: Matrix3<f64>,
     /// d position / d p, d position / d d_f.
     pub dpos_dp: Vector3<f64>,
+    /// d position / d d_f.
     pub dpos_ddf: Vector3<f64>,
     /// Angular velocity of the task frame per unit p, epsilon, alpha.
     pub w_p: Vector3<f64>,
+    /// Angular velocity of the task frame per unit elevation.
     pub w_elevation: Vector3<f64>,
+    /// Angular velocity of the task frame per unit azimuth.
     pub w_azimuth: Vector3<f64>,
     /// Height of the tool centre point above the table top, m.
     pub height: f64,

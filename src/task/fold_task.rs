@@ -8,14 +8,51 @@ use nalgebra::{DMatrix, Matrix3, Rotation3, UnitQuaternion, Vector3};
 
 use super::chain::{GripperChain, TaskGeometry};
 use super::queries::TaskScratch;
-use super::spec::{Corner, FoldSpec};
+use super::spec::{Corner, FoldSpec, PathKind};
 use super::steps::{Lock, Step, StepKind};
 use super::TaskError;
 use crate::collision::{AllowedPairs, CollisionModel, EnvObject};
-use crate::garment::FoldPath;
+use crate::garment::{FoldPath, PathModel};
 use crate::manifold::{Constraint, Workspace};
 use crate::robot::so3::{inverse_left_jacobian, log_so3};
 use crate::robot::{FrameId, Robot};
+
+/// Refuses a fold path that is not the one `spec` describes: another model, another
+/// moving length, or (physics) another eta.
+fn check_path(spec: &FoldSpec, path: &dyn FoldPath) -> Result<(), TaskError> {
+    let mismatch = |what: String| TaskError::PathMismatch {
+        origin: spec.name.clone(),
+        what,
+    };
+    let model = path.model();
+    let same_kind = matches!(
+        (spec.fold.path, model),
+        (PathKind::Linear, PathModel::Linear)
+            | (PathKind::Circular, PathModel::Circular)
+            | (PathKind::Physics, PathModel::Physics { .. })
+    );
+    if !same_kind {
+        return Err(mismatch(format!(
+            "fold.path = {} but the path is {model:?}",
+            spec.fold.path
+        )));
+    }
+    let (l, want) = (path.length_moving(), spec.moving_length());
+    if (l - want).abs() > 1e-9 * want.max(1.0) {
+        return Err(mismatch(format!(
+            "the moving length is {want} m but the path's is {l} m"
+        )));
+    }
+    if let PathModel::Physics { eta } = model {
+        let want = spec.garment.eta;
+        if (eta - want).abs() > 1e-12 * want {
+            return Err(mismatch(format!(
+                "garment.eta = {want} m^-3 but the path was solved for eta = {eta} m^-3"
+            )));
+        }
+    }
+    Ok(())
+}
 
 /// Source of [`FoldTask`] ids.
 static NEXT_TASK_ID: AtomicU64 = AtomicU64::new(1);
@@ -66,6 +103,7 @@ impl FoldTask {
             origin: spec.name.clone(),
             what,
         })?;
+        check_path(&spec, path.as_ref())?;
         let t = &spec.table;
         let table = EnvObject::table(
             "table",
@@ -227,21 +265,27 @@ impl FoldTask {
     pub(crate) fn grippers(&self) -> &[(String, FrameId, usize, GripperChain)] {
         &self.grippers
     }
+    /// The robot.
     pub fn robot(&self) -> &Robot {
         &self.robot
     }
+    /// The robot, shared.
     pub fn robot_arc(&self) -> Arc<Robot> {
         self.robot.clone()
     }
+    /// The collision model (robot, table, allowed pairs).
     pub fn collision(&self) -> &CollisionModel {
         &self.collision
     }
+    /// The problem the task was built from.
     pub fn spec(&self) -> &FoldSpec {
         &self.spec
     }
+    /// The fold path (fold plane, folding line at x = 0).
     pub fn path(&self) -> &dyn FoldPath {
         self.path.as_ref()
     }
+    /// The constant geometry of the task chain.
     pub fn geometry(&self) -> &TaskGeometry {
         &self.geometry
     }
@@ -253,6 +297,7 @@ impl FoldTask {
     pub fn steps(&self) -> &[Step] {
         &self.steps
     }
+    /// The step of kind `kind`.
     pub fn step(&self, kind: StepKind) -> &Step {
         self.steps
             .iter()

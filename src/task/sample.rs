@@ -42,6 +42,7 @@ pub enum SampleFailure {
 }
 
 impl SampleFailure {
+    /// The failure's name in reports (`no_convergence`, `collision`, ...).
     pub fn name(self) -> &'static str {
         match self {
             SampleFailure::NoConvergence => "no_convergence",
@@ -56,8 +57,11 @@ impl SampleFailure {
 /// How a batch of samples went.
 #[derive(Debug, Clone, Serialize)]
 pub struct SampleReport {
+    /// Samples drawn.
     pub tries: usize,
+    /// Of which valid.
     pub valid: usize,
+    /// Failures by kind ([`SampleFailure::name`]).
     pub failures: BTreeMap<String, usize>,
     /// The valid states found, in the order found.
     #[serde(skip)]

@@ -134,6 +134,7 @@ pub struct GripperSpec {
     pub frame: String,
     /// Collision link of the finger that touches the table while grasping.
     pub finger_link: String,
+    /// Which corner of the grasped edge it holds.
     pub corner: Corner,
 }
 
@@ -160,8 +161,11 @@ pub struct ToolSpec {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RelaxSpec {
+    /// Whether the azimuth (rotation about the tool's approach axis) is relaxed.
     pub azimuth: bool,
+    /// Whether the elevation (tilt of the held edge) is relaxed.
     pub elevation: bool,
+    /// Whether the torso is relaxed.
     pub torso: bool,
     /// Azimuth range is [-h, h] during the grasp, rad (30 deg for the CloPeMa finger).
     pub azimuth_half_range: f64,
@@ -197,13 +201,21 @@ pub struct PlannerSpec {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct FoldSpec {
+    /// The problem's name (in messages and plan files).
     pub name: String,
+    /// The folding table.
     pub table: TableSpec,
+    /// The garment.
     pub garment: GarmentSpec,
+    /// The folding line and the fold path.
     pub fold: FoldLineSpec,
+    /// One or two grippers.
     pub grippers: Vec<GripperSpec>,
+    /// The tool convention and the grasp slide.
     pub tool: ToolSpec,
+    /// The relaxations and their ranges.
     pub relax: RelaxSpec,
+    /// Planner settings.
     pub planner: PlannerSpec,
 }
 

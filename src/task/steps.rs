@@ -16,6 +16,7 @@ pub enum StepKind {
 }
 
 impl StepKind {
+    /// The step's name (`approach`, `grasp`, `fold`, `release`).
     pub fn name(self) -> &'static str {
         match self {
             StepKind::Approach => "approach",
@@ -41,9 +42,13 @@ pub enum Lock {
 /// move monotonically (grasp: d_f up; fold: p up; release: d_f down).
 #[derive(Debug, Clone)]
 pub struct Step {
+    /// Which step.
     pub kind: StepKind,
+    /// Lower bound of every coordinate in this step.
     pub lower: Vec<f64>,
+    /// Upper bound of every coordinate in this step.
     pub upper: Vec<f64>,
+    /// How each coordinate behaves in this step.
     pub locks: Vec<Lock>,
     /// Index of the monotone progress coordinate, if any.
     pub progress: Option<usize>,
