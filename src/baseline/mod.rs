@@ -29,6 +29,12 @@
 //!    free-space motion from home, [`crate::fold::approach`]), thinned and time-stamped like
 //!    [`crate::fold::plan_fold`]'s, and the first plan that [`crate::fold::verify()`] accepts is
 //!    returned. Candidates are tried zeros first (torso, then azimuth and elevation).
+//!
+//! Files: `candidates` (path points, relaxed values), `context` (what the search shares),
+//! `ladder` (one arm's ladder graph), `combine` (the combined path, bisection, final
+//! checks), `search` (the depth-first search over arms). Builds on [`crate::fold`] (plan
+//! assembly, verify) and the layers below; it must never import [`crate::sweep`] or the
+//! CLI, and the manifold planners do not depend on it.
 
 use std::cell::RefCell;
 use std::collections::HashSet;

@@ -4,6 +4,11 @@
 //!
 //! A bounding-sphere pre-test in world coordinates rejects far pairs before any narrow
 //! phase query, so a collision-free state costs little more than one sphere test per pair.
+//!
+//! Owns: collision shapes, allowed pairs, environment objects, padding, the queries. Reads
+//! link poses from [`crate::robot`] and walks segments by the one motion rule
+//! ([`crate::planner::motion`], a leaf); it must never import the task, the garment, the
+//! planners or anything above them.
 
 mod allowed;
 mod error;

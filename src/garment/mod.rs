@@ -1,4 +1,10 @@
-//! Garment model: linear, circular and physics-based fold paths (GARMENT-MODEL.md).
+//! Garment model: linear, circular and physics-based fold paths (GARMENT-MODEL.md): the
+//! elastica BVP, the folded state and h_m <-> eta, the four folding phases, the fold paths,
+//! the displacement analysis and material designs.
+//!
+//! Owns the garment's mechanics and nothing else: it imports no other module of the crate
+//! (robots, tasks and planners use it, never the reverse) and draws no pictures (the CLI
+//! does).
 
 pub mod band;
 pub mod bvp;

@@ -224,7 +224,12 @@ impl Constraint for WithLocks<'_> {
     }
     fn eval(&self, x: &[f64], out: &mut [f64], ws: &mut Workspace) {
         let m = self.inner.codim();
-        self.inner.eval(x, &mut out[..m], &mut self.work(ws).inner);
+        // The inner workspace only: the Jacobian buffer's shape is checked where it is used.
+        let w = ws.get(|| LockedWork {
+            inner: self.inner.workspace(),
+            jac: DMatrix::zeros(m, self.inner.ambient_dim()),
+        });
+        self.inner.eval(x, &mut out[..m], &mut w.inner);
         for (r, &(i, v)) in self.locks.iter().enumerate() {
             out[m + r] = x[i] - v;
         }

@@ -4,6 +4,10 @@
 //! After Jaillet and Porta, "Path planning under kinematic constraints by rapidly
 //! exploring manifolds", IEEE T-RO 29(1), 2013, and Kingston, Moll and Kavraki,
 //! "Exploring implicit spaces for constrained sampling-based planning", IJRR 2019.
+//!
+//! Owns: the constraint abstraction and its caller-owned [`Workspace`], the projections,
+//! charts, the atlas and the nearest-neighbour index. It imports no other module of the
+//! crate: robots, tasks and planners build on it.
 // Numeric kernels index several arrays in lockstep, and `!(a <= b)` is the
 // deliberate NaN-rejecting form of a tolerance test.
 #![allow(clippy::needless_range_loop, clippy::neg_cmp_op_on_partial_ord)]

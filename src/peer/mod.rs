@@ -1,6 +1,9 @@
 //! The standard constrained-planning problems of PEER-PROBLEMS.md (the OMPL 1.5.2
 //! demos in `demos/constraint/`), defined exactly as there: sphere, kinematic,
 //! implicitchain, parallel, and torus (with a procedurally generated maze).
+//!
+//! Builds only on [`crate::manifold`] and [`crate::planner`]: the standard problems are
+//! what the generic planner is measured on, with no robot or garment in sight.
 // Numeric kernels index several arrays in lockstep, and `!(a <= b)` is the
 // deliberate NaN-rejecting form of a tolerance test.
 #![allow(clippy::needless_range_loop, clippy::neg_cmp_op_on_partial_ord)]

@@ -77,6 +77,13 @@ impl Default for Budget {
     }
 }
 
+/// Default [`PlannerOptions::goal_bias`]: OMPL's RRT default (0.05).
+pub const GOAL_BIAS: f64 = 0.05;
+
+/// Default [`PlannerOptions::goal_samples`]: goal roots drawn from a goal set before the
+/// search (a few roots spread the goal tree; the first tranche's choice).
+pub const GOAL_SAMPLES: usize = 4;
+
 /// Default [`PlannerOptions::ambient_fraction`].
 pub const AMBIENT_FRACTION: f64 = 0.25;
 
@@ -113,8 +120,8 @@ impl Default for PlannerOptions {
             budget: Budget::default(),
             seed: 0,
             range: f64::INFINITY,
-            goal_bias: 0.05,
-            goal_samples: 4,
+            goal_bias: GOAL_BIAS,
+            goal_samples: GOAL_SAMPLES,
             densify: true,
             ambient_fraction: AMBIENT_FRACTION,
         }

@@ -5,6 +5,8 @@
 //! The model ([`Robot`]) is shared and never changes after loading; the per-thread
 //! scratch ([`FkData`]) holds the link poses of one configuration. This is the
 //! model/data split of Pinocchio (`forwardKinematics(model, data, q)`).
+//!
+//! The bottom layer: it imports no other module of the crate.
 
 mod error;
 pub mod ik;

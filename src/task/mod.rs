@@ -1,6 +1,13 @@
 //! The fold task as a closed kinematic chain (FOLD-TASK.md): the problem spec, the task
 //! chain with its virtual joints, the closure constraint F(x) = 0 with its analytic
-//! Jacobian, the steps with their ranges and locks, and start/goal sampling.
+//! Jacobian, the steps with their ranges and locks, the state queries (collision with the
+//! finger's table exception, clearance) into a caller-owned [`TaskScratch`], and
+//! start/goal sampling.
+//!
+//! Builds on [`crate::robot`], [`crate::collision`], [`crate::garment`] and
+//! [`crate::manifold`]; it must never import the planners, the fold pipeline, the baseline,
+//! the sweeps or the CLI (the task says what a fold is, not how to search for one), and
+//! it parses no command-line text.
 
 mod chain;
 mod error;

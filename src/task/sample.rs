@@ -72,6 +72,14 @@ pub struct SampleReport {
     pub collision_pairs: BTreeMap<String, usize>,
 }
 
+/// Random arm configurations tried per gripper when seeding a sample (best of them kept;
+/// the first tranche's choice).
+pub const SEED_CANDIDATES: usize = 48;
+
+/// Weight of the orientation error against the position error when seeding, m per rad
+/// (the first tranche's choice; no measurement of it was recorded).
+pub const SEED_METRES_PER_RADIAN: f64 = 0.3;
+
 impl FoldTask {
     /// Moves revolute joints whose range spans at least a full turn by multiples of 2 pi
     /// into their range (the same pose); returns whether x was changed.
@@ -214,12 +222,11 @@ impl FoldTask {
         x
     }
 
-    /// Best-of-N seeding: for each gripper, tries `SEED_CANDIDATES` random values of the
+    /// Best-of-N seeding: for each gripper, tries [`SEED_CANDIDATES`] random values of the
     /// joints that move only that gripper and keeps the one whose tool frame is closest to
     /// the task pose (position error plus 0.3 m per radian of orientation error). Newton
     /// then starts near a solution instead of anywhere in joint space.
     fn improve_seed(&self, x: &mut [f64], rng: &mut ChaCha8Rng) {
-        const SEED_CANDIDATES: usize = 48;
         let robot = self.robot();
         let nr = robot.dof();
         let frames = self.gripper_frames();
@@ -259,7 +266,7 @@ impl FoldTask {
                 let r =
                     pose.rotation.to_rotation_matrix().into_inner() * target.rotation.transpose();
                 let da = crate::robot::so3::log_so3(&r).norm();
-                let score = dp + 0.3 * da;
+                let score = dp + SEED_METRES_PER_RADIAN * da;
                 if score < best.0 {
                     best = (score, q.clone());
                 }
