@@ -3,7 +3,7 @@
 
 use std::path::PathBuf;
 
-use fold_plan::fold::{verify, Plan, PlanState, VerifyOptions, SEGMENT_TOLERANCE};
+use fold_plan::fold::{verify, FoldPlanOptions, Plan, PlanState};
 use fold_plan::task::FoldSpec;
 use serde::Deserialize;
 
@@ -72,19 +72,17 @@ pub fn run(args: &VerifyArgs) -> Result<(), CliError> {
     };
     let (robot, allowed) = load_robot(&args.robot, args.allowed.as_deref())?;
     let task = build_task(std::sync::Arc::new(robot), &allowed, spec)?;
-    let p = &task.spec().planner;
-    let resolution = args.resolution.unwrap_or(p.check_resolution / 2.0);
+    // The pipeline's own verify options (one source), the resolution overridable.
+    let mut opts = FoldPlanOptions::from_task(&task).verify;
+    if let Some(r) = args.resolution {
+        opts.resolution = r;
+    }
+    let resolution = opts.resolution;
     if !(resolution.is_finite() && resolution > 0.0) {
         return Err(CliError::BadInput(format!(
             "--resolution {resolution}: expected a positive number of radians"
         )));
     }
-    let opts = VerifyOptions {
-        tolerance: p.tolerance,
-        segment_tolerance: SEGMENT_TOLERANCE,
-        resolution,
-        max_joint_step: p.max_joint_step,
-    };
     let plan = Plan {
         coordinates: file.coordinates,
         robot_joints: file.robot_joints,

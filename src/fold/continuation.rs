@@ -63,6 +63,11 @@ pub const SEGMENT_SAFETY: f64 = 0.9;
 /// that). The value is the first tranche's; no measurement of it was recorded.
 pub const CHORD_MIN_PARTS: usize = 5;
 
+/// The chord is checked at this fraction of the collision check resolution: verify's
+/// resolution ([`super::options::VERIFY_RESOLUTION_FACTOR`]), so the continuation looks at
+/// the chord where verify will.
+pub const CHORD_RESOLUTION_FACTOR: f64 = super::options::VERIFY_RESOLUTION_FACTOR;
+
 /// Settings of [`follow`].
 #[derive(Debug, Clone)]
 pub struct FollowOptions {
@@ -370,7 +375,13 @@ fn check_increment(
             limit: opts.max_joint_step,
         });
     }
-    let error = segment_residual(task, x, y, opts.check_resolution / 2.0, s);
+    let error = segment_residual(
+        task,
+        x,
+        y,
+        opts.check_resolution * CHORD_RESOLUTION_FACTOR,
+        s,
+    );
     if error > chord_limit {
         return Some(StepRefusal::ChordError {
             error,
