@@ -20,6 +20,18 @@ const MODULES: [&str; 10] = [
     "sweep",
 ];
 
+/// The layers under the application modules, bottom up, then the application modules.
+const APPLICATION: [&str; 8] = [
+    "robot",
+    "collision",
+    "garment",
+    "manifold",
+    "planner",
+    "task",
+    "fold",
+    "baseline",
+];
+
 /// What each module may name besides itself. Everything else is refused.
 fn allowed(module: &str) -> &'static [&'static str] {
     match module {
@@ -32,33 +44,10 @@ fn allowed(module: &str) -> &'static [&'static str] {
         "planner" => &["manifold"],
         "task" => &["robot", "collision", "garment", "manifold"],
         "peer" => &["manifold", "planner"],
-        "fold" => &[
-            "robot",
-            "collision",
-            "garment",
-            "manifold",
-            "planner",
-            "task",
-        ],
-        "baseline" => &[
-            "robot",
-            "collision",
-            "garment",
-            "manifold",
-            "planner",
-            "task",
-            "fold",
-        ],
-        "sweep" => &[
-            "robot",
-            "collision",
-            "garment",
-            "manifold",
-            "planner",
-            "task",
-            "fold",
-            "baseline",
-        ],
+        // The application layers: each may name every layer before it in APPLICATION.
+        "fold" => &APPLICATION[..6],
+        "baseline" => &APPLICATION[..7],
+        "sweep" => &APPLICATION[..8],
         other => panic!("unknown module {other}"),
     }
 }

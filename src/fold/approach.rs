@@ -17,7 +17,9 @@ use super::validity::FreeInModel;
 
 /// Geodesic step of the approach's RRT-Connect, rad (Euclidean over the robot joints):
 /// long, since free space has no curvature to follow and the segment check works at the
-/// check resolution anyway; the earlier joint-space RRT used the same 0.3.
+/// check resolution anyway. The earlier joint-space RRT stepped 0.3 rad in the max norm;
+/// this is the same number in the Euclidean norm, so shorter steps when several joints
+/// move (not tuned further).
 pub const APPROACH_STEP: f64 = 0.3;
 
 /// Iterations of the approach's RRT-Connect before it gives up (the earlier joint-space

@@ -12,7 +12,7 @@ use crate::manifold::{
     project_centred, project_weighted, BoundedOptions, Constraint, ProjectOptions, ProjectScratch,
     ProjectStop, WithLocks,
 };
-use crate::planner::{max_abs_diff, segment_interior};
+use crate::planner::{max_abs_diff, SegmentWalk};
 use crate::task::{FoldTask, Step, TaskScratch};
 
 use super::self_motion::improve;
@@ -94,6 +94,8 @@ pub struct FollowScratch {
     pub project: ProjectScratch,
     /// The task's queries.
     pub task: TaskScratch,
+    /// Buffers of the segment walks.
+    pub walk: SegmentWalk,
 }
 
 /// Why the smallest increment was refused.
@@ -295,6 +297,7 @@ pub fn follow_coordinate(
     let mut scratch = FollowScratch {
         project: ProjectScratch::new(task.ambient_dim(), task.codim() + base.len() + 1),
         task: task.scratch(),
+        walk: SegmentWalk::new(task.ambient_dim()),
     };
     while (end - x[i]) * dir > 1e-12 {
         let next = if (end - x[i]) * dir <= h {
@@ -330,7 +333,7 @@ pub fn follow_coordinate(
             for &(j, v) in &locks {
                 y[j] = v;
             }
-            refusal = check_increment(task, step, &x, &y, opts, nr, chord_limit, &mut scratch.task);
+            refusal = check_increment(task, step, &x, &y, opts, nr, chord_limit, &mut scratch);
         }
         match refusal {
             None => {
@@ -363,8 +366,9 @@ fn check_increment(
     opts: &FollowOptions,
     nr: usize,
     chord_limit: f64,
-    s: &mut TaskScratch,
+    fs: &mut FollowScratch,
 ) -> Option<StepRefusal> {
+    let (s, w) = (&mut fs.task, &mut fs.walk);
     if let Some(why) = range_refusal(task, step, y, out_of_range) {
         return Some(why);
     }
@@ -381,6 +385,7 @@ fn check_increment(
         y,
         opts.check_resolution * CHORD_RESOLUTION_FACTOR,
         s,
+        w,
     );
     if error > chord_limit {
         return Some(StepRefusal::ChordError {
@@ -393,7 +398,7 @@ fn check_increment(
             pairs: task.colliding_pairs(y, s),
         });
     }
-    segment_collision(task, x, y, opts.check_resolution, s)
+    segment_collision(task, x, y, opts.check_resolution, s, w)
         .map(|pairs| StepRefusal::Collision { pairs })
 }
 
@@ -405,9 +410,10 @@ pub fn segment_residual(
     b: &[f64],
     resolution: f64,
     s: &mut TaskScratch,
+    w: &mut SegmentWalk,
 ) -> f64 {
     let mut worst = 0.0f64;
-    segment_interior(a, b, resolution, CHORD_MIN_PARTS, |_, z| {
+    w.interior(a, b, resolution, CHORD_MIN_PARTS, |_, z| {
         worst = worst.max(task.residual(z, s));
         true
     });
@@ -422,9 +428,10 @@ pub fn segment_collision(
     b: &[f64],
     resolution: f64,
     s: &mut TaskScratch,
+    w: &mut SegmentWalk,
 ) -> Option<Vec<(String, String)>> {
     let mut hit = None;
-    segment_interior(a, b, resolution, 2, |_, z| {
+    w.interior(a, b, resolution, 2, |_, z| {
         if task.collision_free(z, s) {
             return true;
         }

@@ -21,7 +21,7 @@ use super::options::{FoldMethod, FoldPlanOptions, END_SEED_STRIDE, START_SEED_ST
 use super::plan::{time_stamps, Plan, PlanState};
 use super::verify::{verify, VerifyOptions, VerifyReport};
 use crate::planner::postprocess::{thin, Scan};
-use crate::planner::{max_abs_diff, segment_interior, Budget};
+use crate::planner::{max_abs_diff, Budget, SegmentWalk};
 use crate::task::{Endpoint, FoldTask, StepKind};
 
 /// A verified plan, what the search did, and verify's report.
@@ -343,9 +343,10 @@ pub fn assemble(
 pub fn thin_step(task: &FoldTask, part: &[Vec<f64>], v: &VerifyOptions) -> Vec<Vec<f64>> {
     let nr = task.robot().dof();
     let mut s = task.scratch();
+    let mut walk = SegmentWalk::new(task.coordinates().len());
     thin(part, Scan::Forward, |a, b| {
         max_abs_diff(&a[..nr], &b[..nr]) <= v.max_joint_step
-            && segment_interior(a, b, v.resolution, 2, |_, z| {
+            && walk.interior(a, b, v.resolution, 2, |_, z| {
                 task.residual(z, &mut s) <= v.segment_tolerance * SEGMENT_SAFETY
                     && task.collision_free(z, &mut s)
             })

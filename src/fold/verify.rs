@@ -8,7 +8,7 @@ use serde::{Deserialize, Serialize};
 
 use super::continuation::pair_list;
 use super::plan::{Plan, PlanState};
-use crate::planner::{max_abs_diff, segment_interior};
+use crate::planner::{max_abs_diff, SegmentWalk};
 use crate::task::{FoldTask, Lock, StepKind, TaskScratch};
 
 /// What verify checks against.
@@ -79,6 +79,7 @@ struct Checker<'a> {
     opts: &'a VerifyOptions,
     report: VerifyReport,
     scratch: TaskScratch,
+    walk: SegmentWalk,
 }
 
 impl Checker<'_> {
@@ -274,7 +275,7 @@ impl Checker<'_> {
         let closed = task.step(b.step).closed && task.step(a.step).closed;
         let mut found: Option<(&str, String, f64)> = None;
         let (report, scratch) = (&mut self.report, &mut self.scratch);
-        segment_interior(&a.x, &b.x, opts.resolution, 2, |t, z| {
+        self.walk.interior(&a.x, &b.x, opts.resolution, 2, |t, z| {
             report.segment_checks += 1;
             if closed {
                 let r = task.residual(z, scratch);
@@ -332,6 +333,7 @@ pub fn verify(task: &FoldTask, plan: &Plan, opts: &VerifyOptions) -> VerifyRepor
             violations: vec![],
         },
         scratch: task.scratch(),
+        walk: SegmentWalk::new(task.coordinates().len()),
     };
     if c.shape() {
         c.step_order();

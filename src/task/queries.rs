@@ -5,7 +5,6 @@
 use nalgebra::DMatrix;
 
 use super::fold_task::{FoldTask, FINGER_BELOW_TOP};
-use super::steps::Step;
 use crate::collision::{Clearance, CollisionModel, CollisionScratch, Exceptions};
 use crate::manifold::{Constraint, Workspace};
 use crate::robot::{FkData, FrameId};
@@ -226,10 +225,5 @@ impl FoldTask {
             }
         }
         w.distance
-    }
-
-    /// Whether state x is valid in `step`: inside its ranges and collision free.
-    pub fn is_valid(&self, step: &Step, x: &[f64], s: &mut TaskScratch) -> bool {
-        self.range_violation(step, x).is_none() && self.collision_free(x, s)
     }
 }
