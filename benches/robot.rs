@@ -11,8 +11,9 @@ use std::hint::black_box;
 fn setup() -> (Robot, CollisionModel) {
     let dir = env!("CARGO_MANIFEST_DIR");
     let robot = Robot::from_urdf_file(format!("{dir}/robots/clopema.urdf")).unwrap();
-    let allowed =
-        AllowedPairs::from_file(format!("{dir}/robots/clopema.allowed.toml"), &robot).unwrap();
+    let srdf =
+        fold_plan::robot::Srdf::from_file(format!("{dir}/robots/clopema.srdf"), &robot).unwrap();
+    let allowed = AllowedPairs::from_srdf(&srdf, &robot);
     let table = EnvObject::table("table", 0.0, -1.2, 0.777, 2.4, 0.9, 0.0).unwrap();
     let model = CollisionModel::new(&robot, &allowed, vec![table]).unwrap();
     (robot, model)

@@ -6,7 +6,6 @@
 use std::sync::Arc;
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use fold_plan::collision::AllowedPairs;
 use fold_plan::manifold::{project, Constraint, ProjectOptions, ProjectScratch, WithLocks};
 use fold_plan::robot::Robot;
 use fold_plan::task::{build_path, Endpoint, FoldSpec, FoldTask, PathKind, StepKind};
@@ -20,7 +19,7 @@ fn task() -> FoldTask {
     let mut spec = FoldSpec::towel();
     spec.fold.path = PathKind::Circular;
     let path = build_path(&spec).unwrap();
-    FoldTask::new(robot, &AllowedPairs::none(), spec, path).unwrap()
+    FoldTask::new(robot, &fold_plan::robot::Srdf::empty("bench"), spec, path).unwrap()
 }
 
 fn closure(c: &mut Criterion) {

@@ -4,6 +4,7 @@
 mod common;
 
 use fold_plan::collision::{AllowedPairs, CollisionModel, EnvObject, Exceptions, SegmentCheck};
+use fold_plan::robot::Srdf;
 use fold_plan::robot::{FkData, Robot};
 
 /// The folding table of the default towel problem (ROBOT-DATA.md): top at z = 0.777,
@@ -14,7 +15,7 @@ fn table() -> EnvObject {
 
 fn setup() -> (Robot, CollisionModel) {
     let robot = common::clopema();
-    let allowed = AllowedPairs::from_file(common::ALLOWED, &robot).unwrap();
+    let allowed = AllowedPairs::from_srdf(&common::clopema_srdf(&robot), &robot);
     let model = CollisionModel::new(&robot, &allowed, vec![table()]).unwrap();
     (robot, model)
 }
@@ -125,42 +126,54 @@ fn adjacent_links_never_count() {
 }
 
 #[test]
-fn allowed_pairs_file_errors() {
+fn srdf_errors_name_file_line_and_element() {
     let robot = common::clopema();
-    let e = AllowedPairs::from_toml_str(
-        "[[allow]]\na = \"r1_link_1\"\nb = \"nope\"\nwhy = \"x\"\n",
-        "f.toml",
-        &robot,
-    )
-    .unwrap_err()
-    .to_string();
-    assert!(e.contains("f.toml") && e.contains("'nope'"), "{e}");
-    let e = AllowedPairs::from_toml_str(
-        "[[allow]]\na = \"r1_link_1\"\nb = \"r1_link_3\"\nwhy = \" \"\n",
-        "f.toml",
-        &robot,
-    )
-    .unwrap_err()
-    .to_string();
-    assert!(e.contains("gives no reason"), "{e}");
-    let e = AllowedPairs::from_toml_str(
-        "[[allow]]\na = \"r1_link_1\"\nb = \"r1_link_3\"\nwhy = \"x\"\nextra = 1\n",
-        "f.toml",
-        &robot,
-    )
-    .unwrap_err()
-    .to_string();
-    assert!(e.contains("extra"), "{e}");
-    // An allowed pair is then never reported.
-    let ok = AllowedPairs::from_toml_str(
-        "[[allow]]\na = \"r750_base\"\nb = \"r1_link_5\"\nwhy = \"test\"\n",
-        "f.toml",
+    let err = |text: &str| {
+        Srdf::from_str(text, "f.srdf", &robot)
+            .unwrap_err()
+            .to_string()
+    };
+    let e = err("<robot name=\"c\">\n  <disable_collisions link1=\"r1_link_1\" link2=\"nope\" reason=\"x\"/>\n</robot>");
+    assert!(
+        e.contains("f.srdf") && e.contains("line 2") && e.contains("'nope'"),
+        "{e}"
+    );
+    let e = err("<robot name=\"c\"><group name=\"a\"><chain base_link=\"r1_ee\" tip_link=\"r1_link_1\"/></group></robot>");
+    assert!(e.contains("not an ancestor"), "{e}");
+    let e = err("<robot name=\"c\"><group name=\"a\"><group name=\"a\"/></group></robot>");
+    assert!(e.contains("contains itself"), "{e}");
+    let e = err("<robot name=\"c\"><group name=\"a\"><joint name=\"r1_joint_s\"/></group><group_state name=\"h\" group=\"a\"><joint name=\"r1_joint_s\" value=\"9\"/></group_state></robot>");
+    assert!(e.contains("outside its URDF limits"), "{e}");
+    let e = err("<robot name=\"c\"><group name=\"a\"><joint name=\"r1_joint_s\"/></group><group_state name=\"h\" group=\"a\"><joint name=\"r2_joint_s\" value=\"0\"/></group_state></robot>");
+    assert!(e.contains("not in group 'a'"), "{e}");
+    let e = err("<robot name=\"c\"><bogus/></robot>");
+    assert!(e.contains("unknown element 'bogus'"), "{e}");
+    let e = err("<robot name=\"c\"><disable_collisions");
+    assert!(e.contains("not valid XML"), "{e}");
+    // A disabled pair is then never reported.
+    let ok = Srdf::from_str(
+        "<robot name=\"c\"><disable_collisions link1=\"r750_base\" link2=\"r1_link_5\" reason=\"test\"/></robot>",
+        "f.srdf",
         &robot,
     )
     .unwrap();
-    let model = CollisionModel::new(&robot, &ok, vec![table()]).unwrap();
+    let model =
+        CollisionModel::new(&robot, &AllowedPairs::from_srdf(&ok, &robot), vec![table()]).unwrap();
     let p = pairs_at(&robot, &model, &FOREARM_INTO_PEDESTAL, &Exceptions::none());
     assert!(!has(&p, "r750_base", "r1_link_5"), "{p:?}");
+    // MoveIt 1.1 rules: a default-disabled link touches nothing but what is re-enabled.
+    let d = Srdf::from_str(
+        "<robot name=\"c\"><disable_default_collisions link=\"r1_link_5\"/><enable_collisions link1=\"r1_link_5\" link2=\"r750_base\" reason=\"t\"/></robot>",
+        "f.srdf",
+        &robot,
+    )
+    .unwrap();
+    let model =
+        CollisionModel::new(&robot, &AllowedPairs::from_srdf(&d, &robot), vec![table()]).unwrap();
+    let id = |n: &str| robot.frame(n).unwrap().0;
+    assert!(!model.is_allowed(id("r1_link_5"), id("r750_base")));
+    assert!(model.is_allowed(id("r1_link_5"), id("r2_link_5")));
+    assert!(!model.is_allowed(id("r1_link_4"), id("r2_link_5")));
 }
 
 #[test]

@@ -9,13 +9,12 @@ mod common;
 
 use std::sync::Arc;
 
-use fold_plan::collision::AllowedPairs;
 use fold_plan::fold::{plan_fold, verify, BudgetStop, FoldFailure, FoldPlanOptions, VerifyOptions};
 use fold_plan::task::{build_path, FoldSpec, FoldTask, PathKind, RelaxCase, StepKind};
 
 fn task(problem: Option<&str>, path: PathKind, x_f: f64) -> Arc<FoldTask> {
     let robot = Arc::new(common::clopema());
-    let allowed = AllowedPairs::from_file(common::ALLOWED, &robot).unwrap();
+    let allowed = common::clopema_srdf(&robot);
     let mut spec = match problem {
         Some(p) => FoldSpec::from_file(format!("{}/{p}", env!("CARGO_MANIFEST_DIR"))).unwrap(),
         None => FoldSpec::towel(),
@@ -96,7 +95,7 @@ fn denim_strip_physics_path_across_its_range() {
 #[test]
 fn a_batch_budget_stops_the_search_and_is_named() {
     let robot = Arc::new(common::clopema());
-    let allowed = AllowedPairs::from_file(common::ALLOWED, &robot).unwrap();
+    let allowed = common::clopema_srdf(&robot);
     let mut spec = FoldSpec::towel();
     spec.fold.path = PathKind::Circular;
     spec.set_case(RelaxCase::None);

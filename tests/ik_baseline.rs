@@ -8,7 +8,6 @@ use std::sync::Arc;
 use std::time::Instant;
 
 use fold_plan::baseline::{BaselineFailure, IkBaseline, IkOptions, SearchStop};
-use fold_plan::collision::AllowedPairs;
 use fold_plan::fold::{verify, FoldPlanOptions};
 use fold_plan::robot::ik::{arm_ik_branches, solve_arm_ik, ArmChain, IkScratch, IkSolveOptions};
 use fold_plan::robot::Robot;
@@ -168,7 +167,7 @@ fn several_seeds_give_distinct_branches() {
 
 fn problem(name: &str, x_f: f64, case: u8) -> Arc<FoldTask> {
     let robot = Arc::new(common::clopema());
-    let allowed = AllowedPairs::from_file(common::ALLOWED, &robot).unwrap();
+    let allowed = common::clopema_srdf(&robot);
     let mut spec = match name {
         "towel" => FoldSpec::towel(),
         _ => FoldSpec::from_file(format!(

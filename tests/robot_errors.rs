@@ -96,13 +96,20 @@ fn unsupported_joint_types() {
             "{e}"
         );
     }
+    // A mimic joint is followed (tests/robot_description.rs), but a mimic of a mimic is
+    // refused with both names.
     let e = err_of(&urdf(&format!(
-        "<link name=\"a\"/><link name=\"b\"/><link name=\"c\"/>{}\
+        "<link name=\"a\"/><link name=\"b\"/><link name=\"c\"/><link name=\"d\"/>{}\
          <joint name=\"m\" type=\"revolute\"><parent link=\"b\"/><child link=\"c\"/><mimic joint=\"j1\"/>\
+         <limit lower=\"-1\" upper=\"1\" velocity=\"1\" effort=\"1\"/></joint>\
+         <joint name=\"mm\" type=\"revolute\"><parent link=\"c\"/><child link=\"d\"/><mimic joint=\"m\"/>\
          <limit lower=\"-1\" upper=\"1\" velocity=\"1\" effort=\"1\"/></joint>",
         revolute("j1", "a", "b")
     )));
-    assert!(e.contains("'m'") && e.contains("mimic"), "{e}");
+    assert!(
+        e.contains("'mm'") && e.contains("'m'") && e.contains("itself a mimic joint"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -165,18 +172,40 @@ fn wrong_joint_count_and_nan_values() {
 }
 
 #[test]
-fn mesh_collision_geometry_is_refused_by_the_collision_model() {
+fn a_mesh_that_cannot_be_read_names_link_and_uri() {
     let text = urdf(
         "<link name=\"a\"><collision><geometry><mesh filename=\"package://x/arm.stl\"/></geometry></collision></link>",
     );
-    let robot = Robot::from_urdf_str(&text, "t").unwrap();
-    let e = CollisionModel::new(&robot, &AllowedPairs::none(), vec![])
-        .unwrap_err()
-        .to_string();
+    let e = err_of(&text);
     assert!(
-        e.contains("'a'") && e.contains("arm.stl") && e.contains("not supported"),
+        e.contains("'a'") && e.contains("package://x/arm.stl") && e.contains("not found"),
         "{e}"
     );
+    // A file of another format is refused by its extension.
+    let dir = std::env::temp_dir().join(format!("fold-plan-ply-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("arm.ply"), "ply\n").unwrap();
+    let text = urdf(
+        "<link name=\"a\"><collision><geometry><mesh filename=\"arm.ply\"/></geometry></collision></link>",
+    );
+    let e = Robot::from_urdf_str_with(
+        &text,
+        "t",
+        Some(&dir),
+        &fold_plan::robot::PackagePaths::only(vec![]),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.contains("arm.ply") && e.contains("expected .stl, .dae or .obj"),
+        "{e}"
+    );
+    let _ = CollisionModel::new(
+        &Robot::from_urdf_str(&urdf("<link name=\"a\"/>"), "t").unwrap(),
+        &AllowedPairs::none(),
+        vec![],
+    )
+    .unwrap();
 }
 
 #[test]

@@ -5,7 +5,6 @@ mod common;
 
 use std::sync::Arc;
 
-use fold_plan::collision::AllowedPairs;
 use fold_plan::sweep::{
     azimuth_grid, csv, feasible_ranges, grid, grid_values, run_cell, shard, CellFailure,
     CellResult, RangeError, SecondAxis, Share, SweepSetup,
@@ -14,7 +13,7 @@ use fold_plan::task::{FoldSpec, RelaxCase};
 
 fn setup(second: Option<SecondAxis>) -> SweepSetup {
     let robot = Arc::new(common::clopema());
-    let allowed = AllowedPairs::from_file(common::ALLOWED, &robot).unwrap();
+    let allowed = common::clopema_srdf(&robot);
     SweepSetup::new(robot, allowed, FoldSpec::towel(), second, "test").unwrap()
 }
 

@@ -5,7 +5,6 @@ mod common;
 
 use std::sync::Arc;
 
-use fold_plan::collision::AllowedPairs;
 use fold_plan::manifold::{
     project, Constraint, ProjectOptions, ProjectScratch, ProjectStop, WithLocks,
 };
@@ -18,7 +17,7 @@ use rand_chacha::ChaCha8Rng;
 
 fn towel(path: PathKind) -> FoldTask {
     let robot = Arc::new(common::clopema());
-    let allowed = AllowedPairs::from_file(common::ALLOWED, &robot).unwrap();
+    let allowed = common::clopema_srdf(&robot);
     let mut spec = FoldSpec::towel();
     spec.fold.path = path;
     let path = build_path(&spec).unwrap();
@@ -189,7 +188,7 @@ fn fixed_relaxations_lock_more_coordinates() {
     spec.fold.path = PathKind::Circular;
     spec.set_case(fold_plan::task::RelaxCase::None);
     let path = build_path(&spec).unwrap();
-    let task = FoldTask::new(robot, &AllowedPairs::none(), spec, path).unwrap();
+    let task = FoldTask::new(robot, &fold_plan::robot::Srdf::empty("test"), spec, path).unwrap();
     let x = vec![0.0; 19];
     // Case 0: torso, azimuths and elevations all held: 1 + 2 + 2 locks plus progress.
     let grasp = task.step(StepKind::Grasp).lock_values(&x);
@@ -261,7 +260,7 @@ fn fold_out_of_reach_is_reported_not_searched() {
     spec.fold.path = PathKind::Circular;
     spec.fold.x_f = 3.0;
     let path = build_path(&spec).unwrap();
-    let task = FoldTask::new(robot, &AllowedPairs::none(), spec, path).unwrap();
+    let task = FoldTask::new(robot, &fold_plan::robot::Srdf::empty("test"), spec, path).unwrap();
     let why = task.unreachable().expect("x_f = 3 is out of reach");
     // The first gripper's first end point is already beyond its bound.
     assert_eq!(

@@ -4,7 +4,6 @@ mod common;
 
 use std::sync::Arc;
 
-use fold_plan::collision::AllowedPairs;
 use fold_plan::task::{build_path, FoldSpec, FoldTask, PathKind, TOWEL_TOML};
 
 fn parse_err(text: &str) -> String {
@@ -107,7 +106,7 @@ fn gripper_frame_missing_from_urdf() {
     let mut spec = FoldSpec::from_toml_str(&text, "t.toml").unwrap();
     spec.fold.path = PathKind::Circular;
     let path = build_path(&spec).unwrap();
-    let e = FoldTask::new(robot, &AllowedPairs::none(), spec, path)
+    let e = FoldTask::new(robot, &fold_plan::robot::Srdf::empty("test"), spec, path)
         .unwrap_err()
         .to_string();
     assert!(e.contains("gripper 'r1'") && e.contains("'r1_tcp'"), "{e}");
@@ -156,7 +155,7 @@ fn task_command_exit_codes() {
 #[test]
 fn a_fold_path_that_is_not_the_problems_is_refused() {
     let robot = Arc::new(common::clopema());
-    let allowed = AllowedPairs::none();
+    let allowed = fold_plan::robot::Srdf::empty("test");
     let spec = FoldSpec::towel();
     assert_eq!(spec.fold.path, PathKind::Physics);
     let right = build_path(&spec).unwrap();

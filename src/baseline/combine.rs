@@ -132,7 +132,8 @@ pub(crate) fn combine(
     let n = task.coordinates().len();
     let max_step = fopts.verify.max_joint_step;
     let state = |pt: PathPoint, qs: &[[f64; ARM_DOF]]| -> Vec<f64> {
-        let mut x = vec![0.0; n];
+        let mut x = ctx.home_state();
+        debug_assert_eq!(x.len(), n);
         if let Some(t) = ctx.torso {
             x[t] = torso;
         }

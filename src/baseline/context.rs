@@ -77,7 +77,7 @@ impl Ctx<'_> {
         i: usize,
         placed: &[ArmPath],
     ) -> Vec<f64> {
-        let mut x = vec![0.0; self.task.coordinates().len()];
+        let mut x = self.home_state();
         if let Some(t) = self.torso {
             x[t] = torso;
         }
@@ -87,6 +87,15 @@ impl Ctx<'_> {
         }
         self.arms[k].set(&mut x, q);
         self.set_virtual(&mut x, k, cand, self.points[i]);
+        x
+    }
+
+    /// A full state with every robot joint at home (joints no arm sets stay there) and
+    /// the virtual joints at zero.
+    pub fn home_state(&self) -> Vec<f64> {
+        let mut x = vec![0.0; self.task.coordinates().len()];
+        let home = self.task.home();
+        x[..home.len()].copy_from_slice(home);
         x
     }
 

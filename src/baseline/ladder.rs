@@ -86,7 +86,7 @@ pub(crate) fn arm_ladder(
     let arm = &ctx.arms[k];
     let opts = ctx.opts;
     let n = ctx.points.len();
-    let mut q = vec![0.0; robot.dof()];
+    let mut q = ctx.task.home().to_vec();
     if let Some(t) = ctx.torso {
         q[t] = torso;
     }

@@ -319,8 +319,9 @@ impl IkBaseline {
         }
         let robot = task.robot();
         let ng = task.gripper_count();
-        let torso = robot.joint_index("ext_axis").ok();
-        let held: Vec<usize> = torso.into_iter().collect();
+        let torso = task.torso_joint();
+        let mut held: Vec<usize> = torso.into_iter().collect();
+        held.extend_from_slice(task.held_joints());
         let frames = task.gripper_frames();
         let mut arms = Vec::new();
         for (name, frame) in &frames {

@@ -59,13 +59,13 @@ pub fn run(args: &BenchIkArgs) -> Result<(), CliError> {
         ));
     }
     let _ = ctrlc::set_handler(|| CANCEL.store(true, Ordering::SeqCst));
-    let (robot, allowed, spec) = args.problem.load()?;
+    let (robot, srdf, spec) = args.problem.load()?;
     let seed = args.seed.unwrap_or(spec.planner.seed);
     let cells = grid(&x_f, None, &cases);
     let mut all: Vec<CellResult> = Vec::new();
     let mut walls = Vec::new();
     for name in ["atlas", "ik"] {
-        let setup = SweepSetup::new(robot.clone(), allowed.clone(), spec.clone(), None, name)
+        let setup = SweepSetup::new(robot.clone(), srdf.clone(), spec.clone(), None, name)
             .map_err(super::bad)?;
         let planner = cell_planner(name, args.batches, args.time_limit, seed)?;
         let clock = std::time::Instant::now();

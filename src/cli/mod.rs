@@ -19,10 +19,10 @@ pub mod task;
 pub mod verify;
 
 use std::fmt;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use fold_plan::collision::{AllowedPairs, CollisionModel, EnvObject};
-use fold_plan::robot::Robot;
+use fold_plan::robot::{PackagePaths, Robot, Srdf};
 
 /// Why a command failed; decides the exit code.
 #[derive(Debug)]
@@ -63,28 +63,45 @@ pub fn bad(e: impl fmt::Display) -> CliError {
     CliError::BadInput(e.to_string())
 }
 
-/// Loads a URDF and its allowed-pairs companion file: `allowed` if given (it must exist),
-/// else `<urdf stem>.allowed.toml` beside the URDF if that exists, else none.
-pub fn load_robot(urdf: &Path, allowed: Option<&Path>) -> Result<(Robot, AllowedPairs), CliError> {
-    let robot = Robot::from_urdf_file(urdf).map_err(bad)?;
-    let allowed = match allowed {
-        Some(p) => AllowedPairs::from_file(p, &robot).map_err(bad)?,
+/// The robot's files besides its URDF: the MoveIt SRDF and where meshes are found.
+#[derive(Debug, Clone, Default, clap::Args)]
+pub struct RobotFiles {
+    /// The robot's MoveIt SRDF (default: the URDF's path with .srdf, if that file exists;
+    /// without one, only adjacent links may touch and grippers are named by frame).
+    #[arg(long, value_name = "FILE")]
+    pub srdf: Option<PathBuf>,
+    /// A folder in which package://NAME/... mesh URIs find NAME (repeatable; searched
+    /// first, then ROS_PACKAGE_PATH, then the URDF's ancestors).
+    #[arg(long = "package-path", value_name = "DIR")]
+    pub package_path: Vec<PathBuf>,
+}
+
+/// Loads a URDF (meshes resolved through `files.package_path`) and its SRDF: `files.srdf`
+/// if given (it must exist), else `<urdf stem>.srdf` beside the URDF if that exists, else
+/// an empty description.
+pub fn load_robot(urdf: &Path, files: &RobotFiles) -> Result<(Robot, Srdf), CliError> {
+    for dir in &files.package_path {
+        if !dir.is_dir() {
+            return Err(CliError::BadInput(format!(
+                "--package-path {}: not a folder",
+                dir.display()
+            )));
+        }
+    }
+    let packages = PackagePaths::new(files.package_path.clone());
+    let robot = Robot::from_urdf_file_with(urdf, &packages).map_err(bad)?;
+    let srdf = match &files.srdf {
+        Some(p) => Srdf::from_file(p, &robot).map_err(bad)?,
         None => {
-            let companion = AllowedPairs::companion_path(urdf);
-            if companion.exists() {
-                AllowedPairs::from_file(&companion, &robot).map_err(bad)?
+            let companion = urdf.with_extension("srdf");
+            if companion.is_file() {
+                Srdf::from_file(&companion, &robot).map_err(bad)?
             } else {
-                AllowedPairs::none()
+                Srdf::empty(&format!("(no SRDF for {})", urdf.display()))
             }
         }
     };
-    Ok((robot, allowed))
-}
-
-/// The folding table of the default towel problem (ROBOT-DATA.md): top at z = 0.777 m,
-/// near edge 0.75 m in front of the torso axis (towards base -y), 2.4 m along x, 0.9 m deep.
-pub fn default_table() -> EnvObject {
-    EnvObject::table("table", 0.0, -1.2, 0.777, 2.4, 0.9, 0.0).expect("constant table is valid")
+    Ok((robot, srdf))
 }
 
 /// Builds the collision model of `robot` with the given environment.

@@ -4,21 +4,19 @@
 use std::path::PathBuf;
 use std::sync::Arc;
 
-use fold_plan::collision::AllowedPairs;
-use fold_plan::robot::Robot;
+use fold_plan::robot::{Robot, Srdf};
 use fold_plan::task::{build_path, FoldSpec, FoldTask, PathKind};
 
 use super::syntax::{parse_eta, parse_fold, parse_relax};
-use super::{bad, load_robot, CliError};
+use super::{bad, load_robot, CliError, RobotFiles};
 
 #[derive(Debug, Clone, clap::Args)]
 pub struct ProblemArgs {
     /// The robot's URDF file (required).
     #[arg(long, value_name = "URDF")]
     pub robot: Option<PathBuf>,
-    /// Allowed collision pairs (default: <URDF stem>.allowed.toml beside the URDF, if any).
-    #[arg(long, value_name = "FILE")]
-    pub allowed: Option<PathBuf>,
+    #[command(flatten)]
+    pub files: RobotFiles,
     /// Fold problem file (TOML; default: the towel problem, problems/towel.toml).
     #[arg(long, value_name = "FILE")]
     pub problem: Option<PathBuf>,
@@ -80,31 +78,27 @@ impl ProblemArgs {
         Ok(spec)
     }
 
-    /// Robot, allowed pairs and spec.
-    pub fn load(&self) -> Result<(Arc<Robot>, AllowedPairs, FoldSpec), CliError> {
+    /// Robot, its SRDF and the spec.
+    pub fn load(&self) -> Result<(Arc<Robot>, Srdf, FoldSpec), CliError> {
         let spec = self.spec()?;
         let urdf = self.robot.as_ref().ok_or_else(|| {
             CliError::BadInput(
                 "--robot <URDF> is required (e.g. --robot robots/clopema.urdf)".into(),
             )
         })?;
-        let (robot, allowed) = load_robot(urdf, self.allowed.as_deref())?;
-        Ok((Arc::new(robot), allowed, spec))
+        let (robot, srdf) = load_robot(urdf, &self.files)?;
+        Ok((Arc::new(robot), srdf, spec))
     }
 
     /// The fold task of these arguments.
     pub fn task(&self) -> Result<FoldTask, CliError> {
-        let (robot, allowed, spec) = self.load()?;
-        build_task(robot, &allowed, spec)
+        let (robot, srdf, spec) = self.load()?;
+        build_task(robot, &srdf, spec)
     }
 }
 
 /// Builds the task of a spec (solving the physics path if asked for).
-pub fn build_task(
-    robot: Arc<Robot>,
-    allowed: &AllowedPairs,
-    spec: FoldSpec,
-) -> Result<FoldTask, CliError> {
+pub fn build_task(robot: Arc<Robot>, srdf: &Srdf, spec: FoldSpec) -> Result<FoldTask, CliError> {
     let path = build_path(&spec).map_err(bad)?;
-    FoldTask::new(robot, allowed, spec, path).map_err(bad)
+    FoldTask::new(robot, srdf, spec, path).map_err(bad)
 }

@@ -7,42 +7,59 @@ use fold_plan::collision::Exceptions;
 use fold_plan::robot::FkData;
 use serde_json::json;
 
-use super::{bad, collision_model, default_table, load_robot, CliError};
+use super::{bad, collision_model, load_robot, CliError, RobotFiles};
+use fold_plan::collision::{AllowedPairs, EnvObject};
+use fold_plan::robot::{JointKind, Robot, Srdf};
+use fold_plan::task::FoldSpec;
 
 #[derive(Debug, clap::Args)]
 pub struct RobotArgs {
     /// The robot's URDF file.
     #[arg(long, value_name = "URDF")]
     pub robot: PathBuf,
-    /// Allowed collision pairs (default: <URDF stem>.allowed.toml beside the URDF, if any).
-    #[arg(long, value_name = "FILE")]
-    pub allowed: Option<PathBuf>,
+    #[command(flatten)]
+    pub files: RobotFiles,
     /// A configuration: one value per active joint in plan order, radians (metres for
     /// prismatic joints), separated by commas or spaces. Prints the pose of --frame and
     /// whether the state collides.
     #[arg(long, value_name = "VALUES", num_args = 1.., value_delimiter = ',', allow_negative_numbers = true)]
     pub joints: Option<Vec<String>>,
-    /// The frame whose pose --joints prints (any link name).
-    #[arg(long, default_value = "r1_ee", requires = "joints")]
-    pub frame: String,
-    /// Check collisions without the default folding table.
-    #[arg(long)]
-    pub no_table: bool,
+    /// The frame whose pose --joints prints (any link name; default: the parent link of
+    /// the SRDF's first end effector).
+    #[arg(long, requires = "joints")]
+    pub frame: Option<String>,
+    /// A fold problem whose table the collision check of --joints includes (default: the
+    /// robot alone).
+    #[arg(long, value_name = "FILE")]
+    pub problem: Option<PathBuf>,
     /// Print one JSON object instead of text.
     #[arg(long)]
     pub json: bool,
 }
 
 pub fn run(args: &RobotArgs) -> Result<(), CliError> {
-    let (robot, allowed) = load_robot(&args.robot, args.allowed.as_deref())?;
-    let env = if args.no_table {
-        vec![]
-    } else {
-        vec![default_table()]
+    let (robot, srdf) = load_robot(&args.robot, &args.files)?;
+    let allowed = AllowedPairs::from_srdf(&srdf, &robot);
+    let env = match &args.problem {
+        Some(p) => {
+            let spec = FoldSpec::from_file(p).map_err(bad)?;
+            let t = &spec.table;
+            vec![EnvObject::table(
+                "table",
+                t.centre[0],
+                t.centre[1],
+                t.top_z,
+                t.size[0],
+                t.size[1],
+                t.yaw,
+            )
+            .map_err(bad)?]
+        }
+        None => vec![],
     };
     let model = collision_model(&robot, &allowed, env)?;
     let Some(values) = &args.joints else {
-        return summary(&robot, &model, allowed.pairs.len(), args.json);
+        return summary(&robot, &srdf, &model, allowed.pairs.len(), args.json);
     };
     let values: Vec<&str> = values
         .iter()
@@ -60,7 +77,19 @@ pub fn run(args: &RobotArgs) -> Result<(), CliError> {
         })?);
     }
     robot.check_configuration(&q).map_err(bad)?;
-    let frame = robot.frame(&args.frame).map_err(bad)?;
+    let frame_name = match &args.frame {
+        Some(f) => f.clone(),
+        None => match srdf.end_effectors.first() {
+            Some(e) => robot.frame_name(e.parent_link).to_string(),
+            None => {
+                return Err(CliError::BadInput(format!(
+                    "--frame is needed: {} names no end effector to default to",
+                    srdf.origin
+                )))
+            }
+        },
+    };
+    let frame = robot.frame(&frame_name).map_err(bad)?;
     let mut fk = FkData::new(&robot);
     robot.forward_kinematics(&q, &mut fk).map_err(bad)?;
     let pose = fk.pose(frame);
@@ -70,7 +99,7 @@ pub fn run(args: &RobotArgs) -> Result<(), CliError> {
     let pairs = model.colliding_pairs(&fk, &Exceptions::none(), &mut model.scratch());
     if args.json {
         let out = json!({
-            "frame": args.frame,
+            "frame": frame_name,
             "position": [p.x, p.y, p.z],
             "quaternion": [r.i, r.j, r.k, r.w],
             "rpy": [roll, pitch, yaw],
@@ -83,7 +112,7 @@ pub fn run(args: &RobotArgs) -> Result<(), CliError> {
     } else {
         println!(
             "frame {} in {} (metres, radians):",
-            args.frame,
+            frame_name,
             robot.frame_name(fold_plan::robot::FrameId(0))
         );
         println!("  position    [{:.6}, {:.6}, {:.6}]", p.x, p.y, p.z);
@@ -104,20 +133,86 @@ pub fn run(args: &RobotArgs) -> Result<(), CliError> {
     Ok(())
 }
 
+fn kind_name(k: JointKind) -> &'static str {
+    match k {
+        JointKind::Revolute => "revolute",
+        JointKind::Continuous => "continuous",
+        JointKind::Prismatic => "prismatic",
+        JointKind::Fixed => "fixed",
+    }
+}
+
 fn summary(
-    robot: &fold_plan::robot::Robot,
+    robot: &Robot,
+    srdf: &Srdf,
     model: &fold_plan::collision::CollisionModel,
     extra_allowed: usize,
     as_json: bool,
 ) -> Result<(), CliError> {
+    let names = |ids: &[usize]| -> Vec<String> {
+        let all = robot.joint_names();
+        ids.iter().map(|&i| all[i].to_string()).collect()
+    };
+    let mimics: Vec<_> = robot
+        .mimic_joints()
+        .filter_map(|j| {
+            j.mimic.map(|m| {
+                (
+                    j.name.clone(),
+                    robot.joint_names()[m.source].to_string(),
+                    m.multiplier,
+                    m.offset,
+                )
+            })
+        })
+        .collect();
+    let meshes: Vec<_> = robot
+        .links()
+        .iter()
+        .flat_map(|l| {
+            l.collision.iter().filter_map(move |c| match &c.geometry {
+                fold_plan::robot::Geometry::Mesh(m) => Some((l.name.clone(), m)),
+                _ => None,
+            })
+        })
+        .collect();
     if as_json {
         let joints: Vec<_> = robot
             .active_joints()
-            .map(|j| json!({"name": j.name, "lower": j.lower, "upper": j.upper, "velocity": j.velocity}))
+            .map(|j| json!({"name": j.name, "type": kind_name(j.kind), "lower": j.lower, "upper": j.upper, "velocity": j.velocity}))
+            .collect();
+        let groups: Vec<_> = srdf
+            .groups
+            .iter()
+            .map(|g| {
+                json!({"name": g.name, "joints": names(&g.joints),
+                    "chain": g.chain.map(|(b, t)| [robot.frame_name(b), robot.frame_name(t)])})
+            })
+            .collect();
+        let ees: Vec<_> = srdf
+            .end_effectors
+            .iter()
+            .map(|e| json!({"name": e.name, "parent_link": robot.frame_name(e.parent_link), "group": e.group, "parent_group": e.parent_group}))
             .collect();
         println!(
             "{}",
-            json!({"dof": robot.dof(), "joints": joints, "frames": robot.frame_names()})
+            json!({
+                "name": robot.name(),
+                "dof": robot.dof(),
+                "joints": joints,
+                "frames": robot.frame_names(),
+                "mimic_joints": mimics.iter().map(|(n, s, k, o)| json!({"name": n, "follows": s, "multiplier": k, "offset": o})).collect::<Vec<_>>(),
+                "mesh_hulls": meshes.iter().map(|(l, m)| json!({"link": l, "uri": m.uri, "path": m.path.display().to_string(), "mesh_vertices": m.mesh_vertices, "hull_vertices": m.hull.len()})).collect::<Vec<_>>(),
+                "srdf": {
+                    "origin": srdf.origin,
+                    "groups": groups,
+                    "end_effectors": ees,
+                    "group_states": srdf.state_names(),
+                    "passive_joints": names(&srdf.passive_joints),
+                    "allowed_pairs": extra_allowed,
+                },
+                "self_pairs": model.self_pair_count(),
+            })
         );
         return Ok(());
     }
@@ -127,20 +222,68 @@ fn summary(
         robot.dof(),
         robot.links().len()
     );
-    println!("joints in plan order (rad, rad/s):");
+    println!("joints in plan order (rad or m, rad/s or m/s):");
     println!(
-        "  {:>2}  {:<14} {:>9} {:>9} {:>9}",
-        "#", "name", "lower", "upper", "velocity"
+        "  {:>2}  {:<20} {:<10} {:>9} {:>9} {:>9}",
+        "#", "name", "type", "lower", "upper", "velocity"
     );
     for (i, j) in robot.active_joints().enumerate() {
         println!(
-            "  {:>2}  {:<14} {:>9.4} {:>9.4} {:>9.3}",
-            i, j.name, j.lower, j.upper, j.velocity
+            "  {:>2}  {:<20} {:<10} {:>9.4} {:>9.4} {:>9.3}",
+            i,
+            j.name,
+            kind_name(j.kind),
+            j.lower,
+            j.upper,
+            j.velocity
         );
     }
+    for (n, src, k, o) in &mimics {
+        println!("  mimic joint {n} = {k} * {src} + {o}");
+    }
     println!("frames: {}", robot.frame_names().join(", "));
+    if !meshes.is_empty() {
+        let (v, h): (usize, usize) = meshes.iter().fold((0, 0), |(a, b), (_, m)| {
+            (a + m.mesh_vertices, b + m.hull.len())
+        });
+        println!(
+            "collision meshes: {} (convex hulls: {h} vertices of {v} mesh vertices)",
+            meshes.len()
+        );
+    }
+    println!("SRDF: {}", srdf.origin);
+    for g in &srdf.groups {
+        let chain = g
+            .chain
+            .map(|(b, t)| {
+                format!(
+                    " (chain {} -> {})",
+                    robot.frame_name(b),
+                    robot.frame_name(t)
+                )
+            })
+            .unwrap_or_default();
+        println!("  group {}{chain}: {}", g.name, names(&g.joints).join(", "));
+    }
+    for e in &srdf.end_effectors {
+        println!(
+            "  end effector {} on {} (group {})",
+            e.name,
+            robot.frame_name(e.parent_link),
+            e.group
+        );
+    }
+    if !srdf.group_states.is_empty() {
+        println!("  group states: {}", srdf.state_names().join(", "));
+    }
+    if !srdf.passive_joints.is_empty() {
+        println!(
+            "  passive joints: {}",
+            names(&srdf.passive_joints).join(", ")
+        );
+    }
     println!(
-        "collision: {} body pairs tested for self-collision, {} extra allowed pair(s), environment: {}",
+        "collision: {} body pairs tested for self-collision, {} link pair(s) allowed by the SRDF, environment: {}",
         model.self_pair_count(),
         extra_allowed,
         if model.environment().is_empty() {

@@ -156,9 +156,9 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
             writable_target(opt, p)?;
         }
     }
-    let (robot, allowed, spec) = args.problem.load()?;
+    let (robot, srdf, spec) = args.problem.load()?;
     let seed = args.seed.unwrap_or(spec.planner.seed);
-    let setup = SweepSetup::new(robot, allowed, spec, second, &args.planner).map_err(super::bad)?;
+    let setup = SweepSetup::new(robot, srdf, spec, second, &args.planner).map_err(super::bad)?;
     let _ = ctrlc::set_handler(|| CANCEL.store(true, Ordering::SeqCst));
     let bar = if args.quiet {
         indicatif::ProgressBar::hidden()

@@ -8,7 +8,7 @@ use fold_plan::task::FoldSpec;
 use serde::Deserialize;
 
 use super::problem::build_task;
-use super::{bad, load_robot, CliError};
+use super::{bad, load_robot, CliError, RobotFiles};
 
 #[derive(Debug, clap::Args)]
 pub struct VerifyArgs {
@@ -17,9 +17,8 @@ pub struct VerifyArgs {
     /// The robot's URDF file.
     #[arg(long, value_name = "URDF")]
     pub robot: PathBuf,
-    /// Allowed collision pairs (default: <URDF stem>.allowed.toml beside the URDF, if any).
-    #[arg(long, value_name = "FILE")]
-    pub allowed: Option<PathBuf>,
+    #[command(flatten)]
+    pub files: RobotFiles,
     /// Problem file to check against (default: the problem echoed in the plan file).
     #[arg(long, value_name = "FILE")]
     pub problem: Option<PathBuf>,
@@ -70,8 +69,8 @@ pub fn run(args: &VerifyArgs) -> Result<(), CliError> {
             file.problem
         }
     };
-    let (robot, allowed) = load_robot(&args.robot, args.allowed.as_deref())?;
-    let task = build_task(std::sync::Arc::new(robot), &allowed, spec)?;
+    let (robot, srdf) = load_robot(&args.robot, &args.files)?;
+    let task = build_task(std::sync::Arc::new(robot), &srdf, spec)?;
     // The pipeline's own verify options (one source), the resolution overridable.
     let mut opts = FoldPlanOptions::from_task(&task).verify;
     if let Some(r) = args.resolution {

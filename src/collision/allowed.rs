@@ -1,27 +1,7 @@
-//! The companion file of a URDF that lists link pairs allowed to touch (beyond adjacent
-//! links, which are always allowed), each with the reason.
+//! Link pairs allowed to touch beyond the adjacent links (which are always allowed): the
+//! collision matrix of the robot's MoveIt SRDF, each pair with the SRDF's reason.
 
-use std::path::Path;
-
-use serde::Deserialize;
-
-use super::CollisionError;
-use crate::robot::Robot;
-
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct File {
-    #[serde(default)]
-    allow: Vec<Pair>,
-}
-
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct Pair {
-    a: String,
-    b: String,
-    why: String,
-}
+use crate::robot::{Robot, Srdf};
 
 /// Link pairs (by link index) that never count as colliding, with the reason for each.
 #[derive(Debug, Clone, Default)]
@@ -36,57 +16,12 @@ impl AllowedPairs {
         AllowedPairs::default()
     }
 
-    /// Reads a TOML file of `[[allow]] a = "link" b = "link" why = "..."` entries.
-    pub fn from_file(
-        path: impl AsRef<Path>,
-        robot: &Robot,
-    ) -> Result<AllowedPairs, CollisionError> {
-        let path = path.as_ref();
-        let text = std::fs::read_to_string(path).map_err(|source| CollisionError::Io {
-            path: path.to_path_buf(),
-            source,
-        })?;
-        AllowedPairs::from_toml_str(&text, &path.display().to_string(), robot)
-    }
-
-    /// Parses the TOML text; `origin` names it in errors.
-    pub fn from_toml_str(
-        text: &str,
-        origin: &str,
-        robot: &Robot,
-    ) -> Result<AllowedPairs, CollisionError> {
-        let file: File = toml::from_str(text).map_err(|e| CollisionError::Parse {
-            origin: origin.to_string(),
-            message: e.to_string(),
-        })?;
-        let mut pairs = Vec::with_capacity(file.allow.len());
-        for (index, p) in file.allow.iter().enumerate() {
-            let find = |name: &str| {
-                robot
-                    .frame(name)
-                    .map(|f| f.0)
-                    .map_err(|_| CollisionError::UnknownLink {
-                        origin: origin.to_string(),
-                        index: index + 1,
-                        link: name.to_string(),
-                    })
-            };
-            let (a, b) = (find(&p.a)?, find(&p.b)?);
-            if p.why.trim().is_empty() {
-                return Err(CollisionError::NoReason {
-                    origin: origin.to_string(),
-                    index: index + 1,
-                    a: p.a.clone(),
-                    b: p.b.clone(),
-                });
-            }
-            pairs.push((a, b, p.why.clone()));
+    /// The SRDF's collision matrix under MoveIt's rules: `disable_collisions` pairs, and
+    /// every pair of a `disable_default_collisions` link that `enable_collisions` does not
+    /// name.
+    pub fn from_srdf(srdf: &Srdf, robot: &Robot) -> AllowedPairs {
+        AllowedPairs {
+            pairs: srdf.allowed_link_pairs(robot),
         }
-        Ok(AllowedPairs { pairs })
-    }
-
-    /// The companion file of a URDF: `robots/clopema.urdf` -> `robots/clopema.allowed.toml`.
-    pub fn companion_path(urdf: &Path) -> std::path::PathBuf {
-        urdf.with_extension("allowed.toml")
     }
 }

@@ -1,56 +1,13 @@
-use std::path::PathBuf;
-
 /// Why a collision model could not be built.
 #[derive(Debug, thiserror::Error)]
 pub enum CollisionError {
-    /// Mesh collision geometry (not read).
-    #[error(
-        "link '{link}': mesh collision geometry '{filename}' is not supported (fold-plan reads no mesh files); replace it with box, cylinder, capsule or sphere elements"
-    )]
+    /// A mesh hull parry could not build (its vertices span no volume).
+    #[error("link '{link}': the convex hull of collision mesh '{filename}' has no volume")]
     Mesh {
         /// The link.
         link: String,
         /// The mesh file.
         filename: String,
-    },
-    /// The allowed-pairs file could not be read.
-    #[error("cannot read allowed-pairs file {path}: {source}")]
-    Io {
-        /// The file.
-        path: PathBuf,
-        /// Why.
-        #[source]
-        source: std::io::Error,
-    },
-    /// The allowed-pairs file is not valid TOML or has an unknown key.
-    #[error("allowed-pairs file {origin}: {message}")]
-    Parse {
-        /// The file or text named.
-        origin: String,
-        /// The parser's message.
-        message: String,
-    },
-    /// An allowed pair names a link the robot does not have.
-    #[error("allowed-pairs file {origin}: pair {index} names link '{link}', which the robot does not have")]
-    UnknownLink {
-        /// The file or text named.
-        origin: String,
-        /// The pair, 0-based.
-        index: usize,
-        /// The link.
-        link: String,
-    },
-    /// An allowed pair without its reason.
-    #[error("allowed-pairs file {origin}: pair {index} ('{a}', '{b}') gives no reason; every allowed pair must say why")]
-    NoReason {
-        /// The file or text named.
-        origin: String,
-        /// The pair, 0-based.
-        index: usize,
-        /// Its first link.
-        a: String,
-        /// Its second link.
-        b: String,
     },
     /// An environment object out of range.
     #[error("environment object '{name}': {what}")]

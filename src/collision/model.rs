@@ -5,7 +5,7 @@ use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 use parry3d_f64::shape::SharedShape;
 
 use super::{AllowedPairs, CollisionError, PaddingError};
-use crate::robot::{Geometry, Robot};
+use crate::robot::{Geometry, JointKind, Robot};
 
 /// One collision shape attached to a robot link.
 #[derive(Clone)]
@@ -196,11 +196,29 @@ fn shape_of(
             radius + length / 2.0,
         ),
         Geometry::Sphere { radius } => (SharedShape::ball(*radius), Isometry3::identity(), *radius),
-        Geometry::Mesh { filename } => {
-            return Err(CollisionError::Mesh {
+        Geometry::Mesh(mesh) => {
+            let points: Vec<parry3d_f64::math::Vector> = mesh
+                .hull
+                .iter()
+                .map(|p| parry3d_f64::math::Vector::new(p.x, p.y, p.z))
+                .collect();
+            // The hull grown by its margin contains every mesh vertex (robot::mesh).
+            let shape = if mesh.margin > 0.0 {
+                SharedShape::round_convex_hull(&points, mesh.margin)
+            } else {
+                SharedShape::convex_hull(&points)
+            }
+            .ok_or_else(|| CollisionError::Mesh {
                 link: link.to_string(),
-                filename: filename.clone(),
-            })
+                filename: mesh.uri.clone(),
+            })?;
+            let radius = mesh
+                .hull
+                .iter()
+                .map(|p| p.coords.norm())
+                .fold(0.0, f64::max)
+                + mesh.margin;
+            (shape, Isometry3::identity(), radius)
         }
     })
 }
@@ -209,10 +227,12 @@ impl CollisionModel {
     /// Builds the model from the robot's collision elements, the extra allowed pairs and
     /// the environment objects.
     ///
-    /// Adjacent links never count as colliding: a link and its parent, and a link and its
+    /// Adjacent links never count as colliding: a link and its parent, a link and its
     /// nearest ancestor that has collision geometry (links without geometry, such as
     /// CloPeMa's `link_7` flange and `tip_link`, are skipped; so `r1_gripper` and
-    /// `r1_link_6`, which touch across the T joint, are adjacent).
+    /// `r1_link_6`, which touch across the T joint, are adjacent), and links joined by
+    /// fixed joints (one rigid body). Everything else is tested unless `allowed` (the
+    /// SRDF's `disable_collisions`) lists it.
     pub fn new(
         robot: &Robot,
         allowed: &AllowedPairs,
@@ -243,6 +263,25 @@ impl CollisionModel {
             allow[a * n + b] = true;
             allow[b * n + a] = true;
         };
+        // Links joined by fixed joints form one rigid body: they never move relative to
+        // each other, so a contact between them is either always there (a modelling
+        // overlap, e.g. a flange inside its arm link) or never.
+        let mut rigid_root: Vec<usize> = (0..n).collect();
+        for l in 0..n {
+            if let Some(j) = robot.links()[l].parent_joint {
+                let joint = &robot.joints()[j];
+                if joint.kind == JointKind::Fixed {
+                    rigid_root[l] = rigid_root[joint.parent];
+                }
+            }
+        }
+        for a in 0..n {
+            for b in 0..a {
+                if rigid_root[a] == rigid_root[b] {
+                    set(a, b);
+                }
+            }
+        }
         for l in 0..n {
             set(l, l);
             if let Some(p) = robot.parent_link(l) {
@@ -300,6 +339,13 @@ impl CollisionModel {
                 Ok(SharedShape::capsule(c.segment.a, c.segment.b, c.radius + d))
             } else if let Some(c) = shape.as_cylinder() {
                 Ok(SharedShape::cylinder(c.half_height + d, c.radius + d))
+            } else if let Some(c) = shape.as_round_convex_polyhedron() {
+                SharedShape::round_convex_hull(c.inner_shape.points(), c.border_radius + d)
+                    .ok_or_else(|| PaddingError::CannotPad { body: what() })
+            } else if let Some(c) = shape.as_convex_polyhedron() {
+                // A mesh hull grown exactly by d: its Minkowski sum with a ball.
+                SharedShape::round_convex_hull(c.points(), d)
+                    .ok_or_else(|| PaddingError::CannotPad { body: what() })
             } else {
                 Err(PaddingError::CannotPad { body: what() })
             }

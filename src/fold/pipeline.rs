@@ -281,8 +281,8 @@ fn release_and_assemble(
     assemble(task, grasp, fold, release, opts)
 }
 
-/// The plan from its closed-chain parts: the approach from home (all robot joints at
-/// zero) to the first grasp state, each closed-chain part thinned ([`thin_step`]), time
+/// The plan from its closed-chain parts: the approach from the task's home configuration
+/// to the first grasp state, each closed-chain part thinned ([`thin_step`]), time
 /// stamps at the options' velocity fraction.
 pub fn assemble(
     task: &Arc<FoldTask>,
@@ -294,7 +294,7 @@ pub fn assemble(
     let nr = task.robot().dof();
     let start = grasp[0].clone();
     let mut home = start.clone();
-    home[..nr].fill(0.0);
+    home[..nr].copy_from_slice(task.home());
     let approach = free_motion(task, &home, &start, &opts.approach)
         .map_err(|e| AttemptFailure::Approach(Box::new(e)))?;
     let mut states = Vec::new();

@@ -95,10 +95,8 @@ pub enum RobotError {
         /// Its type.
         kind: String,
     },
-    /// A mimic joint.
-    #[error(
-        "URDF {origin}: joint '{joint}' is a mimic joint of '{of}'; mimic joints are not supported"
-    )]
+    /// A mimic joint that cannot be followed: it mimics an unknown, fixed or mimic joint.
+    #[error("URDF {origin}: joint '{joint}' mimics '{of}': {what}")]
     Mimic {
         /// The URDF file or text named.
         origin: String,
@@ -106,6 +104,34 @@ pub enum RobotError {
         joint: String,
         /// The joint it mimics.
         of: String,
+        /// What is wrong and what was expected.
+        what: String,
+    },
+    /// A collision mesh whose file cannot be found.
+    #[error(
+        "URDF {origin}: link '{link}': collision mesh '{uri}' not found; looked in: {tried} (add its package's parent folder with --package-path DIR or ROS_PACKAGE_PATH)"
+    )]
+    MeshNotFound {
+        /// The URDF file or text named.
+        origin: String,
+        /// The link.
+        link: String,
+        /// The URI as given.
+        uri: String,
+        /// The places searched.
+        tried: String,
+    },
+    /// A collision mesh that cannot be used.
+    #[error("URDF {origin}: link '{link}': collision mesh '{uri}': {what}")]
+    BadMesh {
+        /// The URDF file or text named.
+        origin: String,
+        /// The link.
+        link: String,
+        /// The URI as given.
+        uri: String,
+        /// What is wrong and what was expected.
+        what: String,
     },
     /// A joint value out of range (limits, axis).
     #[error("URDF {origin}: joint '{joint}': {what}")]

@@ -48,12 +48,12 @@ impl Robot {
         for joint in &self.joints {
             let parent = data.poses[joint.parent];
             let mut pose = parent * joint.origin;
-            match (joint.kind, joint.active) {
-                (JointKind::Revolute | JointKind::Continuous, Some(a)) => {
-                    pose.rotation *= UnitQuaternion::from_axis_angle(&joint.axis, q[a]);
+            match (joint.kind, joint.value(q)) {
+                (JointKind::Revolute | JointKind::Continuous, Some(v)) => {
+                    pose.rotation *= UnitQuaternion::from_axis_angle(&joint.axis, v);
                 }
-                (JointKind::Prismatic, Some(a)) => {
-                    pose *= Translation3::from(joint.axis.into_inner() * q[a]);
+                (JointKind::Prismatic, Some(v)) => {
+                    pose *= Translation3::from(joint.axis.into_inner() * v);
                 }
                 _ => {}
             }
@@ -104,18 +104,24 @@ impl Robot {
         }
         out.fill(0.0);
         let p_frame = *point;
+        // A mimic joint adds its motion, times its multiplier, to the column of the joint
+        // it follows (which may itself be in the chain), so columns are summed.
         for &(a, j) in &self.chain[frame.0] {
             let joint = &self.joints[j];
+            let k = joint.mimic.map_or(1.0, |m| m.multiplier);
             let child = &data.poses[joint.child];
             let z = child.rotation * joint.axis.into_inner();
             match joint.kind {
                 JointKind::Prismatic => {
-                    out.fixed_view_mut::<3, 1>(0, a).copy_from(&z);
+                    let mut col = out.fixed_view_mut::<3, 1>(0, a);
+                    col += z * k;
                 }
                 _ => {
                     let lin = z.cross(&(p_frame - child.translation.vector));
-                    out.fixed_view_mut::<3, 1>(0, a).copy_from(&lin);
-                    out.fixed_view_mut::<3, 1>(3, a).copy_from(&z);
+                    let mut col = out.fixed_view_mut::<3, 1>(0, a);
+                    col += lin * k;
+                    let mut col = out.fixed_view_mut::<3, 1>(3, a);
+                    col += z * k;
                 }
             }
         }

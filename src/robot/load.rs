@@ -7,27 +7,63 @@ use std::path::Path;
 
 use nalgebra::{Isometry3, Translation3, Unit, UnitQuaternion, Vector3};
 
-use super::model::{CollisionElement, Geometry, Joint, JointKind, Link, Robot};
+use super::mesh::{load_convex_mesh, resolve_uri, PackagePaths};
+use super::model::{CollisionElement, Geometry, Joint, JointKind, Link, Mimic, Robot};
 use super::RobotError;
 
+/// Where mesh URIs are resolved from while loading.
+struct MeshContext<'a> {
+    /// The URDF's folder (relative URIs and the ancestor fallback of `package://`).
+    dir: Option<&'a Path>,
+    packages: &'a PackagePaths,
+}
+
 impl Robot {
-    /// Loads a URDF file.
+    /// Loads a URDF file; `package://` mesh URIs are resolved through `ROS_PACKAGE_PATH`
+    /// and the URDF's ancestors.
     pub fn from_urdf_file(path: impl AsRef<Path>) -> Result<Robot, RobotError> {
+        Robot::from_urdf_file_with(path, &PackagePaths::new(Vec::new()))
+    }
+
+    /// Loads a URDF file, resolving `package://` mesh URIs through `packages` first, then
+    /// the URDF's ancestors.
+    pub fn from_urdf_file_with(
+        path: impl AsRef<Path>,
+        packages: &PackagePaths,
+    ) -> Result<Robot, RobotError> {
         let path = path.as_ref();
         let text = std::fs::read_to_string(path).map_err(|source| RobotError::Io {
             path: path.to_path_buf(),
             source,
         })?;
-        Robot::from_urdf_str(&text, &path.display().to_string())
+        let dir = path.parent().map(|d| {
+            if d.as_os_str().is_empty() {
+                Path::new(".")
+            } else {
+                d
+            }
+        });
+        Robot::from_urdf_str_with(&text, &path.display().to_string(), dir, packages)
     }
 
     /// Loads a URDF document; `origin` names it in error messages (a file name, say).
+    /// Relative mesh URIs are resolved from the working directory.
     pub fn from_urdf_str(text: &str, origin: &str) -> Result<Robot, RobotError> {
+        Robot::from_urdf_str_with(text, origin, None, &PackagePaths::new(Vec::new()))
+    }
+
+    /// Loads a URDF document whose relative mesh URIs are relative to `dir`.
+    pub fn from_urdf_str_with(
+        text: &str,
+        origin: &str,
+        dir: Option<&Path>,
+        packages: &PackagePaths,
+    ) -> Result<Robot, RobotError> {
         let urdf = urdf_rs::read_from_string(text).map_err(|e| RobotError::Parse {
             origin: origin.to_string(),
             message: e.to_string(),
         })?;
-        build(&urdf, origin)
+        build(&urdf, origin, &MeshContext { dir, packages })
     }
 }
 
@@ -49,7 +85,11 @@ fn finite_pose(pose: &urdf_rs::Pose) -> bool {
         .all(|v| v.is_finite())
 }
 
-fn build(urdf: &urdf_rs::Robot, origin: &str) -> Result<Robot, RobotError> {
+fn build(
+    urdf: &urdf_rs::Robot,
+    origin: &str,
+    meshes: &MeshContext<'_>,
+) -> Result<Robot, RobotError> {
     let o = || origin.to_string();
     // Link names.
     let mut by_name: HashMap<&str, usize> = HashMap::new();
@@ -142,15 +182,54 @@ fn build(urdf: &urdf_rs::Robot, origin: &str) -> Result<Robot, RobotError> {
         new_index[old] = new;
     }
 
-    // Active joint numbering: URDF document order of the non-fixed joints.
+    // Active joint numbering: URDF document order of the moving joints that no other
+    // joint drives (mimic joints follow theirs and are not in the configuration).
     let mut active_of = vec![None; urdf.joints.len()];
     let mut n_active = 0;
     for (j, joint) in urdf.joints.iter().enumerate() {
         let kind = joint_kind(joint, origin)?;
-        if kind != JointKind::Fixed {
+        if kind != JointKind::Fixed && joint.mimic.is_none() {
             active_of[j] = Some(n_active);
             n_active += 1;
         }
+    }
+    let mut mimic_of: Vec<Option<Mimic>> = vec![None; urdf.joints.len()];
+    for (j, joint) in urdf.joints.iter().enumerate() {
+        let Some(m) = &joint.mimic else { continue };
+        let err = |what: String| RobotError::Mimic {
+            origin: origin.to_string(),
+            joint: joint.name.clone(),
+            of: m.joint.clone(),
+            what,
+        };
+        if joint_kind(joint, origin)? == JointKind::Fixed {
+            return Err(err("a fixed joint cannot mimic another".into()));
+        }
+        let Some(&src) = joint_names.get(m.joint.as_str()) else {
+            return Err(err("no joint has that name".into()));
+        };
+        if urdf.joints[src].mimic.is_some() {
+            return Err(err(
+                "that joint is itself a mimic joint; mimic the joint that drives it".into(),
+            ));
+        }
+        let Some(source) = active_of[src] else {
+            return Err(err(
+                "that joint is fixed; a mimic joint must follow a moving joint".into(),
+            ));
+        };
+        let multiplier = m.multiplier.unwrap_or(1.0);
+        let offset = m.offset.unwrap_or(0.0);
+        if !(multiplier.is_finite() && offset.is_finite()) {
+            return Err(err(format!(
+                "multiplier {multiplier} and offset {offset} must be finite"
+            )));
+        }
+        mimic_of[j] = Some(Mimic {
+            source,
+            multiplier,
+            offset,
+        });
     }
 
     // Joints in the topological order of their child links.
@@ -165,6 +244,7 @@ fn build(urdf: &urdf_rs::Robot, origin: &str) -> Result<Robot, RobotError> {
                 new_index[by_name[urdf.joints[j].parent.link.as_str()]],
                 new_index[old_link],
                 active_of[j],
+                mimic_of[j],
             )?);
         }
     }
@@ -180,7 +260,7 @@ fn build(urdf: &urdf_rs::Robot, origin: &str) -> Result<Robot, RobotError> {
         let link = &urdf.links[old];
         let mut collision = Vec::with_capacity(link.collision.len());
         for c in &link.collision {
-            collision.push(convert_collision(c, &link.name, origin)?);
+            collision.push(convert_collision(c, &link.name, origin, meshes)?);
         }
         links.push(Link {
             name: link.name.clone(),
@@ -202,7 +282,7 @@ fn build(urdf: &urdf_rs::Robot, origin: &str) -> Result<Robot, RobotError> {
             None => Vec::new(),
         };
         if let Some(j) = link.parent_joint {
-            if let Some(a) = joints[j].active {
+            if let Some((a, _)) = joints[j].driver() {
                 c.push((a, j));
             }
         }
@@ -235,13 +315,6 @@ fn joint_kind(joint: &urdf_rs::Joint, origin: &str) -> Result<JointKind, RobotEr
             })
         }
     };
-    if let Some(m) = &joint.mimic {
-        return Err(RobotError::Mimic {
-            origin: origin.to_string(),
-            joint: joint.name.clone(),
-            of: m.joint.clone(),
-        });
-    }
     Ok(kind)
 }
 
@@ -251,6 +324,7 @@ fn convert_joint(
     parent: usize,
     child: usize,
     active: Option<usize>,
+    mimic: Option<Mimic>,
 ) -> Result<Joint, RobotError> {
     let bad = |what: String| RobotError::BadJoint {
         origin: origin.to_string(),
@@ -318,6 +392,7 @@ fn convert_joint(
         upper,
         velocity,
         active,
+        mimic,
     })
 }
 
@@ -325,6 +400,7 @@ fn convert_collision(
     c: &urdf_rs::Collision,
     link: &str,
     origin: &str,
+    meshes: &MeshContext<'_>,
 ) -> Result<CollisionElement, RobotError> {
     let bad = |what: String| RobotError::BadGeometry {
         origin: origin.to_string(),
@@ -364,9 +440,22 @@ fn convert_collision(
         G::Sphere { radius } => Geometry::Sphere {
             radius: positive("sphere radius", *radius)?,
         },
-        G::Mesh { filename, .. } => Geometry::Mesh {
-            filename: filename.clone(),
-        },
+        G::Mesh { filename, scale } => {
+            let scale = Vector3::from(scale.map(|s| s.0).unwrap_or([1.0; 3]));
+            let path = resolve_uri(filename, meshes.dir, meshes.packages).map_err(|tried| {
+                RobotError::MeshNotFound {
+                    origin: origin.to_string(),
+                    link: link.to_string(),
+                    uri: filename.clone(),
+                    tried: tried
+                        .iter()
+                        .map(|p| p.display().to_string())
+                        .collect::<Vec<_>>()
+                        .join(", "),
+                }
+            })?;
+            Geometry::Mesh(load_convex_mesh(&path, filename, scale, link, origin)?)
+        }
     };
     Ok(CollisionElement {
         name: c.name.clone(),

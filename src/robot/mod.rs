@@ -1,4 +1,5 @@
-//! The robot: an immutable kinematic model loaded from URDF, forward kinematics of every
+//! The robot: an immutable kinematic model loaded from URDF (meshes reduced to convex
+//! hulls, mimic joints followed) and its MoveIt SRDF, forward kinematics of every
 //! link in one pass into caller-owned scratch, geometric frame Jacobians, the SO(3) maps
 //! of the pose residual and numerical arm inverse kinematics.
 //!
@@ -12,9 +13,13 @@ mod error;
 pub mod ik;
 mod kinematics;
 mod load;
+pub mod mesh;
 mod model;
 pub mod so3;
+pub mod srdf;
 
 pub use error::RobotError;
 pub use kinematics::FkData;
-pub use model::{CollisionElement, FrameId, Geometry, Joint, JointKind, Link, Robot};
+pub use mesh::{ConvexMesh, PackagePaths};
+pub use model::{CollisionElement, FrameId, Geometry, Joint, JointKind, Link, Mimic, Robot};
+pub use srdf::{Srdf, SrdfError};

@@ -39,8 +39,57 @@ pub struct Joint {
     pub upper: f64,
     /// Velocity limit in rad/s or m/s (`+inf` when the URDF gives none).
     pub velocity: f64,
-    /// Position of this joint in the configuration vector, `None` for fixed joints.
+    /// Position of this joint in the configuration vector, `None` for fixed and mimic
+    /// joints.
     pub active: Option<usize>,
+    /// For a mimic joint (URDF `<mimic>`): the joint it follows.
+    pub mimic: Option<Mimic>,
+}
+
+/// A joint driven by another (URDF `<mimic>`): value = `multiplier * q[source] + offset`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Mimic {
+    /// Configuration index of the joint it follows.
+    pub source: usize,
+    /// Multiplier (URDF default 1).
+    pub multiplier: f64,
+    /// Offset in rad or m (URDF default 0).
+    pub offset: f64,
+}
+
+impl Joint {
+    /// The interval random samples of this joint are drawn from: the limits, and for a
+    /// revolute or continuous joint at most one turn, centred on the limit-clamped zero
+    /// (a wider range only repeats orientations). Always `lo < hi` for a moving joint.
+    pub fn sampling_range(&self) -> (f64, f64) {
+        use std::f64::consts::PI;
+        match self.kind {
+            JointKind::Prismatic => (self.lower, self.upper),
+            JointKind::Revolute | JointKind::Continuous => {
+                let c = 0.0_f64.clamp(self.lower, self.upper);
+                (self.lower.max(c - PI), self.upper.min(c + PI))
+            }
+            JointKind::Fixed => (0.0, 0.0),
+        }
+    }
+
+    /// The joint's value for configuration `q`, `None` for a fixed joint.
+    pub fn value(&self, q: &[f64]) -> Option<f64> {
+        match (self.active, self.mimic) {
+            (Some(a), _) => Some(q[a]),
+            (None, Some(m)) => Some(m.multiplier * q[m.source] + m.offset),
+            _ => None,
+        }
+    }
+
+    /// The configuration index that drives this joint and `d value / d q[index]`.
+    pub fn driver(&self) -> Option<(usize, f64)> {
+        match (self.active, self.mimic) {
+            (Some(a), _) => Some((a, 1.0)),
+            (None, Some(m)) => Some((m.source, m.multiplier)),
+            _ => None,
+        }
+    }
 }
 
 /// A collision primitive of a link, in the link frame. Sizes in metres.
@@ -70,11 +119,8 @@ pub enum Geometry {
         /// Radius, m.
         radius: f64,
     },
-    /// Kept as given; the collision model decides whether it can use it.
-    Mesh {
-        /// The mesh file as the URDF names it.
-        filename: String,
-    },
+    /// A mesh file, reduced at load to its convex hull (see [`super::mesh`]).
+    Mesh(super::mesh::ConvexMesh),
 }
 
 /// One URDF `<collision>` element.
@@ -117,8 +163,9 @@ pub struct Robot {
     /// Joint indices of the active joints, in configuration order.
     pub(crate) active: Vec<usize>,
     pub(crate) link_index: HashMap<String, usize>,
-    /// Per link: the active joints (configuration indices) on the path from the root,
-    /// root first, and the joint index of each.
+    /// Per link: the moving joints on the path from the root, root first: the
+    /// configuration index that drives each (its own, or the mimicked joint's) and its
+    /// joint index.
     pub(crate) chain: Vec<Vec<(usize, usize)>>,
 }
 
@@ -199,9 +246,20 @@ impl Robot {
         self.active_joints().map(|j| j.velocity).collect()
     }
 
-    /// Configuration indices of the active joints that move `frame`, root first.
+    /// Configuration indices of the joints that move `frame`, root first, each once (a
+    /// mimic joint counts as the joint it follows).
     pub fn chain_of(&self, frame: FrameId) -> impl Iterator<Item = usize> + '_ {
-        self.chain[frame.0].iter().map(|&(q, _)| q)
+        let chain = &self.chain[frame.0];
+        chain
+            .iter()
+            .enumerate()
+            .filter(move |(i, (q, _))| !chain[..*i].iter().any(|(p, _)| p == q))
+            .map(|(_, &(q, _))| q)
+    }
+
+    /// The mimic joints (joint indices), in topological order.
+    pub fn mimic_joints(&self) -> impl Iterator<Item = &Joint> + '_ {
+        self.joints.iter().filter(|j| j.mimic.is_some())
     }
 
     /// Checks a configuration given by a user: the right length, finite values, within

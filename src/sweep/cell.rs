@@ -6,9 +6,9 @@ use std::sync::Arc;
 use std::time::Instant;
 
 use super::grid::{azimuth_grid, Cell, SecondAxis};
-use crate::collision::AllowedPairs;
 use crate::garment::FoldPath;
 use crate::robot::Robot;
+use crate::robot::Srdf;
 use crate::task::{build_path, FoldSpec, FoldTask, TaskError};
 
 /// What a planner made of one task: the number of plan states, or why there is no plan
@@ -148,8 +148,8 @@ impl CellResult {
 pub struct SweepSetup {
     /// The robot.
     pub robot: Arc<Robot>,
-    /// Its allowed collision pairs.
-    pub allowed: AllowedPairs,
+    /// Its semantic description (collision matrix, home pose).
+    pub srdf: Srdf,
     /// The base problem; each cell changes x_f, the second axis and the case.
     pub spec: FoldSpec,
     /// The second axis of a 2D sweep.
@@ -165,7 +165,7 @@ impl SweepSetup {
     /// Solves the base problem's fold path once.
     pub fn new(
         robot: Arc<Robot>,
-        allowed: AllowedPairs,
+        srdf: Srdf,
         spec: FoldSpec,
         second: Option<SecondAxis>,
         planner: &str,
@@ -173,7 +173,7 @@ impl SweepSetup {
         let path = build_path(&spec)?;
         Ok(SweepSetup {
             robot,
-            allowed,
+            srdf,
             spec,
             second,
             planner: planner.to_string(),
@@ -192,12 +192,7 @@ pub fn cell_task(setup: &SweepSetup, cell: &Cell, azimuth: f64) -> Result<FoldTa
     }
     spec.set_case(cell.case);
     spec.relax.azimuth_fixed = azimuth;
-    FoldTask::new(
-        setup.robot.clone(),
-        &setup.allowed,
-        spec,
-        setup.path.clone(),
-    )
+    FoldTask::new(setup.robot.clone(), &setup.srdf, spec, setup.path.clone())
 }
 
 fn panic_message(p: &(dyn std::any::Any + Send)) -> String {

@@ -29,13 +29,22 @@ pub enum TaskError {
         what: String,
     },
     /// A gripper names a frame the robot does not have.
+    #[error("problem {origin}: {what}")]
+    Robot {
+        /// The problem named.
+        origin: String,
+        /// What does not fit the robot (a joint or state it lacks, a colliding home), and
+        /// what was expected.
+        what: String,
+    },
+    /// A gripper's frame is not a link of the robot.
     #[error("gripper '{gripper}': {source}")]
     Frame {
         /// The gripper.
         gripper: String,
-        /// The robot's error.
+        /// The robot's error (boxed: it is large and rare).
         #[source]
-        source: crate::robot::RobotError,
+        source: Box<crate::robot::RobotError>,
     },
     /// The collision model could not be built.
     #[error("{0}")]

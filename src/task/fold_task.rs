@@ -15,6 +15,7 @@ use crate::collision::{AllowedPairs, CollisionModel, EnvObject};
 use crate::garment::{FoldPath, PathModel};
 use crate::manifold::{Constraint, Workspace};
 use crate::robot::so3::{inverse_left_jacobian, log_so3};
+use crate::robot::Srdf;
 use crate::robot::{FrameId, Robot};
 
 /// Refuses a fold path that is not the one `spec` describes: another model, another
@@ -54,6 +55,41 @@ fn check_path(spec: &FoldSpec, path: &dyn FoldPath) -> Result<(), TaskError> {
     Ok(())
 }
 
+/// The home configuration: the SRDF group state `name` (default "home" if the SRDF has
+/// it), joints it does not name at zero; without a state, all zeros. Every value must lie
+/// within the joint limits.
+fn home_configuration(robot: &Robot, srdf: &Srdf, name: Option<&str>) -> Result<Vec<f64>, String> {
+    let mut q = vec![0.0; robot.dof()];
+    let chosen = name.or_else(|| srdf.named_state("home").map(|_| "home"));
+    if let Some(n) = chosen {
+        let values = srdf.named_state(n).ok_or_else(|| {
+            let known = srdf.state_names();
+            format!(
+                "robot.home = '{n}' is not a group_state of {} (its states: {})",
+                srdf.origin,
+                if known.is_empty() {
+                    "none".to_string()
+                } else {
+                    known.join(", ")
+                }
+            )
+        })?;
+        for (i, v) in values {
+            q[i] = v;
+        }
+    }
+    let names = robot.joint_names();
+    for (i, j) in robot.active_joints().enumerate() {
+        if q[i] < j.lower || q[i] > j.upper {
+            return Err(format!(
+                "the home configuration puts joint '{}' at {} outside its limits [{}, {}]; name an SRDF group_state that sets it with robot.home",
+                names[i], q[i], j.lower, j.upper
+            ));
+        }
+    }
+    Ok(q)
+}
+
 /// Source of [`FoldTask`] ids.
 static NEXT_TASK_ID: AtomicU64 = AtomicU64::new(1);
 
@@ -77,6 +113,13 @@ pub struct FoldTask {
     names: Vec<String>,
     steps: Vec<Step>,
     table: usize,
+    /// The robot configuration every plan starts from (the SRDF home state).
+    home: Vec<f64>,
+    /// Configuration index of the torso joint (`relax.torso_joint`), if any.
+    torso: Option<usize>,
+    /// Robot joints that no gripper needs (on no gripper chain, or passive in the SRDF):
+    /// held at their home value in every step, never sampled or moved.
+    held: Vec<usize>,
     /// Unique per task: a scratch made for another task is rebuilt, never misread.
     id: u64,
 }
@@ -91,11 +134,12 @@ impl std::fmt::Debug for FoldTask {
 }
 
 impl FoldTask {
-    /// Builds the task from a checked spec, the robot, its allowed collision pairs and the
-    /// fold path (in the fold plane, folding line at x = 0).
+    /// Builds the task from a checked spec, the robot, its semantic description (the
+    /// collision matrix, the home pose) and the fold path (in the fold plane, folding line
+    /// at x = 0).
     pub fn new(
         robot: Arc<Robot>,
-        allowed: &AllowedPairs,
+        srdf: &Srdf,
         spec: FoldSpec,
         path: Arc<dyn FoldPath>,
     ) -> Result<FoldTask, TaskError> {
@@ -114,7 +158,8 @@ impl FoldTask {
             t.size[1],
             t.yaw,
         )?;
-        let collision = CollisionModel::new(&robot, allowed, vec![table])?;
+        let allowed = AllowedPairs::from_srdf(srdf, &robot);
+        let collision = CollisionModel::new(&robot, &allowed, vec![table])?;
         let g = &spec.garment;
         // Garment centre line: the near side lies `near_side` from the torso axis along -y.
         let y_c = -(g.near_side + g.width / 2.0) + spec.fold.offset;
@@ -132,13 +177,13 @@ impl FoldTask {
         for gr in &spec.grippers {
             let frame = robot.frame(&gr.frame).map_err(|source| TaskError::Frame {
                 gripper: gr.name.clone(),
-                source,
+                source: Box::new(source),
             })?;
             let finger = robot
                 .frame(&gr.finger_link)
                 .map_err(|source| TaskError::Frame {
                     gripper: gr.name.clone(),
-                    source,
+                    source: Box::new(source),
                 })?;
             let corner_y = match gr.corner {
                 Corner::Near => g.width / 2.0,
@@ -157,6 +202,56 @@ impl FoldTask {
         names.push("grasp".into());
         names.push("fold".into());
         let table_index = collision.object_index("table").expect("table was added");
+        let bad_robot = |what: String| TaskError::Robot {
+            origin: spec.name.clone(),
+            what,
+        };
+        let torso = match &spec.relax.torso_joint {
+            Some(name) => Some(robot.joint_index(name).map_err(|_| {
+                bad_robot(format!(
+                    "relax.torso_joint = '{name}' is not a moving joint of robot '{}' (its joints: {})",
+                    robot.name(),
+                    robot.joint_names().join(", ")
+                ))
+            })?),
+            None => None,
+        };
+        let home =
+            home_configuration(&robot, srdf, spec.robot.home.as_deref()).map_err(bad_robot)?;
+        let mut needed = vec![false; robot.dof()];
+        for (_, frame, ..) in &grippers {
+            for q in robot.chain_of(*frame) {
+                needed[q] = true;
+            }
+        }
+        for &q in &srdf.passive_joints {
+            needed[q] = false;
+        }
+        if let Some(t) = torso {
+            needed[t] = true;
+        }
+        let held: Vec<usize> = (0..robot.dof()).filter(|&q| !needed[q]).collect();
+        {
+            let mut fk = crate::robot::FkData::new(&robot);
+            robot
+                .forward_kinematics(&home, &mut fk)
+                .map_err(|e| bad_robot(e.to_string()))?;
+            let pairs = collision.colliding_pairs(
+                &fk,
+                &crate::collision::Exceptions::none(),
+                &mut collision.scratch(),
+            );
+            if !pairs.is_empty() {
+                return Err(bad_robot(format!(
+                    "the home configuration collides ({}); every plan starts there, so it must be free: name another SRDF group_state with robot.home",
+                    pairs
+                        .iter()
+                        .map(|(a, b)| format!("{a} <-> {b}"))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                )));
+            }
+        }
         let mut task = FoldTask {
             robot,
             collision,
@@ -167,6 +262,9 @@ impl FoldTask {
             names,
             steps: Vec::new(),
             table: table_index,
+            home,
+            torso,
+            held,
             id: NEXT_TASK_ID.fetch_add(1, Ordering::Relaxed),
         };
         task.steps = task.build_steps();
@@ -179,7 +277,7 @@ impl FoldTask {
         let ng = self.grippers.len();
         let r = &self.spec.relax;
         let (az0, el0, df, p) = (nr, nr + ng, nr + 2 * ng, nr + 2 * ng + 1);
-        let torso = self.robot.joint_index("ext_axis").ok();
+        let torso = self.torso;
         let base = |kind: StepKind, closed: bool| {
             let mut lower = self.robot.lower_limits();
             let mut upper = self.robot.upper_limits();
@@ -188,6 +286,9 @@ impl FoldTask {
             let mut locks = vec![Lock::Free; n];
             if let (Some(t), false) = (torso, r.torso) {
                 locks[t] = Lock::At(r.torso_fixed);
+            }
+            for &q in &self.held {
+                locks[q] = Lock::At(self.home[q]);
             }
             for k in 0..ng {
                 let a = r.azimuth_half_range;
@@ -251,6 +352,23 @@ impl FoldTask {
         release.progress = Some(df);
         release.increasing = false;
         vec![approach, grasp, fold, release]
+    }
+
+    /// The robot configuration every plan starts from and returns towards (the SRDF
+    /// home state).
+    pub fn home(&self) -> &[f64] {
+        &self.home
+    }
+
+    /// Configuration index of the torso joint the torso relaxation frees, if any.
+    pub fn torso_joint(&self) -> Option<usize> {
+        self.torso
+    }
+
+    /// Robot joints held at their home value throughout (on no gripper chain, or
+    /// passive).
+    pub fn held_joints(&self) -> &[usize] {
+        &self.held
     }
 
     /// This task's id (scratch made for it carries it).

@@ -194,11 +194,13 @@ impl FoldTask {
         let g = self.step(StepKind::Grasp);
         let f = self.step(StepKind::Fold);
         let mut x = vec![0.0; n];
+        let joints: Vec<_> = self.robot().active_joints().collect();
         for (i, xi) in x.iter_mut().enumerate() {
-            let (lo, hi) = (
-                g.lower[i].max(-std::f64::consts::PI),
-                g.upper[i].min(std::f64::consts::PI),
-            );
+            let (a, b) = match joints.get(i) {
+                Some(j) => j.sampling_range(),
+                None => (-std::f64::consts::PI, std::f64::consts::PI),
+            };
+            let (lo, hi) = (g.lower[i].max(a), g.upper[i].min(b));
             *xi = if hi > lo {
                 rng.random_range(lo..hi)
             } else {
@@ -234,12 +236,13 @@ impl FoldTask {
             .iter()
             .map(|(_, f)| robot.chain_of(*f).collect())
             .collect();
-        let (lo, hi) = (robot.lower_limits(), robot.upper_limits());
+        let ranges: Vec<(f64, f64)> = robot.active_joints().map(|j| j.sampling_range()).collect();
         let mut fk = crate::robot::FkData::new(robot);
         for (k, (_, frame)) in frames.iter().enumerate() {
             let own: Vec<usize> = chains[k]
                 .iter()
                 .copied()
+                .filter(|j| !self.held_joints().contains(j))
                 .filter(|j| {
                     chains
                         .iter()
@@ -252,10 +255,7 @@ impl FoldTask {
             let mut q = x[..nr].to_vec();
             for _ in 0..SEED_CANDIDATES {
                 for &j in &own {
-                    let (a, b) = (
-                        lo[j].max(-std::f64::consts::PI),
-                        hi[j].min(std::f64::consts::PI),
-                    );
+                    let (a, b) = ranges[j];
                     q[j] = rng.random_range(a..b);
                 }
                 if robot.forward_kinematics(&q, &mut fk).is_err() {

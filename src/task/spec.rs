@@ -174,10 +174,24 @@ pub struct RelaxSpec {
     /// The torso angle when the torso is not relaxed, rad.
     #[serde(default)]
     pub torso_fixed: f64,
+    /// The robot joint the torso relaxation frees (CloPeMa: "ext_axis"); `None` for a
+    /// robot without one, which then cannot relax its torso.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub torso_joint: Option<String>,
     /// The azimuth of every gripper when the azimuth is not relaxed, rad (0: the nominal
     /// grasp; a sweep's case 2 searches a grid of fixed values).
     #[serde(default)]
     pub azimuth_fixed: f64,
+}
+
+/// What the problem needs of its robot, in the robot's own terms.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RobotSpec {
+    /// The SRDF group_state every plan starts from (default: "home" if the SRDF has it,
+    /// else the all-zero configuration, which must then lie within the joint limits).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub home: Option<String>,
 }
 
 /// Planner settings of the problem.
@@ -203,6 +217,9 @@ pub struct PlannerSpec {
 pub struct FoldSpec {
     /// The problem's name (in messages and plan files).
     pub name: String,
+    /// What the problem needs of its robot.
+    #[serde(default, skip_serializing_if = "is_default")]
+    pub robot: RobotSpec,
     /// The folding table.
     pub table: TableSpec,
     /// The garment.
@@ -217,6 +234,10 @@ pub struct FoldSpec {
     pub relax: RelaxSpec,
     /// Planner settings.
     pub planner: PlannerSpec,
+}
+
+fn is_default(r: &RobotSpec) -> bool {
+    *r == RobotSpec::default()
 }
 
 /// The default problem, shipped as `problems/towel.toml` (ROBOT-DATA.md).
@@ -373,6 +394,11 @@ impl FoldSpec {
             }
         }
         finite("relax.torso_fixed", r.torso_fixed)?;
+        if r.torso && r.torso_joint.is_none() {
+            return Err(
+                "relax.torso = true but relax.torso_joint is not given: name the robot's torso joint, or relax only azimuth and elevation".into(),
+            );
+        }
         finite("relax.azimuth_fixed", r.azimuth_fixed)?;
         if r.azimuth_fixed.abs() > r.azimuth_half_range + 1e-12 {
             return Err(format!(

@@ -6,10 +6,15 @@ use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 pub const URDF: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/robots/clopema.urdf");
-pub const ALLOWED: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/robots/clopema.allowed.toml");
+pub const SRDF: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/robots/clopema.srdf");
 
 pub fn clopema() -> Robot {
     Robot::from_urdf_file(URDF).expect("robots/clopema.urdf loads")
+}
+
+/// CloPeMa's SRDF, robots/clopema.srdf.
+pub fn clopema_srdf(robot: &Robot) -> fold_plan::robot::Srdf {
+    fold_plan::robot::Srdf::from_file(SRDF, robot).expect("robots/clopema.srdf loads")
 }
 
 /// Seeded random configurations inside the joint limits.

@@ -1,0 +1,235 @@
+//! URDF mesh collision geometry: resolving the mesh URI (`package://`, `file://`, a path
+//! relative to the URDF), reading the file (STL, COLLADA, OBJ through mesh-loader) and
+//! reducing it to its convex hull (parry), once, at load.
+//!
+//! Why a hull and not a convex decomposition: the hull contains the mesh, so a hull that
+//! is free of contact proves the mesh is; planning only ever needs that direction. A hull
+//! is coarse where a link is strongly concave (a fork, a U-shaped bracket), and a pose can
+//! then be refused that the mesh would allow; the arm links of the shipped robots are
+//! convex enough that this is the better trade than a decomposition whose result depends
+//! on tuning parameters and costs several narrow-phase tests per link.
+
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use nalgebra::{Point3, Vector3};
+
+use super::RobotError;
+
+/// Where `package://NAME/...` URIs are looked up: each directory is searched for a folder
+/// `NAME` (directly or one level down, as ROS workspaces keep packages), in order.
+#[derive(Debug, Clone, Default)]
+pub struct PackagePaths {
+    /// Directories, searched in order.
+    pub dirs: Vec<PathBuf>,
+}
+
+impl PackagePaths {
+    /// The given directories, then those of `ROS_PACKAGE_PATH` (colon-separated).
+    pub fn new(dirs: Vec<PathBuf>) -> PackagePaths {
+        let mut out = PackagePaths { dirs };
+        if let Some(env) = std::env::var_os("ROS_PACKAGE_PATH") {
+            out.dirs
+                .extend(std::env::split_paths(&env).filter(|p| !p.as_os_str().is_empty()));
+        }
+        out
+    }
+
+    /// Only the given directories (no environment): for tests and library users who want
+    /// full control.
+    pub fn only(dirs: Vec<PathBuf>) -> PackagePaths {
+        PackagePaths { dirs }
+    }
+}
+
+/// A mesh reduced to the vertices of its convex hull, in the link's collision frame with
+/// the URDF `scale` applied, m.
+#[derive(Debug, Clone)]
+pub struct ConvexMesh {
+    /// The URI as the URDF gives it.
+    pub uri: String,
+    /// The file it resolved to.
+    pub path: PathBuf,
+    /// Number of vertices of the mesh file (all meshes of the file together).
+    pub mesh_vertices: usize,
+    /// Vertices of the convex hull.
+    pub hull: Arc<Vec<Point3<f64>>>,
+    /// How far the farthest mesh vertex lies outside the polyhedron of `hull` (quickhull
+    /// merges nearly coplanar faces, leaving a few micrometres out), m: the collision
+    /// shape is the hull grown by this margin (a rounded hull), so it contains the mesh.
+    pub margin: f64,
+}
+
+/// Resolves a mesh URI of the URDF at `urdf_dir`. `package://NAME/REST` is looked up in
+/// `packages`, then in the URDF's ancestors (a folder NAME in an ancestor, or an ancestor
+/// that is itself called NAME); `file://` is an absolute path; anything else is a path
+/// relative to the URDF. Returns the path, or the places searched.
+pub fn resolve_uri(
+    uri: &str,
+    urdf_dir: Option<&Path>,
+    packages: &PackagePaths,
+) -> Result<PathBuf, Vec<PathBuf>> {
+    if let Some(rest) = uri.strip_prefix("package://") {
+        let (name, tail) = rest.split_once('/').unwrap_or((rest, ""));
+        let mut tried = Vec::new();
+        let mut candidates = Vec::new();
+        for dir in &packages.dirs {
+            candidates.push(dir.join(name).join(tail));
+            if dir.file_name().is_some_and(|f| f == name) {
+                candidates.push(dir.join(tail));
+            }
+            // One level down: a workspace `src/` holding package folders.
+            if let Ok(entries) = std::fs::read_dir(dir) {
+                let mut subs: Vec<PathBuf> = entries
+                    .filter_map(|e| e.ok())
+                    .map(|e| e.path())
+                    .filter(|p| p.is_dir())
+                    .collect();
+                subs.sort();
+                for sub in subs {
+                    candidates.push(sub.join(name).join(tail));
+                }
+            }
+        }
+        if let Some(start) = urdf_dir {
+            for anc in start.ancestors() {
+                if anc.file_name().is_some_and(|f| f == name) {
+                    candidates.push(anc.join(tail));
+                }
+                candidates.push(anc.join(name).join(tail));
+            }
+        }
+        for c in candidates {
+            if c.is_file() {
+                return Ok(c);
+            }
+            tried.push(c);
+        }
+        Err(tried)
+    } else if let Some(abs) = uri.strip_prefix("file://") {
+        let p = PathBuf::from(abs);
+        if p.is_file() {
+            Ok(p)
+        } else {
+            Err(vec![p])
+        }
+    } else {
+        let p = match urdf_dir {
+            Some(d) => d.join(uri),
+            None => PathBuf::from(uri),
+        };
+        if p.is_file() {
+            Ok(p)
+        } else {
+            Err(vec![p])
+        }
+    }
+}
+
+/// Reads the mesh file at `path` (format from its extension: .stl, .dae, .obj, any
+/// case), scales it, and returns its hull. `link` and `uri` name it in errors.
+pub fn load_convex_mesh(
+    path: &Path,
+    uri: &str,
+    scale: Vector3<f64>,
+    link: &str,
+    origin: &str,
+) -> Result<ConvexMesh, RobotError> {
+    let bad = |what: String| RobotError::BadMesh {
+        origin: origin.to_string(),
+        link: link.to_string(),
+        uri: uri.to_string(),
+        what,
+    };
+    let ext = path
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(|e| e.to_ascii_lowercase())
+        .unwrap_or_default();
+    if !matches!(ext.as_str(), "stl" | "dae" | "obj") {
+        return Err(bad(format!(
+            "file {} has extension '{ext}'; expected .stl, .dae or .obj",
+            path.display()
+        )));
+    }
+    if !scale.iter().all(|s| s.is_finite() && *s != 0.0) {
+        return Err(bad(format!(
+            "scale [{}, {}, {}] must be finite and non-zero",
+            scale.x, scale.y, scale.z
+        )));
+    }
+    let scene = mesh_loader::Loader::default()
+        .merge_meshes(true)
+        .load(path)
+        .map_err(|e| bad(format!("cannot read {}: {e}", path.display())))?;
+    let mut points = Vec::new();
+    for mesh in &scene.meshes {
+        for v in &mesh.vertices {
+            let p = Point3::new(
+                f64::from(v[0]) * scale.x,
+                f64::from(v[1]) * scale.y,
+                f64::from(v[2]) * scale.z,
+            );
+            if !p.coords.iter().all(|c| c.is_finite()) {
+                return Err(bad(format!("{} has a non-finite vertex", path.display())));
+            }
+            points.push(p);
+        }
+    }
+    let mesh_vertices = points.len();
+    if mesh_vertices < 4 {
+        return Err(bad(format!(
+            "{} has {mesh_vertices} vertices; a collision mesh needs a volume (at least 4)",
+            path.display()
+        )));
+    }
+    let hull = hull_vertices(&points).ok_or_else(|| {
+        bad(format!(
+            "{}: its {mesh_vertices} vertices span no volume (flat or degenerate mesh)",
+            path.display()
+        ))
+    })?;
+    let margin = outside_distance(&hull, &points);
+    Ok(ConvexMesh {
+        uri: uri.to_string(),
+        path: path.to_path_buf(),
+        mesh_vertices,
+        hull: Arc::new(hull),
+        margin,
+    })
+}
+
+/// The largest distance of any of `points` outside the convex polyhedron of `hull`
+/// (0 if all lie inside).
+pub fn outside_distance(hull: &[Point3<f64>], points: &[Point3<f64>]) -> f64 {
+    use parry3d_f64::query::PointQuery;
+    let v = |p: &Point3<f64>| parry3d_f64::math::Vector::new(p.x, p.y, p.z);
+    let glam: Vec<_> = hull.iter().map(v).collect();
+    let Some(poly) = parry3d_f64::shape::ConvexPolyhedron::from_convex_hull(&glam) else {
+        return 0.0;
+    };
+    let pose = parry3d_f64::math::Pose::identity();
+    points
+        .iter()
+        .map(|p| poly.distance_to_point(&pose, v(p), true))
+        .fold(0.0, f64::max)
+}
+
+/// The vertices of the convex hull of `points` (parry's quickhull), `None` if they span
+/// no volume.
+pub fn hull_vertices(points: &[Point3<f64>]) -> Option<Vec<Point3<f64>>> {
+    let glam: Vec<parry3d_f64::math::Vector> = points
+        .iter()
+        .map(|p| parry3d_f64::math::Vector::new(p.x, p.y, p.z))
+        .collect();
+    let poly = parry3d_f64::shape::ConvexPolyhedron::from_convex_hull(&glam)?;
+    let verts: Vec<Point3<f64>> = poly
+        .points()
+        .iter()
+        .map(|v| Point3::new(v.x, v.y, v.z))
+        .collect();
+    if verts.len() < 4 {
+        return None;
+    }
+    Some(verts)
+}

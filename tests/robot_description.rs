@@ -1,0 +1,416 @@
+//! Robots described the way the ecosystem describes them: URDF meshes reduced to convex
+//! hulls, `package://` resolution, mimic joints, the MoveIt SRDF (home state, joints no
+//! gripper needs), relaxation joints named by the problem.
+
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use fold_plan::fold::{plan_fold, FoldPlanOptions};
+use fold_plan::robot::mesh::resolve_uri;
+use fold_plan::robot::{FkData, Geometry, PackagePaths, Robot, Srdf};
+use fold_plan::task::{build_path, FoldSpec, FoldTask, PathKind};
+use nalgebra::{DMatrix, Point3};
+use parry3d_f64::query::PointQuery;
+
+mod common;
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn yumi() -> Robot {
+    Robot::from_urdf_file_with(
+        root().join("robots/yumi/yumi.urdf"),
+        &PackagePaths::only(vec![root().join("robots/yumi")]),
+    )
+    .expect("the published YuMi loads")
+}
+
+/// Every vertex of every collision mesh, read again with mesh-loader, lies in the hull
+/// parry built from the loaded model grown by its margin (micrometres), and the hull's vertices are mesh
+/// vertices (the hull is the tightest convex set, not an inflated one).
+#[test]
+fn mesh_hulls_contain_their_meshes() {
+    let robot = yumi();
+    let mut checked = 0;
+    for link in robot.links() {
+        for c in &link.collision {
+            let Geometry::Mesh(m) = &c.geometry else {
+                continue;
+            };
+            let scene = mesh_loader::Loader::default().load(&m.path).unwrap();
+            let raw: Vec<Point3<f64>> = scene
+                .meshes
+                .iter()
+                .flat_map(|mesh| mesh.vertices.iter())
+                .map(|v| Point3::new(v[0] as f64, v[1] as f64, v[2] as f64))
+                .collect();
+            assert_eq!(raw.len(), m.mesh_vertices, "{}", m.uri);
+            let pts: Vec<parry3d_f64::math::Vector> = m
+                .hull
+                .iter()
+                .map(|p| parry3d_f64::math::Vector::new(p.x, p.y, p.z))
+                .collect();
+            // The collision shape is the hull grown by its margin (a rounded hull): a mesh
+            // vertex is inside when its distance to the bare hull is within the margin.
+            let hull = parry3d_f64::shape::ConvexPolyhedron::from_convex_hull(&pts).unwrap();
+            let pose = parry3d_f64::math::Pose::identity();
+            assert!(m.margin < 1e-4, "{}: margin {} m", m.uri, m.margin);
+            for p in &raw {
+                let d = hull.distance_to_point(
+                    &pose,
+                    parry3d_f64::math::Vector::new(p.x, p.y, p.z),
+                    true,
+                );
+                assert!(
+                    d <= m.margin + 1e-12,
+                    "{}: vertex {p:?} is {d} m outside its hull (margin {})",
+                    m.uri,
+                    m.margin
+                );
+            }
+            // And the shape the collision model uses holds them (parry's own test).
+            let round =
+                parry3d_f64::shape::SharedShape::round_convex_hull(&pts, m.margin.max(1e-15))
+                    .unwrap();
+            for p in raw.iter().step_by(7) {
+                assert!(
+                    round.contains_point(&pose, parry3d_f64::math::Vector::new(p.x, p.y, p.z)) || {
+                        let d = round.distance_to_point(
+                            &pose,
+                            parry3d_f64::math::Vector::new(p.x, p.y, p.z),
+                            true,
+                        );
+                        d <= 1e-12
+                    },
+                    "{}: {p:?} outside the collision shape",
+                    m.uri
+                );
+            }
+            for h in m.hull.iter() {
+                let nearest = raw
+                    .iter()
+                    .map(|p| (p - h).norm())
+                    .fold(f64::INFINITY, f64::min);
+                assert!(
+                    nearest < 1e-6,
+                    "{}: hull vertex {h:?} is no mesh vertex",
+                    m.uri
+                );
+            }
+            assert!(m.hull.len() <= raw.len() && m.hull.len() >= 4);
+            checked += 1;
+        }
+    }
+    assert_eq!(checked, 21, "YuMi has 21 collision meshes");
+}
+
+#[test]
+fn package_uris_resolve_through_paths_and_the_urdf_ancestors() {
+    let uri = "package://yumi_description/meshes/coarse/body.stl";
+    let want = root().join("robots/yumi/yumi_description/meshes/coarse/body.stl");
+    // Through a package path that holds the package folder.
+    let p = resolve_uri(
+        uri,
+        None,
+        &PackagePaths::only(vec![root().join("robots/yumi")]),
+    );
+    assert_eq!(p.unwrap(), want);
+    // One level down (a workspace folder holding package folders).
+    let p = resolve_uri(uri, None, &PackagePaths::only(vec![root().join("robots")]));
+    assert_eq!(p.unwrap(), want);
+    // Without any package path: the URDF's own folder is an ancestor holding the package.
+    let p = resolve_uri(
+        uri,
+        Some(&root().join("robots/yumi")),
+        &PackagePaths::only(vec![]),
+    );
+    assert_eq!(p.unwrap(), want);
+    // A package nobody has: the error lists where it looked.
+    let tried = resolve_uri(
+        "package://no_such_pkg/m.stl",
+        Some(&root().join("robots/yumi")),
+        &PackagePaths::only(vec![root().join("robots")]),
+    )
+    .unwrap_err();
+    assert!(tried
+        .iter()
+        .any(|t| t.starts_with(root().join("robots")) && t.ends_with("no_such_pkg/m.stl")));
+    // Relative paths are relative to the URDF.
+    let p = resolve_uri(
+        "yumi_description/meshes/coarse/body.stl",
+        Some(&root().join("robots/yumi")),
+        &PackagePaths::only(vec![]),
+    );
+    assert_eq!(p.unwrap(), want);
+}
+
+#[test]
+fn a_missing_mesh_is_an_error_naming_link_uri_and_places() {
+    let dir = std::env::temp_dir().join(format!("fold-plan-mesh-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let urdf = dir.join("m.urdf");
+    std::fs::write(
+        &urdf,
+        r#"<robot name="m"><link name="a"/><link name="b"><collision><geometry><mesh filename="package://ghost/b.stl"/></geometry></collision></link>
+        <joint name="j" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" velocity="1" effort="1"/></joint></robot>"#,
+    )
+    .unwrap();
+    let e = Robot::from_urdf_file_with(&urdf, &PackagePaths::only(vec![]))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("link 'b'") && e.contains("package://ghost/b.stl") && e.contains("looked in"),
+        "{e}"
+    );
+    let (code, _, err) = common::run_fold_plan(&[
+        "robot",
+        "--robot",
+        urdf.to_str().unwrap(),
+        "--package-path",
+        "no/such/dir",
+    ]);
+    assert_eq!(code, 2);
+    assert!(err.contains("--package-path no/such/dir"), "{err}");
+    let (code, _, err) = common::run_fold_plan(&["robot", "--robot", urdf.to_str().unwrap()]);
+    assert_eq!(code, 2);
+    assert!(err.contains("package://ghost/b.stl"), "{err}");
+}
+
+const MIMIC: &str = r#"<robot name="mimic">
+  <link name="base"/><link name="l1"/><link name="l2"/><link name="tip"/>
+  <joint name="a" type="revolute"><parent link="base"/><child link="l1"/>
+    <origin xyz="0 0 0.3"/><axis xyz="0 0 1"/><limit lower="-2" upper="2" velocity="1" effort="1"/></joint>
+  <joint name="b" type="revolute"><parent link="l1"/><child link="l2"/>
+    <origin xyz="0.4 0 0" rpy="0.2 0 0"/><axis xyz="0 1 0"/><limit lower="-3" upper="3" velocity="1" effort="1"/>
+    <mimic joint="a" multiplier="-1.5" offset="0.25"/></joint>
+  <joint name="c" type="prismatic"><parent link="l2"/><child link="tip"/>
+    <origin xyz="0.2 0 0.1"/><axis xyz="1 0 0"/><limit lower="0" upper="0.5" velocity="1" effort="1"/></joint>
+</robot>"#;
+
+/// The same chain with `b` an ordinary joint: the mimic robot at (a, c) must equal it at
+/// (a, -1.5 a + 0.25, c).
+const FREE: &str = r#"<robot name="free">
+  <link name="base"/><link name="l1"/><link name="l2"/><link name="tip"/>
+  <joint name="a" type="revolute"><parent link="base"/><child link="l1"/>
+    <origin xyz="0 0 0.3"/><axis xyz="0 0 1"/><limit lower="-2" upper="2" velocity="1" effort="1"/></joint>
+  <joint name="b" type="revolute"><parent link="l1"/><child link="l2"/>
+    <origin xyz="0.4 0 0" rpy="0.2 0 0"/><axis xyz="0 1 0"/><limit lower="-3" upper="3" velocity="1" effort="1"/></joint>
+  <joint name="c" type="prismatic"><parent link="l2"/><child link="tip"/>
+    <origin xyz="0.2 0 0.1"/><axis xyz="1 0 0"/><limit lower="0" upper="0.5" velocity="1" effort="1"/></joint>
+</robot>"#;
+
+#[test]
+fn mimic_joints_follow_their_joint_in_fk_and_jacobian() {
+    let mimic = Robot::from_urdf_str(MIMIC, "mimic").unwrap();
+    let free = Robot::from_urdf_str(FREE, "free").unwrap();
+    assert_eq!(mimic.dof(), 2, "the mimic joint is not a coordinate");
+    assert_eq!(mimic.joint_names(), vec!["a", "c"]);
+    let tip = mimic.frame("tip").unwrap();
+    assert_eq!(mimic.chain_of(tip).collect::<Vec<_>>(), vec![0, 1]);
+    let mut fk = FkData::new(&mimic);
+    let mut j = DMatrix::zeros(6, 2);
+    for &(a, c) in &[(0.3, 0.1), (-1.1, 0.45), (1.7, 0.0)] {
+        let pm = mimic.frame_pose(&[a, c], tip).unwrap();
+        let pf = free
+            .frame_pose(&[a, -1.5 * a + 0.25, c], free.frame("tip").unwrap())
+            .unwrap();
+        assert!((pm.translation.vector - pf.translation.vector).norm() < 1e-12);
+        assert!(pm.rotation.angle_to(&pf.rotation) < 1e-12);
+        // Jacobian against central differences.
+        mimic.forward_kinematics(&[a, c], &mut fk).unwrap();
+        mimic.frame_jacobian(&fk, tip, &mut j).unwrap();
+        let h = 1e-6;
+        for col in 0..2 {
+            let mut qp = [a, c];
+            let mut qm = [a, c];
+            qp[col] += h;
+            qm[col] -= h;
+            let (p1, p0) = (
+                mimic.frame_pose(&qp, tip).unwrap(),
+                mimic.frame_pose(&qm, tip).unwrap(),
+            );
+            let dv = (p1.translation.vector - p0.translation.vector) / (2.0 * h);
+            let dw = (p1.rotation * p0.rotation.inverse()).scaled_axis() / (2.0 * h);
+            for r in 0..3 {
+                assert!(
+                    (j[(r, col)] - dv[r]).abs() < 1e-6,
+                    "linear {r},{col}: {} vs {}",
+                    j[(r, col)],
+                    dv[r]
+                );
+                assert!((j[(r + 3, col)] - dw[r]).abs() < 1e-6, "angular {r},{col}");
+            }
+        }
+    }
+    // Mimicking a missing or a fixed joint is refused with the names.
+    let bad = MIMIC.replace(r#"<mimic joint="a""#, r#"<mimic joint="zz""#);
+    let e = Robot::from_urdf_str(&bad, "m.urdf")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("'b'") && e.contains("'zz'") && e.contains("no joint"),
+        "{e}"
+    );
+}
+
+#[test]
+fn the_shipped_robots_load_from_their_published_files() {
+    for (urdf, dof, meshes) in [
+        ("robots/yumi/yumi.urdf", 16, 21),
+        ("robots/dual_panda/dual_panda.urdf", 16, 18),
+    ] {
+        let (code, out, err) = common::run_fold_plan(&["robot", "--robot", urdf, "--json"]);
+        assert_eq!(code, 0, "{urdf}: {err}");
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        assert_eq!(v["dof"], dof, "{urdf}");
+        assert_eq!(v["mesh_hulls"].as_array().unwrap().len(), meshes, "{urdf}");
+        assert_eq!(v["mimic_joints"].as_array().unwrap().len(), 2, "{urdf}");
+        assert!(v["srdf"]["groups"].as_array().unwrap().len() >= 2, "{urdf}");
+    }
+    // The Panda's SRDF "ready" state is collision free; its all-zero pose is outside
+    // joint 4's limits and refused.
+    let robot = Robot::from_urdf_file(root().join("robots/dual_panda/dual_panda.urdf")).unwrap();
+    let srdf = Srdf::from_file(root().join("robots/dual_panda/dual_panda.srdf"), &robot).unwrap();
+    let ready = srdf.named_state("ready").unwrap();
+    assert_eq!(ready.len(), 14, "both arms");
+    let mut q = vec![0.0; robot.dof()];
+    for (i, v) in ready {
+        q[i] = v;
+    }
+    let allowed = fold_plan::collision::AllowedPairs::from_srdf(&srdf, &robot);
+    let model = fold_plan::collision::CollisionModel::new(&robot, &allowed, vec![]).unwrap();
+    let mut fk = FkData::new(&robot);
+    robot.forward_kinematics(&q, &mut fk).unwrap();
+    let pairs = model.colliding_pairs(
+        &fk,
+        &fold_plan::collision::Exceptions::none(),
+        &mut model.scratch(),
+    );
+    assert!(pairs.is_empty(), "{pairs:?}");
+    assert!(robot.check_configuration(&vec![0.0; robot.dof()]).is_err());
+}
+
+fn denim_task(srdf: &Srdf, robot: Arc<Robot>) -> Result<FoldTask, fold_plan::task::TaskError> {
+    let mut spec = FoldSpec::from_file(root().join("problems/denim-strip.toml")).unwrap();
+    spec.fold.path = PathKind::Circular;
+    spec.fold.x_f = 0.4;
+    // The SRDF's "home" state (the problem file parks r2 with another).
+    spec.robot = Default::default();
+    let path = build_path(&spec).unwrap();
+    FoldTask::new(robot, srdf, spec, path)
+}
+
+/// The denim strip is held by r1 alone: r2's joints are on no gripper chain, so every
+/// state of the plan keeps them at the SRDF home, which here is not zero; the plan
+/// starts at home.
+#[test]
+fn joints_no_gripper_needs_stay_at_the_srdf_home() {
+    let robot = Arc::new(common::clopema());
+    let text = std::fs::read_to_string(common::SRDF)
+        .unwrap()
+        .replace(
+            r#"<joint name="r2_joint_s" value="0"/>"#,
+            r#"<joint name="r2_joint_s" value="0.6"/>"#,
+        )
+        .replace(
+            r#"<joint name="r2_joint_u" value="0"/>"#,
+            r#"<joint name="r2_joint_u" value="-0.3"/>"#,
+        );
+    let srdf = Srdf::from_str(&text, "home.srdf", &robot).unwrap();
+    let task = Arc::new(denim_task(&srdf, robot.clone()).unwrap());
+    let home = task.home().to_vec();
+    let s = robot.joint_index("r2_joint_s").unwrap();
+    let u = robot.joint_index("r2_joint_u").unwrap();
+    assert_eq!((home[s], home[u]), (0.6, -0.3));
+    let r2: Vec<usize> = (7..13).collect();
+    assert_eq!(task.held_joints(), &r2[..]);
+    let mut opts = FoldPlanOptions::from_task(&task);
+    opts.seed = 3;
+    let (plan, _, report) =
+        plan_fold(&task, &opts, None).unwrap_or_else(|f| panic!("{}", f.reason));
+    assert!(report.valid, "{:?}", report.violations);
+    let first = &plan.states[0].x;
+    for (i, h) in home.iter().enumerate() {
+        assert_eq!(first[i], *h, "the plan starts at home (joint {i})");
+    }
+    for st in &plan.states {
+        for &q in &r2 {
+            assert_eq!(st.x[q], home[q], "joint {q} moved");
+        }
+    }
+}
+
+#[test]
+fn a_colliding_or_unknown_home_and_an_absent_torso_joint_are_bad_input() {
+    let robot = Arc::new(common::clopema());
+    // Forearm folded into the pedestal (tests/collision.rs): the home must be free.
+    let text = std::fs::read_to_string(common::SRDF)
+        .unwrap()
+        .replace(
+            r#"<joint name="r1_joint_l" value="0"/>"#,
+            r#"<joint name="r1_joint_l" value="2.7"/>"#,
+        )
+        .replace(
+            r#"<joint name="r1_joint_u" value="0"/>"#,
+            r#"<joint name="r1_joint_u" value="1.6"/>"#,
+        );
+    let srdf = Srdf::from_str(&text, "home.srdf", &robot).unwrap();
+    let e = denim_task(&srdf, robot.clone()).unwrap_err().to_string();
+    assert!(
+        e.contains("home configuration collides") && e.contains("<->"),
+        "{e}"
+    );
+
+    let dir = std::env::temp_dir().join(format!("fold-plan-robot-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let towel = std::fs::read_to_string(root().join("problems/towel.toml")).unwrap();
+    let write = |name: &str, text: String| -> PathBuf {
+        let p = dir.join(name);
+        std::fs::write(&p, text).unwrap();
+        p
+    };
+    let p = write(
+        "torso.toml",
+        towel.replace(r#"torso_joint = "ext_axis""#, r#"torso_joint = "waist""#),
+    );
+    let (code, _, err) = common::run_fold_plan(&[
+        "--robot",
+        "robots/clopema.urdf",
+        "--problem",
+        p.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("relax.torso_joint = 'waist'") && err.contains("ext_axis"),
+        "{err}"
+    );
+    let p = write(
+        "no-torso.toml",
+        towel.replace(r#"torso_joint = "ext_axis""#, ""),
+    );
+    let (code, _, err) = common::run_fold_plan(&[
+        "--robot",
+        "robots/clopema.urdf",
+        "--problem",
+        p.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("relax.torso_joint is not given"), "{err}");
+    let p = write(
+        "home.toml",
+        towel.replacen("[table]", "[robot]\nhome = \"ready\"\n\n[table]", 1),
+    );
+    let (code, _, err) = common::run_fold_plan(&[
+        "--robot",
+        "robots/clopema.urdf",
+        "--problem",
+        p.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("robot.home = 'ready'") && err.contains("home"),
+        "{err}"
+    );
+    let _ = Path::new(&dir);
+}
