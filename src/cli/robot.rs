@@ -8,7 +8,7 @@ use fold_plan::robot::FkData;
 use serde_json::json;
 
 use super::{bad, collision_model, load_robot, CliError, RobotFiles};
-use fold_plan::collision::{AllowedPairs, EnvObject};
+use fold_plan::collision::AllowedPairs;
 use fold_plan::robot::{JointKind, Robot, Srdf};
 use fold_plan::task::FoldSpec;
 
@@ -43,17 +43,7 @@ pub fn run(args: &RobotArgs) -> Result<(), CliError> {
     let env = match &args.problem {
         Some(p) => {
             let spec = FoldSpec::from_file(p).map_err(bad)?;
-            let t = &spec.table;
-            vec![EnvObject::table(
-                "table",
-                t.centre[0],
-                t.centre[1],
-                t.top_z,
-                t.size[0],
-                t.size[1],
-                t.yaw,
-            )
-            .map_err(bad)?]
+            vec![spec.table.object().map_err(bad)?]
         }
         None => vec![],
     };

@@ -11,7 +11,7 @@ use super::queries::TaskScratch;
 use super::spec::{Corner, FoldSpec, PathKind};
 use super::steps::{Lock, Step, StepKind};
 use super::TaskError;
-use crate::collision::{AllowedPairs, CollisionModel, EnvObject};
+use crate::collision::{AllowedPairs, CollisionModel};
 use crate::garment::{FoldPath, PathModel};
 use crate::manifold::{Constraint, Workspace};
 use crate::robot::so3::{inverse_left_jacobian, log_so3};
@@ -148,23 +148,19 @@ impl FoldTask {
             what,
         })?;
         check_path(&spec, path.as_ref())?;
-        let t = &spec.table;
-        let table = EnvObject::table(
-            "table",
-            t.centre[0],
-            t.centre[1],
-            t.top_z,
-            t.size[0],
-            t.size[1],
-            t.yaw,
-        )?;
+        let table = spec.table.object()?;
         let allowed = AllowedPairs::from_srdf(srdf, &robot);
         let collision = CollisionModel::new(&robot, &allowed, vec![table])?;
         let g = &spec.garment;
         // Garment centre line: the near side lies `near_side` from the torso axis along -y.
         let y_c = -(g.near_side + g.width / 2.0) + spec.fold.offset;
         let geometry = TaskGeometry {
-            pose_world_fold: TaskGeometry::fold_frame(spec.fold.x_f, y_c, t.top_z, spec.fold.yaw),
+            pose_world_fold: TaskGeometry::fold_frame(
+                spec.fold.x_f,
+                y_c,
+                spec.table.top_z,
+                spec.fold.yaw,
+            ),
             rot_path_tool: Rotation3::from(UnitQuaternion::from_euler_angles(
                 spec.tool.align_rpy[0],
                 spec.tool.align_rpy[1],

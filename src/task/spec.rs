@@ -25,6 +25,21 @@ pub struct TableSpec {
     pub yaw: f64,
 }
 
+impl TableSpec {
+    /// The table as a collision object named "table".
+    pub fn object(&self) -> Result<crate::collision::EnvObject, crate::collision::CollisionError> {
+        crate::collision::EnvObject::table(
+            "table",
+            self.centre[0],
+            self.centre[1],
+            self.top_z,
+            self.size[0],
+            self.size[1],
+            self.yaw,
+        )
+    }
+}
+
 /// The garment: a rectangle lying flat, folded across its `length`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
