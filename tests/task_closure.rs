@@ -259,6 +259,8 @@ fn fold_out_of_reach_is_reported_not_searched() {
     let mut spec = FoldSpec::towel();
     spec.fold.path = PathKind::Circular;
     spec.fold.x_f = 3.0;
+    // A table long enough that the garment still lies on it.
+    spec.table.size = [8.0, 0.9];
     let path = build_path(&spec).unwrap();
     let task = FoldTask::new(robot, &fold_plan::robot::Srdf::empty("test"), spec, path).unwrap();
     let why = task.unreachable().expect("x_f = 3 is out of reach");

@@ -130,7 +130,24 @@ fn task_command_exit_codes() {
     let (code, _, err) = run(&[&base[..], &["--problem", "problems/nope.toml"]].concat());
     assert_eq!(code, 2);
     assert!(err.contains("problems/nope.toml"), "{err}");
-    let (code, out, err) = run(&[&base[..], &["--fold", "x_f=3.0", "--json"]].concat());
+    // Out of reach: a table 8 m long, so that the garment at x_f = 3 m still lies on it.
+    let long = std::env::temp_dir().join(format!("fold-plan-long-{}.toml", std::process::id()));
+    std::fs::write(
+        &long,
+        fold_plan::task::TOWEL_TOML.replace("size = [2.4, 0.9]", "size = [8.0, 0.9]"),
+    )
+    .unwrap();
+    let (code, out, err) = run(&[
+        &base[..],
+        &[
+            "--problem",
+            long.to_str().unwrap(),
+            "--fold",
+            "x_f=3.0",
+            "--json",
+        ],
+    ]
+    .concat());
     assert_eq!(code, 1, "{out} {err}");
     assert!(
         err.contains("no valid start") && err.contains("out of reach"),
@@ -189,4 +206,87 @@ fn a_fold_path_that_is_not_the_problems_is_refused() {
         .unwrap_err()
         .to_string();
     assert!(e.contains("moving length"), "{e}");
+}
+
+#[test]
+fn the_table_is_a_slab_at_any_height_with_optional_legs() {
+    // A pedestal robot: the table top 0.2 m below the root frame, 4 cm thick, with legs.
+    let text = TOWEL_TOML.replace(
+        "top_z = 0.777",
+        "top_z = -0.2\nthickness = 0.04\nlegs = { width = 0.06, floor_z = -0.9, inset = 0.02 }",
+    );
+    let spec = FoldSpec::from_toml_str(&text, "slab.toml").unwrap();
+    let objects = spec.table.objects().unwrap();
+    assert_eq!(objects.len(), 5);
+    assert_eq!(objects[0].name, "table");
+    let top = &objects[0].pose_root_shape.translation.vector;
+    assert!((top.z - (-0.22)).abs() < 1e-12, "{top:?}");
+    // Legs under the corners: centred 2 cm + 3 cm inside each edge, from the slab's
+    // underside (-0.24) down to -0.9.
+    for leg in &objects[1..] {
+        let p = leg.pose_root_shape.translation.vector;
+        assert!((p.x.abs() - (1.2 - 0.05)).abs() < 1e-12, "{p:?}");
+        assert!(((p.y + 1.2).abs() - (0.45 - 0.05)).abs() < 1e-12, "{p:?}");
+        assert!((p.z - (-0.24 - 0.9) / 2.0).abs() < 1e-12, "{p:?}");
+    }
+    // The fold frame sits on the top.
+    let path = build_path(&spec).unwrap();
+    let task = FoldTask::new(
+        Arc::new(common::clopema()),
+        &fold_plan::robot::Srdf::empty("test"),
+        spec,
+        path,
+    );
+    // The table's five objects are the task's environment; the fingers' object is the top.
+    let task = task.unwrap();
+    assert_eq!(task.collision().environment().len(), 5);
+    assert_eq!(task.collision().object_index("table"), Some(0));
+    // A top at or below z = 0 needs its thickness; legs must reach below the slab.
+    let e = parse_err(&TOWEL_TOML.replace("top_z = 0.777", "top_z = -0.2"));
+    assert!(e.contains("table.thickness"), "{e}");
+    let e = parse_err(&TOWEL_TOML.replace(
+        "top_z = 0.777",
+        "top_z = 0.777\nlegs = { width = 0.06, floor_z = 0.9 }",
+    ));
+    assert!(e.contains("table.legs.floor_z = 0.9"), "{e}");
+}
+
+#[test]
+fn a_garment_off_the_table_is_bad_input() {
+    // Folding line 1 m along x: the towel's far half hangs 9.5 cm past the table's end.
+    let (code, _, err) = common::run_fold_plan(&[
+        "task",
+        "--robot",
+        "robots/clopema.urdf",
+        "--fold",
+        "x_f=1.0",
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("not on the table") && err.contains("0.095 m outside"),
+        "{err}"
+    );
+    // The table moved 3 m away (the garment in mid-air).
+    let text = TOWEL_TOML.replace("centre = [0.0, -1.2]", "centre = [0.0, -4.2]");
+    let spec = FoldSpec::from_toml_str(&text, "far.toml").unwrap();
+    let path = build_path(&spec).unwrap();
+    let e = FoldTask::new(
+        Arc::new(common::clopema()),
+        &common::clopema_srdf(&common::clopema()),
+        spec,
+        path,
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("not on the table"), "{e}");
+    // On the table at the default fold: fine.
+    let spec = FoldSpec::towel();
+    let path = build_path(&spec).unwrap();
+    assert!(FoldTask::new(
+        Arc::new(common::clopema()),
+        &common::clopema_srdf(&common::clopema()),
+        spec,
+        path
+    )
+    .is_ok());
 }

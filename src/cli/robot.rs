@@ -43,7 +43,7 @@ pub fn run(args: &RobotArgs) -> Result<(), CliError> {
     let env = match &args.problem {
         Some(p) => {
             let spec = FoldSpec::from_file(p).map_err(bad)?;
-            vec![spec.table.object().map_err(bad)?]
+            spec.table.objects().map_err(bad)?
         }
         None => vec![],
     };

@@ -75,6 +75,36 @@ impl EnvObject {
         })
     }
 
+    /// A horizontal slab: its top face at height `top_z` (any sign: the robot's root frame
+    /// may lie above or below the table), `thickness` deep, centred at (`centre_x`,
+    /// `centre_y`), `size_x` by `size_y`, turned by `yaw` about z.
+    #[allow(clippy::too_many_arguments)]
+    pub fn slab(
+        name: &str,
+        centre_x: f64,
+        centre_y: f64,
+        top_z: f64,
+        thickness: f64,
+        size_x: f64,
+        size_y: f64,
+        yaw: f64,
+    ) -> Result<EnvObject, CollisionError> {
+        if !(top_z.is_finite() && yaw.is_finite()) {
+            return Err(CollisionError::BadEnvironment {
+                name: name.to_string(),
+                what: format!("top height {top_z} and yaw {yaw} must be finite"),
+            });
+        }
+        EnvObject::cuboid(
+            name,
+            Isometry3::from_parts(
+                Translation3::new(centre_x, centre_y, top_z - thickness / 2.0),
+                UnitQuaternion::from_euler_angles(0.0, 0.0, yaw),
+            ),
+            Vector3::new(size_x, size_y, thickness),
+        )
+    }
+
     /// A table: a solid box from the floor (z = 0) up to `top_z`, centred at
     /// (`centre_x`, `centre_y`), `size_x` by `size_y`, turned by `yaw` about z.
     pub fn table(

@@ -90,6 +90,36 @@ fn home_configuration(robot: &Robot, srdf: &Srdf, name: Option<&str>) -> Result<
     Ok(q)
 }
 
+/// Refuses a garment that does not lie on the table top: every corner of its flat
+/// footprint (fold frame x from -L to length - L, y across its width) must be on it.
+fn check_on_table(spec: &FoldSpec, geometry: &TaskGeometry) -> Result<(), TaskError> {
+    let g = &spec.garment;
+    let l = spec.moving_length();
+    let mut worst = (0.0, [0.0, 0.0]);
+    for (x, y) in [
+        (-l, -g.width / 2.0),
+        (-l, g.width / 2.0),
+        (g.length - l, -g.width / 2.0),
+        (g.length - l, g.width / 2.0),
+    ] {
+        let p = geometry.pose_world_fold * nalgebra::Point3::new(x, y, 0.0);
+        let miss = spec.table.miss_distance(p.x, p.y);
+        if miss > worst.0 {
+            worst = (miss, [p.x, p.y]);
+        }
+    }
+    if worst.0 > 0.0 {
+        return Err(TaskError::Invalid {
+            origin: spec.name.clone(),
+            what: format!(
+                "the garment is not on the table: its corner at ({:.3}, {:.3}) m lies {:.3} m outside the table top (table.centre, table.size, table.yaw); move the fold (fold.x_f, fold.offset, fold.yaw, garment.near_side) or the table",
+                worst.1[0], worst.1[1], worst.0
+            ),
+        });
+    }
+    Ok(())
+}
+
 /// Source of [`FoldTask`] ids.
 static NEXT_TASK_ID: AtomicU64 = AtomicU64::new(1);
 
@@ -148,9 +178,9 @@ impl FoldTask {
             what,
         })?;
         check_path(&spec, path.as_ref())?;
-        let table = spec.table.object()?;
+        let table = spec.table.objects()?;
         let allowed = AllowedPairs::from_srdf(srdf, &robot);
-        let collision = CollisionModel::new(&robot, &allowed, vec![table])?;
+        let collision = CollisionModel::new(&robot, &allowed, table)?;
         let g = &spec.garment;
         // Garment centre line: the near side lies `near_side` from the torso axis along -y.
         let y_c = -(g.near_side + g.width / 2.0) + spec.fold.offset;
@@ -169,6 +199,7 @@ impl FoldTask {
             grasp_depth: spec.tool.grasp_depth,
             approach_gap: spec.tool.approach_gap,
         };
+        check_on_table(&spec, &geometry)?;
         let mut grippers = Vec::new();
         for gr in &spec.grippers {
             let frame = robot.frame(&gr.frame).map_err(|source| TaskError::Frame {

@@ -10,33 +10,99 @@ use serde::{Deserialize, Serialize};
 
 use super::TaskError;
 
-/// The folding table: a box from the floor to `top_z`, in the robot's base frame.
+/// The folding table: a slab (top, thickness, optional legs) in the robot's root frame.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct TableSpec {
-    /// (x, y) of the top centre in base_link, m.
+    /// (x, y) of the top centre in the robot's root frame, m.
     pub centre: [f64; 2],
-    /// Height of the top above the floor (base_link z = 0), m.
+    /// Height of the top in the robot's root frame, m (any sign: a pedestal robot's root
+    /// may lie above the table).
     pub top_z: f64,
     /// Edge lengths along the table's own x and y, m.
     pub size: [f64; 2],
-    /// Rotation of the table about base z, rad.
+    /// Rotation of the table about the root's z, rad.
     #[serde(default)]
     pub yaw: f64,
+    /// Depth of the top slab, m (default: down to z = 0, a solid block standing on the
+    /// root's floor, which needs top_z > 0).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub thickness: Option<f64>,
+    /// Four square legs under the slab's corners.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub legs: Option<LegsSpec>,
+}
+
+/// Table legs: four square posts under the corners of the top.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LegsSpec {
+    /// Edge length of a leg's square section, m.
+    pub width: f64,
+    /// Height of the legs' feet in the robot's root frame, m.
+    pub floor_z: f64,
+    /// Distance of each leg's outer faces from the top's edges, m.
+    #[serde(default)]
+    pub inset: f64,
 }
 
 impl TableSpec {
-    /// The table as a collision object named "table".
-    pub fn object(&self) -> Result<crate::collision::EnvObject, crate::collision::CollisionError> {
-        crate::collision::EnvObject::table(
+    /// The slab's depth: `thickness`, or down to z = 0.
+    pub fn slab_thickness(&self) -> f64 {
+        self.thickness.unwrap_or(self.top_z)
+    }
+
+    /// The table as collision objects: the top, named "table" (the object the fingers
+    /// may touch), then its legs "table_leg_1".."table_leg_4".
+    pub fn objects(
+        &self,
+    ) -> Result<Vec<crate::collision::EnvObject>, crate::collision::CollisionError> {
+        use crate::collision::EnvObject;
+        let t = self.slab_thickness();
+        let mut out = vec![EnvObject::slab(
             "table",
             self.centre[0],
             self.centre[1],
             self.top_z,
+            t,
             self.size[0],
             self.size[1],
             self.yaw,
-        )
+        )?];
+        if let Some(l) = &self.legs {
+            let (c, s) = (self.yaw.cos(), self.yaw.sin());
+            let hx = self.size[0] / 2.0 - l.inset - l.width / 2.0;
+            let hy = self.size[1] / 2.0 - l.inset - l.width / 2.0;
+            let bottom = self.top_z - t;
+            for (k, (sx, sy)) in [(1.0, 1.0), (-1.0, 1.0), (-1.0, -1.0), (1.0, -1.0)]
+                .into_iter()
+                .enumerate()
+            {
+                let (lx, ly) = (sx * hx, sy * hy);
+                out.push(EnvObject::slab(
+                    &format!("table_leg_{}", k + 1),
+                    self.centre[0] + c * lx - s * ly,
+                    self.centre[1] + s * lx + c * ly,
+                    bottom,
+                    bottom - l.floor_z,
+                    l.width,
+                    l.width,
+                    self.yaw,
+                )?);
+            }
+        }
+        Ok(out)
+    }
+
+    /// Whether the point (x, y) of the root frame lies on the top, and by how much it
+    /// misses it if not (m, 0 when on it).
+    pub fn miss_distance(&self, x: f64, y: f64) -> f64 {
+        let (c, s) = (self.yaw.cos(), self.yaw.sin());
+        let (dx, dy) = (x - self.centre[0], y - self.centre[1]);
+        let (u, v) = (c * dx + s * dy, -s * dx + c * dy);
+        let ou = (u.abs() - self.size[0] / 2.0).max(0.0);
+        let ov = (v.abs() - self.size[1] / 2.0).max(0.0);
+        ou.hypot(ov)
     }
 }
 
@@ -320,9 +386,37 @@ impl FoldSpec {
         let t = &self.table;
         finite("table.centre[0]", t.centre[0])?;
         finite("table.centre[1]", t.centre[1])?;
-        positive("table.top_z", t.top_z)?;
+        finite("table.top_z", t.top_z)?;
         positive("table.size[0]", t.size[0])?;
         positive("table.size[1]", t.size[1])?;
+        match t.thickness {
+            Some(d) => positive("table.thickness", d)?,
+            None if t.top_z > 0.0 => {}
+            None => {
+                return Err(format!(
+                    "table.top_z = {}: a top at or below z = 0 needs table.thickness (the slab's depth, m)",
+                    t.top_z
+                ))
+            }
+        }
+        if let Some(l) = &t.legs {
+            positive("table.legs.width", l.width)?;
+            finite("table.legs.floor_z", l.floor_z)?;
+            non_negative("table.legs.inset", l.inset)?;
+            let bottom = t.top_z - t.slab_thickness();
+            if l.floor_z >= bottom {
+                return Err(format!(
+                    "table.legs.floor_z = {}: expected below the slab's underside at z = {bottom}",
+                    l.floor_z
+                ));
+            }
+            if 2.0 * l.inset + l.width > t.size[0].min(t.size[1]) / 2.0 {
+                return Err(format!(
+                    "table.legs: width {} and inset {} do not fit under a {} x {} m top",
+                    l.width, l.inset, t.size[0], t.size[1]
+                ));
+            }
+        }
         finite("table.yaw", t.yaw)?;
         let g = &self.garment;
         positive("garment.length", g.length)?;
