@@ -177,6 +177,10 @@ fn problem(name: &str, x_f: f64, case: u8) -> Arc<FoldTask> {
         .unwrap(),
     };
     spec.fold.x_f = x_f;
+    if x_f.abs() > 1.0 {
+        // Far folds (out of reach) on a table long enough to hold the garment.
+        spec.table.size[0] = 8.0;
+    }
     spec.set_case(RelaxCase::from_number(case).unwrap());
     if std::env::var("IK_SWAP").is_ok() {
         spec.grippers.reverse();
@@ -368,6 +372,56 @@ fn figures_feasibility_over_x_f_and_cases() {
                     "case {case} x_f {x_f}: NONE {secs:.2} s, {} candidates: {}\n  dropped: {:#?}",
                     f.stats.starts_tried, f.reason, f.stats.dropped
                 ),
+            }
+        }
+    }
+}
+
+/// The same round trip on the 7-joint arms of the shipped Panda and YuMi (redundant:
+/// the solver takes the damped least-squares step in the 7-joint space): FK(IK(pose))
+/// equals the pose to 1e-9, inside the limits, every other joint untouched.
+#[test]
+fn ik_round_trip_on_seven_joint_arms() {
+    let dir = env!("CARGO_MANIFEST_DIR");
+    for (urdf, frames) in [
+        (
+            "robots/dual_panda/dual_panda.urdf",
+            ["panda_1_hand_tcp", "panda_2_hand_tcp"],
+        ),
+        ("robots/yumi/yumi.urdf", ["yumi_link_7_r", "yumi_link_7_l"]),
+    ] {
+        let robot = Robot::from_urdf_file(format!("{dir}/{urdf}")).unwrap();
+        let opts = IkSolveOptions::default();
+        let mut rng = ChaCha8Rng::seed_from_u64(5);
+        // The fingers (prismatic, not on the arm's way to the frame) are held anyway.
+        for f in frames {
+            let arm = ArmChain::new(&robot, robot.frame(f).unwrap(), &[]).unwrap();
+            assert_eq!(arm.dof(), 7, "{urdf} {f}");
+            let mut s = IkScratch::new(&robot);
+            for q_ref in common::random_configs(&robot, 40, 21) {
+                let pose = robot.frame_pose(&q_ref, arm.frame()).unwrap();
+                let mut seed = q_ref.clone();
+                for &j in arm.joints() {
+                    seed[j] += rng.random_range(-0.5..0.5);
+                }
+                let q = solve_arm_ik(&robot, &arm, &pose, &seed, &opts)
+                    .or_else(|| {
+                        arm_ik_branches(&robot, &arm, &pose, &seed, 16, 3, 1e-3, &opts, &mut s)
+                            .into_iter()
+                            .next()
+                    })
+                    .unwrap_or_else(|| panic!("{urdf} {f}: no IK for a pose from FK"));
+                let (d, a) = pose_error(&robot, &arm, &q, &pose);
+                assert!(
+                    d <= 1e-9 && a <= 1e-9,
+                    "{urdf} {f}: off by {d:e} m, {a:e} rad"
+                );
+                assert!(inside_limits(&robot, &q), "{urdf} {f}: outside the limits");
+                for j in 0..robot.dof() {
+                    if !arm.joints().contains(&j) {
+                        assert_eq!(q[j], seed[j], "{urdf} {f}: held joint {j} moved");
+                    }
+                }
             }
         }
     }

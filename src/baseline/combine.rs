@@ -12,7 +12,7 @@ use crate::fold::continuation::pair_list;
 use crate::fold::pipeline::assemble;
 use crate::fold::{verify, AttemptFailure, FoldPlanOptions, Plan, VerifyReport};
 use crate::planner::max_abs_diff;
-use crate::robot::ik::{joint_distance, solve_arm_ik_matrix, IkScratch, IkStop, ARM_DOF};
+use crate::robot::ik::{joint_distance, solve_arm_ik_matrix, IkScratch, IkStop};
 use crate::task::FoldTask;
 
 /// Deepest bisection of one segment between path points (2^8 parts).
@@ -131,7 +131,7 @@ pub(crate) fn combine(
 ) -> Result<(Plan, VerifyReport), CombineFailure> {
     let n = task.coordinates().len();
     let max_step = fopts.verify.max_joint_step;
-    let state = |pt: PathPoint, qs: &[[f64; ARM_DOF]]| -> Vec<f64> {
+    let state = |pt: PathPoint, qs: &[Vec<f64>]| -> Vec<f64> {
         let mut x = ctx.home_state();
         debug_assert_eq!(x.len(), n);
         if let Some(t) = ctx.torso {
@@ -145,7 +145,7 @@ pub(crate) fn combine(
     };
     let mut pts: Vec<(PathPoint, Vec<f64>)> = Vec::new();
     for (i, &pt) in ctx.points.iter().enumerate() {
-        let qs: Vec<[f64; ARM_DOF]> = paths.iter().map(|p| p.q[i]).collect();
+        let qs: Vec<Vec<f64>> = paths.iter().map(|p| p.q[i].clone()).collect();
         let x = state(pt, &qs);
         if let Some((ppt, px)) = pts.last().cloned() {
             if ppt.phase == pt.phase {
@@ -205,7 +205,7 @@ pub(crate) fn combine(
 }
 
 /// Builds the full state at a path point from every arm's joint values.
-type StateFn<'a> = dyn Fn(PathPoint, &[[f64; ARM_DOF]]) -> Vec<f64> + 'a;
+type StateFn<'a> = dyn Fn(PathPoint, &[Vec<f64>]) -> Vec<f64> + 'a;
 
 /// The bisection of the combined path's segments.
 struct Bisection<'a, 'b> {

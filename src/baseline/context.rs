@@ -13,7 +13,7 @@ use super::candidates::{ArmCandidate, PathPoint};
 use super::ladder::ArmPath;
 use super::IkOptions;
 use crate::planner::segment_interior;
-use crate::robot::ik::{ArmChain, ARM_DOF};
+use crate::robot::ik::ArmChain;
 use crate::task::{FoldTask, TaskScratch};
 
 /// Why the search stopped before it had tried every candidate.
@@ -72,7 +72,7 @@ impl Ctx<'_> {
         &self,
         k: usize,
         torso: f64,
-        q: &[f64; ARM_DOF],
+        q: &[f64],
         cand: &ArmCandidate,
         i: usize,
         placed: &[ArmPath],

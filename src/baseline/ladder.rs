@@ -9,9 +9,7 @@ use rand_chacha::ChaCha8Rng;
 
 use super::candidates::ArmCandidate;
 use super::context::{Ctx, Pair};
-use crate::robot::ik::{
-    fixed_arm_seeds, joint_distance, solve_arm_ik_matrix, IkScratch, IkStop, ARM_DOF,
-};
+use crate::robot::ik::{fixed_arm_seeds, joint_distance, solve_arm_ik_matrix, IkScratch, IkStop};
 
 /// The ladder checks its edges at twice verify's resolution: a cheap screen (the combined
 /// path is checked again at verify's resolution before it is accepted).
@@ -23,7 +21,7 @@ pub struct ArmPath {
     /// The candidate it was laddered for.
     pub cand: ArmCandidate,
     /// Arm joint values per path point.
-    pub q: Vec<[f64; ARM_DOF]>,
+    pub q: Vec<Vec<f64>>,
 }
 
 /// Why an arm's ladder ended at a path point.
@@ -96,9 +94,11 @@ pub(crate) fn arm_ladder(
         let (pos, rot) = ctx.target(k, cand, ctx.points[i]);
         solve_arm_ik_matrix(robot, arm, &pos, &rot, q, &opts.solve, s) == IkStop::Converged
     };
-    let random_arm = |rng: &mut ChaCha8Rng| -> [f64; ARM_DOF] {
+    let random_arm = |rng: &mut ChaCha8Rng| -> Vec<f64> {
         let (lo, hi) = arm.limits();
-        std::array::from_fn(|i| rng.random_range(lo[i]..hi[i]))
+        (0..arm.dof())
+            .map(|i| rng.random_range(lo[i]..hi[i]))
+            .collect()
     };
     // Pre-screen: an IK solution must exist at the ends of the fold and of the release.
     let mut screen_seeds = fixed_arm_seeds(arm, &base);
@@ -126,7 +126,7 @@ pub(crate) fn arm_ladder(
         }
     }
     // Layers: (joint values, cost, back pointer).
-    let mut layers: Vec<Vec<([f64; ARM_DOF], f64, usize)>> = Vec::with_capacity(n);
+    let mut layers: Vec<Vec<(Vec<f64>, f64, usize)>> = Vec::with_capacity(n);
     let mut first = Vec::new();
     let mut seeds = fixed_arm_seeds(arm, &base);
     for _ in 0..opts.start_seeds {
@@ -142,7 +142,7 @@ pub(crate) fn arm_ladder(
         let v = arm.get(&q);
         if first
             .iter()
-            .any(|(o, _, _): &([f64; ARM_DOF], f64, usize)| joint_distance(o, &v) <= opts.distinct)
+            .any(|(o, _, _): &(Vec<f64>, f64, usize)| joint_distance(o, &v) <= opts.distinct)
         {
             continue;
         }
@@ -171,8 +171,8 @@ pub(crate) fn arm_ladder(
             });
         }
         let prev = &layers[i - 1];
-        let mut found: Vec<[f64; ARM_DOF]> = Vec::new();
-        let mut try_seed = |sd: &[f64; ARM_DOF], s: &mut IkScratch| {
+        let mut found: Vec<Vec<f64>> = Vec::new();
+        let mut try_seed = |sd: &[f64], s: &mut IkScratch| {
             q.copy_from_slice(&base);
             arm.set(&mut q, sd);
             if solve(&mut q, i, s) {
@@ -241,13 +241,13 @@ pub(crate) fn arm_ladder(
         layers.push(layer);
     }
     // Back-track the cheapest path.
-    let mut out = vec![[0.0; ARM_DOF]; n];
+    let mut out = vec![Vec::new(); n];
     let last = &layers[n - 1];
     let mut j = (0..last.len())
         .min_by(|&a, &b| last[a].1.total_cmp(&last[b].1))
         .unwrap_or(0);
     for i in (0..n).rev() {
-        out[i] = layers[i][j].0;
+        out[i] = layers[i][j].0.clone();
         j = layers[i][j].2;
     }
     Ok(ArmPath {

@@ -1,6 +1,6 @@
-//! Numerical inverse kinematics of one 6-joint arm with the rest of the robot held
-//! (the torso and the other arm), for the IK-based baseline planner
-//! ([`crate::baseline`], FOLD-TASK.md 5).
+//! Numerical inverse kinematics of one arm of any number of joints (six or more for a
+//! full pose) with the rest of the robot held (the torso and the other arm), for the
+//! IK-based baseline planner ([`crate::baseline`], FOLD-TASK.md 5).
 //!
 //! Why numerical and not closed form: the MA1400 wrist is not spherical (the B and T axes
 //! are 30 mm apart, ROBOT-DATA.md), so the textbook decoupling into a position problem for
@@ -9,9 +9,10 @@
 //! al. 2007) is a project of its own whose numerics would still need Newton polishing.
 //! Along a discretised path every call has a warm start (the previous path point's
 //! solution), where Newton converges in two or three iterations, and distinct branches
-//! come from several seeds. The solver is Levenberg-Marquardt on the 6 x 6 arm Jacobian
+//! come from several seeds. The solver is Levenberg-Marquardt on the 6 x n arm Jacobian
 //! (Wampler 1986, Nakamura and Hanafusa 1986 for damped least squares; the adaptive
-//! damping of Marquardt 1963): dq = -(J^T J + mu I)^-1 J^T e with e the same residual as
+//! damping of Marquardt 1963): dq = -(J^T J + mu I)^-1 J^T e (n x n, so a redundant arm
+//! takes the damped least-squares step of smallest norm) with e the same residual as
 //! the task closure (position difference, and the rotation vector log(R_fk R_target^T)
 //! whose Jacobian is J_l^-1(e) times the angular rows), mu divided by 10 after a step that
 //! lowers ||e|| and multiplied by 10 after one that does not, so it ends as plain Newton
@@ -20,31 +21,31 @@
 //! pose reachable only outside the limits therefore never converges and is reported as no
 //! solution, never as a clamped, wrong pose.
 
-use nalgebra::{DMatrix, Isometry3, Matrix3, Matrix6, Vector3, Vector6};
+use nalgebra::{DMatrix, DVector, Isometry3, Matrix3, Vector3, Vector6};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 use super::so3::{inverse_left_jacobian, log_so3};
 use super::{FkData, FrameId, Robot};
 
-/// Number of joints of an arm the solver handles (the MA1400: S, L, U, R, B, T).
-pub const ARM_DOF: usize = 6;
+/// Fewest joints an arm needs to reach a full 6-D pose.
+pub const MIN_ARM_DOF: usize = 6;
 
-/// One arm of a robot: the gripper frame and the six joints that move it apart from the
-/// held ones (the torso), with their limits.
+/// One arm of a robot: the gripper frame and the joints that move it apart from the held
+/// ones (the torso), with their limits.
 #[derive(Debug, Clone)]
 pub struct ArmChain {
     frame: FrameId,
-    joints: [usize; ARM_DOF],
-    lower: [f64; ARM_DOF],
-    upper: [f64; ARM_DOF],
+    joints: Vec<usize>,
+    lower: Vec<f64>,
+    upper: Vec<f64>,
 }
 
 /// Why a frame's chain cannot be solved by the arm IK.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ArmChainError {
-    /// Not exactly [`ARM_DOF`] joints move the frame besides the held ones.
-    #[error("frame '{frame}' is moved by {count} joints besides the held ones; the arm IK needs exactly 6")]
+    /// Fewer than [`MIN_ARM_DOF`] joints move the frame besides the held ones.
+    #[error("frame '{frame}' is moved by {count} joints besides the held ones; the arm IK needs at least 6 for a full pose")]
     JointCount {
         /// The frame.
         frame: String,
@@ -65,21 +66,19 @@ pub enum ArmChainError {
 
 impl ArmChain {
     /// The arm that moves `frame`: the active joints of its chain except those in `held`
-    /// (configuration indices, e.g. the torso). Refused unless exactly six remain, each
-    /// with finite limits, lower below upper.
+    /// (configuration indices, e.g. the torso and the SRDF's passive joints). Refused
+    /// with fewer than six, or a joint without finite limits, lower below upper.
     pub fn new(robot: &Robot, frame: FrameId, held: &[usize]) -> Result<ArmChain, ArmChainError> {
         let joints: Vec<usize> = robot
             .chain_of(frame)
             .filter(|j| !held.contains(j))
             .collect();
-        let joints: [usize; ARM_DOF] =
-            joints
-                .as_slice()
-                .try_into()
-                .map_err(|_| ArmChainError::JointCount {
-                    frame: robot.frame_name(frame).to_string(),
-                    count: joints.len(),
-                })?;
+        if joints.len() < MIN_ARM_DOF {
+            return Err(ArmChainError::JointCount {
+                frame: robot.frame_name(frame).to_string(),
+                count: joints.len(),
+            });
+        }
         let (lo, hi) = (robot.lower_limits(), robot.upper_limits());
         if let Some(&j) = joints
             .iter()
@@ -94,9 +93,9 @@ impl ArmChain {
         }
         Ok(ArmChain {
             frame,
+            lower: joints.iter().map(|&j| lo[j]).collect(),
+            upper: joints.iter().map(|&j| hi[j]).collect(),
             joints,
-            lower: joints.map(|j| lo[j]),
-            upper: joints.map(|j| hi[j]),
         })
     }
 
@@ -105,23 +104,28 @@ impl ArmChain {
         self.frame
     }
 
+    /// Number of joints of the arm.
+    pub fn dof(&self) -> usize {
+        self.joints.len()
+    }
+
     /// Configuration indices of the arm's joints, root first.
-    pub fn joints(&self) -> &[usize; ARM_DOF] {
+    pub fn joints(&self) -> &[usize] {
         &self.joints
     }
 
     /// Joint limits of the arm, root first.
-    pub fn limits(&self) -> (&[f64; ARM_DOF], &[f64; ARM_DOF]) {
+    pub fn limits(&self) -> (&[f64], &[f64]) {
         (&self.lower, &self.upper)
     }
 
     /// The arm's joint values in configuration `q`.
-    pub fn get(&self, q: &[f64]) -> [f64; ARM_DOF] {
-        self.joints.map(|j| q[j])
+    pub fn get(&self, q: &[f64]) -> Vec<f64> {
+        self.joints.iter().map(|&j| q[j]).collect()
     }
 
     /// Writes the arm's joint values into configuration `q`.
-    pub fn set(&self, q: &mut [f64], values: &[f64; ARM_DOF]) {
+    pub fn set(&self, q: &mut [f64], values: &[f64]) {
         for (j, v) in self.joints.iter().zip(values) {
             q[*j] = *v;
         }
@@ -152,7 +156,7 @@ impl Default for IkSolveOptions {
     }
 }
 
-/// Reusable buffers of the solver (no allocation per iteration).
+/// Reusable buffers of the solver.
 #[derive(Debug, Clone)]
 pub struct IkScratch {
     fk: FkData,
@@ -184,7 +188,7 @@ pub enum IkStop {
     NonFinite,
 }
 
-/// Position and rotation error of `frame` against the target, and the 6 x 6 Jacobian of
+/// Position and rotation error of `frame` against the target, and the 6 x n Jacobian of
 /// that error with respect to the arm's joints (rows: 3 position, 3 rotation vector).
 fn residual(
     robot: &Robot,
@@ -192,7 +196,7 @@ fn residual(
     target: &(Vector3<f64>, Matrix3<f64>),
     q: &[f64],
     s: &mut IkScratch,
-    jac: Option<&mut Matrix6<f64>>,
+    jac: Option<&mut DMatrix<f64>>,
 ) -> Option<Vector6<f64>> {
     robot.forward_kinematics(q, &mut s.fk).ok()?;
     let pose = s.fk.pose(arm.frame);
@@ -256,7 +260,9 @@ fn solve_target(
     for (i, &j) in arm.joints.iter().enumerate() {
         q[j] = q[j].clamp(arm.lower[i], arm.upper[i]);
     }
-    let mut jac = Matrix6::zeros();
+    let n = arm.dof();
+    let mut jac = DMatrix::zeros(6, n);
+    let mut jac_new = DMatrix::zeros(6, n);
     let Some(mut e) = residual(robot, arm, target, q, s, Some(&mut jac)) else {
         return IkStop::NonFinite;
     };
@@ -267,8 +273,8 @@ fn solve_target(
             return IkStop::Converged;
         }
         let jt = jac.transpose();
-        let a = jt * jac + Matrix6::identity() * mu;
-        let g = jt * e;
+        let a = &jt * &jac + DMatrix::<f64>::identity(n, n) * mu;
+        let g: DVector<f64> = &jt * e;
         let Some(ch) = a.cholesky() else {
             mu *= 10.0;
             continue;
@@ -286,13 +292,12 @@ fn solve_target(
             s.trial[j] = (q[j] + dq[i]).clamp(arm.lower[i], arm.upper[i]);
         }
         let trial = std::mem::take(&mut s.trial);
-        let mut jac_new = Matrix6::zeros();
         let e_new = residual(robot, arm, target, &trial, s, Some(&mut jac_new));
         match e_new {
             Some(en) if en.norm_squared() < cost => {
                 q.copy_from_slice(&trial);
                 e = en;
-                jac = jac_new;
+                std::mem::swap(&mut jac, &mut jac_new);
                 cost = e.norm_squared();
                 mu = (mu * 0.1).max(1e-15);
             }
@@ -329,28 +334,51 @@ pub fn solve_arm_ik(
     (solve_arm_ik_in(robot, arm, target, &mut q, opts, &mut s) == IkStop::Converged).then_some(q)
 }
 
-/// Deterministic arm seeds that cover the usual MA1400 branches: elbow up and down, wrist
-/// flipped and not, with S at its seed value and turned by +-pi/2.
-pub fn fixed_arm_seeds(arm: &ArmChain, seed: &[f64]) -> Vec<[f64; ARM_DOF]> {
+/// Deterministic arm seeds from the joint ranges alone (no robot's constants): the seed's
+/// own arm values, the limit-clamped zero, then [`HALTON_SEEDS`] points of the Halton
+/// sequence (bases 2, 3, 5, ...) spread over the box of the joint limits, each also with
+/// the first (base) joint at its seed value, so that every branch near the current
+/// heading is tried.
+pub fn fixed_arm_seeds(arm: &ArmChain, seed: &[f64]) -> Vec<Vec<f64>> {
+    const PRIMES: [u64; 16] = [2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47, 53];
     let base = arm.get(seed);
-    let mut out = vec![base, [0.0; ARM_DOF]];
-    for s_off in [
-        0.0,
-        -std::f64::consts::FRAC_PI_2,
-        std::f64::consts::FRAC_PI_2,
-    ] {
-        for u in [-0.6, 0.9] {
-            for (r, b) in [(0.0, 0.6), (1.8, 1.8), (-1.8, 1.8)] {
-                out.push([base[0] + s_off, 0.4, u, r, b, 0.0]);
-            }
-        }
-    }
-    for v in out.iter_mut() {
+    let n = arm.dof();
+    let clamp = |v: &mut Vec<f64>| {
         for ((x, lo), hi) in v.iter_mut().zip(&arm.lower).zip(&arm.upper) {
             *x = x.clamp(*lo, *hi);
         }
+    };
+    let mut zero = vec![0.0; n];
+    clamp(&mut zero);
+    let mut out = vec![base.clone(), zero];
+    for k in 1..=HALTON_SEEDS as u64 {
+        let mut v: Vec<f64> = (0..n)
+            .map(|i| {
+                let f = radical_inverse(k, PRIMES[i % PRIMES.len()]);
+                arm.lower[i] + f * (arm.upper[i] - arm.lower[i])
+            })
+            .collect();
+        out.push(v.clone());
+        v[0] = base[0];
+        clamp(&mut v);
+        out.push(v);
     }
     out
+}
+
+/// Halton points per arm in [`fixed_arm_seeds`] (each used twice: as drawn, and turned to
+/// the seed's base-joint value).
+pub const HALTON_SEEDS: usize = 8;
+
+/// The van der Corput radical inverse of `k` in base `b`, in [0, 1).
+fn radical_inverse(mut k: u64, b: u64) -> f64 {
+    let (mut f, mut r) = (1.0, 0.0);
+    while k > 0 {
+        f /= b as f64;
+        r += f * (k % b) as f64;
+        k /= b;
+    }
+    r
 }
 
 /// Distinct IK solutions (branches) of one arm for `target`: solved from
@@ -372,10 +400,9 @@ pub fn arm_ik_branches(
     let mut rng = ChaCha8Rng::seed_from_u64(rng_seed);
     let mut seeds = fixed_arm_seeds(arm, seed);
     for _ in 0..random_seeds {
-        let mut v = [0.0; ARM_DOF];
-        for (i, vi) in v.iter_mut().enumerate() {
-            *vi = rng.random_range(arm.lower[i]..arm.upper[i]);
-        }
+        let v: Vec<f64> = (0..arm.dof())
+            .map(|i| rng.random_range(arm.lower[i]..arm.upper[i]))
+            .collect();
         seeds.push(v);
     }
     let target = (
@@ -402,8 +429,11 @@ pub fn arm_ik_branches(
 }
 
 /// Largest joint difference of two arm configurations, rad.
-pub fn joint_distance(a: &[f64; ARM_DOF], b: &[f64; ARM_DOF]) -> f64 {
-    (Vector6::from(*a) - Vector6::from(*b)).amax()
+pub fn joint_distance(a: &[f64], b: &[f64]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
 }
 
 /// Target given as a position and a rotation matrix (the form of the fold task's
