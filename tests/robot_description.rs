@@ -33,6 +33,7 @@ fn yumi() -> Robot {
 fn mesh_hulls_contain_their_meshes() {
     let robot = yumi();
     let mut checked = 0;
+    let mut decomposed = 0;
     for link in robot.links() {
         for c in &link.collision {
             let Geometry::Mesh(m) = &c.geometry else {
@@ -69,24 +70,47 @@ fn mesh_hulls_contain_their_meshes() {
                     m.margin
                 );
             }
-            // And the shape the collision model uses holds them (parry's own test).
-            let round =
-                parry3d_f64::shape::SharedShape::round_convex_hull(&pts, m.margin.max(1e-15))
-                    .unwrap();
+            // And the shape the collision model uses holds them (parry's own test): the
+            // rounded hull, or for a concave mesh the union of its rounded parts.
+            let shapes: Vec<parry3d_f64::shape::SharedShape> = if m.parts.is_empty() {
+                vec![
+                    parry3d_f64::shape::SharedShape::round_convex_hull(&pts, m.margin.max(1e-15))
+                        .unwrap(),
+                ]
+            } else {
+                decomposed += 1;
+                m.parts
+                    .iter()
+                    .map(|part| {
+                        let pp: Vec<_> = part
+                            .iter()
+                            .map(|p| parry3d_f64::math::Vector::new(p.x, p.y, p.z))
+                            .collect();
+                        parry3d_f64::shape::SharedShape::round_convex_hull(&pp, m.margin.max(1e-15))
+                            .unwrap()
+                    })
+                    .collect()
+            };
             for p in raw.iter().step_by(7) {
+                let q = parry3d_f64::math::Vector::new(p.x, p.y, p.z);
+                let d = shapes
+                    .iter()
+                    .map(|sh| sh.distance_to_point(&pose, q, true))
+                    .fold(f64::INFINITY, f64::min);
                 assert!(
-                    round.contains_point(&pose, parry3d_f64::math::Vector::new(p.x, p.y, p.z)) || {
-                        let d = round.distance_to_point(
-                            &pose,
-                            parry3d_f64::math::Vector::new(p.x, p.y, p.z),
-                            true,
-                        );
-                        d <= 1e-12
-                    },
-                    "{}: {p:?} outside the collision shape",
+                    d <= 1e-12,
+                    "{}: {p:?} is {d} m outside the collision shape",
                     m.uri
                 );
             }
+            // A decomposition is used only where the hull is too coarse.
+            let (mesh_v, hull_v) = m.volumes;
+            assert_eq!(
+                !m.parts.is_empty(),
+                hull_v > fold_plan::robot::mesh::HULL_VOLUME_RATIO * mesh_v,
+                "{}",
+                m.uri
+            );
             for h in m.hull.iter() {
                 let nearest = raw
                     .iter()
@@ -103,6 +127,8 @@ fn mesh_hulls_contain_their_meshes() {
         }
     }
     assert_eq!(checked, 21, "YuMi has 21 collision meshes");
+    // YuMi's body is concave (the stowed arms sit in its hull): it alone is decomposed.
+    assert_eq!(decomposed, 1);
 }
 
 #[test]

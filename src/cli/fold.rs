@@ -251,18 +251,24 @@ fn print_summary(
             emax.to_degrees()
         ));
     }
-    let (tmin, tmax) = plan
-        .states
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), s| {
-            (a.min(s.x[0]), b.max(s.x[0]))
-        });
-    println!(
-        "relaxations used: {}; torso {:.1}..{:.1} deg",
-        used.join("; "),
-        tmin.to_degrees(),
-        tmax.to_degrees()
-    );
+    let torso = match task.torso_joint() {
+        Some(t) => {
+            let (tmin, tmax) = plan
+                .states
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), s| {
+                    (a.min(s.x[t]), b.max(s.x[t]))
+                });
+            format!(
+                "; torso ({}) {:.1}..{:.1} deg",
+                task.robot().joint_names()[t],
+                tmin.to_degrees(),
+                tmax.to_degrees()
+            )
+        }
+        None => String::new(),
+    };
+    println!("relaxations used: {}{torso}", used.join("; "));
     println!(
         "minimum clearance: {:.3} m; verify: {} (max ||F|| {:.1e} at states, {:.1e} along segments, {} segment checks)",
         report.min_clearance,

@@ -192,7 +192,7 @@ fn summary(
                 "joints": joints,
                 "frames": robot.frame_names(),
                 "mimic_joints": mimics.iter().map(|(n, s, k, o)| json!({"name": n, "follows": s, "multiplier": k, "offset": o})).collect::<Vec<_>>(),
-                "mesh_hulls": meshes.iter().map(|(l, m)| json!({"link": l, "uri": m.uri, "path": m.path.display().to_string(), "mesh_vertices": m.mesh_vertices, "hull_vertices": m.hull.len()})).collect::<Vec<_>>(),
+                "mesh_hulls": meshes.iter().map(|(l, m)| json!({"link": l, "uri": m.uri, "path": m.path.display().to_string(), "mesh_vertices": m.mesh_vertices, "hull_vertices": m.hull.len(), "convex_parts": m.parts.len().max(1), "mesh_volume": m.volumes.0, "hull_volume": m.volumes.1, "margin": m.margin})).collect::<Vec<_>>(),
                 "srdf": {
                     "origin": srdf.origin,
                     "groups": groups,

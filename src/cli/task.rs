@@ -24,7 +24,8 @@ pub struct TaskArgs {
 }
 
 fn report_json(r: &SampleReport) -> serde_json::Value {
-    json!({"tries": r.tries, "valid": r.valid, "failures": r.failures})
+    json!({"tries": r.tries, "valid": r.valid, "failures": r.failures,
+        "collision_pairs": r.collision_pairs, "limit_offenders": r.limit_offenders})
 }
 
 fn steps_json(task: &FoldTask) -> Vec<serde_json::Value> {
@@ -143,6 +144,22 @@ pub fn run(args: &TaskArgs) -> Result<(), CliError> {
                     failures.join(", ")
                 }
             );
+            // The most frequent offenders, so that a new robot's problem can be fixed.
+            let top = |m: &std::collections::BTreeMap<String, usize>| -> String {
+                let mut v: Vec<(&String, &usize)> = m.iter().collect();
+                v.sort_by(|a, b| b.1.cmp(a.1).then(a.0.cmp(b.0)));
+                v.iter()
+                    .take(5)
+                    .map(|(k, n)| format!("{k} ({n})"))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            };
+            if !r.collision_pairs.is_empty() {
+                println!("  colliding pairs: {}", top(&r.collision_pairs));
+            }
+            if !r.limit_offenders.is_empty() {
+                println!("  out of range: {}", top(&r.limit_offenders));
+            }
         }
         if let Some(why) = &unreachable {
             println!("{why}");

@@ -232,16 +232,32 @@ fn shape_of(
                 .iter()
                 .map(|p| parry3d_f64::math::Vector::new(p.x, p.y, p.z))
                 .collect();
-            // The hull grown by its margin contains every mesh vertex (robot::mesh).
-            let shape = if mesh.margin > 0.0 {
-                SharedShape::round_convex_hull(&points, mesh.margin)
+            // The hull (or the union of the parts of a concave mesh) grown by its margin
+            // contains every mesh vertex (robot::mesh).
+            let hull = |pts: &[parry3d_f64::math::Vector]| {
+                if mesh.margin > 0.0 {
+                    SharedShape::round_convex_hull(pts, mesh.margin)
+                } else {
+                    SharedShape::convex_hull(pts)
+                }
+                .ok_or_else(|| CollisionError::Mesh {
+                    link: link.to_string(),
+                    filename: mesh.uri.clone(),
+                })
+            };
+            let shape = if mesh.parts.is_empty() {
+                hull(&points)?
             } else {
-                SharedShape::convex_hull(&points)
-            }
-            .ok_or_else(|| CollisionError::Mesh {
-                link: link.to_string(),
-                filename: mesh.uri.clone(),
-            })?;
+                let mut parts = Vec::with_capacity(mesh.parts.len());
+                for part in mesh.parts.iter() {
+                    let pts: Vec<_> = part
+                        .iter()
+                        .map(|p| parry3d_f64::math::Vector::new(p.x, p.y, p.z))
+                        .collect();
+                    parts.push((parry3d_f64::math::Pose::identity(), hull(&pts)?));
+                }
+                SharedShape::compound(parts)
+            };
             let radius = mesh
                 .hull
                 .iter()
@@ -369,6 +385,21 @@ impl CollisionModel {
                 Ok(SharedShape::capsule(c.segment.a, c.segment.b, c.radius + d))
             } else if let Some(c) = shape.as_cylinder() {
                 Ok(SharedShape::cylinder(c.half_height + d, c.radius + d))
+            } else if let Some(c) = shape.as_compound() {
+                let mut parts = Vec::with_capacity(c.shapes().len());
+                for (pose, part) in c.shapes() {
+                    let grown = if let Some(r) = part.as_round_convex_polyhedron() {
+                        SharedShape::round_convex_hull(r.inner_shape.points(), r.border_radius + d)
+                    } else {
+                        part.as_convex_polyhedron()
+                            .and_then(|p| SharedShape::round_convex_hull(p.points(), d))
+                    };
+                    parts.push((
+                        *pose,
+                        grown.ok_or_else(|| PaddingError::CannotPad { body: what() })?,
+                    ));
+                }
+                Ok(SharedShape::compound(parts))
             } else if let Some(c) = shape.as_round_convex_polyhedron() {
                 SharedShape::round_convex_hull(c.inner_shape.points(), c.border_radius + d)
                     .ok_or_else(|| PaddingError::CannotPad { body: what() })

@@ -73,10 +73,15 @@ impl fmt::Display for ApproachFailure {
 impl std::error::Error for ApproachFailure {}
 
 /// Bounds of the approach's joint space: the joint limits; a joint without finite limits
-/// (continuous) is searched over one turn around zero, widened to hold both ends.
+/// (continuous) is searched over one turn around zero, widened to hold both ends; a joint
+/// the task holds (on no gripper chain, or passive) stays where it is.
 fn bounds(task: &FoldTask, from: &[f64], to: &[f64]) -> (Vec<f64>, Vec<f64>) {
     let robot = task.robot();
     let (mut lo, mut hi) = (robot.lower_limits(), robot.upper_limits());
+    for &j in task.held_joints() {
+        lo[j] = from[j].min(to[j]);
+        hi[j] = from[j].max(to[j]);
+    }
     for j in 0..lo.len() {
         if !lo[j].is_finite() {
             lo[j] = (-std::f64::consts::PI).min(from[j]).min(to[j]);

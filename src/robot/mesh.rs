@@ -2,12 +2,12 @@
 //! relative to the URDF), reading the file (STL, COLLADA, OBJ through mesh-loader) and
 //! reducing it to its convex hull (parry), once, at load.
 //!
-//! Why a hull and not a convex decomposition: the hull contains the mesh, so a hull that
-//! is free of contact proves the mesh is; planning only ever needs that direction. A hull
-//! is coarse where a link is strongly concave (a fork, a U-shaped bracket), and a pose can
-//! then be refused that the mesh would allow; the arm links of the shipped robots are
-//! convex enough that this is the better trade than a decomposition whose result depends
-//! on tuning parameters and costs several narrow-phase tests per link.
+//! Hull or convex decomposition: the hull contains the mesh, so a hull that is free of
+//! contact proves the mesh is, at one narrow-phase test per link; it is used whenever it
+//! is at most [`HULL_VOLUME_RATIO`] times the mesh's own volume. A strongly concave mesh
+//! (YuMi's body, whose hull swallows the arms' stowed pose) would then refuse poses the
+//! robot takes every day, so it is decomposed instead (parry's V-HACD), each part being
+//! the exact hull of the mesh triangles in it, so the parts still contain the mesh.
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -54,6 +54,11 @@ pub struct ConvexMesh {
     pub mesh_vertices: usize,
     /// Vertices of the convex hull.
     pub hull: Arc<Vec<Point3<f64>>>,
+    /// For a concave mesh: the vertices of each convex part of its decomposition (the
+    /// collision shape is their union); empty when the hull is the shape.
+    pub parts: Arc<Vec<Vec<Point3<f64>>>>,
+    /// Volume enclosed by the mesh (0 if it is not closed) and by its hull, m^3.
+    pub volumes: (f64, f64),
     /// How far the farthest mesh vertex lies outside the polyhedron of `hull` (quickhull
     /// merges nearly coplanar faces, leaving a few micrometres out), m: the collision
     /// shape is the hull grown by this margin (a rounded hull), so it contains the mesh.
@@ -163,7 +168,10 @@ pub fn load_convex_mesh(
         .load(path)
         .map_err(|e| bad(format!("cannot read {}: {e}", path.display())))?;
     let mut points = Vec::new();
+    let mut faces: Vec<[u32; 3]> = Vec::new();
     for mesh in &scene.meshes {
+        let offset = points.len() as u32;
+        faces.extend(mesh.faces.iter().map(|f| f.map(|i| i + offset)));
         for v in &mesh.vertices {
             let p = Point3::new(
                 f64::from(v[0]) * scale.x,
@@ -183,36 +191,165 @@ pub fn load_convex_mesh(
             path.display()
         )));
     }
-    let hull = hull_vertices(&points).ok_or_else(|| {
+    let hull = hull_vertices(&unique_points(&points)).ok_or_else(|| {
         bad(format!(
             "{}: its {mesh_vertices} vertices span no volume (flat or degenerate mesh)",
             path.display()
         ))
     })?;
-    let margin = outside_distance(&hull, &points);
+    let mesh_volume = enclosed_volume(&points, &faces).abs();
+    let hull_volume = hull_volume(&hull);
+    let parts = if mesh_volume > 0.0 && hull_volume > HULL_VOLUME_RATIO * mesh_volume {
+        decompose(&points, &faces)
+    } else {
+        Vec::new()
+    };
+    let unique = unique_points(&points);
+    let margin = if parts.is_empty() {
+        outside_distance(&hull, &unique)
+    } else {
+        // Each vertex against its nearest part.
+        use parry3d_f64::query::PointQuery;
+        let v = |p: &Point3<f64>| parry3d_f64::math::Vector::new(p.x, p.y, p.z);
+        let polys: Vec<_> = parts
+            .iter()
+            .filter_map(|part| {
+                let glam: Vec<_> = part.iter().map(v).collect();
+                parry3d_f64::shape::ConvexPolyhedron::from_convex_hull(&glam)
+            })
+            .collect();
+        let pose = parry3d_f64::math::Pose::identity();
+        unique
+            .iter()
+            .map(|p| {
+                polys
+                    .iter()
+                    .map(|poly| {
+                        if outside_distance_poly(poly, std::slice::from_ref(p)) == 0.0 {
+                            0.0
+                        } else {
+                            poly.distance_to_point(&pose, v(p), true)
+                        }
+                    })
+                    .fold(f64::INFINITY, f64::min)
+            })
+            .fold(0.0, f64::max)
+    };
+    // GJK's distances are accurate to about a nanometre: grow by that much more, so
+    // that the shape holds every vertex however it is queried.
+    let margin = if margin > 0.0 {
+        margin * (1.0 + 1e-6) + MARGIN_SLACK
+    } else {
+        0.0
+    };
     Ok(ConvexMesh {
         uri: uri.to_string(),
         path: path.to_path_buf(),
         mesh_vertices,
         hull: Arc::new(hull),
+        parts: Arc::new(parts),
+        volumes: (mesh_volume, hull_volume),
         margin,
     })
 }
 
+/// Added to a non-zero containment margin for the accuracy of the distance queries, m.
+pub const MARGIN_SLACK: f64 = 1e-8;
+
+/// A hull more than this many times the mesh's volume is too coarse: the mesh is
+/// decomposed into convex parts instead.
+pub const HULL_VOLUME_RATIO: f64 = 1.5;
+
+/// Volume enclosed by a closed triangle mesh (signed: positive for outward faces), m^3.
+pub fn enclosed_volume(points: &[Point3<f64>], faces: &[[u32; 3]]) -> f64 {
+    faces
+        .iter()
+        .map(|f| {
+            let [a, b, c] = f.map(|i| points[i as usize].coords);
+            a.dot(&b.cross(&c)) / 6.0
+        })
+        .sum()
+}
+
+/// Volume of the convex hull of `points`, m^3.
+fn hull_volume(points: &[Point3<f64>]) -> f64 {
+    let glam: Vec<_> = points
+        .iter()
+        .map(|p| parry3d_f64::math::Vector::new(p.x, p.y, p.z))
+        .collect();
+    let (v, f) = parry3d_f64::transformation::convex_hull(&glam);
+    let v: Vec<Point3<f64>> = v.iter().map(|p| Point3::new(p.x, p.y, p.z)).collect();
+    enclosed_volume(&v, &f).abs()
+}
+
+/// V-HACD convex parts of a mesh, each the exact hull of the mesh triangles it holds.
+fn decompose(points: &[Point3<f64>], faces: &[[u32; 3]]) -> Vec<Vec<Point3<f64>>> {
+    use parry3d_f64::transformation::vhacd::{VHACDParameters, VHACD};
+    let glam: Vec<_> = points
+        .iter()
+        .map(|p| parry3d_f64::math::Vector::new(p.x, p.y, p.z))
+        .collect();
+    let decomposition = VHACD::decompose(&VHACDParameters::default(), &glam, faces, true);
+    decomposition
+        .compute_exact_convex_hulls(&glam, faces)
+        .into_iter()
+        .filter(|(v, _)| v.len() >= 4)
+        .map(|(v, _)| v.iter().map(|p| Point3::new(p.x, p.y, p.z)).collect())
+        .collect()
+}
+
 /// The largest distance of any of `points` outside the convex polyhedron of `hull`
-/// (0 if all lie inside).
+/// (0 if all lie inside). Points inside every face plane are inside; only the others get
+/// an exact distance query.
 pub fn outside_distance(hull: &[Point3<f64>], points: &[Point3<f64>]) -> f64 {
-    use parry3d_f64::query::PointQuery;
     let v = |p: &Point3<f64>| parry3d_f64::math::Vector::new(p.x, p.y, p.z);
     let glam: Vec<_> = hull.iter().map(v).collect();
     let Some(poly) = parry3d_f64::shape::ConvexPolyhedron::from_convex_hull(&glam) else {
         return 0.0;
     };
+    outside_distance_poly(&poly, points)
+}
+
+fn outside_distance_poly(
+    poly: &parry3d_f64::shape::ConvexPolyhedron,
+    points: &[Point3<f64>],
+) -> f64 {
+    use parry3d_f64::query::PointQuery;
+    // Merged nearly coplanar facets: the face's innermost vertex sets its plane, so that
+    // no point outside the polyhedron passes the filter unqueried.
+    let planes: Vec<(Vector3<f64>, f64)> = poly
+        .faces()
+        .iter()
+        .map(|f| {
+            let n = Vector3::new(f.normal.x, f.normal.y, f.normal.z);
+            let first = f.first_vertex_or_edge as usize;
+            let ids = &poly.vertices_adj_to_face()[first..first + f.num_vertices_or_edges as usize];
+            let d = ids
+                .iter()
+                .map(|&i| {
+                    let a = poly.points()[i as usize];
+                    n.dot(&Vector3::new(a.x, a.y, a.z))
+                })
+                .fold(f64::INFINITY, f64::min);
+            (n, d)
+        })
+        .collect();
     let pose = parry3d_f64::math::Pose::identity();
     points
         .iter()
-        .map(|p| poly.distance_to_point(&pose, v(p), true))
+        .filter(|p| planes.iter().any(|(n, d)| n.dot(&p.coords) - d > -1e-9))
+        .map(|p| poly.distance_to_point(&pose, parry3d_f64::math::Vector::new(p.x, p.y, p.z), true))
         .fold(0.0, f64::max)
+}
+
+/// `points` with exact duplicates removed (STL repeats every vertex once per triangle).
+fn unique_points(points: &[Point3<f64>]) -> Vec<Point3<f64>> {
+    let mut seen = std::collections::HashSet::new();
+    points
+        .iter()
+        .filter(|p| seen.insert([p.x.to_bits(), p.y.to_bits(), p.z.to_bits()]))
+        .copied()
+        .collect()
 }
 
 /// The vertices of the convex hull of `points` (parry's quickhull), `None` if they span

@@ -290,6 +290,47 @@ impl Robot {
         Ok(())
     }
 
+    /// The same robot with one more frame: a link `name` without geometry, fixed to
+    /// `parent` at `origin` (a tool centre point given as an offset from a link). The
+    /// configuration is unchanged.
+    pub fn with_tool_frame(
+        &self,
+        name: &str,
+        parent: FrameId,
+        origin: Isometry3<f64>,
+    ) -> Result<Robot, RobotError> {
+        if self.link_index.contains_key(name) {
+            return Err(RobotError::DuplicateLink {
+                origin: "tool frame".into(),
+                link: name.to_string(),
+            });
+        }
+        let mut out = self.clone();
+        let child = out.links.len();
+        let j = out.joints.len();
+        out.joints.push(Joint {
+            name: format!("{name}_joint"),
+            kind: JointKind::Fixed,
+            parent: parent.0,
+            child,
+            origin,
+            axis: Vector3::x_axis(),
+            lower: 0.0,
+            upper: 0.0,
+            velocity: 0.0,
+            active: None,
+            mimic: None,
+        });
+        out.links.push(Link {
+            name: name.to_string(),
+            parent_joint: Some(j),
+            collision: Vec::new(),
+        });
+        out.link_index.insert(name.to_string(), child);
+        out.chain.push(out.chain[parent.0].clone());
+        Ok(out)
+    }
+
     /// Whether link `a` is the parent or child of link `b` across one joint.
     pub fn are_adjacent(&self, a: usize, b: usize) -> bool {
         let parent_of = |l: usize| self.links[l].parent_joint.map(|j| self.joints[j].parent);

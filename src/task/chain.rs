@@ -31,6 +31,12 @@ pub const ANGLE_BLEND: f64 = 0.1;
 pub struct GripperChain {
     /// Offset of the held corner along the folding line (fold y), m.
     pub corner_y: f64,
+    /// This gripper's tool frame relative to the path frame (T_align).
+    pub rot_path_tool: Rotation3<f64>,
+    /// Fraction of the held edge's turn the tool follows: 1 for an edge grasp (the tool
+    /// turns over with the cloth), less for a pinch grasp that holds the tool's
+    /// orientation partly (0: not at all); the elevation relaxation covers the rest.
+    pub follow: f64,
 }
 
 /// Shared constant geometry of the task chain.
@@ -38,8 +44,6 @@ pub struct GripperChain {
 pub struct TaskGeometry {
     /// Fold frame in base_link.
     pub pose_world_fold: Isometry3<f64>,
-    /// Tool frame relative to the path frame (T_align).
-    pub rot_path_tool: Rotation3<f64>,
     /// Finger tip depth under the garment past its edge, m.
     pub grasp_depth: f64,
     /// Start of the grasp slide outside the edge, m.
@@ -139,17 +143,17 @@ impl TaskGeometry {
         let r_wf = self.pose_world_fold.rotation.to_rotation_matrix();
         let o = self.pose_world_fold.translation.vector;
         let position = o + r_wf * Vector3::new(x, chain.corner_y, z);
-        let beta = -a;
+        let beta = -chain.follow * a;
         let r_turn = Rotation3::from_axis_angle(&Vector3::y_axis(), beta + elevation);
         let r_az = Rotation3::from_axis_angle(&Vector3::z_axis(), azimuth);
-        let rotation = (r_wf * r_turn * r_az * self.rot_path_tool).into_inner();
+        let rotation = (r_wf * r_turn * r_az * chain.rot_path_tool).into_inner();
         let y_world = r_wf * Vector3::y();
         TaskPose {
             position,
             rotation,
             dpos_dp: r_wf * Vector3::new(dx, 0.0, dz),
             dpos_ddf: r_wf * Vector3::new(sx, 0.0, sz),
-            w_p: -y_world * da,
+            w_p: -y_world * (chain.follow * da),
             w_elevation: y_world,
             w_azimuth: (r_wf * r_turn) * Vector3::z(),
             height: z,

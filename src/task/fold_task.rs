@@ -58,8 +58,13 @@ fn check_path(spec: &FoldSpec, path: &dyn FoldPath) -> Result<(), TaskError> {
 /// The home configuration: the SRDF group state `name` (default "home" if the SRDF has
 /// it), joints it does not name at zero; without a state, all zeros. Every value must lie
 /// within the joint limits.
-fn home_configuration(robot: &Robot, srdf: &Srdf, name: Option<&str>) -> Result<Vec<f64>, String> {
+fn home_configuration(
+    robot: &Robot,
+    srdf: &Srdf,
+    spec: &super::spec::RobotSpec,
+) -> Result<Vec<f64>, String> {
     let mut q = vec![0.0; robot.dof()];
+    let name = spec.home.as_deref();
     let chosen = name.or_else(|| srdf.named_state("home").map(|_| "home"));
     if let Some(n) = chosen {
         let values = srdf.named_state(n).ok_or_else(|| {
@@ -77,6 +82,20 @@ fn home_configuration(robot: &Robot, srdf: &Srdf, name: Option<&str>) -> Result<
         for (i, v) in values {
             q[i] = v;
         }
+    }
+    for (joint, &v) in &spec.home_joints {
+        let i = robot.joint_index(joint).map_err(|_| {
+            format!(
+                "robot.home_joints names '{joint}', which is not a moving joint of robot '{}'",
+                robot.name()
+            )
+        })?;
+        if !v.is_finite() {
+            return Err(format!(
+                "robot.home_joints.{joint} = {v}: expected a finite number"
+            ));
+        }
+        q[i] = v;
     }
     let names = robot.joint_names();
     for (i, j) in robot.active_joints().enumerate() {
@@ -120,6 +139,16 @@ fn check_on_table(spec: &FoldSpec, geometry: &TaskGeometry) -> Result<(), TaskEr
     Ok(())
 }
 
+/// "a, b, c", or "none".
+fn names_or_none<'a>(names: impl Iterator<Item = &'a str>) -> String {
+    let v: Vec<&str> = names.collect();
+    if v.is_empty() {
+        "none".into()
+    } else {
+        v.join(", ")
+    }
+}
+
 /// Source of [`FoldTask`] ids.
 static NEXT_TASK_ID: AtomicU64 = AtomicU64::new(1);
 
@@ -139,7 +168,7 @@ pub struct FoldTask {
     path: Arc<dyn FoldPath>,
     spec: FoldSpec,
     geometry: TaskGeometry,
-    grippers: Vec<(String, FrameId, usize, GripperChain)>,
+    grippers: Vec<(String, FrameId, Vec<usize>, GripperChain)>,
     names: Vec<String>,
     steps: Vec<Step>,
     table: usize,
@@ -178,9 +207,6 @@ impl FoldTask {
             what,
         })?;
         check_path(&spec, path.as_ref())?;
-        let table = spec.table.objects()?;
-        let allowed = AllowedPairs::from_srdf(srdf, &robot);
-        let collision = CollisionModel::new(&robot, &allowed, table)?;
         let g = &spec.garment;
         // Garment centre line: the near side lies `near_side` from the torso axis along -y.
         let y_c = -(g.near_side + g.width / 2.0) + spec.fold.offset;
@@ -191,34 +217,104 @@ impl FoldTask {
                 spec.table.top_z,
                 spec.fold.yaw,
             ),
-            rot_path_tool: Rotation3::from(UnitQuaternion::from_euler_angles(
-                spec.tool.align_rpy[0],
-                spec.tool.align_rpy[1],
-                spec.tool.align_rpy[2],
-            )),
             grasp_depth: spec.tool.grasp_depth,
             approach_gap: spec.tool.approach_gap,
         };
         check_on_table(&spec, &geometry)?;
+        let mut robot = robot;
         let mut grippers = Vec::new();
         for gr in &spec.grippers {
-            let frame = robot.frame(&gr.frame).map_err(|source| TaskError::Frame {
+            let bad_gripper = |what: String| TaskError::Robot {
+                origin: spec.name.clone(),
+                what: format!("gripper '{}': {what}", gr.name),
+            };
+            let frame_error = |source| TaskError::Frame {
                 gripper: gr.name.clone(),
                 source: Box::new(source),
-            })?;
-            let finger = robot
-                .frame(&gr.finger_link)
-                .map_err(|source| TaskError::Frame {
-                    gripper: gr.name.clone(),
-                    source: Box::new(source),
-                })?;
+            };
+            let base = match (&gr.frame, &gr.end_effector, &gr.group) {
+                (Some(f), ..) => robot.frame(f).map_err(frame_error)?,
+                (None, Some(e), _) => {
+                    srdf.end_effector(e)
+                        .ok_or_else(|| {
+                            bad_gripper(format!(
+                                "end_effector '{e}' is not one of {} (its end effectors: {})",
+                                srdf.origin,
+                                names_or_none(srdf.end_effectors.iter().map(|e| e.name.as_str()))
+                            ))
+                        })?
+                        .parent_link
+                }
+                (None, None, Some(name)) => srdf
+                    .group(name)
+                    .and_then(|grp| grp.chain.map(|(_, tip)| tip))
+                    .ok_or_else(|| {
+                        bad_gripper(format!(
+                            "group '{name}' is not a chain group of {} (its chain groups: {})",
+                            srdf.origin,
+                            names_or_none(
+                                srdf.groups
+                                    .iter()
+                                    .filter(|g| g.chain.is_some())
+                                    .map(|g| g.name.as_str())
+                            )
+                        ))
+                    })?,
+                _ => return Err(bad_gripper("names no frame".into())),
+            };
+            let frame = match &gr.tcp {
+                Some(t) => {
+                    let name = format!("{}_tcp", gr.name);
+                    let origin = nalgebra::Isometry3::from_parts(
+                        nalgebra::Translation3::new(t.xyz[0], t.xyz[1], t.xyz[2]),
+                        UnitQuaternion::from_euler_angles(t.rpy[0], t.rpy[1], t.rpy[2]),
+                    );
+                    robot = Arc::new(
+                        robot
+                            .with_tool_frame(&name, base, origin)
+                            .map_err(frame_error)?,
+                    );
+                    robot.frame(&name).map_err(frame_error)?
+                }
+                None => base,
+            };
+            let mut contacts = Vec::new();
+            for l in gr.contact_links() {
+                contacts.push(robot.frame(l).map_err(frame_error)?.0);
+            }
             let corner_y = match gr.corner {
                 Corner::Near => g.width / 2.0,
                 Corner::Far => -g.width / 2.0,
                 Corner::Middle => 0.0,
             };
-            grippers.push((gr.name.clone(), frame, finger.0, GripperChain { corner_y }));
+            let rpy = gr.align_rpy.unwrap_or(spec.tool.align_rpy);
+            let rot_path_tool =
+                Rotation3::from(UnitQuaternion::from_euler_angles(rpy[0], rpy[1], rpy[2]));
+            grippers.push((
+                gr.name.clone(),
+                frame,
+                contacts,
+                GripperChain {
+                    corner_y,
+                    rot_path_tool,
+                    follow: gr.follow.unwrap_or(1.0),
+                },
+            ));
         }
+        if grippers.len() == 2 && grippers[0].1 == grippers[1].1 {
+            return Err(TaskError::Robot {
+                origin: spec.name.clone(),
+                what: format!(
+                    "grippers '{}' and '{}' resolve to the same frame '{}'; each gripper needs its own",
+                    grippers[0].0,
+                    grippers[1].0,
+                    robot.frame_name(grippers[0].1)
+                ),
+            });
+        }
+        let table = spec.table.objects()?;
+        let allowed = AllowedPairs::from_srdf(srdf, &robot);
+        let collision = CollisionModel::new(&robot, &allowed, table)?;
         let mut names: Vec<String> = robot.joint_names().iter().map(|s| s.to_string()).collect();
         for (n, ..) in &grippers {
             names.push(format!("{n}_azimuth"));
@@ -243,8 +339,7 @@ impl FoldTask {
             })?),
             None => None,
         };
-        let home =
-            home_configuration(&robot, srdf, spec.robot.home.as_deref()).map_err(bad_robot)?;
+        let home = home_configuration(&robot, srdf, &spec.robot).map_err(bad_robot)?;
         let mut needed = vec![false; robot.dof()];
         for (_, frame, ..) in &grippers {
             for q in robot.chain_of(*frame) {
@@ -406,8 +501,8 @@ impl FoldTask {
     pub(crate) fn table_index(&self) -> usize {
         self.table
     }
-    /// The grippers: name, tool frame, finger link index, chain.
-    pub(crate) fn grippers(&self) -> &[(String, FrameId, usize, GripperChain)] {
+    /// The grippers: name, tool frame, the links that may touch the table, chain.
+    pub(crate) fn grippers(&self) -> &[(String, FrameId, Vec<usize>, GripperChain)] {
         &self.grippers
     }
     /// The robot.

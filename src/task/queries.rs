@@ -86,13 +86,15 @@ impl FoldTask {
     fn exceptions_fk(&self, fk: &FkData) -> Exceptions {
         let mut ex = Exceptions::none();
         let pose_fold_world = self.geometry().pose_world_fold.inverse();
-        for (_, frame, finger, _) in self.grippers() {
+        for (_, frame, fingers, _) in self.grippers() {
             let p = nalgebra::Point3::from(fk.pose(*frame).translation.vector);
             let h = (pose_fold_world * p).z;
             // Only near the top, not below it: a tool centre point under the table top is a
             // gripper through the table, and that collision counts.
             if h < self.spec().tool.table_contact_height && h > -FINGER_BELOW_TOP {
-                ex.ignore.push((*finger, self.table_index()));
+                for &f in fingers {
+                    ex.ignore.push((f, self.table_index()));
+                }
             }
         }
         ex

@@ -204,19 +204,73 @@ pub enum Corner {
     Middle,
 }
 
-/// One gripper: the robot frame that holds the garment and the link that touches the
-/// table while grasping.
+/// One gripper, in the robot's own terms: where its tool centre point is (a link, the
+/// parent link of an SRDF end effector or the tip of an SRDF chain group, optionally
+/// offset), which links may touch the table while it grasps, and its tool alignment.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct GripperSpec {
     /// Name used for the gripper's virtual joints (`<name>_azimuth`, ...), e.g. "r1".
     pub name: String,
     /// Tool frame (URDF link) whose origin holds the garment, e.g. "r1_ee".
-    pub frame: String,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub frame: Option<String>,
+    /// An SRDF end effector: the tool frame is its parent link.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub end_effector: Option<String>,
+    /// An SRDF chain group (an arm): the tool frame is its tip link.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub group: Option<String>,
+    /// The tool centre point as an offset from that frame (a frame `<name>_tcp` is added).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tcp: Option<TcpSpec>,
     /// Collision link of the finger that touches the table while grasping.
-    pub finger_link: String,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub finger_link: Option<String>,
+    /// Further links that may touch the table while grasping (both fingers, say).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub table_links: Vec<String>,
+    /// This gripper's T_align (default: `tool.align_rpy`), rad.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub align_rpy: Option<[f64; 3]>,
+    /// Grasp mode: the fraction of the held edge's turn the tool follows, in [0, 1]
+    /// (default 1: an edge grasp, the tool turns over with the cloth; a pinch grasp from
+    /// above follows less, 0 not at all, and the elevation relaxation covers the rest).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub follow: Option<f64>,
     /// Which corner of the grasped edge it holds.
     pub corner: Corner,
+}
+
+/// An offset of the tool centre point from a link (URDF `<origin>` convention).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TcpSpec {
+    /// Translation in the link frame, m.
+    pub xyz: [f64; 3],
+    /// Fixed-axis roll, pitch, yaw, rad.
+    #[serde(default)]
+    pub rpy: [f64; 3],
+}
+
+impl GripperSpec {
+    /// How the gripper names its frame, for messages and duplicate checks.
+    pub fn frame_source(&self) -> String {
+        match (&self.frame, &self.end_effector, &self.group) {
+            (Some(f), _, _) => format!("frame '{f}'"),
+            (None, Some(e), _) => format!("end effector '{e}'"),
+            (None, None, Some(g)) => format!("group '{g}'"),
+            _ => "no frame".into(),
+        }
+    }
+
+    /// Every link the gripper may press on the table while grasping.
+    pub fn contact_links(&self) -> impl Iterator<Item = &str> + '_ {
+        self.finger_link
+            .iter()
+            .chain(self.table_links.iter())
+            .map(|s| s.as_str())
+    }
 }
 
 /// The tool convention (FOLD-TASK.md 2) and the grasp slide.
@@ -273,6 +327,10 @@ pub struct RobotSpec {
     /// else the all-zero configuration, which must then lie within the joint limits).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub home: Option<String>,
+    /// Joint values (by joint name, rad or m) set over that state: a home for a robot whose
+    /// SRDF has none.
+    #[serde(default, skip_serializing_if = "std::collections::BTreeMap::is_empty")]
+    pub home_joints: std::collections::BTreeMap<String, f64>,
 }
 
 /// Planner settings of the problem.
@@ -460,7 +518,7 @@ impl FoldSpec {
                     a.name, b.name, a.corner
                 ));
             }
-            if a.name == b.name || a.frame == b.frame {
+            if a.name == b.name || (a.frame_source() == b.frame_source() && a.tcp == b.tcp) {
                 return Err(format!(
                     "grippers '{}' and '{}' share a name or frame; each gripper needs its own",
                     a.name, b.name
@@ -468,6 +526,34 @@ impl FoldSpec {
             }
         }
         for gr in &self.grippers {
+            let named = [&gr.frame, &gr.end_effector, &gr.group]
+                .iter()
+                .filter(|o| o.is_some())
+                .count();
+            if named != 1 {
+                return Err(format!(
+                    "gripper '{}': give exactly one of frame, end_effector or group (got {named})",
+                    gr.name
+                ));
+            }
+            if let Some(t) = &gr.tcp {
+                for (i, v) in t.xyz.iter().chain(t.rpy.iter()).enumerate() {
+                    finite(&format!("grippers.tcp[{i}] of '{}'", gr.name), *v)?;
+                }
+            }
+            if let Some(f) = gr.follow {
+                if !(f.is_finite() && (0.0..=1.0).contains(&f)) {
+                    return Err(format!(
+                        "gripper '{}': follow = {f}: expected a fraction in [0, 1]",
+                        gr.name
+                    ));
+                }
+            }
+            if let Some(a) = &gr.align_rpy {
+                for (i, v) in a.iter().enumerate() {
+                    finite(&format!("grippers.align_rpy[{i}] of '{}'", gr.name), *v)?;
+                }
+            }
             if gr.name.is_empty()
                 || !gr
                     .name
@@ -494,13 +580,32 @@ impl FoldSpec {
         non_negative("tool.table_contact_height", tool.table_contact_height)?;
         non_negative("tool.release_distance", tool.release_distance)?;
         let r = &self.relax;
-        for (key, v) in [
-            ("relax.azimuth_half_range", r.azimuth_half_range),
-            ("relax.elevation_half_range", r.elevation_half_range),
-        ] {
-            if !(v.is_finite() && (0.0..std::f64::consts::FRAC_PI_2).contains(&v)) {
-                return Err(format!("{key} = {v}: expected radians in [0, pi/2)"));
-            }
+        let v = r.azimuth_half_range;
+        if !(v.is_finite() && (0.0..std::f64::consts::FRAC_PI_2).contains(&v)) {
+            return Err(format!(
+                "relax.azimuth_half_range = {v}: expected radians in [0, pi/2)"
+            ));
+        }
+        // An edge grasp turns the tool with the cloth, so the elevation only corrects it
+        // (below pi/2); a pinch grasp holds the tool while the held edge turns over by up
+        // to pi, and the elevation takes up what the tool does not follow.
+        let pinch = self
+            .grippers
+            .iter()
+            .any(|g| g.follow.is_some_and(|f| f < 1.0));
+        let (cap, cap_name) = if pinch {
+            (std::f64::consts::PI, "pi (a pinch grasp)")
+        } else {
+            (
+                std::f64::consts::FRAC_PI_2,
+                "pi/2 (an edge grasp; a pinch grasp, follow < 1, allows up to pi)",
+            )
+        };
+        let v = r.elevation_half_range;
+        if !(v.is_finite() && (0.0..cap).contains(&v)) {
+            return Err(format!(
+                "relax.elevation_half_range = {v}: expected radians in [0, {cap_name})"
+            ));
         }
         finite("relax.torso_fixed", r.torso_fixed)?;
         if r.torso && r.torso_joint.is_none() {
