@@ -56,8 +56,12 @@ fn mesh_hulls_contain_their_meshes() {
             // vertex is inside when its distance to the bare hull is within the margin.
             let hull = parry3d_f64::shape::ConvexPolyhedron::from_convex_hull(&pts).unwrap();
             let pose = parry3d_f64::math::Pose::identity();
-            assert!(m.margin < 1e-4, "{}: margin {} m", m.uri, m.margin);
-            for p in &raw {
+            // The hull is built from one vertex per HULL_GRID cell: it lies within a cell
+            // diagonal of the exact hull, and the margin grows it back over every vertex.
+            let bound = 3f64.sqrt() * fold_plan::robot::mesh::HULL_GRID + 1e-6;
+            assert!(m.margin <= bound, "{}: margin {} m", m.uri, m.margin);
+            // (For a decomposed mesh the parts are the shape: checked below.)
+            for p in raw.iter().filter(|_| m.parts.is_empty()) {
                 let d = hull.distance_to_point(
                     &pose,
                     parry3d_f64::math::Vector::new(p.x, p.y, p.z),
@@ -439,4 +443,52 @@ fn a_colliding_or_unknown_home_and_an_absent_torso_joint_are_bad_input() {
         "{err}"
     );
     let _ = Path::new(&dir);
+}
+
+/// Two-gripper folds on the shipped robots besides CloPeMa plan and verify (the plan file
+/// checked again by `verify`, which trusts nothing in it).
+fn plans_and_verifies(urdf: &str, problem: &str) {
+    let out = std::env::temp_dir().join(format!(
+        "fold-plan-{}-{}.json",
+        std::process::id(),
+        Path::new(problem).file_stem().unwrap().to_str().unwrap()
+    ));
+    let (code, stdout, err) = common::run_fold_plan(&[
+        "--robot",
+        urdf,
+        "--problem",
+        problem,
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{urdf} {problem}: {stdout}\n{err}");
+    assert!(stdout.contains("verify: valid"), "{stdout}");
+    let (code, stdout, err) =
+        common::run_fold_plan(&["verify", out.to_str().unwrap(), "--robot", urdf]);
+    assert_eq!(code, 0, "{stdout}\n{err}");
+    let plan: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    assert_eq!(
+        plan["coordinates"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .filter(|c| c.as_str().unwrap().ends_with("_azimuth"))
+            .count(),
+        2,
+        "two grippers"
+    );
+}
+
+#[test]
+fn the_dual_panda_folds_the_towel() {
+    plans_and_verifies(
+        "robots/dual_panda/dual_panda.urdf",
+        "problems/panda-towel.toml",
+    );
+}
+
+#[test]
+fn yumi_folds_the_napkin() {
+    plans_and_verifies("robots/yumi/yumi.urdf", "problems/yumi-napkin.toml");
 }

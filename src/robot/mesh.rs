@@ -191,7 +191,9 @@ pub fn load_convex_mesh(
             path.display()
         )));
     }
-    let hull = hull_vertices(&unique_points(&points)).ok_or_else(|| {
+    // The hull of one vertex per HULL_GRID cell: far fewer hull vertices (each collision
+    // query walks them), and the margin below grows it back over every vertex.
+    let hull = hull_vertices(&grid_points(&points, HULL_GRID)).ok_or_else(|| {
         bad(format!(
             "{}: its {mesh_vertices} vertices span no volume (flat or degenerate mesh)",
             path.display()
@@ -340,6 +342,21 @@ fn outside_distance_poly(
         .filter(|p| planes.iter().any(|(n, d)| n.dot(&p.coords) - d > -1e-9))
         .map(|p| poly.distance_to_point(&pose, parry3d_f64::math::Vector::new(p.x, p.y, p.z), true))
         .fold(0.0, f64::max)
+}
+
+/// Edge of the grid cells whose first vertex alone enters the hull, m: the hull then lies
+/// within about this much of the exact one, inside it, and the containment margin makes
+/// up the difference.
+pub const HULL_GRID: f64 = 0.005;
+
+/// One point of `points` per cubic cell of edge `cell` (the first in order).
+fn grid_points(points: &[Point3<f64>], cell: f64) -> Vec<Point3<f64>> {
+    let mut seen = std::collections::HashSet::new();
+    points
+        .iter()
+        .filter(|p| seen.insert(p.coords.map(|c| (c / cell).floor() as i64)))
+        .copied()
+        .collect()
 }
 
 /// `points` with exact duplicates removed (STL repeats every vertex once per triangle).
