@@ -32,6 +32,9 @@ struct Cli {
 enum Command {
     /// Robot model summary, or a frame's pose and collision verdict for a configuration.
     Robot(cli::robot::RobotArgs),
+    /// Write a starter fold problem for a robot (grippers from its SRDF, a table and a
+    /// garment placed where it can fold them).
+    Init(cli::init::InitArgs),
     /// The garment model: h_m and eta, fold paths, displacement, material designs.
     Garment(cli::garment::GarmentArgs),
     /// The fold task: dimensions, steps with ranges and locks, start and goal sampling.
@@ -61,6 +64,7 @@ fn main() -> ExitCode {
     let result = match &cli.command {
         None => cli::fold::run(&cli.main),
         Some(Command::Robot(args)) => cli::robot::run(args),
+        Some(Command::Init(args)) => cli::init::run(args),
         Some(Command::Task(args)) => cli::task::run(args),
         Some(Command::Garment(args)) => cli::garment::run(args),
         Some(Command::Verify(args)) => cli::verify::run(args),

@@ -492,3 +492,39 @@ fn the_dual_panda_folds_the_towel() {
 fn yumi_folds_the_napkin() {
     plans_and_verifies("robots/yumi/yumi.urdf", "problems/yumi-napkin.toml");
 }
+
+/// `fold-plan init` writes a starter problem for the dual Panda that plans as it stands,
+/// and never writes over an input or an existing file without --force.
+#[test]
+fn init_writes_a_problem_that_plans() {
+    let dir = std::env::temp_dir().join(format!("fold-plan-init-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = dir.join("panda.toml");
+    let _ = std::fs::remove_file(&out);
+    let urdf = "robots/dual_panda/dual_panda.urdf";
+    let (code, stdout, err) =
+        common::run_fold_plan(&["init", "--robot", urdf, "--out", out.to_str().unwrap()]);
+    assert_eq!(code, 0, "{stdout}\n{err}");
+    let spec = FoldSpec::from_file(&out).unwrap();
+    assert_eq!(spec.grippers.len(), 2);
+    assert_eq!(spec.robot.home.as_deref(), Some("ready"));
+    let (code, stdout, err) =
+        common::run_fold_plan(&["--robot", urdf, "--problem", out.to_str().unwrap()]);
+    assert_eq!(code, 0, "{stdout}\n{err}");
+    assert!(stdout.contains("verify: valid"), "{stdout}");
+    // An existing file is kept unless --force; an input is never the output.
+    let (code, _, err) =
+        common::run_fold_plan(&["init", "--robot", urdf, "--out", out.to_str().unwrap()]);
+    assert_eq!(code, 2);
+    assert!(err.contains("exists") && err.contains("--force"), "{err}");
+    let (code, _, err) = common::run_fold_plan(&[
+        "init",
+        "--robot",
+        urdf,
+        "--out",
+        "robots/dual_panda/dual_panda.srdf",
+        "--force",
+    ]);
+    assert_eq!(code, 2);
+    assert!(err.contains("names an input file"), "{err}");
+}

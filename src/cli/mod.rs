@@ -7,6 +7,7 @@ pub mod bench_fold;
 pub mod bench_ik;
 pub mod fold;
 pub mod garment;
+pub mod init;
 pub mod output;
 pub mod picture;
 pub mod plot;

@@ -17,6 +17,7 @@ mod grid;
 mod planners;
 mod record;
 mod run;
+mod starter;
 
 pub use cell::{cell_task, run_cell, Attempt, CellFailure, CellResult, Share, SweepSetup};
 pub use grid::{
@@ -26,3 +27,4 @@ pub use grid::{
 pub use planners::{baseline_planner, pipeline_planner, CellPlanner, SWEEP_MANIFOLD_ITERATIONS};
 pub use record::{csv, feasible_ranges};
 pub use run::run_sweep;
+pub use starter::{starter_problem, Starter, StarterError, StarterOptions};

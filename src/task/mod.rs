@@ -25,8 +25,8 @@ pub use fold_task::{FoldTask, FINGER_BELOW_TOP};
 pub use queries::TaskScratch;
 pub use sample::{Endpoint, SampleFailure, SampleReport, Unreachable};
 pub use spec::{
-    Corner, FoldLineSpec, FoldSpec, GarmentSpec, GripperSpec, PathKind, PlannerSpec, RelaxCase,
-    RelaxSpec, TableSpec, ToolSpec, TOWEL_TOML,
+    Corner, FoldLineSpec, FoldSpec, GarmentSpec, GripperSpec, LegsSpec, PathKind, PlannerSpec,
+    RelaxCase, RelaxSpec, RobotSpec, TableSpec, TcpSpec, ToolSpec, TOWEL_TOML,
 };
 pub use steps::{Lock, Step, StepKind};
 
