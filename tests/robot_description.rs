@@ -331,23 +331,27 @@ fn denim_task(srdf: &Srdf, robot: Arc<Robot>) -> Result<FoldTask, fold_plan::tas
     FoldTask::new(robot, srdf, spec, path)
 }
 
+/// robots/clopema.srdf with some joints of its "home" state set to other values.
+fn clopema_with_home(robot: &Robot, values: &[(&str, &str)]) -> Srdf {
+    let mut text = std::fs::read_to_string(common::SRDF).unwrap();
+    for (joint, value) in values {
+        let zero = format!(r#"<joint name="{joint}" value="0"/>"#);
+        assert!(text.contains(&zero), "{joint} is in the home state");
+        text = text.replace(
+            &zero,
+            &format!(r#"<joint name="{joint}" value="{value}"/>"#),
+        );
+    }
+    Srdf::from_str(&text, "home.srdf", robot).unwrap()
+}
+
 /// The denim strip is held by r1 alone: r2's joints are on no gripper chain, so every
 /// state of the plan keeps them at the SRDF home, which here is not zero; the plan
 /// starts at home.
 #[test]
 fn joints_no_gripper_needs_stay_at_the_srdf_home() {
     let robot = Arc::new(common::clopema());
-    let text = std::fs::read_to_string(common::SRDF)
-        .unwrap()
-        .replace(
-            r#"<joint name="r2_joint_s" value="0"/>"#,
-            r#"<joint name="r2_joint_s" value="0.6"/>"#,
-        )
-        .replace(
-            r#"<joint name="r2_joint_u" value="0"/>"#,
-            r#"<joint name="r2_joint_u" value="-0.3"/>"#,
-        );
-    let srdf = Srdf::from_str(&text, "home.srdf", &robot).unwrap();
+    let srdf = clopema_with_home(&robot, &[("r2_joint_s", "0.6"), ("r2_joint_u", "-0.3")]);
     let task = Arc::new(denim_task(&srdf, robot.clone()).unwrap());
     let home = task.home().to_vec();
     let s = robot.joint_index("r2_joint_s").unwrap();
@@ -375,17 +379,7 @@ fn joints_no_gripper_needs_stay_at_the_srdf_home() {
 fn a_colliding_or_unknown_home_and_an_absent_torso_joint_are_bad_input() {
     let robot = Arc::new(common::clopema());
     // Forearm folded into the pedestal (tests/collision.rs): the home must be free.
-    let text = std::fs::read_to_string(common::SRDF)
-        .unwrap()
-        .replace(
-            r#"<joint name="r1_joint_l" value="0"/>"#,
-            r#"<joint name="r1_joint_l" value="2.7"/>"#,
-        )
-        .replace(
-            r#"<joint name="r1_joint_u" value="0"/>"#,
-            r#"<joint name="r1_joint_u" value="1.6"/>"#,
-        );
-    let srdf = Srdf::from_str(&text, "home.srdf", &robot).unwrap();
+    let srdf = clopema_with_home(&robot, &[("r1_joint_l", "2.7"), ("r1_joint_u", "1.6")]);
     let e = denim_task(&srdf, robot.clone()).unwrap_err().to_string();
     assert!(
         e.contains("home configuration collides") && e.contains("<->"),
