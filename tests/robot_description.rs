@@ -522,3 +522,24 @@ fn init_writes_a_problem_that_plans() {
     assert_eq!(code, 2);
     assert!(err.contains("names an input file"), "{err}");
 }
+
+/// A fold that cannot be planned says what stopped the attempts most often, not only the
+/// last one.
+#[test]
+fn a_failed_fold_tallies_its_causes() {
+    let (code, _, err) = common::run_fold_plan(&[
+        "--robot",
+        "robots/dual_panda/dual_panda.urdf",
+        "--problem",
+        "problems/panda-towel.toml",
+        "--fold",
+        "x_f=0.55",
+        "--time-limit",
+        "2",
+    ]);
+    assert_eq!(code, 1, "{err}");
+    assert!(
+        err.contains("none completed the fold; most often: ") && err.contains("(last: "),
+        "{err}"
+    );
+}

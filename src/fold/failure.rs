@@ -8,7 +8,7 @@ use std::time::Instant;
 use serde::Serialize;
 
 use super::approach::ApproachFailure;
-use super::continuation::FollowFailure;
+use super::continuation::{FollowFailure, StepRefusal};
 use super::fold_step::FoldStepFailure;
 use crate::task::{StepKind, Unreachable};
 
@@ -124,7 +124,24 @@ pub enum FoldFailure {
         attempts: usize,
         /// Why the last attempt was dropped.
         last: Option<String>,
+        /// How often each cause ([`AttemptFailure::cause`]) dropped an attempt.
+        causes: BTreeMap<String, usize>,
     },
+}
+
+/// "; most often: a (3), b (2), c (1)" for the three most frequent causes, or "".
+fn top_causes(causes: &BTreeMap<String, usize>) -> String {
+    if causes.is_empty() {
+        return String::new();
+    }
+    let mut v: Vec<(&String, &usize)> = causes.iter().collect();
+    v.sort_by(|a, b| b.1.cmp(a.1).then(a.0.cmp(b.0)));
+    let top: Vec<String> = v
+        .iter()
+        .take(3)
+        .map(|(k, n)| format!("{k} ({n})"))
+        .collect();
+    format!("; most often: {}", top.join(", "))
 }
 
 fn as_text<T: fmt::Display, S: serde::Serializer>(v: &T, s: S) -> Result<S::Ok, S::Error> {
@@ -163,9 +180,11 @@ impl fmt::Display for FoldFailure {
                 end_samples,
                 attempts,
                 last,
+                causes,
             } => write!(
                 f,
-                "budget spent: {budget}, {start_valid} valid of {start_samples} grasp-start and {end_valid} valid of {end_samples} fold-end samples, {attempts} attempts, none completed the fold (last: {})",
+                "budget spent: {budget}, {start_valid} valid of {start_samples} grasp-start and {end_valid} valid of {end_samples} fold-end samples, {attempts} attempts, none completed the fold{} (last: {})",
+                top_causes(causes),
                 last.as_deref().unwrap_or_default()
             ),
         }
@@ -255,6 +274,35 @@ fn follow_text(f: &mut fmt::Formatter<'_>, part: FollowPart, x: &FollowFailure) 
             "flattening the elevation of gripper {k} stopped at {p:.3}: {why}"
         ),
         FollowPart::Release => write!(f, "release stopped at d_f = {p:.3}: {why}"),
+    }
+}
+
+impl AttemptFailure {
+    /// A short class of the failure for tallies: the coordinate that left its range, the
+    /// first colliding pair, "joint step", "approach", "verify: <what>", ...
+    pub fn cause(&self) -> String {
+        fn refusal(r: &StepRefusal) -> String {
+            match r {
+                StepRefusal::NoProgress => "no progress coordinate".into(),
+                StepRefusal::NoProjection(_) => "no projection".into(),
+                StepRefusal::CannotPullBack { coordinate, .. }
+                | StepRefusal::OutOfRange { coordinate, .. } => {
+                    format!("{coordinate} out of range")
+                }
+                StepRefusal::JointStep { .. } => "joint step".into(),
+                StepRefusal::ChordError { .. } => "chord error".into(),
+                StepRefusal::Collision { pairs } => match pairs.first() {
+                    Some((a, b)) => format!("collision {a} <-> {b}"),
+                    None => "collision".into(),
+                },
+            }
+        }
+        match self {
+            AttemptFailure::Follow { failure, .. } => refusal(&failure.reason),
+            AttemptFailure::FoldStep { continuation, .. } => refusal(&continuation.reason),
+            AttemptFailure::Approach(_) => "no approach from home".into(),
+            AttemptFailure::Verify { what, .. } => format!("verify: {what}"),
+        }
     }
 }
 

@@ -49,6 +49,7 @@ pub fn plan_fold(
     let mut batch = 0u64;
     let mut failures = BTreeMap::<String, usize>::new();
     let mut last: Option<AttemptFailure> = None;
+    let mut causes: std::collections::BTreeMap<String, usize> = Default::default();
     // A planned attempt is returned only if verify accepts it; otherwise why is recorded.
     let mut accept = |attempt: Result<Plan, AttemptFailure>,
                       direction: Direction,
@@ -76,6 +77,7 @@ pub fn plan_fold(
             Err(why) => why,
         };
         stats.dropped.push(why.to_string());
+        *causes.entry(why.cause()).or_insert(0) += 1;
         last = Some(why);
         None
     };
@@ -159,6 +161,7 @@ pub fn plan_fold(
             end_samples: stats.end_samples,
             attempts: stats.starts_tried,
             last: last.map(|l| l.to_string()),
+            causes,
         }
     };
     fail(reason, stats)
