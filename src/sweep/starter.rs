@@ -328,6 +328,9 @@ fn home(robot: &Robot, srdf: &Srdf, arms: &[Arm]) -> Result<RobotSpec, StarterEr
     )))
 }
 
+/// Start and goal samples a placement must find one valid of before it is planned.
+const SCREEN_SAMPLES: usize = 30;
+
 /// Seed and number of the random configurations a home is searched among.
 const HOME_SEED: u64 = 7;
 const HOME_SAMPLES: usize = 400;
@@ -406,14 +409,27 @@ pub fn starter_problem(
     let mut planned = 0;
     let mut last = String::from("nothing tried");
     let mut candidates = Vec::new();
+    // A pinch needs fingers that may touch the table; a hand without them grasps edges.
+    let grasps = if arms.iter().any(|a| a.table_links.is_empty()) {
+        vec![Grasp::Edge]
+    } else {
+        vec![Grasp::Pinch, Grasp::Edge]
+    };
+    let half_pi = std::f64::consts::FRAC_PI_2;
     for &(garment, length, width) in &garments {
-        for grasp in [Grasp::Pinch, Grasp::Edge] {
-            for drop in [0.3, 0.45, 0.6, 0.2, 0.75] {
-                for turn in [0.0, 0.5, -0.5, std::f64::consts::PI] {
-                    for lateral in [0.0, 0.4, -0.4] {
-                        for step in 0..12 {
-                            candidates
-                                .push((garment, length, width, grasp, drop, turn, lateral, step));
+        for &grasp in &grasps {
+            // The fold away from the robot, then sideways (CloPeMa's towel folds along the
+            // robot's front).
+            for sideways in [0.0, half_pi, -half_pi] {
+                for drop in [0.3, 0.45, 0.6, 0.2, 0.75] {
+                    for turn in [0.0, 0.5, -0.5, std::f64::consts::PI] {
+                        for lateral in [0.0, 0.4, -0.4] {
+                            for step in 0..12 {
+                                candidates.push((
+                                    garment, length, width, grasp, sideways, drop, turn, lateral,
+                                    step,
+                                ));
+                            }
                         }
                     }
                 }
@@ -421,9 +437,11 @@ pub fn starter_problem(
         }
     }
     let mut paths: Vec<(f64, Arc<dyn crate::garment::FoldPath>)> = Vec::new();
-    for (garment, length, width, grasp, drop, turn, lateral, step) in candidates {
+    for (garment, length, width, grasp, sideways, drop, turn, lateral, step) in candidates {
         let heading = front + turn;
-        let distance = 0.15 + 0.05 * step as f64 + length / 2.0;
+        // How far the garment reaches towards the robot from its centre.
+        let depth = if sideways == 0.0 { length } else { width } / 2.0;
+        let distance = 0.15 + 0.05 * step as f64 + depth;
         let mut spec = base.clone();
         spec.name = format!("{}-{garment}", robot.name());
         spec.robot = home_spec.clone();
@@ -437,17 +455,20 @@ pub fn starter_problem(
         let top = mm(reference_z - drop);
         // The table reaches 1 cm behind the garment's near edge and 0.3 m past its far
         // edge, so it keeps clear of the robot behind the garment.
-        let t = c + dir * 0.145;
+        let fold_yaw = ((heading + sideways) * 1e6).round() / 1e6;
+        let (along, across) = (length + 0.32, width + 0.5);
+        let behind = if sideways == 0.0 { 0.145 } else { 0.24 };
+        let t = c + dir * behind;
         spec.table.centre = [mm(t.x), mm(t.y)];
         spec.table.top_z = top;
         spec.table.thickness = Some(0.03);
-        spec.table.size = [length + 0.32, width + 0.5];
-        spec.table.yaw = heading;
+        spec.table.size = [mm(along), mm(across)];
+        spec.table.yaw = fold_yaw;
         spec.table.legs = None;
         spec.garment.length = length;
         spec.garment.width = width;
         spec.fold.x_f = c.x;
-        spec.fold.yaw = heading;
+        spec.fold.yaw = fold_yaw;
         spec.fold.offset = 0.0;
         spec.fold.moving_length = None;
         spec.fold.path = PathKind::Physics;
@@ -528,8 +549,14 @@ pub fn starter_problem(
             continue;
         }
         let seed = opts.seed;
-        if task.sample_endpoint(Endpoint::GraspStart, 60, seed).valid == 0
-            || task.sample_endpoint(Endpoint::FoldEnd, 60, seed).valid == 0
+        if task
+            .sample_endpoint(Endpoint::GraspStart, SCREEN_SAMPLES, seed)
+            .valid
+            == 0
+            || task
+                .sample_endpoint(Endpoint::FoldEnd, SCREEN_SAMPLES, seed)
+                .valid
+                == 0
         {
             last = format!("{garment} at {distance:.2} m: no valid start or goal");
             continue;
