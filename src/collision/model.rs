@@ -1,7 +1,7 @@
 //! The collision model: one body per URDF collision element, the environment, and the
 //! list of body pairs that must be tested.
 
-use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
+use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 use parry3d_f64::shape::SharedShape;
 
 use super::{AllowedPairs, CollisionError, PaddingError};
@@ -227,36 +227,13 @@ fn shape_of(
         ),
         Geometry::Sphere { radius } => (SharedShape::ball(*radius), Isometry3::identity(), *radius),
         Geometry::Mesh(mesh) => {
-            let points: Vec<parry3d_f64::math::Vector> = mesh
-                .hull
-                .iter()
-                .map(|p| parry3d_f64::math::Vector::new(p.x, p.y, p.z))
-                .collect();
-            // The hull (or the union of the parts of a concave mesh) grown by its margin
-            // contains every mesh vertex (robot::mesh).
-            let hull = |pts: &[parry3d_f64::math::Vector]| {
-                if mesh.margin > 0.0 {
-                    SharedShape::round_convex_hull(pts, mesh.margin)
-                } else {
-                    SharedShape::convex_hull(pts)
+            // Built once per loaded robot and shared by every model made from it.
+            let shape = match mesh.shape.get() {
+                Some(s) => s.clone(),
+                None => {
+                    let built = mesh_shape(mesh, link)?;
+                    mesh.shape.get_or_init(|| built).clone()
                 }
-                .ok_or_else(|| CollisionError::Mesh {
-                    link: link.to_string(),
-                    filename: mesh.uri.clone(),
-                })
-            };
-            let shape = if mesh.parts.is_empty() {
-                hull(&points)?
-            } else {
-                let mut parts = Vec::with_capacity(mesh.parts.len());
-                for part in mesh.parts.iter() {
-                    let pts: Vec<_> = part
-                        .iter()
-                        .map(|p| parry3d_f64::math::Vector::new(p.x, p.y, p.z))
-                        .collect();
-                    parts.push((parry3d_f64::math::Pose::identity(), hull(&pts)?));
-                }
-                SharedShape::compound(parts)
             };
             let radius = mesh
                 .hull
@@ -267,6 +244,34 @@ fn shape_of(
             (shape, Isometry3::identity(), radius)
         }
     })
+}
+
+/// The collision shape of a mesh: its hull, or the union of the parts of a concave mesh,
+/// grown by its margin, which contains every mesh vertex (robot::mesh).
+fn mesh_shape(mesh: &crate::robot::ConvexMesh, link: &str) -> Result<SharedShape, CollisionError> {
+    let hull = |pts: &[Point3<f64>]| {
+        let pts: Vec<parry3d_f64::math::Vector> = pts
+            .iter()
+            .map(|p| parry3d_f64::math::Vector::new(p.x, p.y, p.z))
+            .collect();
+        if mesh.margin > 0.0 {
+            SharedShape::round_convex_hull(&pts, mesh.margin)
+        } else {
+            SharedShape::convex_hull(&pts)
+        }
+        .ok_or_else(|| CollisionError::Mesh {
+            link: link.to_string(),
+            filename: mesh.uri.clone(),
+        })
+    };
+    if mesh.parts.is_empty() {
+        return hull(&mesh.hull);
+    }
+    let mut parts = Vec::with_capacity(mesh.parts.len());
+    for part in mesh.parts.iter() {
+        parts.push((parry3d_f64::math::Pose::identity(), hull(part)?));
+    }
+    Ok(SharedShape::compound(parts))
 }
 
 impl CollisionModel {

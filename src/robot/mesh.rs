@@ -59,6 +59,9 @@ pub struct ConvexMesh {
     pub parts: Arc<Vec<Vec<Point3<f64>>>>,
     /// Volume enclosed by the mesh (0 if it is not closed) and by its hull, m^3.
     pub volumes: (f64, f64),
+    /// The collision shape built from the above, once (the collision model of every task
+    /// of this robot shares it).
+    pub shape: Arc<std::sync::OnceLock<parry3d_f64::shape::SharedShape>>,
     /// How far the farthest mesh vertex lies outside the polyhedron of `hull` (quickhull
     /// merges nearly coplanar faces, leaving a few micrometres out), m: the collision
     /// shape is the hull grown by this margin (a rounded hull), so it contains the mesh.
@@ -252,6 +255,7 @@ pub fn load_convex_mesh(
         parts: Arc::new(parts),
         volumes: (mesh_volume, hull_volume),
         margin,
+        shape: Arc::new(std::sync::OnceLock::new()),
     })
 }
 
