@@ -279,7 +279,7 @@ fn follow_text(f: &mut fmt::Formatter<'_>, part: FollowPart, x: &FollowFailure) 
 
 impl AttemptFailure {
     /// A short class of the failure for tallies: the coordinate that left its range, the
-    /// first colliding pair, "joint step", "approach", "verify: <what>", ...
+    /// first colliding pair, `joint step`, `no approach from home`, `verify: WHAT`, ...
     pub fn cause(&self) -> String {
         fn refusal(r: &StepRefusal) -> String {
             match r {
