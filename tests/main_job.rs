@@ -194,12 +194,10 @@ fn ros_and_csv_formats() {
 #[test]
 fn out_of_reach_exits_1_with_the_reason() {
     // The denim strip on a table 8 m long, so that at x_f = 3 m it still lies on it.
-    let long = tmp("denim-long.toml");
-    let text = std::fs::read_to_string("problems/denim-strip.toml")
-        .unwrap()
-        .replace("size = [2.4, 0.9]", "size = [8.0, 0.9]");
-    assert!(text.contains("[8.0, 0.9]"));
-    std::fs::write(&long, text).unwrap();
+    let long = common::on_long_table(
+        &std::fs::read_to_string("problems/denim-strip.toml").unwrap(),
+        "denim-long.toml",
+    );
     let (code, out, err) = run(&[
         "--robot",
         "robots/clopema.urdf",

@@ -198,13 +198,7 @@ fn without_seconds(csv: &str) -> Vec<String> {
 fn sweep_csv_is_reproducible_and_shards_concatenate_to_it() {
     // The towel on a table 8 m long, so that at x_f = 3 m it lies on the table and the
     // reason is the reach (on the shipped table it is "not on the table").
-    let long =
-        std::env::temp_dir().join(format!("fold-plan-sweep-long-{}.toml", std::process::id()));
-    std::fs::write(
-        &long,
-        fold_plan::task::TOWEL_TOML.replace("size = [2.4, 0.9]", "size = [8.0, 0.9]"),
-    )
-    .unwrap();
+    let long = common::on_long_table(fold_plan::task::TOWEL_TOML, "sweep-long.toml");
     let long = long.to_str().unwrap().to_string();
     let args = [
         "--problem",

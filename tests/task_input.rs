@@ -131,12 +131,7 @@ fn task_command_exit_codes() {
     assert_eq!(code, 2);
     assert!(err.contains("problems/nope.toml"), "{err}");
     // Out of reach: a table 8 m long, so that the garment at x_f = 3 m still lies on it.
-    let long = std::env::temp_dir().join(format!("fold-plan-long-{}.toml", std::process::id()));
-    std::fs::write(
-        &long,
-        fold_plan::task::TOWEL_TOML.replace("size = [2.4, 0.9]", "size = [8.0, 0.9]"),
-    )
-    .unwrap();
+    let long = common::on_long_table(fold_plan::task::TOWEL_TOML, "long.toml");
     let (code, out, err) = run(&[
         &base[..],
         &[

@@ -16,8 +16,8 @@ use nalgebra::{Point3, Vector3};
 use crate::fold::{plan_fold, FoldPlanOptions};
 use crate::robot::{FkData, FrameId, Geometry, JointKind, Robot, Srdf};
 use crate::task::{
-    build_path, Corner, Endpoint, FoldSpec, FoldTask, GripperSpec, PathKind, RobotSpec, TcpSpec,
-    TOWEL_TOML,
+    build_path, home_configuration, Corner, Endpoint, FoldSpec, FoldTask, GripperSpec, PathKind,
+    RobotSpec, TcpSpec, TOWEL_TOML,
 };
 
 /// Settings of [`starter_problem`].
@@ -99,30 +99,26 @@ struct Arm {
 /// The arms: the SRDF's end effectors (the deepest one per arm group), else its chain
 /// groups' tips; two whose chains share no joint but a torso, or one.
 fn arms(robot: &Robot, srdf: &Srdf) -> Result<Vec<Arm>, StarterError> {
-    let depth = |f: FrameId| robot.chain_of(f).count();
-    let mut candidates: Vec<(Option<String>, FrameId, Option<String>)> = Vec::new();
-    for e in &srdf.end_effectors {
-        let group = e.parent_group.clone();
-        match candidates
-            .iter_mut()
-            .find(|c| c.2.is_some() && c.2 == group)
-        {
-            Some(c) if depth(e.parent_link) > depth(c.1) => {
-                *c = (Some(e.name.clone()), e.parent_link, Some(e.group.clone()))
-            }
-            Some(_) => {}
-            None => candidates.push((Some(e.name.clone()), e.parent_link, Some(e.group.clone()))),
+    // Depth in the link tree: of two end effectors on one arm (the Panda's flange and its
+    // tool centre point), the deeper one is the tool.
+    let depth = |f: FrameId| {
+        let (mut n, mut l) = (0, f.0);
+        while let Some(p) = robot.parent_link(l) {
+            n += 1;
+            l = p;
         }
-    }
-    // The end effectors' own groups are the hands; key candidates by their arm.
+        n
+    };
+    // Two end effectors are on one arm when the joints moving one are a prefix of the
+    // joints moving the other.
     let mut by_arm: Vec<(Option<String>, FrameId, Option<String>)> = Vec::new();
-    for c in candidates {
+    for e in &srdf.end_effectors {
+        let chain: Vec<usize> = robot.chain_of(e.parent_link).collect();
         let same_arm = by_arm.iter().position(|o| {
-            let a: Vec<usize> = robot.chain_of(o.1).collect();
-            let b: Vec<usize> = robot.chain_of(c.1).collect();
-            a.len() >= 2 && b.len() >= 2 && a[..a.len() - 1] == b[..a.len().min(b.len()) - 1]
-                || a == b
+            let other: Vec<usize> = robot.chain_of(o.1).collect();
+            other.starts_with(&chain) || chain.starts_with(&other)
         });
+        let c = (Some(e.name.clone()), e.parent_link, Some(e.group.clone()));
         match same_arm {
             Some(i) if depth(c.1) > depth(by_arm[i].1) => by_arm[i] = c,
             Some(_) => {}
@@ -365,16 +361,7 @@ pub fn starter_problem(
     let base = FoldSpec::from_toml_str(TOWEL_TOML, "towel").expect("shipped towel parses");
     // Where the arms hang from, and where their grippers point at home.
     let mut fk = FkData::new(&robot);
-    let mut q = vec![0.0; robot.dof()];
-    if let Some(name) = &home_spec.home {
-        for (i, v) in srdf.named_state(name).unwrap_or_default() {
-            q[i] = v;
-        }
-    } else if let Some(v) = srdf.named_state("home") {
-        for (i, x) in v {
-            q[i] = x;
-        }
-    }
+    let q = home_configuration(&robot, srdf, &home_spec).map_err(StarterError::NoHome)?;
     let _ = robot.forward_kinematics(&q, &mut fk);
     let anchors: Vec<Vector3<f64>> = arms
         .iter()

@@ -57,8 +57,8 @@ fn check_path(spec: &FoldSpec, path: &dyn FoldPath) -> Result<(), TaskError> {
 
 /// The home configuration: the SRDF group state `name` (default "home" if the SRDF has
 /// it), joints it does not name at zero; without a state, all zeros. Every value must lie
-/// within the joint limits.
-fn home_configuration(
+/// within the joint limits; `robot.home_joints` are set over the state.
+pub fn home_configuration(
     robot: &Robot,
     srdf: &Srdf,
     spec: &super::spec::RobotSpec,

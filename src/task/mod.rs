@@ -21,7 +21,7 @@ use std::sync::Arc;
 
 pub use chain::{TaskGeometry, TaskPose};
 pub use error::TaskError;
-pub use fold_task::{FoldTask, FINGER_BELOW_TOP};
+pub use fold_task::{home_configuration, FoldTask, FINGER_BELOW_TOP};
 pub use queries::TaskScratch;
 pub use sample::{Endpoint, SampleFailure, SampleReport, Unreachable};
 pub use spec::{

@@ -212,7 +212,7 @@ pub enum Corner {
 pub struct GripperSpec {
     /// Name used for the gripper's virtual joints (`<name>_azimuth`, ...), e.g. "r1".
     pub name: String,
-    /// Tool frame (URDF link) whose origin holds the garment, e.g. "r1_ee".
+    /// Tool frame (a URDF link) whose origin holds the garment.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub frame: Option<String>,
     /// An SRDF end effector: the tool frame is its parent link.
@@ -309,7 +309,7 @@ pub struct RelaxSpec {
     /// The torso angle when the torso is not relaxed, rad.
     #[serde(default)]
     pub torso_fixed: f64,
-    /// The robot joint the torso relaxation frees (CloPeMa: "ext_axis"); `None` for a
+    /// The robot joint the torso relaxation frees (a joint both arms hang from); `None` for a
     /// robot without one, which then cannot relax its torso.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub torso_joint: Option<String>,

@@ -17,6 +17,19 @@ pub fn clopema_srdf(robot: &Robot) -> fold_plan::robot::Srdf {
     fold_plan::robot::Srdf::from_file(SRDF, robot).expect("robots/clopema.srdf loads")
 }
 
+/// `problem` (TOML text) on a table 8 m long instead of 2.4 m, written to a temporary
+/// file called `name`: folds far along x still lie on the table, so they fail by reach.
+pub fn on_long_table(problem: &str, name: &str) -> std::path::PathBuf {
+    let text = problem.replace("size = [2.4, 0.9]", "size = [8.0, 0.9]");
+    assert!(
+        text.contains("[8.0, 0.9]"),
+        "the problem has the shipped 2.4 m table"
+    );
+    let path = std::env::temp_dir().join(format!("fold-plan-{}-{name}", std::process::id()));
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
 /// Seeded random configurations inside the joint limits.
 pub fn random_configs(robot: &Robot, n: usize, seed: u64) -> Vec<Vec<f64>> {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
