@@ -191,9 +191,7 @@ fn problem(name: &str, x_f: f64, case: u8) -> Arc<FoldTask> {
 
 /// The baseline plans the denim strip (one gripper, physics path) at x_f = 0.4 with all
 /// relaxations: a plan verify accepts; the same plan with one of the gripper arm's joints
-/// nudged by 0.05 rad in the middle of the fold fails. (The two-gripper towel at
-/// x_f = 0.4 does not plan with a constant torso: see docs/planner.md, "IK baseline".)
-/// The baseline's search is deterministic given the time to finish it; the problem files'
+/// nudged by 0.05 rad in the middle of the fold fails. The baseline's search is deterministic given the time to finish it; the problem files'
 /// 5 s is a wall-clock budget that a loaded 2-core test machine can exceed (the tests run
 /// in parallel), so the tests that expect a plan give it 120 s.
 fn unhurried(task: &FoldTask) -> IkOptions {
@@ -248,6 +246,64 @@ fn baseline_plans_the_denim_strip_and_verify_catches_a_tampered_copy() {
         .violations
         .iter()
         .any(|x| x.state == mid && x.what == "closure"));
+}
+
+/// The two-gripper towel at x_f = 0.4, all relaxations, which no constant torso angle
+/// and no constant elevation reach (docs/planner.md, "IK baseline"): with the torso and
+/// the elevations sampled per path point the baseline plans it; the torso turns during
+/// the fold, each elevation is zero through the grasp and takes several values in the
+/// fold, held in the release; an independent verify agrees.
+#[test]
+fn baseline_plans_the_towel_along_a_torso_and_elevation_profile() {
+    let task = problem("towel", 0.4, 3);
+    assert!(
+        IkOptions::from_task(&task).profiles,
+        "profiles are the default"
+    );
+    let (plan, _, report) = IkBaseline::new(unhurried(&task))
+        .plan(&task, None)
+        .unwrap_or_else(|f| panic!("no plan: {}", f.reason));
+    assert!(report.valid);
+    let v = FoldPlanOptions::from_task(&task).verify;
+    assert!(
+        verify(&task, &plan, &v).valid,
+        "an independent verify agrees"
+    );
+    let t = task.torso_joint().expect("CloPeMa has a torso");
+    let fold: Vec<&[f64]> = plan
+        .step_states(StepKind::Fold)
+        .map(|(_, s)| s.x.as_slice())
+        .collect();
+    let (lo, hi) = fold
+        .iter()
+        .fold((f64::MAX, f64::MIN), |(a, b), x| (a.min(x[t]), b.max(x[t])));
+    assert!(
+        hi - lo > 20f64.to_radians(),
+        "the torso turns during the fold: {:.1}..{:.1} deg",
+        lo.to_degrees(),
+        hi.to_degrees()
+    );
+    for k in 0..task.gripper_count() {
+        let e = task.elevation_index(k);
+        for (_, s) in plan.step_states(StepKind::Grasp) {
+            assert_eq!(s.x[e], 0.0, "elevation {k} is zero in the grasp");
+        }
+        let mut values: Vec<f64> = fold.iter().map(|x| x[e]).collect();
+        values.sort_by(f64::total_cmp);
+        values.dedup_by(|a, b| (*a - *b).abs() < 1e-9);
+        assert!(
+            values.len() >= 3,
+            "elevation {k} varies in the fold: {values:?}"
+        );
+        let release: Vec<f64> = plan
+            .step_states(StepKind::Release)
+            .map(|(_, s)| s.x[e])
+            .collect();
+        assert!(
+            release.iter().all(|r| (r - release[0]).abs() < 1e-12),
+            "elevation {k} is held in the release: {release:?}"
+        );
+    }
 }
 
 #[test]

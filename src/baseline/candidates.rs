@@ -73,6 +73,26 @@ impl ArmCandidate {
     }
 }
 
+/// One arm's virtual joints along the path: its azimuth (constant over grasp, fold and
+/// release) and its elevation at every path point.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ArmVirtual {
+    /// Azimuth, rad.
+    pub azimuth: f64,
+    /// Elevation per path point, rad.
+    pub elevation: Vec<f64>,
+}
+
+impl ArmCandidate {
+    /// The candidate's virtual joints at every one of `points`.
+    pub fn along(&self, points: &[PathPoint], ramp: f64) -> ArmVirtual {
+        ArmVirtual {
+            azimuth: self.azimuth,
+            elevation: points.iter().map(|&p| self.elevation_at(p, ramp)).collect(),
+        }
+    }
+}
+
 /// The path points of grasp, fold and release: consecutive gripper poses differ by at most
 /// the position and angle steps, for every arm and any elevation up to `max_elevation`.
 pub fn discretise(task: &FoldTask, opts: &IkOptions, max_elevation: f64) -> Vec<PathPoint> {

@@ -124,14 +124,14 @@ impl fmt::Display for CombineFailure {
 pub(crate) fn combine(
     ctx: &Ctx,
     task: &Arc<FoldTask>,
-    torso: f64,
+    torso: &[f64],
     paths: &[&ArmPath],
     fopts: &FoldPlanOptions,
     s: &mut IkScratch,
 ) -> Result<(Plan, VerifyReport), CombineFailure> {
     let n = task.coordinates().len();
     let max_step = fopts.verify.max_joint_step;
-    let state = |pt: PathPoint, qs: &[Vec<f64>]| -> Vec<f64> {
+    let state = |pt: PathPoint, torso: f64, elevations: &[f64], qs: &[Vec<f64>]| -> Vec<f64> {
         let mut x = ctx.home_state();
         debug_assert_eq!(x.len(), n);
         if let Some(t) = ctx.torso {
@@ -139,14 +139,15 @@ pub(crate) fn combine(
         }
         for (k, p) in paths.iter().enumerate() {
             ctx.arms[k].set(&mut x, &qs[k]);
-            ctx.set_virtual(&mut x, k, &p.cand, pt);
+            ctx.set_virtual(&mut x, k, p.virt.azimuth, elevations[k], pt);
         }
         x
     };
     let mut pts: Vec<(PathPoint, Vec<f64>)> = Vec::new();
     for (i, &pt) in ctx.points.iter().enumerate() {
         let qs: Vec<Vec<f64>> = paths.iter().map(|p| p.q[i].clone()).collect();
-        let x = state(pt, &qs);
+        let elevations: Vec<f64> = paths.iter().map(|p| p.virt.elevation[i]).collect();
+        let x = state(pt, torso[i], &elevations, &qs);
         if let Some((ppt, px)) = pts.last().cloned() {
             if ppt.phase == pt.phase {
                 let mut b = Bisection {
@@ -204,8 +205,9 @@ pub(crate) fn combine(
     })
 }
 
-/// Builds the full state at a path point from every arm's joint values.
-type StateFn<'a> = dyn Fn(PathPoint, &[Vec<f64>]) -> Vec<f64> + 'a;
+/// Builds the full state at a path point from the torso angle, every arm's elevation and
+/// every arm's joint values.
+type StateFn<'a> = dyn Fn(PathPoint, f64, &[f64], &[Vec<f64>]) -> Vec<f64> + 'a;
 
 /// The bisection of the combined path's segments.
 struct Bisection<'a, 'b> {
@@ -266,6 +268,15 @@ impl Bisection<'_, '_> {
         };
         let robot = ctx.task.robot();
         let mut qs = Vec::new();
+        // The torso and the elevations move linearly between path points (constants stay
+        // constant).
+        let torso_mid = ctx.torso.map_or(0.0, |t| 0.5 * (a.1[t] + b.1[t]));
+        let elevations: Vec<f64> = (0..self.paths.len())
+            .map(|k| {
+                let e = ctx.task.elevation_index(k);
+                0.5 * (a.1[e] + b.1[e])
+            })
+            .collect();
         for (k, p) in self.paths.iter().enumerate() {
             let arm = &ctx.arms[k];
             let mut q: Vec<f64> = a.1[..nr]
@@ -273,7 +284,7 @@ impl Bisection<'_, '_> {
                 .zip(&b.1[..nr])
                 .map(|(x, y)| 0.5 * (x + y))
                 .collect();
-            let (pos, rot) = ctx.target(k, &p.cand, mid);
+            let (pos, rot) = ctx.target(k, p.virt.azimuth, elevations[k], mid);
             if solve_arm_ik_matrix(robot, arm, &pos, &rot, &mut q, &ctx.opts.solve, self.s)
                 != IkStop::Converged
             {
@@ -281,7 +292,7 @@ impl Bisection<'_, '_> {
             }
             qs.push(arm.get(&q));
         }
-        let xm = (self.state)(mid, &qs);
+        let xm = (self.state)(mid, torso_mid, &elevations, &qs);
         for k in 0..self.paths.len() {
             let arm = &ctx.arms[k];
             let (va, vm, vb) = (arm.get(a.1), arm.get(&xm), arm.get(b.1));

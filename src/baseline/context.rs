@@ -9,7 +9,7 @@ use std::time::Instant;
 
 use nalgebra::{Matrix3, Vector3};
 
-use super::candidates::{ArmCandidate, PathPoint};
+use super::candidates::{ArmVirtual, PathPoint};
 use super::ladder::ArmPath;
 use super::IkOptions;
 use crate::planner::segment_interior;
@@ -43,6 +43,9 @@ pub(crate) struct Ctx<'a> {
     pub arms: Vec<ArmChain>,
     /// Per arm: names of the links of the arms placed after it (left out of its checks).
     pub others: Vec<HashSet<String>>,
+    /// Per arm: names of the links every other arm moves (left out of the torso
+    /// profile's reach checks, which place one arm alone).
+    pub foreign: Vec<HashSet<String>>,
     pub torso: Option<usize>,
     pub points: Vec<PathPoint>,
     pub resolution: f64,
@@ -66,14 +69,13 @@ impl Ctx<'_> {
 
     /// Full state at path point i with the torso at `torso`, the arms placed before arm k
     /// on their paths, arm k's joints `q`, the arms after it at zero (left out of the
-    /// collision checks), and the virtual coordinates of every placed arm and of `cand`.
-    #[allow(clippy::too_many_arguments)]
+    /// collision checks), and the virtual coordinates of every placed arm and of `virt`.
     pub fn arm_state(
         &self,
         k: usize,
         torso: f64,
         q: &[f64],
-        cand: &ArmCandidate,
+        virt: &ArmVirtual,
         i: usize,
         placed: &[ArmPath],
     ) -> Vec<f64> {
@@ -81,12 +83,13 @@ impl Ctx<'_> {
         if let Some(t) = self.torso {
             x[t] = torso;
         }
+        let pt = self.points[i];
         for (m, p) in placed.iter().enumerate() {
             self.arms[m].set(&mut x, &p.q[i]);
-            self.set_virtual(&mut x, m, &p.cand, self.points[i]);
+            self.set_virtual(&mut x, m, p.virt.azimuth, p.virt.elevation[i], pt);
         }
         self.arms[k].set(&mut x, q);
-        self.set_virtual(&mut x, k, cand, self.points[i]);
+        self.set_virtual(&mut x, k, virt.azimuth, virt.elevation[i], pt);
         x
     }
 
@@ -99,22 +102,32 @@ impl Ctx<'_> {
         x
     }
 
-    pub fn set_virtual(&self, x: &mut [f64], k: usize, cand: &ArmCandidate, pt: PathPoint) {
+    /// Sets the path coordinates of `pt` and arm k's azimuth and elevation in x.
+    pub fn set_virtual(
+        &self,
+        x: &mut [f64],
+        k: usize,
+        azimuth: f64,
+        elevation: f64,
+        pt: PathPoint,
+    ) {
         let (df, p) = pt.df_p();
         x[self.task.grasp_index()] = df;
         x[self.task.fold_index()] = p;
-        x[self.task.azimuth_index(k)] = cand.azimuth;
-        x[self.task.elevation_index(k)] = cand.elevation_at(pt, self.opts.elevation_ramp);
+        x[self.task.azimuth_index(k)] = azimuth;
+        x[self.task.elevation_index(k)] = elevation;
     }
 
+    /// Arm k's gripper pose at `pt` with these virtual joint values.
     pub fn target(
         &self,
         k: usize,
-        cand: &ArmCandidate,
+        azimuth: f64,
+        elevation: f64,
         pt: PathPoint,
     ) -> (Vector3<f64>, Matrix3<f64>) {
         let mut x = vec![0.0; self.task.coordinates().len()];
-        self.set_virtual(&mut x, k, cand, pt);
+        self.set_virtual(&mut x, k, azimuth, elevation, pt);
         let t = self.task.task_pose(k, &x);
         (t.position, t.rotation)
     }
@@ -130,6 +143,19 @@ impl Ctx<'_> {
             .colliding_pairs(x, s)
             .into_iter()
             .find(|(a, b)| !self.others[k].contains(a) && !self.others[k].contains(b))
+    }
+
+    /// Whether state x collides in a pair that involves no link another arm moves (arm k
+    /// alone with the robot's fixed and torso links, the table and itself).
+    pub fn alone_collision(&self, k: usize, x: &[f64]) -> bool {
+        let s = &mut self.scratch.borrow_mut();
+        if self.task.collision_free(x, s) {
+            return false;
+        }
+        self.task
+            .colliding_pairs(x, s)
+            .iter()
+            .any(|(a, b)| !self.foreign[k].contains(a) && !self.foreign[k].contains(b))
     }
 
     /// ||F(x)||.

@@ -7,7 +7,7 @@ use std::fmt;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-use super::candidates::ArmCandidate;
+use super::candidates::ArmVirtual;
 use super::context::{Ctx, Pair};
 use crate::robot::ik::{fixed_arm_seeds, joint_distance, solve_arm_ik_matrix, IkScratch, IkStop};
 
@@ -18,8 +18,8 @@ pub const LADDER_RESOLUTION_FACTOR: f64 = 2.0;
 /// A surviving arm path: joint values per path point.
 #[derive(Debug, Clone)]
 pub struct ArmPath {
-    /// The candidate it was laddered for.
-    pub cand: ArmCandidate,
+    /// The virtual joints it was laddered for.
+    pub virt: ArmVirtual,
     /// Arm joint values per path point.
     pub q: Vec<Vec<f64>>,
 }
@@ -35,6 +35,10 @@ pub enum ArmStop {
     Collision(Pair),
     /// The time limit or a cancel.
     Stopped,
+    /// IK solutions, every one colliding (a reach map's verdict, which keeps no pair).
+    AllColliding,
+    /// The start branch asked for (first) does not exist (their number second).
+    NoStart(usize, usize),
 }
 
 impl ArmStop {
@@ -54,6 +58,8 @@ impl fmt::Display for ArmStop {
             ArmStop::JointJump(limit) => write!(f, "joint jump above {limit} rad"),
             ArmStop::Collision((a, b)) => write!(f, "collision {a} <-> {b}"),
             ArmStop::Stopped => f.write_str("stopped: time limit or cancel"),
+            ArmStop::AllColliding => f.write_str("every IK solution collides"),
+            ArmStop::NoStart(b, n) => write!(f, "no start branch {b} (of {n})"),
         }
     }
 }
@@ -71,27 +77,36 @@ pub struct ArmFail {
 
 /// The ladder of one arm and candidate: IK branches at every path point, edges with
 /// bounded joint jumps and collision-free segments, the shortest joint-space path.
+/// `torso` holds the torso angle at every path point (a constant, or a profile), `virt`
+/// the arm's virtual joints. `start` restricts the path to one branch of the first
+/// layer (by index), so that a caller can try the others.
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn arm_ladder(
     ctx: &Ctx,
     k: usize,
-    torso: f64,
-    cand: &ArmCandidate,
+    torso: &[f64],
+    virt: &ArmVirtual,
     placed: &[ArmPath],
     rng_seed: u64,
+    start: Option<usize>,
     s: &mut IkScratch,
-) -> Result<ArmPath, ArmFail> {
+) -> Result<Laddered, ArmFail> {
     let robot = ctx.task.robot();
     let arm = &ctx.arms[k];
     let opts = ctx.opts;
     let n = ctx.points.len();
+    debug_assert_eq!(torso.len(), n);
     let mut q = ctx.task.home().to_vec();
-    if let Some(t) = ctx.torso {
-        q[t] = torso;
-    }
-    let base = q.clone();
+    // The robot's joints at home with the torso at path point i.
+    let mut base = q.clone();
+    let set_base = |base: &mut Vec<f64>, i: usize| {
+        if let Some(t) = ctx.torso {
+            base[t] = torso[i];
+        }
+    };
     let mut rng = ChaCha8Rng::seed_from_u64(rng_seed);
     let solve = |q: &mut Vec<f64>, i: usize, s: &mut IkScratch| -> bool {
-        let (pos, rot) = ctx.target(k, cand, ctx.points[i]);
+        let (pos, rot) = ctx.target(k, virt.azimuth, virt.elevation[i], ctx.points[i]);
         solve_arm_ik_matrix(robot, arm, &pos, &rot, q, &opts.solve, s) == IkStop::Converged
     };
     let random_arm = |rng: &mut ChaCha8Rng| -> Vec<f64> {
@@ -101,6 +116,7 @@ pub(crate) fn arm_ladder(
             .collect()
     };
     // Pre-screen: an IK solution must exist at the ends of the fold and of the release.
+    set_base(&mut base, 0);
     let mut screen_seeds = fixed_arm_seeds(arm, &base);
     for _ in 0..opts.start_seeds {
         screen_seeds.push(random_arm(&mut rng));
@@ -112,6 +128,7 @@ pub(crate) fn arm_ladder(
             .unwrap_or(n - 1),
         n - 1,
     ] {
+        set_base(&mut base, i);
         let ok = screen_seeds.iter().any(|sd| {
             q.copy_from_slice(&base);
             arm.set(&mut q, sd);
@@ -128,6 +145,7 @@ pub(crate) fn arm_ladder(
     // Layers: (joint values, cost, back pointer).
     let mut layers: Vec<Vec<(Vec<f64>, f64, usize)>> = Vec::with_capacity(n);
     let mut first = Vec::new();
+    set_base(&mut base, 0);
     let mut seeds = fixed_arm_seeds(arm, &base);
     for _ in 0..opts.start_seeds {
         seeds.push(random_arm(&mut rng));
@@ -146,7 +164,7 @@ pub(crate) fn arm_ladder(
         {
             continue;
         }
-        let x = ctx.arm_state(k, torso, &v, cand, 0, placed);
+        let x = ctx.arm_state(k, torso[0], &v, virt, 0, placed);
         if let Some(pair) = ctx.arm_collision(k, &x) {
             last_why = ArmStop::Collision(pair);
             continue;
@@ -161,6 +179,17 @@ pub(crate) fn arm_ladder(
         });
     }
     first.truncate(opts.max_branches);
+    let starts = first.len();
+    if let Some(b) = start {
+        if b >= starts {
+            return Err(ArmFail {
+                at: 0,
+                reached: 0,
+                why: ArmStop::NoStart(b, starts),
+            });
+        }
+        first = vec![first.swap_remove(b)];
+    }
     layers.push(first);
     for i in 1..n {
         if i % 32 == 0 && ctx.stop().is_some() {
@@ -170,6 +199,7 @@ pub(crate) fn arm_ladder(
                 why: ArmStop::Stopped,
             });
         }
+        set_base(&mut base, i);
         let prev = &layers[i - 1];
         let mut found: Vec<Vec<f64>> = Vec::new();
         let mut try_seed = |sd: &[f64], s: &mut IkScratch| {
@@ -208,14 +238,14 @@ pub(crate) fn arm_ladder(
             if preds.is_empty() {
                 continue;
             }
-            let x = ctx.arm_state(k, torso, &v, cand, i, placed);
+            let x = ctx.arm_state(k, torso[i], &v, virt, i, placed);
             if let Some(pair) = ctx.arm_collision(k, &x) {
                 why = ArmStop::Collision(pair);
                 continue;
             }
             preds.sort_by(|a, b| a.0.total_cmp(&b.0));
             for (c, j) in preds {
-                let xa = ctx.arm_state(k, torso, &prev[j].0, cand, i - 1, placed);
+                let xa = ctx.arm_state(k, torso[i - 1], &prev[j].0, virt, i - 1, placed);
                 let seg =
                     ctx.segment_check(&xa, &x, LADDER_RESOLUTION_FACTOR * ctx.resolution, |z| {
                         ctx.arm_collision(k, z)
@@ -240,18 +270,30 @@ pub(crate) fn arm_ladder(
         layer.truncate(opts.max_branches);
         layers.push(layer);
     }
-    // Back-track the cheapest path.
-    let mut out = vec![Vec::new(); n];
+    // Back-track the cheapest path, and the start branch it came from.
     let last = &layers[n - 1];
     let mut j = (0..last.len())
         .min_by(|&a, &b| last[a].1.total_cmp(&last[b].1))
         .unwrap_or(0);
+    let mut out = vec![Vec::new(); n];
     for i in (0..n).rev() {
         out[i] = layers[i][j].0.clone();
         j = layers[i][j].2;
     }
-    Ok(ArmPath {
-        cand: *cand,
-        q: out,
+    Ok(Laddered {
+        path: ArmPath {
+            virt: virt.clone(),
+            q: out,
+        },
+        start: start.unwrap_or(j),
+        starts,
     })
+}
+
+/// A ladder's result: the path, which of the first layer's branches it starts on, and
+/// how many there were.
+pub(crate) struct Laddered {
+    pub path: ArmPath,
+    pub start: usize,
+    pub starts: usize,
 }

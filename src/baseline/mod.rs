@@ -47,12 +47,18 @@ mod candidates;
 mod combine;
 mod context;
 mod ladder;
+mod profile;
 mod search;
 
+pub use candidates::ArmVirtual;
 pub use candidates::{smootherstep, value_grid, PathPoint, FINE_SAMPLES};
 pub use combine::{CombineFailure, CHORD_PROBES, MAX_BISECTIONS};
 pub use context::SearchStop;
 pub use ladder::{ArmStop, LADDER_RESOLUTION_FACTOR};
+pub use profile::{
+    elevation_grid, profile, reach_rows, torso_grid, Profile, ProfileGrids, ReachMap,
+    FIRST_ROW_STRIDE, NEAR_SEED_ITERATIONS, REACH_STRIDE,
+};
 
 use candidates::{discretise, ArmCandidate};
 use context::Ctx;
@@ -80,11 +86,21 @@ pub struct IkOptions {
     pub max_branches: usize,
     /// Solutions closer than this in every joint are one branch, rad.
     pub distinct: f64,
-    /// Torso angles tried when the case frees the torso, rad, in this order.
+    /// Sample the torso and every arm's elevation at every path point (profiles, the
+    /// reach maps and shortest path of [`profile()`]), rather than one constant torso
+    /// angle of [`IkOptions::torso_grid`] per search and one ramped elevation per
+    /// candidate.
+    pub profiles: bool,
+    /// Spacing of the profiles' torso angles, rad; a profile moves at most one step per
+    /// row of [`REACH_STRIDE`] path points.
+    pub torso_step: f64,
+    /// Constant torso angles tried, in this order, when the case frees the torso and
+    /// [`IkOptions::profiles`] is off, rad.
     pub torso_grid: Vec<f64>,
     /// Number of azimuth values in the task's azimuth range when it is relaxed.
     pub azimuth_values: usize,
-    /// Number of elevation values in the task's elevation range when it is relaxed.
+    /// Number of elevation values in the task's elevation range when it is relaxed (the
+    /// profiles' grid gets one more if this is even, for the zero).
     pub elevation_values: usize,
     /// Fraction of the fold over which the elevation ramps from 0 to its candidate.
     pub elevation_ramp: f64,
@@ -110,6 +126,10 @@ impl Default for IkOptions {
             position_step: 0.005,
             angle_step: 2f64.to_radians(),
             max_joint_jump: 0.3,
+            // 10 deg per row (2 cm of tool travel) lets the torso turn a right angle
+            // within 18 cm of the fold.
+            profiles: true,
+            torso_step: 10f64.to_radians(),
             start_seeds: 12,
             seeds_per_step: 0,
             max_branches: 8,
@@ -150,6 +170,7 @@ impl IkOptions {
             ("angle_step", self.angle_step),
             ("max_joint_jump", self.max_joint_jump),
             ("distinct", self.distinct),
+            ("torso_step", self.torso_step),
             ("time_limit", self.time_limit),
         ] {
             if !(v.is_finite() && v > 0.0) {
@@ -338,30 +359,44 @@ impl IkBaseline {
                 }
             }
         }
+        // Names of the links that any of `joints` moves.
+        let links_moved_by = |joints: HashSet<usize>| -> HashSet<String> {
+            robot
+                .links()
+                .iter()
+                .enumerate()
+                .filter(|(l, _)| robot.chain_of(FrameId(*l)).any(|j| joints.contains(&j)))
+                .map(|(_, link)| link.name.clone())
+                .collect()
+        };
+        // Arms are placed in order: the ones after k are not placed yet.
         let others: Vec<HashSet<String>> = (0..ng)
             .map(|k| {
-                // Arms are placed in order: the ones after k are not placed yet.
-                let other_joints: HashSet<usize> = (k + 1..ng)
-                    .flat_map(|m| arms[m].joints().iter().copied())
-                    .collect();
-                robot
-                    .links()
-                    .iter()
-                    .enumerate()
-                    .filter(|(l, _)| {
-                        robot
-                            .chain_of(FrameId(*l))
-                            .any(|j| other_joints.contains(&j))
-                    })
-                    .map(|(_, link)| link.name.clone())
-                    .collect()
+                links_moved_by(
+                    (k + 1..ng)
+                        .flat_map(|m| arms[m].joints().iter().copied())
+                        .collect(),
+                )
+            })
+            .collect();
+        let foreign: Vec<HashSet<String>> = (0..ng)
+            .map(|k| {
+                links_moved_by(
+                    (0..ng)
+                        .filter(|&m| m != k)
+                        .flat_map(|m| arms[m].joints().iter().copied())
+                        .collect(),
+                )
             })
             .collect();
         let r = &task.spec().relax;
-        let torsos: Vec<f64> = if r.torso && torso.is_some() {
-            let (lo, hi) = torso
-                .map(|t| (robot.lower_limits()[t], robot.upper_limits()[t]))
-                .unwrap_or((0.0, 0.0));
+        let (lo, hi) = torso
+            .map(|t| (robot.lower_limits()[t], robot.upper_limits()[t]))
+            .unwrap_or((0.0, 0.0));
+        let profiled = opts.profiles;
+        let torsos: Vec<f64> = if profiled {
+            Vec::new()
+        } else if r.torso && torso.is_some() {
             opts.torso_grid
                 .iter()
                 .copied()
@@ -399,6 +434,7 @@ impl IkBaseline {
             opts,
             arms,
             others,
+            foreign,
             torso,
             points: discretise(task, opts, max_elevation),
             resolution: fopts.verify.resolution,
@@ -421,16 +457,46 @@ impl IkBaseline {
             combos: 0,
             last_combined: None,
             scratch: IkScratch::new(robot),
+            profiled,
         };
+        let done = |search: Search, plan: Plan, report: VerifyReport| {
+            let mut stats = finish(search.stats, &search.drops);
+            stats.planning_seconds = clock.elapsed().as_secs_f64();
+            stats.states = plan.states.len();
+            Ok((plan, stats, report))
+        };
+        if profiled {
+            let grids = ProfileGrids {
+                torso: if r.torso && torso.is_some() {
+                    torso_grid(lo, hi, opts.torso_step)
+                } else {
+                    vec![r.torso_fixed]
+                },
+                elevation: if r.elevation {
+                    elevation_grid(r.elevation_half_range, opts.elevation_values)
+                } else {
+                    vec![0.0]
+                },
+            };
+            let home_torso = torso.map_or(0.0, |t| task.home()[t]);
+            match search.profiled(&grids, &azimuths, home_torso) {
+                Ok(Some((plan, report))) => return done(search, plan, report),
+                Ok(None) => {}
+                Err(stop) => {
+                    let reason = BaselineFailure::Stopped {
+                        stop,
+                        candidates: search.stats.starts_tried,
+                        torso: (1, 1),
+                        summary: search.summary(1),
+                    };
+                    return fail(reason, finish(search.stats, &search.drops));
+                }
+            }
+        }
         for (ti, &t) in torsos.iter().enumerate() {
             let mut placed = Vec::new();
             match search.arm(0, ti, t, &mut placed) {
-                Ok(Some((plan, report))) => {
-                    let mut stats = finish(search.stats, &search.drops);
-                    stats.planning_seconds = clock.elapsed().as_secs_f64();
-                    stats.states = plan.states.len();
-                    return Ok((plan, stats, report));
-                }
+                Ok(Some((plan, report))) => return done(search, plan, report),
                 Ok(None) => {}
                 Err(stop) => {
                     let reason = BaselineFailure::Stopped {
@@ -443,7 +509,7 @@ impl IkBaseline {
                 }
             }
         }
-        let summary = search.summary(torsos.len());
+        let summary = search.summary(torsos.len().max(1));
         let reason = if search.combos == 0 {
             BaselineFailure::NoBranch { summary }
         } else {
