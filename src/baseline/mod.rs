@@ -5,24 +5,28 @@
 //!    1 -> 0) is discretised once so that consecutive gripper poses differ by at most
 //!    [`IkOptions::position_step`] and [`IkOptions::angle_step`] (for every elevation the
 //!    grid can ramp to).
-//! 2. The relaxed quantities become candidates: the torso angle (constant over the task),
+//! 2. With [`IkOptions::profiles`] (the default) the torso and every arm's elevation are
+//!    sampled at every path point ([`profile()`]'s reach maps per arm and azimuth, the
+//!    cheapest profile through their common cells, arm-arm collisions checked lazily),
+//!    and each azimuth combination's profile is followed by every arm's ladder. Without,
+//!    the relaxed quantities become candidates: the torso angle (constant over the task),
 //!    per arm the azimuth (constant over grasp, fold and release) and the elevation (0 in
 //!    the grasp, ramped C2-smoothly from 0 to the candidate over the first
 //!    [`IkOptions::elevation_ramp`] of the fold, then constant, held in the release). A
 //!    quantity the task's relaxation case fixes has one value, the fixed one.
-//! 3. Given the torso the two arms are independent but for arm-arm collisions, so they are
-//!    searched one after the other: arm 1's (azimuth, elevation) candidates on their own
-//!    (arm 2's links left out of its collision checks: it is not placed yet), then, for
-//!    each surviving arm-1 path (up to [`IkOptions::survivors_per_arm`]), arm 2's
-//!    candidates against that path at the same path points. Each candidate is a *ladder
-//!    graph*: nodes the IK solutions ([`crate::robot::ik`]) at each path point (branches from
+//! 3. The arms are laddered one after the other (given the torso they are independent but
+//!    for arm-arm collisions): arm 1 on its own (arm 2's links left out of its collision
+//!    checks: it is not placed yet), then arm 2 against arm 1's path at the same path
+//!    points (without profiles, for each surviving arm-1 path, up to
+//!    [`IkOptions::survivors_per_arm`]). Each arm's path comes from a *ladder graph*:
+//!    nodes the IK solutions ([`crate::robot::ik`]) at each path point (branches from
 //!    several seeds at the first point, each continued from its predecessor, plus
 //!    [`IkOptions::seeds_per_step`] fresh seeds per point), edges between consecutive
 //!    points when the largest joint jump is at most [`IkOptions::max_joint_jump`] and the
 //!    straight segment is free of the collisions checked for this arm, and dynamic
 //!    programming for the shortest joint-space path through the ladder. A cheap
-//!    pre-screen (an IK solution at the end of the fold and of the release) drops hopeless
-//!    candidates before their ladder is built.
+//!    pre-screen (an IK solution at the end of the fold and of the release) drops
+//!    hopeless ladders before they are built.
 //! 4. Once every arm has a path, the combined path is bisected with further IK solutions
 //!    until joint steps and chord residuals pass verify's limits, checked for every
 //!    collision (arm-arm, links-table) at verify's resolution, given the approach (a

@@ -8,7 +8,7 @@ use std::sync::Arc;
 use rand_chacha::ChaCha8Rng;
 
 use crate::manifold::{
-    project, project_centred, BoundedOptions, Constraint, ProjectOptions, ProjectScratch, WithLocks,
+    project, project_centred, BoundedOptions, Constraint, Fixed, ProjectOptions, ProjectScratch,
 };
 use crate::planner::postprocess::{resample, PostError};
 use crate::planner::{
@@ -104,18 +104,19 @@ impl GoalSet for FoldEnd {
         let mut locks = self.locks.clone();
         locks.retain(|(i, _)| *i != self.task.fold_index());
         locks.push((self.task.fold_index(), 1.0));
-        let c = WithLocks::new(self.task.as_ref(), &locks);
-        let (mut lo, mut hi) = (self.lower.clone(), self.upper.clone());
-        for &(i, v) in &locks {
-            lo[i] = v;
-            hi[i] = v;
-        }
+        // The held coordinates dropped, not locked by rows (`Fixed`): the same steps on a
+        // smaller system.
+        let c = Fixed::new(self.task.as_ref(), &locks);
+        let (lo, hi) = (c.reduce(&self.lower), c.reduce(&self.upper));
         let opts = BoundedOptions {
             tolerance: GOAL_TOLERANCE,
             max_iterations: GOAL_ITERATIONS,
             max_step: GOAL_MAX_STEP,
         };
-        if !project_centred(&c, &mut x, &lo, &hi, &opts).converged() {
+        let mut xr = c.reduce(&x);
+        let converged = project_centred(&c, &mut xr, &lo, &hi, &opts).converged();
+        c.expand(&xr, &mut x);
+        if !converged {
             return false;
         }
         self.task.wrap_joints(&mut x);
@@ -183,11 +184,13 @@ pub fn fold_on_manifold(
     for mut x in path {
         let mut l = locks.clone();
         l.push((task.fold_index(), x[task.fold_index()]));
-        let c = WithLocks::new(task.as_ref(), &l);
+        let c = Fixed::new(task.as_ref(), &l);
         let mut s = ProjectScratch::for_constraint(&c);
-        if !project(&c, &mut x, &popts, &mut s).converged() {
+        let mut xr = c.reduce(&x);
+        if !project(&c, &mut xr, &popts, &mut s).converged() {
             return Err(FoldStepFailure::Tighten { kind, tolerance });
         }
+        c.expand(&xr, &mut x);
         out.push(x);
     }
     Ok(out)

@@ -250,6 +250,103 @@ impl Constraint for WithLocks<'_> {
     }
 }
 
+/// A constraint with some coordinates fixed, seen over the others only: ambient
+/// dimension n - l, the same m equations. Where [`WithLocks`] adds a row per held
+/// coordinate (m + l rows, n columns), this drops the coordinates, so a projection that
+/// holds many coordinates (an endpoint sample, with the held joints, the progress and the
+/// fixed relaxations) solves an m x (n - l) system instead of an (m + l) x n one.
+/// [`Fixed::reduce`] and [`Fixed::expand`] convert states.
+pub struct Fixed<'a> {
+    inner: &'a dyn Constraint,
+    /// The full state with the fixed values in place (the free entries are overwritten).
+    template: Vec<f64>,
+    /// Indices of the free coordinates, increasing.
+    free: Vec<usize>,
+}
+
+/// The workspace of [`Fixed`]: the wrapped constraint's, a full state and a full Jacobian.
+struct FixedWork {
+    inner: Workspace,
+    x: Vec<f64>,
+    jac: DMatrix<f64>,
+}
+
+impl<'a> Fixed<'a> {
+    /// `inner` with coordinate i held at v for each (i, v) of `fixed` (indices in range;
+    /// a repeated index keeps its last value).
+    pub fn new(inner: &'a dyn Constraint, fixed: &[(usize, f64)]) -> Self {
+        let n = inner.ambient_dim();
+        let mut template = vec![0.0; n];
+        let mut held = vec![false; n];
+        for &(i, v) in fixed {
+            template[i] = v;
+            held[i] = true;
+        }
+        let free = (0..n).filter(|&i| !held[i]).collect();
+        Self {
+            inner,
+            template,
+            free,
+        }
+    }
+
+    /// The free coordinates of a full state.
+    pub fn reduce(&self, x: &[f64]) -> Vec<f64> {
+        self.free.iter().map(|&i| x[i]).collect()
+    }
+
+    /// Writes the free coordinates `xr` and the fixed values into the full state `x`.
+    pub fn expand(&self, xr: &[f64], x: &mut [f64]) {
+        x.copy_from_slice(&self.template);
+        for (&i, &v) in self.free.iter().zip(xr) {
+            x[i] = v;
+        }
+    }
+
+    /// Indices of the free coordinates in the full state.
+    pub fn free(&self) -> &[usize] {
+        &self.free
+    }
+
+    fn work<'w>(&self, ws: &'w mut Workspace) -> &'w mut FixedWork {
+        let (m, n) = (self.inner.codim(), self.inner.ambient_dim());
+        ws.get(|| FixedWork {
+            inner: self.inner.workspace(),
+            x: self.template.clone(),
+            jac: DMatrix::zeros(m, n),
+        })
+    }
+}
+
+impl Constraint for Fixed<'_> {
+    fn ambient_dim(&self) -> usize {
+        self.free.len()
+    }
+    fn codim(&self) -> usize {
+        self.inner.codim()
+    }
+    fn workspace(&self) -> Workspace {
+        Workspace::with(FixedWork {
+            inner: self.inner.workspace(),
+            x: self.template.clone(),
+            jac: DMatrix::zeros(self.inner.codim(), self.inner.ambient_dim()),
+        })
+    }
+    fn eval(&self, xr: &[f64], out: &mut [f64], ws: &mut Workspace) {
+        let w = self.work(ws);
+        self.expand(xr, &mut w.x);
+        self.inner.eval(&w.x, out, &mut w.inner);
+    }
+    fn jacobian(&self, xr: &[f64], out: &mut DMatrix<f64>, ws: &mut Workspace) {
+        let w = self.work(ws);
+        self.expand(xr, &mut w.x);
+        self.inner.jacobian(&w.x, &mut w.jac, &mut w.inner);
+        for (c, &i) in self.free.iter().enumerate() {
+            out.set_column(c, &w.jac.column(i));
+        }
+    }
+}
+
 #[cfg(test)]
 pub(crate) mod tests {
     use super::*;
@@ -266,6 +363,34 @@ pub(crate) mod tests {
         Sphere.jacobian(&x, &mut ja, &mut Workspace::new());
         fd_jacobian(&Sphere, &x, &mut jf);
         assert!((ja - jf).norm() < 1e-8);
+    }
+
+    /// Fixing a coordinate drops its column: F and J of the reduced constraint are the
+    /// full ones at the expanded state (J checked against finite differences too), and
+    /// reduce / expand round-trip.
+    #[test]
+    fn fixed_coordinates_drop_their_columns() {
+        let c = Fixed::new(&Sphere, &[(1, -0.5)]);
+        assert_eq!((c.ambient_dim(), c.codim(), c.manifold_dim()), (2, 1, 1));
+        assert_eq!(c.free(), &[0, 2]);
+        let xr = [0.3, 0.8];
+        let mut x = [9.0; 3];
+        c.expand(&xr, &mut x);
+        assert_eq!(x, [0.3, -0.5, 0.8]);
+        assert_eq!(c.reduce(&x), xr.to_vec());
+        let mut ws = c.workspace();
+        let (mut fr, mut f) = ([0.0], [0.0]);
+        c.eval(&xr, &mut fr, &mut ws);
+        Sphere.eval(&x, &mut f, &mut Workspace::new());
+        assert_eq!(fr, f);
+        let mut jr = DMatrix::zeros(1, 2);
+        c.jacobian(&xr, &mut jr, &mut ws);
+        let mut j = DMatrix::zeros(1, 3);
+        Sphere.jacobian(&x, &mut j, &mut Workspace::new());
+        assert_eq!((jr[(0, 0)], jr[(0, 1)]), (j[(0, 0)], j[(0, 2)]));
+        let mut jf = DMatrix::zeros(1, 2);
+        fd_jacobian(&c, &xr, &mut jf);
+        assert!((jr - jf).norm() < 1e-8);
     }
 
     #[test]

@@ -25,7 +25,8 @@ pub use atlas::Atlas;
 pub use bounded::{project_bounded, project_centred, project_weighted, BoundedOptions, Scaled};
 pub use chart::{Chart, ChartScratch, Halfspace};
 pub use constraint::{
-    fd_jacobian, fd_jacobian_into, residual_norm, Constraint, Unconstrained, WithLocks, Workspace,
+    fd_jacobian, fd_jacobian_into, residual_norm, Constraint, Fixed, Unconstrained, WithLocks,
+    Workspace,
 };
 pub use error::{ChartError, ParamsError};
 pub use index::PointIndex;

@@ -11,7 +11,7 @@ use super::fold_task::FoldTask;
 use super::queries::TaskScratch;
 use super::steps::{Lock, StepKind};
 use crate::manifold::{
-    project_bounded, project_centred, BoundedOptions, Constraint, ProjectStop, WithLocks,
+    project_bounded, project_centred, BoundedOptions, Constraint, Fixed, ProjectStop,
 };
 
 /// Which end of the closed-chain part of the task to sample.
@@ -129,7 +129,10 @@ impl FoldTask {
         s: &mut TaskScratch,
     ) -> Result<(), SampleFailure> {
         let locks = self.endpoint_locks(which);
-        let c = WithLocks::new(self, &locks);
+        // The held coordinates are dropped rather than locked by extra rows: the same
+        // Newton and null-space steps (a step of minimal norm with the held coordinates
+        // unmoved), on a smaller system.
+        let c = Fixed::new(self, &locks);
         let kind = match which {
             Endpoint::FoldEnd => StepKind::Fold,
             _ => StepKind::Grasp,
@@ -151,21 +154,22 @@ impl FoldTask {
         // Newton with a null-space pull towards mid-range (most seeds converge inside the
         // ranges); joints wrapped by full turns; then, if still out of range, the
         // active-set bounded projection from there.
-        let (mut lower, mut upper) = (step.lower.clone(), step.upper.clone());
-        for &(i, v) in &locks {
-            lower[i] = v;
-            upper[i] = v;
-        }
+        let (lower, upper) = (c.reduce(&step.lower), c.reduce(&step.upper));
         let copts = BoundedOptions {
             max_iterations: 80,
             ..opts.clone()
         };
-        let first = project_centred(&c, x, &lower, &upper, &copts);
+        let mut xr = c.reduce(x);
+        let first = project_centred(&c, &mut xr, &lower, &upper, &copts);
+        c.expand(&xr, x);
         self.wrap_joints(x);
         let out = if first.converged() && self.range_violation(&step, x).is_none() {
             first
         } else {
-            project_bounded(&c, x, &lower, &upper, &opts)
+            let mut xr = c.reduce(x);
+            let out = project_bounded(&c, &mut xr, &lower, &upper, &opts);
+            c.expand(&xr, x);
+            out
         };
         match out.reason {
             ProjectStop::Converged => {}
