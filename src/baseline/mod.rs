@@ -249,10 +249,11 @@ pub enum BaselineFailure {
     Stopped {
         /// Why.
         stop: SearchStop,
-        /// Arm candidates tried.
+        /// Arm candidates tried (azimuth combinations, with profiles).
         candidates: usize,
-        /// The torso angle reached (1-based) and their number.
-        torso: (usize, usize),
+        /// The constant torso angle reached (1-based) and their number; `None` with
+        /// profiles.
+        torso: Option<(usize, usize)>,
         /// Which arm got how far.
         summary: String,
     },
@@ -283,11 +284,16 @@ impl fmt::Display for BaselineFailure {
                 candidates,
                 torso,
                 summary,
-            } => write!(
-                f,
-                "{stop} after {candidates} arm candidates at torso angle {} of {}; {summary}",
-                torso.0, torso.1
-            ),
+            } => match torso {
+                Some((i, n)) => write!(
+                    f,
+                    "{stop} after {candidates} arm candidates at torso angle {i} of {n}; {summary}"
+                ),
+                None => write!(
+                    f,
+                    "{stop} after {candidates} azimuth combinations with profiles; {summary}"
+                ),
+            },
             BaselineFailure::NoBranch { summary } => f.write_str(summary),
             BaselineFailure::FinalChecks {
                 combos,
@@ -469,6 +475,15 @@ impl IkBaseline {
             stats.states = plan.states.len();
             Ok((plan, stats, report))
         };
+        let stopped = |search: Search, stop: SearchStop, torso: Option<(usize, usize)>| {
+            let reason = BaselineFailure::Stopped {
+                stop,
+                candidates: search.stats.starts_tried,
+                torso,
+                summary: search.summary(torso.map_or(1, |t| t.1)),
+            };
+            fail(reason, finish(search.stats, &search.drops))
+        };
         if profiled {
             let grids = ProfileGrids {
                 torso: if r.torso && torso.is_some() {
@@ -486,15 +501,7 @@ impl IkBaseline {
             match search.profiled(&grids, &azimuths, home_torso) {
                 Ok(Some((plan, report))) => return done(search, plan, report),
                 Ok(None) => {}
-                Err(stop) => {
-                    let reason = BaselineFailure::Stopped {
-                        stop,
-                        candidates: search.stats.starts_tried,
-                        torso: (1, 1),
-                        summary: search.summary(1),
-                    };
-                    return fail(reason, finish(search.stats, &search.drops));
-                }
+                Err(stop) => return stopped(search, stop, None),
             }
         }
         for (ti, &t) in torsos.iter().enumerate() {
@@ -502,15 +509,7 @@ impl IkBaseline {
             match search.arm(0, ti, t, &mut placed) {
                 Ok(Some((plan, report))) => return done(search, plan, report),
                 Ok(None) => {}
-                Err(stop) => {
-                    let reason = BaselineFailure::Stopped {
-                        stop,
-                        candidates: search.stats.starts_tried,
-                        torso: (ti + 1, torsos.len()),
-                        summary: search.summary(torsos.len()),
-                    };
-                    return fail(reason, finish(search.stats, &search.drops));
-                }
+                Err(stop) => return stopped(search, stop, Some((ti + 1, torsos.len()))),
             }
         }
         let summary = search.summary(torsos.len().max(1));
