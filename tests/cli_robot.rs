@@ -27,6 +27,9 @@ fn summary_json_lists_thirteen_joints_in_plan_order() {
     assert_eq!(joints[7]["name"], "r2_joint_s");
     assert_eq!(joints[0]["upper"], 2.0071);
     assert_eq!(joints[12]["velocity"], 10.647);
+    // robots/clopema.joint_limits.yaml is read beside the URDF.
+    assert_eq!(joints[12]["acceleration"], 5.0);
+    assert!(joints[12]["jerk"].is_null());
     let frames: Vec<&str> = v["frames"]
         .as_array()
         .unwrap()
@@ -167,4 +170,58 @@ fn bad_input_exits_2_with_the_offender_named() {
         );
         assert!(!err.contains("panicked"), "{err}");
     }
+}
+
+/// A joint_limits.yaml that names a joint the robot lacks, or that does not exist, is bad
+/// input (exit 2) naming the file; a file that lowers a velocity is taken.
+#[test]
+fn joint_limits_files_are_checked_and_applied() {
+    let dir = tempfile::tempdir().unwrap();
+    let bad = dir.path().join("bad.yaml");
+    std::fs::write(
+        &bad,
+        "joint_limits:\n  elbow:\n    has_velocity_limits: false\n",
+    )
+    .unwrap();
+    let bad = bad.to_str().unwrap();
+    let (code, _, err) = run(&[
+        "robot",
+        "--robot",
+        "robots/clopema.urdf",
+        "--joint-limits",
+        bad,
+        "--json",
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("bad.yaml") && err.contains("'elbow'"), "{err}");
+    let (code, _, err) = run(&[
+        "robot",
+        "--robot",
+        "robots/clopema.urdf",
+        "--joint-limits",
+        "/nonexistent/x.yaml",
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("/nonexistent/x.yaml"), "{err}");
+    let slow = dir.path().join("slow.yaml");
+    std::fs::write(
+        &slow,
+        "joint_limits:\n  r2_joint_t:\n    has_velocity_limits: true\n    max_velocity: 1.5\n",
+    )
+    .unwrap();
+    let (code, out, err) = run(&[
+        "robot",
+        "--robot",
+        "robots/clopema.urdf",
+        "--joint-limits",
+        slow.to_str().unwrap(),
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["joints"][12]["velocity"], 1.5);
+    assert!(
+        v["joints"][12]["acceleration"].is_null(),
+        "the given file replaces the default one"
+    );
 }

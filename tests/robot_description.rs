@@ -543,3 +543,26 @@ fn a_failed_fold_tallies_its_causes() {
         "{err}"
     );
 }
+
+/// robots/clopema.joint_limits.yaml loads against robots/clopema.urdf: every active joint
+/// gets its acceleration limit, the URDF's velocity limits stand (the file leaves them),
+/// and no joint gets a jerk limit. A file naming a joint the robot lacks is refused with
+/// the file and the joint named.
+#[test]
+fn the_shipped_joint_limits_load_against_their_urdf() {
+    use fold_plan::robot::JointLimitsFile;
+    let robot = common::clopema();
+    let path = root().join("robots/clopema.joint_limits.yaml");
+    let limits = JointLimitsFile::load(&robot, &path).unwrap();
+    assert_eq!(limits.velocity, robot.velocity_limits());
+    assert_eq!(limits.acceleration, vec![Some(5.0); robot.dof()]);
+    assert!(limits.jerk.iter().all(|j| j.is_none()));
+    let limited = robot.with_joint_limits(&limits);
+    assert_eq!(limited.acceleration_limits(), vec![Some(5.0); robot.dof()]);
+    let yumi = yumi();
+    let e = JointLimitsFile::load(&yumi, &path).unwrap_err().to_string();
+    assert!(
+        e.contains("clopema.joint_limits.yaml") && e.contains("ext_axis"),
+        "{e}"
+    );
+}

@@ -23,7 +23,7 @@ use std::fmt;
 use std::path::{Path, PathBuf};
 
 use fold_plan::collision::{AllowedPairs, CollisionModel, EnvObject};
-use fold_plan::robot::{PackagePaths, Robot, Srdf};
+use fold_plan::robot::{JointLimitsFile, PackagePaths, Robot, Srdf};
 
 /// Why a command failed; decides the exit code.
 #[derive(Debug)]
@@ -75,11 +75,17 @@ pub struct RobotFiles {
     /// first, then ROS_PACKAGE_PATH, then the URDF's ancestors).
     #[arg(long = "package-path", value_name = "DIR")]
     pub package_path: Vec<PathBuf>,
+    /// The robot's MoveIt joint_limits.yaml: velocity limits that tighten the URDF's, and
+    /// acceleration and jerk limits (default: the URDF's path with .joint_limits.yaml, if
+    /// that file exists; without one, the URDF's velocity limits and no others).
+    #[arg(long = "joint-limits", value_name = "FILE")]
+    pub joint_limits: Option<PathBuf>,
 }
 
-/// Loads a URDF (meshes resolved through `files.package_path`) and its SRDF: `files.srdf`
-/// if given (it must exist), else `<urdf stem>.srdf` beside the URDF if that exists, else
-/// an empty description.
+/// Loads a URDF (meshes resolved through `files.package_path`) with its joint limits
+/// (`files.joint_limits` if given, which must exist, else `<urdf stem>.joint_limits.yaml`
+/// beside the URDF if that exists) and its SRDF: `files.srdf` if given (it must exist),
+/// else `<urdf stem>.srdf` beside the URDF if that exists, else an empty description.
 pub fn load_robot(urdf: &Path, files: &RobotFiles) -> Result<(Robot, Srdf), CliError> {
     for dir in &files.package_path {
         if !dir.is_dir() {
@@ -90,7 +96,18 @@ pub fn load_robot(urdf: &Path, files: &RobotFiles) -> Result<(Robot, Srdf), CliE
         }
     }
     let packages = PackagePaths::new(files.package_path.clone());
-    let robot = Robot::from_urdf_file_with(urdf, &packages).map_err(bad)?;
+    let mut robot = Robot::from_urdf_file_with(urdf, &packages).map_err(bad)?;
+    let limits = match &files.joint_limits {
+        Some(p) => Some(p.clone()),
+        None => {
+            let companion = urdf.with_extension("joint_limits.yaml");
+            companion.is_file().then_some(companion)
+        }
+    };
+    if let Some(p) = limits {
+        let l = JointLimitsFile::load(&robot, &p).map_err(bad)?;
+        robot = robot.with_joint_limits(&l);
+    }
     let srdf = match &files.srdf {
         Some(p) => Srdf::from_file(p, &robot).map_err(bad)?,
         None => {

@@ -169,7 +169,7 @@ fn summary(
     if as_json {
         let joints: Vec<_> = robot
             .active_joints()
-            .map(|j| json!({"name": j.name, "type": kind_name(j.kind), "lower": j.lower, "upper": j.upper, "velocity": j.velocity}))
+            .map(|j| json!({"name": j.name, "type": kind_name(j.kind), "lower": j.lower, "upper": j.upper, "velocity": j.velocity, "acceleration": j.acceleration, "jerk": j.jerk}))
             .collect();
         let groups: Vec<_> = srdf
             .groups
@@ -212,20 +212,24 @@ fn summary(
         robot.dof(),
         robot.links().len()
     );
-    println!("joints in plan order (rad or m, rad/s or m/s):");
+    println!("joints in plan order (rad or m, rad/s or m/s, rad/s^2 or m/s^2; - none given):");
     println!(
-        "  {:>2}  {:<20} {:<10} {:>9} {:>9} {:>9}",
-        "#", "name", "type", "lower", "upper", "velocity"
+        "  {:>2}  {:<20} {:<10} {:>9} {:>9} {:>9} {:>9}",
+        "#", "name", "type", "lower", "upper", "velocity", "accel"
     );
     for (i, j) in robot.active_joints().enumerate() {
+        let acc = j
+            .acceleration
+            .map_or_else(|| "-".to_string(), |a| format!("{a:.3}"));
         println!(
-            "  {:>2}  {:<20} {:<10} {:>9.4} {:>9.4} {:>9.3}",
+            "  {:>2}  {:<20} {:<10} {:>9.4} {:>9.4} {:>9.3} {:>9}",
             i,
             j.name,
             kind_name(j.kind),
             j.lower,
             j.upper,
-            j.velocity
+            j.velocity,
+            acc
         );
     }
     for (n, src, k, o) in &mimics {

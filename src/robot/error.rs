@@ -4,6 +4,14 @@ use std::path::PathBuf;
 /// (file, link, joint, frame or value) and what was expected.
 #[derive(Debug, thiserror::Error)]
 pub enum RobotError {
+    /// A joint_limits.yaml is unreadable or wrong.
+    #[error("joint limits file {file}: {detail}")]
+    BadJointLimits {
+        /// The file.
+        file: String,
+        /// What is wrong, naming the joint and key.
+        detail: String,
+    },
     /// The URDF file could not be read.
     #[error("cannot read URDF file {path}: {source}")]
     Io {

@@ -391,6 +391,8 @@ fn convert_joint(
         lower,
         upper,
         velocity,
+        acceleration: None,
+        jerk: None,
         active,
         mimic,
     })

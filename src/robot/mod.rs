@@ -12,6 +12,7 @@
 mod error;
 pub mod ik;
 mod kinematics;
+pub mod limits;
 mod load;
 pub mod mesh;
 mod model;
@@ -20,6 +21,7 @@ pub mod srdf;
 
 pub use error::RobotError;
 pub use kinematics::FkData;
+pub use limits::JointLimitsFile;
 pub use mesh::{ConvexMesh, PackagePaths};
 pub use model::{CollisionElement, FrameId, Geometry, Joint, JointKind, Link, Mimic, Robot};
 pub use srdf::{Srdf, SrdfError};

@@ -39,6 +39,11 @@ pub struct Joint {
     pub upper: f64,
     /// Velocity limit in rad/s or m/s (`+inf` when the URDF gives none).
     pub velocity: f64,
+    /// Acceleration limit (rad/s^2 or m/s^2), if the robot's joint_limits.yaml gives one
+    /// (a URDF has none).
+    pub acceleration: Option<f64>,
+    /// Jerk limit (rad/s^3 or m/s^3), if the joint_limits.yaml gives one.
+    pub jerk: Option<f64>,
     /// Position of this joint in the configuration vector, `None` for fixed and mimic
     /// joints.
     pub active: Option<usize>,
@@ -246,6 +251,16 @@ impl Robot {
         self.active_joints().map(|j| j.velocity).collect()
     }
 
+    /// Acceleration limits in configuration order (`None` where none is given).
+    pub fn acceleration_limits(&self) -> Vec<Option<f64>> {
+        self.active_joints().map(|j| j.acceleration).collect()
+    }
+
+    /// Jerk limits in configuration order (`None` where none is given).
+    pub fn jerk_limits(&self) -> Vec<Option<f64>> {
+        self.active_joints().map(|j| j.jerk).collect()
+    }
+
     /// Configuration indices of the joints that move `frame`, root first, each once (a
     /// mimic joint counts as the joint it follows).
     pub fn chain_of(&self, frame: FrameId) -> impl Iterator<Item = usize> + '_ {
@@ -318,6 +333,8 @@ impl Robot {
             lower: 0.0,
             upper: 0.0,
             velocity: 0.0,
+            acceleration: None,
+            jerk: None,
             active: None,
             mimic: None,
         });
