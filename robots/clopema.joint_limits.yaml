@@ -5,11 +5,10 @@
 # 163 deg/s); this file does not change them (has_velocity_limits: false).
 #
 # Accelerations: Yaskawa publishes none for the MA1400 or the R750 torso, and MoveIt's setup
-# assistant writes none. 5 rad/s^2 for every joint is a chosen value, not a measured one: it
-# takes the slowest arm axis (L, 3.49 rad/s) to full speed in 0.7 s, far gentler than the
-# drives manage, and a quasi-static fold never needs more. Replace it with your
-# controller's values (the DX100's joint acceleration parameters) before running plans
-# faster than a demonstration.
+# assistant writes none. 5 rad/s^2 for every joint is a chosen value, not a measured one:
+# the "plausible" limit of fold-plan's issue 13, which takes the slowest arm axis (L,
+# 3.49 rad/s) to full speed in 0.7 s. Replace it with your controller's values before
+# relying on the timing.
 #
 # Jerk: none given (has_jerk_limits: false).
 joint_limits:

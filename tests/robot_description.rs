@@ -2,7 +2,7 @@
 //! hulls, `package://` resolution, mimic joints, the MoveIt SRDF (home state, joints no
 //! gripper needs), relaxation joints named by the problem.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::sync::Arc;
 
 use fold_plan::fold::{plan_fold, FoldPlanOptions};
@@ -177,9 +177,8 @@ fn package_uris_resolve_through_paths_and_the_urdf_ancestors() {
 
 #[test]
 fn a_missing_mesh_is_an_error_naming_link_uri_and_places() {
-    let dir = std::env::temp_dir().join(format!("fold-plan-mesh-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let urdf = dir.join("m.urdf");
+    let dir = tempfile::tempdir().unwrap();
+    let urdf = dir.path().join("m.urdf");
     std::fs::write(
         &urdf,
         r#"<robot name="m"><link name="a"/><link name="b"><collision><geometry><mesh filename="package://ghost/b.stl"/></geometry></collision></link>
@@ -386,67 +385,49 @@ fn a_colliding_or_unknown_home_and_an_absent_torso_joint_are_bad_input() {
         "{e}"
     );
 
-    let dir = std::env::temp_dir().join(format!("fold-plan-robot-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = tempfile::tempdir().unwrap();
     let towel = std::fs::read_to_string(root().join("problems/towel.toml")).unwrap();
-    let write = |name: &str, text: String| -> PathBuf {
-        let p = dir.join(name);
+    // The towel problem with `text` for its file: refused with exit 2; the message.
+    let refused = |name: &str, text: String| -> String {
+        let p = dir.path().join(name);
         std::fs::write(&p, text).unwrap();
-        p
+        let (code, _, err) = common::run_fold_plan(&[
+            "--robot",
+            "robots/clopema.urdf",
+            "--problem",
+            p.to_str().unwrap(),
+        ]);
+        assert_eq!(code, 2, "{err}");
+        err
     };
-    let p = write(
+    let err = refused(
         "torso.toml",
         towel.replace(r#"torso_joint = "ext_axis""#, r#"torso_joint = "waist""#),
     );
-    let (code, _, err) = common::run_fold_plan(&[
-        "--robot",
-        "robots/clopema.urdf",
-        "--problem",
-        p.to_str().unwrap(),
-    ]);
-    assert_eq!(code, 2, "{err}");
     assert!(
         err.contains("relax.torso_joint = 'waist'") && err.contains("ext_axis"),
         "{err}"
     );
-    let p = write(
+    let err = refused(
         "no-torso.toml",
         towel.replace(r#"torso_joint = "ext_axis""#, ""),
     );
-    let (code, _, err) = common::run_fold_plan(&[
-        "--robot",
-        "robots/clopema.urdf",
-        "--problem",
-        p.to_str().unwrap(),
-    ]);
-    assert_eq!(code, 2, "{err}");
     assert!(err.contains("relax.torso_joint is not given"), "{err}");
-    let p = write(
+    let err = refused(
         "home.toml",
         towel.replacen("[table]", "[robot]\nhome = \"ready\"\n\n[table]", 1),
     );
-    let (code, _, err) = common::run_fold_plan(&[
-        "--robot",
-        "robots/clopema.urdf",
-        "--problem",
-        p.to_str().unwrap(),
-    ]);
-    assert_eq!(code, 2, "{err}");
     assert!(
         err.contains("robot.home = 'ready'") && err.contains("home"),
         "{err}"
     );
-    let _ = Path::new(&dir);
 }
 
 /// Two-gripper folds on the shipped robots besides CloPeMa plan and verify (the plan file
 /// checked again by `verify`, which trusts nothing in it).
 fn plans_and_verifies(urdf: &str, problem: &str) {
-    let out = std::env::temp_dir().join(format!(
-        "fold-plan-{}-{}.json",
-        std::process::id(),
-        Path::new(problem).file_stem().unwrap().to_str().unwrap()
-    ));
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("plan.json");
     let (code, stdout, err) = common::run_fold_plan(&[
         "--robot",
         urdf,
@@ -491,10 +472,8 @@ fn yumi_folds_the_napkin() {
 /// and never writes over an input or an existing file without --force.
 #[test]
 fn init_writes_a_problem_that_plans() {
-    let dir = std::env::temp_dir().join(format!("fold-plan-init-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let out = dir.join("panda.toml");
-    let _ = std::fs::remove_file(&out);
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("panda.toml");
     let urdf = "robots/dual_panda/dual_panda.urdf";
     let (code, stdout, err) =
         common::run_fold_plan(&["init", "--robot", urdf, "--out", out.to_str().unwrap()]);

@@ -241,13 +241,10 @@ pub(crate) fn reach_map(
         // fails, those of its neighbours there.
         for j in 0..nt {
             for e in 0..ne {
-                let own: Vec<Vec<f64>> = prev[cell(j, e)].iter().cloned().collect();
-                fill(j, e, &mut own.iter(), &near, &mut cur);
+                fill(j, e, &mut prev[cell(j, e)].iter(), &near, &mut cur);
                 if cur[cell(j, e)].is_none() {
-                    let from: Vec<Vec<f64>> = neighbours(j, e)
-                        .filter_map(|(a, b)| prev[cell(a, b)].clone())
-                        .collect();
-                    fill(j, e, &mut from.iter(), &near, &mut cur);
+                    let mut from = neighbours(j, e).filter_map(|(a, b)| prev[cell(a, b)].as_ref());
+                    fill(j, e, &mut from, &near, &mut cur);
                 }
             }
         }

@@ -49,10 +49,16 @@ struct Entry {
     max_deceleration: Option<f64>,
     has_jerk_limits: Option<bool>,
     max_jerk: Option<f64>,
+    // Known MoveIt keys that fold-plan reads but does not use (the position limits are
+    // the URDF's; `has_position_limits: true` is refused).
+    #[allow(dead_code)]
     has_effort_limits: Option<bool>,
+    #[allow(dead_code)]
     max_effort: Option<f64>,
     has_position_limits: Option<bool>,
+    #[allow(dead_code)]
     min_position: Option<f64>,
+    #[allow(dead_code)]
     max_position: Option<f64>,
 }
 

@@ -18,16 +18,20 @@ pub fn clopema_srdf(robot: &Robot) -> fold_plan::robot::Srdf {
 }
 
 /// `problem` (TOML text) on a table 8 m long instead of 2.4 m, written to a temporary
-/// file called `name`: folds far along x still lie on the table, so they fail by reach.
-pub fn on_long_table(problem: &str, name: &str) -> std::path::PathBuf {
+/// file whose name ends in `name` (removed when the returned path is dropped): folds far along x still lie on the table, so they fail by reach.
+pub fn on_long_table(problem: &str, name: &str) -> tempfile::TempPath {
     let text = problem.replace("size = [2.4, 0.9]", "size = [8.0, 0.9]");
     assert!(
         text.contains("[8.0, 0.9]"),
         "the problem has the shipped 2.4 m table"
     );
-    let path = std::env::temp_dir().join(format!("fold-plan-{}-{name}", std::process::id()));
-    std::fs::write(&path, text).unwrap();
-    path
+    let file = tempfile::Builder::new()
+        .prefix("fold-plan-")
+        .suffix(&format!("-{name}"))
+        .tempfile()
+        .unwrap();
+    std::fs::write(file.path(), text).unwrap();
+    file.into_temp_path()
 }
 
 /// Seeded random configurations inside the joint limits.
