@@ -10,7 +10,7 @@ use super::context::{Ctx, Pair};
 use super::ladder::ArmPath;
 use crate::fold::continuation::pair_list;
 use crate::fold::pipeline::assemble;
-use crate::fold::{verify, AttemptFailure, FoldPlanOptions, Plan, VerifyReport};
+use crate::fold::{AttemptFailure, FoldPlanOptions, Plan, VerifyReport};
 use crate::planner::max_abs_diff;
 use crate::robot::ik::{joint_distance, solve_arm_ik_matrix, IkScratch, IkStop};
 use crate::task::FoldTask;
@@ -191,9 +191,8 @@ pub(crate) fn combine(
             .collect()
     };
     let (grasp, fold, release) = (part(0), part(1), part(2));
-    let plan = assemble(task, grasp, fold, release, fopts)
+    let (plan, report) = assemble(task, grasp, fold, release, fopts)
         .map_err(|e| CombineFailure::Assemble(Box::new(e)))?;
-    let report = verify(task, &plan, &fopts.verify);
     if report.valid {
         return Ok((plan, report));
     }

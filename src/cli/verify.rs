@@ -86,6 +86,8 @@ pub fn run(args: &VerifyArgs) -> Result<(), CliError> {
         coordinates: file.coordinates,
         robot_joints: file.robot_joints,
         states: file.states,
+        // What the file says of its timing is not trusted: verify reads the states only.
+        timing: None,
     };
     let report = verify(&task, &plan, &opts);
     if args.json {

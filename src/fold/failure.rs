@@ -33,6 +33,9 @@ pub struct FoldPlanStats {
     pub sampling_seconds: f64,
     /// Time spent in the independent verify of finished attempts, s.
     pub verify_seconds: f64,
+    /// Time spent building and timing the smooth paths (verify's share not included), s.
+    #[serde(default)]
+    pub timing_seconds: f64,
     /// Why earlier attempts were dropped, one line each.
     pub dropped: Vec<String>,
     /// States of the plan.
@@ -243,6 +246,8 @@ pub enum AttemptFailure {
     },
     /// No free-space approach from home.
     Approach(Box<ApproachFailure>),
+    /// The states could not be timed (which step, why).
+    Timing(String),
     /// A finished plan that verify refused (its first violation).
     Verify {
         /// Direction of the attempt.
@@ -301,6 +306,7 @@ impl AttemptFailure {
             AttemptFailure::Follow { failure, .. } => refusal(&failure.reason),
             AttemptFailure::FoldStep { continuation, .. } => refusal(&continuation.reason),
             AttemptFailure::Approach(_) => "no approach from home".into(),
+            AttemptFailure::Timing(_) => "timing".into(),
             AttemptFailure::Verify { what, .. } => format!("verify: {what}"),
         }
     }
@@ -318,6 +324,7 @@ impl fmt::Display for AttemptFailure {
                 write!(f, "; then {planner}")
             }
             AttemptFailure::Approach(e) => write!(f, "approach: {e}"),
+            AttemptFailure::Timing(w) => write!(f, "timing: {w}"),
             AttemptFailure::Verify {
                 direction,
                 state,

@@ -17,6 +17,7 @@ pub mod options;
 pub mod pipeline;
 pub mod plan;
 pub mod self_motion;
+pub mod trajectory;
 pub mod validity;
 pub mod verify;
 
@@ -26,4 +27,5 @@ pub use failure::{
 pub use options::{FoldMethod, FoldPlanOptions, SEGMENT_TOLERANCE};
 pub use pipeline::{plan_fold, Planned};
 pub use plan::{Plan, PlanState};
+pub use trajectory::{TimingOptions, TimingReport};
 pub use verify::{verify, VerifyOptions, VerifyReport, VerifyViolation};

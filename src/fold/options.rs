@@ -4,7 +4,8 @@ use super::approach::{ApproachOptions, APPROACH_ITERATIONS};
 use super::continuation::{
     FollowOptions, CLEARANCE_MARGIN, INITIAL_PROGRESS_STEP, MIN_PROGRESS_STEP,
 };
-use super::verify::VerifyOptions;
+use super::trajectory::{TimingOptions, SAMPLE_STEP, TIMING_REFINEMENTS};
+use super::verify::{VerifyOptions, DYNAMICS_SLACK};
 use crate::planner::{Budget, PlannerKind};
 use crate::task::FoldTask;
 
@@ -39,11 +40,6 @@ pub const FOLLOW_TOLERANCE_FACTOR: f64 = 1e-2;
 /// Verify's segment resolution as a fraction of the planner's check resolution: verify
 /// looks at twice as many points as the planner did, so it is the stricter check.
 pub const VERIFY_RESOLUTION_FACTOR: f64 = 0.5;
-
-/// Fraction of each joint's velocity limit the time stamps use (the quasi-static garment
-/// model holds for slow folds; GARMENT-MODEL.md). A placeholder until trajectories are
-/// timed under acceleration limits.
-pub const VELOCITY_FRACTION: f64 = 0.25;
 
 /// Seed streams of the pipeline: the fold-end samples of batch b use
 /// seed * END_SEED_STRIDE + b, the grasp-start samples seed * START_SEED_STRIDE + b
@@ -90,8 +86,8 @@ pub struct FoldPlanOptions {
     pub follow: FollowOptions,
     /// The approach's settings.
     pub approach: ApproachOptions,
-    /// Fraction of each joint's velocity limit used by the time stamps.
-    pub velocity_fraction: f64,
+    /// The timing of the states.
+    pub timing: TimingOptions,
     /// What verify checks against.
     pub verify: VerifyOptions,
 }
@@ -125,12 +121,18 @@ impl FoldPlanOptions {
                 seed: p.seed,
                 iterations: APPROACH_ITERATIONS,
             },
-            velocity_fraction: VELOCITY_FRACTION,
+            timing: TimingOptions {
+                sample_step: SAMPLE_STEP,
+                tool_speed: task.spec().garment.max_tool_speed,
+                rate: None,
+                refinements: TIMING_REFINEMENTS,
+            },
             verify: VerifyOptions {
                 tolerance: p.tolerance,
                 segment_tolerance: SEGMENT_TOLERANCE,
                 resolution: p.check_resolution * VERIFY_RESOLUTION_FACTOR,
                 max_joint_step: p.max_joint_step,
+                dynamics_slack: DYNAMICS_SLACK,
             },
         }
     }

@@ -18,9 +18,10 @@ use super::failure::{
 };
 use super::fold_step::fold_on_manifold;
 use super::options::{FoldMethod, FoldPlanOptions, END_SEED_STRIDE, START_SEED_STRIDE};
-use super::plan::{time_stamps, Plan, PlanState};
-use super::verify::{verify, VerifyOptions, VerifyReport};
-use crate::planner::postprocess::{thin, Scan};
+use super::plan::Plan;
+use super::trajectory::{timed_plan, StepStates};
+use super::verify::{VerifyOptions, VerifyReport};
+use crate::planner::postprocess::{thin_indices, Scan};
 use crate::planner::{max_abs_diff, Budget, SegmentWalk};
 use crate::task::{Endpoint, FoldTask, StepKind};
 
@@ -51,15 +52,16 @@ pub fn plan_fold(
     let mut last: Option<AttemptFailure> = None;
     let mut causes: std::collections::BTreeMap<String, usize> = Default::default();
     // A planned attempt is returned only if verify accepts it; otherwise why is recorded.
-    let mut accept = |attempt: Result<Plan, AttemptFailure>,
+    let mut accept = |attempt: Result<(Plan, VerifyReport), AttemptFailure>,
                       direction: Direction,
                       stats: &mut FoldPlanStats|
      -> Option<Planned> {
         let why = match attempt {
-            Ok(plan) => {
-                let t = Instant::now();
-                let report = verify(task, &plan, &opts.verify);
-                stats.verify_seconds += t.elapsed().as_secs_f64();
+            Ok((plan, report)) => {
+                if let Some(t) = &plan.timing {
+                    stats.timing_seconds += t.seconds - t.verify_seconds;
+                    stats.verify_seconds += t.verify_seconds;
+                }
                 if report.valid {
                     stats.planning_seconds = clock.elapsed().as_secs_f64();
                     stats.states = plan.states.len();
@@ -76,6 +78,7 @@ pub fn plan_fold(
             }
             Err(why) => why,
         };
+        if std::env::var_os("FOLD_DEBUG").is_some() { eprintln!("dropped: {why}"); }
         stats.dropped.push(why.to_string());
         *causes.entry(why.cause()).or_insert(0) += 1;
         last = Some(why);
@@ -178,7 +181,7 @@ fn plan_from_end(
     task: &Arc<FoldTask>,
     end: &[f64],
     opts: &FoldPlanOptions,
-) -> Result<Plan, AttemptFailure> {
+) -> Result<(Plan, VerifyReport), AttemptFailure> {
     let fold_step = task.step(StepKind::Fold);
     let mut fold = follow_coordinate(
         task,
@@ -231,7 +234,7 @@ fn plan_from(
     start: &[f64],
     opts: &FoldPlanOptions,
     seed: u64,
-) -> Result<Plan, AttemptFailure> {
+) -> Result<(Plan, VerifyReport), AttemptFailure> {
     let grasp = follow(task, task.step(StepKind::Grasp), start, &opts.follow)
         .map_err(follow_failure(FollowPart::Grasp(Direction::Forward)))?;
     let fold_start = grasp.last().cloned().expect("follow returns the start");
@@ -272,7 +275,7 @@ fn release_and_assemble(
     grasp: Vec<Vec<f64>>,
     fold: Vec<Vec<f64>>,
     opts: &FoldPlanOptions,
-) -> Result<Plan, AttemptFailure> {
+) -> Result<(Plan, VerifyReport), AttemptFailure> {
     let release_start = fold.last().cloned().expect("follow returns the start");
     let release = follow(
         task,
@@ -284,74 +287,73 @@ fn release_and_assemble(
     assemble(task, grasp, fold, release, opts)
 }
 
-/// The plan from its closed-chain parts: the approach from the task's home configuration
-/// to the first grasp state, each closed-chain part thinned ([`thin_step`]), time
-/// stamps at the options' velocity fraction.
+/// The plan from its closed-chain parts, timed and verified: the approach from the task's
+/// home configuration to the first grasp state, each step's states thinned to the knots of
+/// its smooth path ([`thin_step`]; the approach's by collision alone), then
+/// [`timed_plan`]. The report is verify's on the returned plan.
 pub fn assemble(
     task: &Arc<FoldTask>,
     grasp: Vec<Vec<f64>>,
     fold: Vec<Vec<f64>>,
     release: Vec<Vec<f64>>,
     opts: &FoldPlanOptions,
-) -> Result<Plan, AttemptFailure> {
+) -> Result<(Plan, VerifyReport), AttemptFailure> {
     let nr = task.robot().dof();
     let start = grasp[0].clone();
     let mut home = start.clone();
     home[..nr].copy_from_slice(task.home());
     let approach = free_motion(task, &home, &start, &opts.approach)
         .map_err(|e| AttemptFailure::Approach(Box::new(e)))?;
-    let mut states = Vec::new();
+    let mut steps = Vec::with_capacity(4);
     for (kind, part) in [
         (StepKind::Approach, approach),
         (StepKind::Grasp, grasp),
         (StepKind::Fold, fold),
         (StepKind::Release, release),
     ] {
-        let part = if kind == StepKind::Approach {
-            part
-        } else {
-            thin_step(task, &part, &opts.verify)
-        };
-        for x in part {
-            states.push(PlanState {
-                step: kind,
-                x,
-                t: 0.0,
-            });
-        }
+        let knots = thin_knots(task, kind, &part, &opts.verify);
+        steps.push(StepStates {
+            kind,
+            states: part,
+            knots,
+        });
     }
-    time_stamps(
-        &mut states,
-        nr,
-        &task.robot().velocity_limits(),
-        opts.velocity_fraction,
-    );
-    Ok(Plan {
-        coordinates: task.coordinates().to_vec(),
-        robot_joints: task
-            .robot()
-            .joint_names()
-            .iter()
-            .map(|s| s.to_string())
-            .collect(),
-        states,
+    let (mut plan, report, timing) = timed_plan(task, &steps, &opts.timing, &opts.verify)?;
+    plan.timing = Some(timing);
+    Ok((plan, report))
+}
+
+/// The knots of a step's smooth path, by greedy thinning ([`thin_indices`], forward
+/// scan). A closed-chain step keeps, from each knot, the farthest state within
+/// [`KNOT_SPACING`] whose chord stays within [`KNOT_RESIDUAL`] of the manifold: the
+/// spline's samples are projected back onto it, so the knots need not be close enough
+/// for the chords to pass verify, and knots far apart smooth out the small wobble of the
+/// continuation's states. The approach keeps the farthest state whose chord is free of
+/// collisions. Where the spline then fails a check, the timing adds knots back.
+fn thin_knots(task: &FoldTask, kind: StepKind, part: &[Vec<f64>], v: &VerifyOptions) -> Vec<usize> {
+    let mut s = task.scratch();
+    if kind != StepKind::Approach {
+        let nr = task.robot().dof();
+        let mut z = vec![0.0; task.coordinates().len()];
+        return thin_indices(part, Scan::Forward, |a, b| {
+            max_abs_diff(&a[..nr], &b[..nr]) <= KNOT_SPACING
+                && [0.25, 0.5, 0.75].iter().all(|&u| {
+                    for (k, zk) in z.iter_mut().enumerate() {
+                        *zk = a[k] + u * (b[k] - a[k]);
+                    }
+                    task.residual(&z, &mut s) <= KNOT_RESIDUAL
+                })
+        });
+    }
+    let mut walk = SegmentWalk::new(task.coordinates().len());
+    thin_indices(part, Scan::Forward, |a, b| {
+        walk.interior(a, b, v.resolution, 2, |_, z| task.collision_free(z, &mut s))
     })
 }
 
-/// Greedy thinning of a closed-chain step's states ([`thin`], forward scan): from each
-/// kept state, the next kept one is the farthest whose straight segment still passes
-/// verify's checks (joint step, closure along the segment with the continuation's
-/// safety margin, collision). The plan gets shorter, and no interior state can be dropped
-/// without breaking a check (so a deleted state is caught by verify).
-pub fn thin_step(task: &FoldTask, part: &[Vec<f64>], v: &VerifyOptions) -> Vec<Vec<f64>> {
-    let nr = task.robot().dof();
-    let mut s = task.scratch();
-    let mut walk = SegmentWalk::new(task.coordinates().len());
-    thin(part, Scan::Forward, |a, b| {
-        max_abs_diff(&a[..nr], &b[..nr]) <= v.max_joint_step
-            && walk.interior(a, b, v.resolution, 2, |_, z| {
-                task.residual(z, &mut s) <= v.segment_tolerance * SEGMENT_SAFETY
-                    && task.collision_free(z, &mut s)
-            })
-    })
-}
+/// Largest joint move between the knots of a closed-chain step's spline, rad.
+pub const KNOT_SPACING: f64 = 0.25;
+
+/// Largest ||F|| on the chord between two knots of a closed-chain step (m, rad): 1 cm,
+/// so that projecting the spline's samples moves them little.
+pub const KNOT_RESIDUAL: f64 = 1e-2;

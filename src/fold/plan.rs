@@ -2,6 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::trajectory::TimingReport;
 use crate::task::StepKind;
 
 /// One state of a plan.
@@ -13,6 +14,13 @@ pub struct PlanState {
     pub x: Vec<f64>,
     /// Time from the start of the plan, s.
     pub t: f64,
+    /// Velocity of each robot joint, rad/s (m/s for a prismatic joint); empty in a plan
+    /// that is not timed.
+    #[serde(default)]
+    pub v: Vec<f64>,
+    /// Acceleration of each robot joint, rad/s^2 (m/s^2).
+    #[serde(default)]
+    pub a: Vec<f64>,
 }
 
 /// A complete fold plan: approach, grasp, fold, release.
@@ -24,6 +32,9 @@ pub struct Plan {
     pub robot_joints: Vec<String>,
     /// The states, in order.
     pub states: Vec<PlanState>,
+    /// How the states were timed (None in a plan from elsewhere that says nothing of it).
+    #[serde(default)]
+    pub timing: Option<TimingReport>,
 }
 
 impl Plan {
@@ -54,21 +65,5 @@ impl Plan {
     /// Duration, s.
     pub fn duration(&self) -> f64 {
         self.states.last().map(|s| s.t).unwrap_or(0.0)
-    }
-}
-
-/// Time stamps under joint velocity limits: each segment takes the longest of
-/// |dq_i| / (fraction * v_max_i) over the robot joints (trapezoid-free, constant speed per
-/// segment: slow enough that garment dynamics can be neglected).
-pub fn time_stamps(states: &mut [PlanState], n_robot: usize, v_max: &[f64], fraction: f64) {
-    let mut t = 0.0;
-    for i in 0..states.len() {
-        if i > 0 {
-            let dt = (0..n_robot)
-                .map(|j| (states[i].x[j] - states[i - 1].x[j]).abs() / (fraction * v_max[j]))
-                .fold(0.0, f64::max);
-            t += dt.max(1e-3);
-        }
-        states[i].t = t;
     }
 }

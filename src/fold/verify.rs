@@ -22,6 +22,20 @@ pub struct VerifyOptions {
     pub resolution: f64,
     /// Largest joint step between consecutive states, rad.
     pub max_joint_step: f64,
+    /// Relative slack of the dynamics checks ([`DYNAMICS_SLACK`]).
+    #[serde(default = "default_dynamics_slack")]
+    pub dynamics_slack: f64,
+}
+
+/// Relative slack of the checks of velocity, acceleration and jerk by finite differences:
+/// a difference quotient over a sampled smooth motion is an average over its interval,
+/// which differs from the motion's values at the samples (where the timing keeps the
+/// limits) by the change of the derivative over the interval; 2 % covers that at the
+/// timing's grid and at controller rates of 50 Hz and up.
+pub const DYNAMICS_SLACK: f64 = 0.02;
+
+fn default_dynamics_slack() -> f64 {
+    DYNAMICS_SLACK
 }
 
 /// One violation: which state (or the segment from it to the next), what, by how much.
@@ -54,6 +68,13 @@ pub struct VerifyReport {
     pub max_joint_step: f64,
     /// Smallest clearance over the collision-free states, m.
     pub min_clearance: f64,
+    /// Largest joint speed by finite differences, as a fraction of the joint's limit.
+    #[serde(default)]
+    pub max_velocity_ratio: f64,
+    /// Largest joint acceleration by finite differences, as a fraction of the joint's
+    /// limit (0 where the robot gives none).
+    #[serde(default)]
+    pub max_acceleration_ratio: f64,
     /// The options checked against.
     pub options: VerifyOptions,
     /// Everything wrong.
@@ -254,18 +275,22 @@ impl Checker<'_> {
             self.add(i, "joint step", detail, jump);
         }
         let dt = b.t - a.t;
-        if dt < 0.0 {
+        if dt < 0.0 || !dt.is_finite() {
             self.add(
                 i + 1,
                 "time",
-                format!("time goes back by {:.3e} s", -dt),
-                -dt,
+                format!("time goes from {} s to {} s", a.t, b.t),
+                (-dt).max(0.0),
             );
         } else {
             for (j, &limit) in v_max.iter().enumerate().take(nr) {
                 let d = (b.x[j] - a.x[j]).abs();
+                if d <= 1e-12 {
+                    continue;
+                }
                 let speed = d / dt.max(1e-300);
-                if speed > limit * (1.0 + 1e-9) && d > 1e-12 {
+                self.report.max_velocity_ratio = self.report.max_velocity_ratio.max(speed / limit);
+                if speed > limit * (1.0 + opts.dynamics_slack) {
                     let detail =
                         format!("{} moves at {speed:.3} rad/s, limit {limit}", self.name(j));
                     self.add(i, "velocity", detail, speed - limit);
@@ -311,6 +336,118 @@ impl Checker<'_> {
             self.add(i, what, detail, amount);
         }
     }
+
+    /// Accelerations and jerks by finite differences of the positions and times (where the
+    /// robot gives limits), and the stated velocities and accelerations: within the limits,
+    /// and the velocities consistent with the positions. States at the same instant (a
+    /// step's last state and the next step's first) are one sample.
+    fn dynamics(&mut self, v_max: &[f64]) {
+        let (task, plan, opts) = (self.task, self.plan, self.opts);
+        let nr = task.robot().dof();
+        let a_max = task.robot().acceleration_limits();
+        let j_max = task.robot().jerk_limits();
+        let slack = 1.0 + opts.dynamics_slack;
+        let states = &plan.states;
+        // One index per distinct instant (the last state at that instant).
+        let mut idx: Vec<usize> = Vec::with_capacity(states.len());
+        for (i, s) in states.iter().enumerate() {
+            match idx.last() {
+                Some(&p) if s.t == states[p].t => *idx.last_mut().expect("not empty") = i,
+                _ => idx.push(i),
+            }
+        }
+        // Velocity on each interval between distinct instants.
+        let vel = |w: &[usize], j: usize| (states[w[1]].x[j] - states[w[0]].x[j]) / (states[w[1]].t - states[w[0]].t);
+        let mut acc: Vec<Vec<f64>> = Vec::new();
+        for w in idx.windows(3) {
+            let (t0, t1, t2) = (states[w[0]].t, states[w[1]].t, states[w[2]].t);
+            let row: Vec<f64> = (0..nr)
+                .map(|j| 2.0 * (vel(&w[1..], j) - vel(&w[..2], j)) / (t2 - t0))
+                .collect();
+            for (j, &a) in row.iter().enumerate() {
+                if let Some(limit) = a_max[j] {
+                    self.report.max_acceleration_ratio =
+                        self.report.max_acceleration_ratio.max(a.abs() / limit);
+                    if a.abs() > limit * slack {
+                        let detail = format!(
+                            "{} accelerates at {:.3} rad/s^2 at t = {t1:.3} s, limit {limit}",
+                            self.name(j),
+                            a.abs()
+                        );
+                        self.add(w[1], "acceleration", detail, a.abs() - limit);
+                    }
+                }
+            }
+            acc.push(row);
+        }
+        // Jerk between the accelerations of consecutive instants.
+        for (k, w) in acc.windows(2).enumerate() {
+            let (ta, tb) = (states[idx[k + 1]].t, states[idx[k + 2]].t);
+            for j in 0..nr {
+                if let Some(limit) = j_max[j] {
+                    let jerk = (w[1][j] - w[0][j]) / (tb - ta);
+                    if jerk.abs() > limit * slack {
+                        let detail = format!(
+                            "{} has a jerk of {:.3} rad/s^3 at t = {tb:.3} s, limit {limit}",
+                            self.name(j),
+                            jerk.abs()
+                        );
+                        self.add(idx[k + 2], "jerk", detail, jerk.abs() - limit);
+                    }
+                }
+            }
+        }
+        // The stated velocities and accelerations, where the plan states them.
+        if states.iter().all(|s| s.v.is_empty() && s.a.is_empty()) {
+            return;
+        }
+        for (p, &i) in idx.iter().enumerate() {
+            let s = &states[i];
+            if s.v.len() != nr || s.a.len() != nr || s.v.iter().chain(&s.a).any(|v| !v.is_finite()) {
+                let detail = format!("expected {nr} finite velocities and accelerations");
+                self.add(i, "stated dynamics", detail, 0.0);
+                continue;
+            }
+            // The difference quotients on both sides, weighted to second order.
+            let before = (p > 0).then(|| (idx[p - 1], i));
+            let after = (p + 1 < idx.len()).then(|| (i, idx[p + 1]));
+            for j in 0..nr {
+                let lim_a = a_max[j].unwrap_or(f64::INFINITY);
+                if s.v[j].abs() > v_max[j] * slack {
+                    let detail = format!("{} is stated to move at {:.3} rad/s, limit {}", self.name(j), s.v[j], v_max[j]);
+                    self.add(i, "stated velocity", detail, s.v[j].abs() - v_max[j]);
+                }
+                if s.a[j].abs() > lim_a * slack {
+                    let detail = format!("{} is stated to accelerate at {:.3} rad/s^2, limit {lim_a}", self.name(j), s.a[j]);
+                    self.add(i, "stated acceleration", detail, s.a[j].abs() - lim_a);
+                }
+                let q = |a: usize, b: usize| (states[b].x[j] - states[a].x[j]) / (states[b].t - states[a].t);
+                let (fd, dt, jump) = match (before, after) {
+                    (Some((a, b)), Some((c, d))) => {
+                        let (h1, h2) = (states[b].t - states[a].t, states[d].t - states[c].t);
+                        let (v1, v2) = (q(a, b), q(c, d));
+                        ((h2 * v1 + h1 * v2) / (h1 + h2), h1.max(h2), (v2 - v1).abs())
+                    }
+                    (Some((a, b)), None) | (None, Some((a, b))) => {
+                        (q(a, b), states[b].t - states[a].t, 0.0)
+                    }
+                    (None, None) => continue,
+                };
+                // The velocity changes by up to a_max dt over an interval; without an
+                // acceleration limit, by what the positions show.
+                let scale = if lim_a.is_finite() { lim_a * dt } else { jump };
+                let tol = opts.dynamics_slack * v_max[j] + scale;
+                if (s.v[j] - fd).abs() > tol {
+                    let detail = format!(
+                        "{} is stated to move at {:.4} rad/s where its positions give {fd:.4} rad/s (tolerance {tol:.2e})",
+                        self.name(j),
+                        s.v[j]
+                    );
+                    self.add(i, "stated velocity", detail, (s.v[j] - fd).abs());
+                }
+            }
+        }
+    }
 }
 
 /// Checks `plan` against `task`: the shape of the plan, the order of its steps, every
@@ -329,6 +466,8 @@ pub fn verify(task: &FoldTask, plan: &Plan, opts: &VerifyOptions) -> VerifyRepor
             max_segment_residual: 0.0,
             max_joint_step: 0.0,
             min_clearance: f64::INFINITY,
+            max_velocity_ratio: 0.0,
+            max_acceleration_ratio: 0.0,
             options: opts.clone(),
             violations: vec![],
         },
@@ -348,6 +487,7 @@ pub fn verify(task: &FoldTask, plan: &Plan, opts: &VerifyOptions) -> VerifyRepor
         for i in 0..plan.states.len().saturating_sub(1) {
             c.segment(i, &v_max);
         }
+        c.dynamics(&v_max);
     }
     c.report.valid = c.report.violations.is_empty();
     c.report

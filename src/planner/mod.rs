@@ -21,6 +21,7 @@ pub mod projection_rrt;
 mod rrt;
 pub mod space;
 pub mod stats;
+pub mod spline;
 pub mod toppra;
 mod tree;
 

@@ -283,12 +283,24 @@ pub enum Scan {
 pub fn thin(
     path: &[Vec<f64>],
     scan: Scan,
-    mut keep: impl FnMut(&[f64], &[f64]) -> bool,
+    keep: impl FnMut(&[f64], &[f64]) -> bool,
 ) -> Vec<Vec<f64>> {
+    thin_indices(path, scan, keep)
+        .into_iter()
+        .map(|i| path[i].clone())
+        .collect()
+}
+
+/// [`thin`], as the indices of the kept states.
+pub fn thin_indices(
+    path: &[Vec<f64>],
+    scan: Scan,
+    mut keep: impl FnMut(&[f64], &[f64]) -> bool,
+) -> Vec<usize> {
     if path.len() <= 2 {
-        return path.to_vec();
+        return (0..path.len()).collect();
     }
-    let mut out = vec![path[0].clone()];
+    let mut out = vec![0];
     let mut i = 0;
     while i + 1 < path.len() {
         let j = match scan {
@@ -307,7 +319,7 @@ pub fn thin(
                 j
             }
         };
-        out.push(path[j].clone());
+        out.push(j);
         i = j;
     }
     out

@@ -32,6 +32,9 @@ pub struct PathGrid {
     pub dq: Vec<Vec<f64>>,
     /// d2q/ds2 per grid point.
     pub ddq: Vec<Vec<f64>>,
+    /// An upper bound on sdot per grid point besides the joints' (a tool-speed limit, for
+    /// example); empty for none.
+    pub sd_max: Vec<f64>,
 }
 
 /// Per-joint limits; `f64::INFINITY` where a joint has none.
@@ -41,6 +44,21 @@ pub struct JointBounds {
     pub velocity: Vec<f64>,
     /// Acceleration limits, > 0.
     pub acceleration: Vec<f64>,
+    /// Where the acceleration limits are imposed.
+    pub scheme: Scheme,
+}
+
+/// Where the acceleration limits of an interval are imposed (toppra's
+/// `discretization_scheme`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Scheme {
+    /// At its first grid point only (the paper's collocation).
+    Collocation,
+    /// At both of its grid points, with u constant on it: the acceleration at the far end
+    /// is q'_{i+1} u + q''_{i+1} (x_i + 2 ds u), still linear in (u, x_i). Limits then
+    /// hold along the whole interval up to the curvature of q', where collocation lets the
+    /// far end exceed them.
+    Interpolation,
 }
 
 /// The time-optimal parametrisation on the grid.
@@ -125,6 +143,9 @@ struct Half {
 fn point_constraints(path: &PathGrid, lim: &JointBounds, i: usize, out: &mut Vec<Half>) {
     out.clear();
     let mut xmax = X_CAP;
+    if let Some(&sd) = path.sd_max.get(i) {
+        xmax = xmax.min(sd * sd);
+    }
     for j in 0..lim.velocity.len() {
         let d = path.dq[i][j];
         if d != 0.0 && lim.velocity[j].is_finite() {
@@ -141,6 +162,25 @@ fn point_constraints(path: &PathGrid, lim: &JointBounds, i: usize, out: &mut Vec
             });
         }
     }
+    if lim.scheme == Scheme::Interpolation && i + 1 < path.s.len() {
+        let d2 = 2.0 * (path.s[i + 1] - path.s[i]);
+        for j in 0..lim.acceleration.len() {
+            let a = lim.acceleration[j];
+            if a.is_finite() {
+                let (d, dd) = (path.dq[i + 1][j], path.ddq[i + 1][j]);
+                out.push(Half {
+                    a: d + d2 * dd,
+                    b: dd,
+                    c: a,
+                });
+                out.push(Half {
+                    a: -(d + d2 * dd),
+                    b: -dd,
+                    c: a,
+                });
+            }
+        }
+    }
     out.push(Half {
         a: 0.0,
         b: 1.0,
@@ -153,36 +193,40 @@ fn point_constraints(path: &PathGrid, lim: &JointBounds, i: usize, out: &mut Vec
     });
 }
 
-/// The range [min, max] of x over the polygon of `hs` (None if it is empty), by the
-/// vertices of the polygon: every intersection of two boundary lines that satisfies all
-/// half-planes. The polygon is bounded in x by construction; in u it is bounded by the
-/// transition constraints.
+/// The range [min, max] of x over the polygon of `hs` (None if it is empty), by
+/// eliminating u (Fourier-Motzkin): a half-plane with a > 0 bounds u above by a line in
+/// x, one with a < 0 bounds it below, one with a = 0 bounds x itself; an x is feasible
+/// when every lower bound of u lies below every upper bound, one linear inequality in x
+/// per pair. Exact, and quadratic in the number of half-planes.
 fn x_range(hs: &[Half]) -> Option<(f64, f64)> {
-    let scale = |h: &Half| 1.0 + h.a.abs() + h.b.abs() + h.c.abs();
-    let feasible = |u: f64, x: f64| {
-        hs.iter()
-            .all(|h| h.a * u + h.b * x <= h.c + SLACK * scale(h) * (1.0 + u.abs() + x.abs()))
+    let (mut lo, mut hi) = (f64::NEG_INFINITY, f64::INFINITY);
+    // alpha x <= beta, with a relative slack for rounding.
+    let mut bound = |alpha: f64, beta: f64, size: f64| {
+        let beta = beta + SLACK * size;
+        if alpha > 0.0 {
+            hi = hi.min(beta / alpha);
+        } else if alpha < 0.0 {
+            lo = lo.max(beta / alpha);
+        } else if beta < 0.0 {
+            hi = f64::NEG_INFINITY;
+        }
     };
-    let mut range: Option<(f64, f64)> = None;
-    for p in 0..hs.len() {
-        for q in p + 1..hs.len() {
-            let (h, g) = (hs[p], hs[q]);
-            let det = h.a * g.b - h.b * g.a;
-            if det.abs() < 1e-14 * (1.0 + h.a.abs() + h.b.abs()) * (1.0 + g.a.abs() + g.b.abs()) {
-                continue;
-            }
-            let u = (h.c * g.b - h.b * g.c) / det;
-            let x = (h.a * g.c - h.c * g.a) / det;
-            if !(u.is_finite() && x.is_finite() && feasible(u, x)) {
-                continue;
-            }
-            range = Some(match range {
-                None => (x, x),
-                Some((lo, hi)) => (lo.min(x), hi.max(x)),
-            });
+    for h in hs.iter().filter(|h| h.a == 0.0) {
+        bound(h.b, h.c, 1.0 + h.c.abs());
+    }
+    for l in hs.iter().filter(|h| h.a < 0.0) {
+        // u >= (c_l - b_l x) / a_l.
+        for u in hs.iter().filter(|h| h.a > 0.0) {
+            // u <= (c_u - b_u x) / a_u, so (c_l - b_l x) / a_l <= (c_u - b_u x) / a_u;
+            // multiplied by a_u (-a_l) > 0:
+            // -a_u c_l + a_u b_l x <= -a_l c_u + a_l b_u x.
+            let alpha = u.a * l.b - l.a * u.b;
+            let beta = l.a * (-u.c) + u.a * l.c;
+            let size = 1.0 + (u.a * l.c).abs() + (l.a * u.c).abs();
+            bound(alpha, beta, size);
         }
     }
-    range
+    (lo <= hi).then_some((lo, hi))
 }
 
 fn check(path: &PathGrid, lim: &JointBounds) -> Result<(), ToppError> {
@@ -193,6 +237,11 @@ fn check(path: &PathGrid, lim: &JointBounds) -> Result<(), ToppError> {
     }
     if path.dq.len() != path.s.len() || path.ddq.len() != path.s.len() {
         return bad("q' and q'' need one row per grid point".into());
+    }
+    if !path.sd_max.is_empty()
+        && (path.sd_max.len() != path.s.len() || path.sd_max.iter().any(|v| !(*v > 0.0)))
+    {
+        return bad("sd_max needs one positive value per grid point (or none)".into());
     }
     if lim.acceleration.len() != n {
         return bad("one acceleration limit per joint is needed".into());
@@ -355,6 +404,7 @@ mod tests {
             s: (0..=n).map(|i| len * i as f64 / n as f64).collect(),
             dq: vec![d.to_vec(); n + 1],
             ddq: vec![vec![0.0; d.len()]; n + 1],
+            sd_max: vec![],
         }
     }
 
@@ -367,6 +417,7 @@ mod tests {
         let lim = JointBounds {
             velocity: vec![1.2, 2.0],
             acceleration: vec![3.0, 2.0],
+            scheme: Scheme::Collocation,
         };
         // Effective: V = min(1.2/0.6, 2.0/0.8) = 2.0, A = min(3/0.6, 2/0.8) = 2.5.
         let (v, a): (f64, f64) = (2.0, 2.5);
@@ -403,11 +454,13 @@ mod tests {
                     .collect(),
                 ddq: s.iter().map(|&s| vec![-s.cos(), -s.sin(), 0.5]).collect(),
                 s,
+                sd_max: vec![],
             }
         };
         let lim = JointBounds {
             velocity: vec![1.0, 0.8, 1.5],
             acceleration: vec![2.0, 2.0, 1.0],
+            scheme: Scheme::Collocation,
         };
         let path = curve(1500);
         let p = parametrise(&path, &lim, 0.0, 0.0).unwrap();
@@ -446,7 +499,49 @@ mod tests {
         }
         let rel = (finer.duration() - p.duration()).abs() / finer.duration();
         assert!(rel < 2e-3, "{} s and {} s", p.duration(), finer.duration());
+        // With the interpolation scheme the far end of every interval keeps the limits
+        // too, at a cost in time that vanishes with the grid.
+        let coarse = curve(150);
+        let both = JointBounds {
+            scheme: Scheme::Interpolation,
+            ..lim.clone()
+        };
+        let c = parametrise(&coarse, &lim, 0.0, 0.0).unwrap();
+        let q = parametrise(&coarse, &both, 0.0, 0.0).unwrap();
+        let far = |p: &Parametrisation, i: usize, j: usize| {
+            coarse.dq[i + 1][j] * p.sdd[i] + coarse.ddq[i + 1][j] * p.sd[i + 1].powi(2)
+        };
+        let worst = |p: &Parametrisation| {
+            (0..coarse.s.len() - 1)
+                .flat_map(|i| (0..3).map(move |j| (i, j)))
+                .map(|(i, j)| far(p, i, j).abs() / lim.acceleration[j])
+                .fold(0.0, f64::max)
+        };
+        assert!(worst(&q) <= 1.0 + 1e-6, "interpolation: {}", worst(&q));
+        assert!(worst(&c) > 1.0 + 1e-3, "collocation: {}", worst(&c));
+        assert!(q.duration() >= c.duration() && q.duration() < c.duration() * 1.02);
         assert!(p.duration() > 0.0 && p.t.windows(2).all(|w| w[1] > w[0]));
+    }
+
+    /// A per-point sdot cap below every joint's bound is a lower cruise speed: the
+    /// trapezoid with v = 0.5 over a length 2 path at a = 1 takes 2 / 0.5 + 0.5 = 4.5 s.
+    #[test]
+    fn an_sdot_cap_lowers_the_cruise_speed() {
+        let lim = JointBounds {
+            velocity: vec![1.0],
+            acceleration: vec![1.0],
+            scheme: Scheme::Collocation,
+        };
+        let mut path = line(&[1.0], 2.0, 4000);
+        path.sd_max = vec![0.5; path.s.len()];
+        let p = parametrise(&path, &lim, 0.0, 0.0).unwrap();
+        assert!((p.duration() - 4.5).abs() < 5e-3, "{} s", p.duration());
+        assert!(p.sd.iter().all(|&v| v <= 0.5 * (1.0 + 1e-8)));
+        path.sd_max = vec![0.5; 3];
+        assert!(matches!(
+            parametrise(&path, &lim, 0.0, 0.0),
+            Err(ToppError::BadInput(_))
+        ));
     }
 
     #[test]
@@ -454,6 +549,7 @@ mod tests {
         let lim = JointBounds {
             velocity: vec![1.0],
             acceleration: vec![1.0],
+            scheme: Scheme::Collocation,
         };
         // Too fast a start: from sdot 10 nothing stops within 0.1.
         let e = parametrise(&line(&[1.0], 0.1, 100), &lim, 10.0, 0.0).unwrap_err();
@@ -469,6 +565,7 @@ mod tests {
         let nan = JointBounds {
             velocity: vec![f64::NAN],
             acceleration: vec![1.0],
+            scheme: Scheme::Collocation,
         };
         assert!(parametrise(&line(&[1.0], 1.0, 10), &nan, 0.0, 0.0).is_err());
     }

@@ -122,10 +122,27 @@ pub struct GarmentSpec {
     /// Distance of the garment's near side (the side towards the robot) from the torso
     /// axis, measured along the fold frame's -y (towards the far side of the table), m.
     pub near_side: f64,
+    /// Largest speed of a tool centre point while it holds the garment, m/s
+    /// ([`DEFAULT_MAX_TOOL_SPEED`]).
+    #[serde(default = "default_max_tool_speed")]
+    pub max_tool_speed: f64,
 }
 
 fn default_thickness() -> f64 {
     0.001
+}
+
+/// The default limit on the tool speed while a gripper holds the garment, m/s. The fold
+/// paths are quasi-static (GARMENT-MODEL.md): the strip is in equilibrium at every
+/// instant, which holds while the fold is slow next to the hanging part's own motion. A
+/// 0.3 m hanging strip swings with a period of about 2 pi sqrt(L / g) = 1.1 s; at 0.2 m/s
+/// the towel's 0.59 m fold path takes about 3 s, several such periods, and the gripper's
+/// acceleration (bounded by the joints') stays a small fraction of g. A chosen value, not a
+/// measured one: a lab that has filmed its garments should set its own.
+pub const DEFAULT_MAX_TOOL_SPEED: f64 = 0.2;
+
+fn default_max_tool_speed() -> f64 {
+    DEFAULT_MAX_TOOL_SPEED
 }
 
 /// Which fold path the gripper follows.
@@ -488,6 +505,7 @@ impl FoldSpec {
             ));
         }
         finite("garment.near_side", g.near_side)?;
+        positive("garment.max_tool_speed", g.max_tool_speed)?;
         let f = &self.fold;
         finite("fold.x_f", f.x_f)?;
         finite("fold.offset", f.offset)?;

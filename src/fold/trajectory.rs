@@ -1,0 +1,673 @@
+//! The executable trajectory of a plan: a smooth geometric path per step, timed
+//! time-optimally under the robot's velocity and acceleration limits and the garment's
+//! tool-speed limit, sampled into plan states that carry velocities and accelerations.
+//!
+//! Each step is one piece that starts and ends at rest (the gripper closes at the end of
+//! the grasp and opens at the end of the fold). A piece's geometry is the natural cubic
+//! spline ([`crate::planner::spline`]) through knots taken from the step's planned states,
+//! parametrised by chord length over all coordinates. The spline is sampled on a grid (no
+//! joint moves more than [`TimingOptions::sample_step`] between grid points); in a
+//! closed-chain step every sample is projected back onto the step's manifold with its locks
+//! and its progress value held, so closure holds at every state. TOPP-RA
+//! ([`crate::planner::toppra`]) times the grid. The states are the grid points, or, with a
+//! controller rate, the trajectory sampled at that rate.
+//!
+//! The plan is then checked by [`verify()`]. Where a state or a segment of the samples
+//! fails a geometric check (collision, closure, range, joint step), the spline left the
+//! planned path there: the knot interval that owns it gets a knot more (one of the planned
+//! states between its knots, or a new state halfway, projected), and the step is built
+//! again, up to [`TimingOptions::refinements`] times.
+
+use serde::{Deserialize, Serialize};
+
+use super::failure::AttemptFailure;
+use super::plan::{Plan, PlanState};
+use super::verify::{verify, VerifyOptions, VerifyReport};
+use crate::manifold::{project, Fixed, ProjectOptions, ProjectScratch};
+use crate::planner::spline::CubicSpline;
+use crate::planner::toppra::{parametrise, JointBounds, Parametrisation, PathGrid, Scheme};
+use crate::robot::FkData;
+use crate::task::{FoldTask, StepKind};
+
+/// Largest joint move between consecutive grid points of the timing, rad: fine enough
+/// that the limits kept at the grid points hold between them within a few per mille
+/// (the curved-path test of [`crate::planner::toppra`] converges on grids this fine),
+/// and well under the plan's joint step.
+pub const SAMPLE_STEP: f64 = 0.02;
+
+/// The fraction of each acceleration limit the timing uses. The timing keeps its limits
+/// at both ends of every grid interval; inside one the acceleration q' sddot + q'' sdot^2
+/// can exceed them by the change of the path's curvature over the interval, which
+/// reached 2.1 % on the towel's fold step (a finite-difference acceleration of 5.105
+/// rad/s^2 under a 5 rad/s^2 limit, seed 1, 2026-12-17). 3 % below the limit keeps the
+/// motion within it, for about 1.5 % more time where accelerations bind.
+pub const ACCELERATION_MARGIN: f64 = 0.97;
+
+/// How many times the knots of a step may be refined before the attempt is given up.
+pub const TIMING_REFINEMENTS: usize = 8;
+
+/// The settings of the timing.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TimingOptions {
+    /// Largest joint move between grid points, rad.
+    pub sample_step: f64,
+    /// Largest speed of any tool centre point while it holds the garment (grasp, fold,
+    /// release), m/s.
+    pub tool_speed: f64,
+    /// Sample the timed path at this rate, Hz, instead of at the grid points.
+    pub rate: Option<f64>,
+    /// Knot refinements allowed.
+    pub refinements: usize,
+}
+
+/// One step as planned: its dense states, and which of them start as the spline's knots.
+#[derive(Debug, Clone)]
+pub struct StepStates {
+    /// The step.
+    pub kind: StepKind,
+    /// Its states as planned (every straight segment between them passes verify).
+    pub states: Vec<Vec<f64>>,
+    /// Indices into `states` of the first knots, increasing, first and last included.
+    pub knots: Vec<usize>,
+}
+
+/// The timing of one step.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct StepTiming {
+    /// The step.
+    pub step: StepKind,
+    /// Knots of its spline.
+    pub knots: usize,
+    /// Grid points of its timing.
+    pub grid: usize,
+    /// Its duration, s.
+    pub duration: f64,
+}
+
+/// What the timing did, for the plan file and the summary.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TimingReport {
+    /// The method.
+    pub method: String,
+    /// Velocity limits used, rad/s (or m/s), per robot joint.
+    pub velocity_limits: Vec<f64>,
+    /// Acceleration limits used per robot joint (None where the robot gives none).
+    pub acceleration_limits: Vec<Option<f64>>,
+    /// The tool-speed limit, m/s.
+    pub tool_speed: f64,
+    /// The rate the states were sampled at, Hz (None: the grid points).
+    pub rate: Option<f64>,
+    /// Rounds of knot refinement taken.
+    pub refinements: usize,
+    /// Per step.
+    pub steps: Vec<StepTiming>,
+    /// Time spent, s, verify's included.
+    pub seconds: f64,
+    /// Verify's share of it, s.
+    pub verify_seconds: f64,
+}
+
+/// A step's smooth path, its grid and its timing.
+struct Piece {
+    kind: StepKind,
+    /// The path: first the spline through the knots; once the grid is sampled, the spline
+    /// through the grid states (so that its derivatives are those of the states).
+    spline: CubicSpline,
+    /// The parameters of the knots the piece was built from.
+    knot_s: Vec<f64>,
+    /// The knots' states (exact at the knots).
+    knot_states: Vec<Vec<f64>>,
+    /// Held coordinates of a closed-chain step, and its progress coordinate.
+    locks: Vec<(usize, f64)>,
+    progress: Option<usize>,
+    closed: bool,
+    grid: Vec<f64>,
+    grid_states: Vec<Vec<f64>>,
+    /// q'(s), q''(s) of the robot joints at the grid points.
+    dq: Vec<Vec<f64>>,
+    ddq: Vec<Vec<f64>>,
+    timing: Parametrisation,
+}
+
+/// Buffers for the projections of one build.
+struct Scratch {
+    ps: Option<(Vec<usize>, ProjectScratch)>,
+    y: Vec<f64>,
+    d1: Vec<f64>,
+    d2: Vec<f64>,
+}
+
+fn distance(a: &[f64], b: &[f64]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y) * (x - y))
+        .sum::<f64>()
+        .sqrt()
+}
+
+impl Piece {
+    /// The interval of the spline's knots that holds s.
+    fn interval(&self, s: f64) -> usize {
+        let k = self.spline.knots();
+        k.partition_point(|&v| v <= s).clamp(1, k.len() - 1) - 1
+    }
+
+    /// The interval of the knots the piece was built from that holds s.
+    fn knot_interval(&self, s: f64) -> usize {
+        let k = &self.knot_s;
+        k.partition_point(|&v| v <= s).clamp(1, k.len() - 1) - 1
+    }
+
+    /// The state at s: the spline's value, with the progress coordinate kept between its
+    /// knots' values and, in a closed-chain step, projected onto the manifold with the
+    /// locks and the progress held; exact at a knot.
+    fn state_at(&self, task: &FoldTask, s: f64, sc: &mut Scratch) -> Vec<f64> {
+        let knots = self.spline.knots();
+        if let Some(k) = knots.iter().position(|&v| v == s) {
+            return self.knot_states[k].clone();
+        }
+        self.spline.eval(s, &mut sc.y, &mut sc.d1, &mut sc.d2);
+        let mut x = sc.y.clone();
+        for &(i, v) in &self.locks {
+            x[i] = v;
+        }
+        if !self.closed {
+            return x;
+        }
+        let k = self.interval(s);
+        if let Some(p) = self.progress {
+            let (a, b) = (self.knot_states[k][p], self.knot_states[k + 1][p]);
+            x[p] = x[p].clamp(a.min(b), a.max(b));
+        }
+        let mut fixed = self.locks.clone();
+        if let Some(p) = self.progress {
+            fixed.push((p, x[p]));
+        }
+        let c = Fixed::new(task, &fixed);
+        let ps = match &mut sc.ps {
+            Some((f, ps)) if *f == c.free() => ps,
+            slot => {
+                *slot = Some((c.free().to_vec(), ProjectScratch::for_constraint(&c)));
+                &mut slot.as_mut().expect("just set").1
+            }
+        };
+        let mut xr = c.reduce(&x);
+        let opts = ProjectOptions {
+            tolerance: 1e-10,
+            ..ProjectOptions::default()
+        };
+        // Not converging leaves the sample off the manifold; verify finds it and the
+        // interval is refined.
+        let _ = project(&c, &mut xr, &opts, ps);
+        c.expand(&xr, &mut x);
+        x
+    }
+}
+
+/// Builds the pieces, times them, samples them into a plan and verifies it, refining the
+/// knots where the samples fail a geometric check.
+pub fn timed_plan(
+    task: &FoldTask,
+    steps: &[StepStates],
+    timing: &TimingOptions,
+    vopts: &VerifyOptions,
+) -> Result<(Plan, VerifyReport, TimingReport), AttemptFailure> {
+    let clock = std::time::Instant::now();
+    let fail = |w: String| AttemptFailure::Timing(w);
+    let mut raw: Vec<Vec<Vec<f64>>> = steps.iter().map(|s| s.states.clone()).collect();
+    let mut knots: Vec<Vec<usize>> = steps
+        .iter()
+        .map(|s| distinct(&s.states, &s.knots))
+        .collect();
+    // Grid points per knot interval, as a multiple of what the sample step asks for.
+    let mut density: Vec<Vec<usize>> = knots
+        .iter()
+        .map(|k| vec![1; k.len().saturating_sub(1)])
+        .collect();
+    let robot = task.robot();
+    let nr = robot.dof();
+    let bounds = JointBounds {
+        velocity: robot.velocity_limits(),
+        acceleration: robot
+            .acceleration_limits()
+            .iter()
+            .map(|a| a.map_or(f64::INFINITY, |a| a * ACCELERATION_MARGIN))
+            .collect(),
+        scheme: Scheme::Interpolation,
+    };
+    let mut sc = Scratch {
+        ps: None,
+        y: vec![0.0; task.coordinates().len()],
+        d1: vec![0.0; task.coordinates().len()],
+        d2: vec![0.0; task.coordinates().len()],
+    };
+    let mut fk = FkData::new(robot);
+    let mut verify_seconds = 0.0;
+    for round in 0..=timing.refinements {
+        let mut pieces = Vec::with_capacity(steps.len());
+        for (k, st) in steps.iter().enumerate() {
+            let piece = build_piece(task, st.kind, &raw[k], &knots[k], &density[k], timing, &mut sc)
+                .and_then(|mut p| {
+                    time_piece(task, &mut p, timing, &bounds, &mut fk)?;
+                    Ok(p)
+                })
+                .map_err(|w| fail(format!("{} step: {w}", st.kind.name())))?;
+            pieces.push(piece);
+        }
+        let (plan, owners) = sample(task, &pieces, timing, nr, &mut sc);
+        let tv = std::time::Instant::now();
+        let report = verify(task, &plan, vopts);
+        verify_seconds += tv.elapsed().as_secs_f64();
+        let report_timing = || TimingReport {
+            method: "TOPP-RA on a natural cubic spline per step".into(),
+            velocity_limits: bounds.velocity.clone(),
+            acceleration_limits: robot.acceleration_limits(),
+            tool_speed: timing.tool_speed,
+            rate: timing.rate,
+            refinements: round,
+            steps: pieces
+                .iter()
+                .map(|p| StepTiming {
+                    step: p.kind,
+                    knots: p.knot_states.len(),
+                    grid: p.grid.len(),
+                    duration: p.timing.duration(),
+                })
+                .collect(),
+            seconds: clock.elapsed().as_secs_f64(),
+            verify_seconds,
+        };
+        if report.valid {
+            return Ok((plan, report, report_timing()));
+        }
+        // The knot intervals to refine; the plan as it is (for the caller to refuse) if
+        // no violation is one a knot more can mend, or the refinements are spent.
+        let mut todo: Vec<(usize, usize)> = Vec::new();
+        let mut denser: Vec<(usize, usize)> = Vec::new();
+        for v in &report.violations {
+            let list = if GEOMETRIC.contains(&v.what.as_str()) {
+                &mut todo
+            } else if DYNAMIC.contains(&v.what.as_str()) {
+                &mut denser
+            } else {
+                continue;
+            };
+            for i in [v.state.saturating_sub(1), v.state, v.state + 1] {
+                if let Some(&o) = owners.get(i) {
+                    if !list.contains(&o) {
+                        list.push(o);
+                    }
+                }
+            }
+        }
+        denser.retain(|&(k, iv)| density[k].get(iv).is_some_and(|&d| d < MAX_DENSITY));
+        if let Some(path) = std::env::var_os("FOLD_DEBUG_PLAN") {
+            let _ = std::fs::write(path, serde_json::to_string(&plan).unwrap_or_default());
+        }
+        if (todo.is_empty() && denser.is_empty()) || round == timing.refinements {
+            return Ok((plan, report, report_timing()));
+        }
+        for &(k, iv) in &denser {
+            density[k][iv] *= 2;
+        }
+        todo.sort_unstable();
+        // From the back, so that inserted states do not shift the intervals still to do.
+        for &(k, iv) in todo.iter().rev() {
+            if refine(task, &pieces[k], &mut raw[k], &mut knots[k], iv, &mut sc) {
+                let d = density[k][iv];
+                density[k].insert(iv, d);
+            }
+        }
+    }
+    unreachable!("the last round returns")
+}
+
+/// Violations a knot more can mend: the spline left the planned path there.
+const GEOMETRIC: [&str; 7] = [
+    "closure",
+    "segment closure",
+    "collision",
+    "segment collision",
+    "range",
+    "joint step",
+    "progress",
+];
+
+/// Violations a denser grid can mend: the limits hold at the grid points, and the path's
+/// curvature changed too fast between them.
+const DYNAMIC: [&str; 2] = ["acceleration", "jerk"];
+
+/// The densest grid, as a multiple of the sample step's.
+const MAX_DENSITY: usize = 8;
+
+/// `knots` without the knots that repeat the one before (the last kept knot is replaced
+/// by the step's last state).
+fn distinct(states: &[Vec<f64>], knots: &[usize]) -> Vec<usize> {
+    let mut out: Vec<usize> = Vec::with_capacity(knots.len());
+    for &k in knots {
+        match out.last() {
+            Some(&prev) if distance(&states[prev], &states[k]) < 1e-12 => {
+                if k + 1 == states.len() {
+                    *out.last_mut().expect("not empty") = k;
+                }
+            }
+            _ => out.push(k),
+        }
+    }
+    out
+}
+
+/// One knot more in interval `iv` of a piece: the planned state halfway between its knots,
+/// or, where they are neighbours, a new state halfway along their segment (projected in a
+/// closed-chain step).
+fn refine(
+    task: &FoldTask,
+    piece: &Piece,
+    raw: &mut Vec<Vec<f64>>,
+    knots: &mut Vec<usize>,
+    iv: usize,
+    sc: &mut Scratch,
+) -> bool {
+    if iv + 1 >= knots.len() {
+        return false;
+    }
+    let (a, b) = (knots[iv], knots[iv + 1]);
+    if b > a + 1 {
+        knots.insert(iv + 1, (a + b) / 2);
+        return true;
+    }
+    let mid: Vec<f64> = raw[a]
+        .iter()
+        .zip(&raw[b])
+        .map(|(x, y)| 0.5 * (x + y))
+        .collect();
+    let mid = if piece.closed {
+        let line = Piece {
+            spline: CubicSpline::natural(vec![0.0, 1.0], vec![raw[a].clone(), raw[b].clone()])
+                .expect("two distinct knots"),
+            knot_s: vec![0.0, 1.0],
+            knot_states: vec![raw[a].clone(), raw[b].clone()],
+            grid: vec![],
+            grid_states: vec![],
+            dq: vec![],
+            ddq: vec![],
+            timing: Parametrisation {
+                sd: vec![],
+                sdd: vec![],
+                t: vec![],
+            },
+            locks: piece.locks.clone(),
+            progress: piece.progress,
+            closed: true,
+            kind: piece.kind,
+        };
+        line.state_at(task, 0.5, sc)
+    } else {
+        mid
+    };
+    raw.insert(b, mid);
+    for k in knots.iter_mut().skip(iv + 1) {
+        *k += 1;
+    }
+    knots.insert(iv + 1, b);
+    true
+}
+
+/// The spline through the knots and its grid, with every grid state.
+fn build_piece(
+    task: &FoldTask,
+    kind: StepKind,
+    raw: &[Vec<f64>],
+    knots: &[usize],
+    density: &[usize],
+    timing: &TimingOptions,
+    sc: &mut Scratch,
+) -> Result<Piece, String> {
+    let nr = task.robot().dof();
+    let step = task.step(kind);
+    let knot_states: Vec<Vec<f64>> = knots.iter().map(|&k| raw[k].clone()).collect();
+    let mut s = vec![0.0];
+    for w in knot_states.windows(2) {
+        s.push(s.last().expect("not empty") + distance(&w[0], &w[1]));
+    }
+    let locks = if step.closed {
+        step.lock_values(&knot_states[0])
+    } else {
+        // The approach moves the robot joints only.
+        (nr..knot_states[0].len())
+            .map(|i| (i, knot_states[0][i]))
+            .collect()
+    };
+    // A step that does not move is one state at rest.
+    if knot_states.len() < 2 {
+        let x = knot_states[0].clone();
+        let spline = CubicSpline::natural(vec![0.0, 1.0], vec![x.clone(), x.clone()])
+            .expect("two knots");
+        return Ok(Piece {
+            kind,
+            spline,
+            knot_s: vec![0.0, 1.0],
+            knot_states: vec![x.clone(), x.clone()],
+            locks,
+            progress: step.progress,
+            closed: step.closed,
+            grid: vec![0.0],
+            grid_states: vec![x],
+            dq: vec![vec![0.0; nr]],
+            ddq: vec![vec![0.0; nr]],
+            timing: Parametrisation {
+                sd: vec![0.0],
+                sdd: vec![],
+                t: vec![0.0],
+            },
+        });
+    }
+    let spline = CubicSpline::natural(s.clone(), knot_states.clone())
+        .ok_or_else(|| "the knots are not distinct".to_string())?;
+    let mut piece = Piece {
+        kind,
+        spline,
+        knot_s: s.clone(),
+        knot_states,
+        locks,
+        progress: step.progress,
+        closed: step.closed,
+        grid: vec![],
+        grid_states: vec![],
+        dq: vec![],
+        ddq: vec![],
+        timing: Parametrisation {
+            sd: vec![],
+            sdd: vec![],
+            t: vec![],
+        },
+    };
+    let mut grid = vec![0.0];
+    for k in 0..s.len() - 1 {
+        let (a, b) = (&piece.knot_states[k], &piece.knot_states[k + 1]);
+        let jump = crate::planner::max_abs_diff(&a[..nr], &b[..nr]);
+        let m = ((jump / timing.sample_step).ceil() as usize).max(1) * density[k];
+        for j in 1..m {
+            grid.push(s[k] + (s[k + 1] - s[k]) * j as f64 / m as f64);
+        }
+        grid.push(s[k + 1]);
+    }
+    for &g in &grid {
+        let x = piece.state_at(task, g, sc);
+        piece.grid_states.push(x);
+    }
+    // The projection moves the samples off the first spline (by its distance from the
+    // manifold, which vanishes at the knots): the path is the spline through the samples.
+    piece.spline = CubicSpline::natural(grid.clone(), piece.grid_states.clone())
+        .ok_or_else(|| "the grid is not increasing".to_string())?;
+    piece.knot_states = piece.grid_states.clone();
+    for &g in &grid {
+        piece.spline.eval(g, &mut sc.y, &mut sc.d1, &mut sc.d2);
+        piece.dq.push(sc.d1[..nr].to_vec());
+        piece.ddq.push(sc.d2[..nr].to_vec());
+    }
+    piece.grid = grid;
+    Ok(piece)
+}
+
+/// Times a piece from rest to rest: TOPP-RA under the joint limits and, while a gripper
+/// holds the garment, the tool-speed limit (sdot <= v_tool / |dp/ds| for every tool
+/// centre point p, dp/ds by differences of forward kinematics along the grid).
+fn time_piece(
+    task: &FoldTask,
+    piece: &mut Piece,
+    timing: &TimingOptions,
+    bounds: &JointBounds,
+    fk: &mut FkData,
+) -> Result<(), String> {
+    let n = piece.grid.len();
+    if n < 2 {
+        return Ok(());
+    }
+    let robot = task.robot();
+    let nr = robot.dof();
+    let sd_max = if piece.closed {
+        let frames = task.gripper_frames();
+        let mut pos: Vec<Vec<nalgebra::Vector3<f64>>> = Vec::with_capacity(n);
+        for x in &piece.grid_states {
+            robot
+                .forward_kinematics(&x[..nr], fk)
+                .map_err(|e| format!("forward kinematics: {e}"))?;
+            pos.push(
+                frames
+                    .iter()
+                    .map(|(_, f)| fk.pose(*f).translation.vector)
+                    .collect(),
+            );
+        }
+        (0..n)
+            .map(|i| {
+                let (a, b) = (i.saturating_sub(1), (i + 1).min(n - 1));
+                let ds = piece.grid[b] - piece.grid[a];
+                let speed = (0..frames.len())
+                    .map(|k| (pos[b][k] - pos[a][k]).norm() / ds)
+                    .fold(0.0, f64::max);
+                if speed > 0.0 {
+                    timing.tool_speed / speed
+                } else {
+                    f64::MAX
+                }
+            })
+            .collect()
+    } else {
+        vec![]
+    };
+    let grid = PathGrid {
+        s: piece.grid.clone(),
+        dq: piece.dq.clone(),
+        ddq: piece.ddq.clone(),
+        sd_max,
+    };
+    piece.timing = parametrise(&grid, bounds, 0.0, 0.0).map_err(|e| e.to_string())?;
+    Ok(())
+}
+
+/// The plan's states, and for each the (piece, knot interval) it belongs to.
+fn sample(
+    task: &FoldTask,
+    pieces: &[Piece],
+    timing: &TimingOptions,
+    nr: usize,
+    sc: &mut Scratch,
+) -> (Plan, Vec<(usize, usize)>) {
+    let mut states = Vec::new();
+    let mut owners = Vec::new();
+    let mut t0 = 0.0;
+    for (k, p) in pieces.iter().enumerate() {
+        let n = p.grid.len();
+        let dim = p.spline.dim();
+        let (mut y, mut d1, mut d2) = (vec![0.0; dim], vec![0.0; dim], vec![0.0; dim]);
+        let mut push = |x: Vec<f64>, t: f64, s: f64, sd: f64, u: f64| {
+            p.spline.eval(s, &mut y, &mut d1, &mut d2);
+            let (v, a) = if n < 2 {
+                (vec![0.0; nr], vec![0.0; nr])
+            } else {
+                (
+                    (0..nr).map(|j| d1[j] * sd).collect(),
+                    (0..nr).map(|j| d1[j] * u + d2[j] * sd * sd).collect(),
+                )
+            };
+            states.push(PlanState {
+                step: p.kind,
+                x,
+                t: t0 + t,
+                v,
+                a,
+            });
+            owners.push((k, p.knot_interval(s)));
+        };
+        match timing.rate {
+            None => {
+                for i in 0..n {
+                    let u = if n < 2 {
+                        0.0
+                    } else {
+                        p.timing.sdd[i.min(n - 2)]
+                    };
+                    push(
+                        p.grid_states[i].clone(),
+                        p.timing.t[i],
+                        p.grid[i],
+                        p.timing.sd[i],
+                        u,
+                    );
+                }
+            }
+            Some(rate) => {
+                let total = p.timing.duration();
+                let count = (total * rate).floor() as usize;
+                let mut times: Vec<f64> = (0..=count).map(|c| c as f64 / rate).collect();
+                if total - times.last().copied().unwrap_or(0.0) > 1e-9 {
+                    times.push(total);
+                }
+                let mut i = 0;
+                for &t in &times {
+                    if n < 2 {
+                        push(p.grid_states[0].clone(), 0.0, 0.0, 0.0, 0.0);
+                        break;
+                    }
+                    while i + 2 < n && p.timing.t[i + 1] <= t {
+                        i += 1;
+                    }
+                    let tau = t - p.timing.t[i];
+                    let u = p.timing.sdd[i];
+                    let (s, sd) = if t >= total {
+                        (p.grid[n - 1], 0.0)
+                    } else {
+                        let s = p.grid[i] + p.timing.sd[i] * tau + 0.5 * u * tau * tau;
+                        (
+                            s.clamp(p.grid[i], p.grid[i + 1]),
+                            (p.timing.sd[i] + u * tau).max(0.0),
+                        )
+                    };
+                    let x = if t >= total {
+                        p.grid_states[n - 1].clone()
+                    } else if t == 0.0 {
+                        p.grid_states[0].clone()
+                    } else {
+                        p.state_at(task, s, sc)
+                    };
+                    push(x, t, s, sd, u);
+                }
+            }
+        }
+        t0 += p.timing.duration();
+    }
+    let plan = Plan {
+        coordinates: task.coordinates().to_vec(),
+        robot_joints: task
+            .robot()
+            .joint_names()
+            .iter()
+            .map(|s| s.to_string())
+            .collect(),
+        states,
+        timing: None,
+    };
+    (plan, owners)
+}

@@ -1,0 +1,148 @@
+//! Natural cubic splines through points of R^n: C2, piecewise cubic, second derivative
+//! zero at both ends (the interpolant of least integrated squared curvature). Two knots
+//! give the straight segment.
+//!
+//! Knows nothing of robots: values are columns.
+
+/// A natural cubic spline y(s) through `(s_k, y_k)`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CubicSpline {
+    s: Vec<f64>,
+    y: Vec<Vec<f64>>,
+    /// y''(s_k) per knot.
+    m: Vec<Vec<f64>>,
+}
+
+impl CubicSpline {
+    /// The spline through `y[k]` at `s[k]`; `s` strictly increasing, at least two knots,
+    /// every row of `y` the same length. None if the knots are not so.
+    pub fn natural(s: Vec<f64>, y: Vec<Vec<f64>>) -> Option<CubicSpline> {
+        let n = s.len();
+        if n < 2 || y.len() != n || s.windows(2).any(|w| !(w[1] > w[0])) {
+            return None;
+        }
+        let d = y[0].len();
+        if y.iter().any(|r| r.len() != d) {
+            return None;
+        }
+        let mut m = vec![vec![0.0; d]; n];
+        if n > 2 {
+            // Tridiagonal system for the interior second derivatives (Thomas algorithm):
+            // h_{k-1} m_{k-1} + 2 (h_{k-1} + h_k) m_k + h_k m_{k+1}
+            //   = 6 ((y_{k+1} - y_k) / h_k - (y_k - y_{k-1}) / h_{k-1}).
+            let h: Vec<f64> = s.windows(2).map(|w| w[1] - w[0]).collect();
+            let k = n - 2;
+            let mut c = vec![0.0; k];
+            let mut r = vec![vec![0.0; d]; k];
+            for i in 0..k {
+                let (a, b, cc) = (h[i], 2.0 * (h[i] + h[i + 1]), h[i + 1]);
+                let denom = if i == 0 { b } else { b - a * c[i - 1] };
+                c[i] = cc / denom;
+                for j in 0..d {
+                    let rhs = 6.0
+                        * ((y[i + 2][j] - y[i + 1][j]) / h[i + 1] - (y[i + 1][j] - y[i][j]) / h[i]);
+                    let prev = if i == 0 { 0.0 } else { a * r[i - 1][j] };
+                    r[i][j] = (rhs - prev) / denom;
+                }
+            }
+            for i in (0..k).rev() {
+                for j in 0..d {
+                    let next = if i + 1 < k { c[i] * m[i + 2][j] } else { 0.0 };
+                    m[i + 1][j] = r[i][j] - next;
+                }
+            }
+        }
+        Some(CubicSpline { s, y, m })
+    }
+
+    /// The knots' parameters.
+    pub fn knots(&self) -> &[f64] {
+        &self.s
+    }
+
+    /// The dimension of the values.
+    pub fn dim(&self) -> usize {
+        self.y[0].len()
+    }
+
+    /// y(s), y'(s) and y''(s) into the three slices (each `dim()` long); s outside the
+    /// knots continues the end cubic.
+    pub fn eval(&self, s: f64, y: &mut [f64], d1: &mut [f64], d2: &mut [f64]) {
+        let n = self.s.len();
+        let i = self.s.partition_point(|&v| v <= s).clamp(1, n - 1) - 1;
+        let h = self.s[i + 1] - self.s[i];
+        let (a, b) = ((self.s[i + 1] - s) / h, (s - self.s[i]) / h);
+        let (y0, y1, m0, m1) = (&self.y[i], &self.y[i + 1], &self.m[i], &self.m[i + 1]);
+        for j in 0..self.dim() {
+            y[j] = a * y0[j]
+                + b * y1[j]
+                + ((a * a * a - a) * m0[j] + (b * b * b - b) * m1[j]) * h * h / 6.0;
+            d1[j] = (y1[j] - y0[j]) / h + ((1.0 - 3.0 * a * a) * m0[j] + (3.0 * b * b - 1.0) * m1[j])
+                * h
+                / 6.0;
+            d2[j] = a * m0[j] + b * m1[j];
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn at(sp: &CubicSpline, s: f64) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+        let d = sp.dim();
+        let (mut y, mut d1, mut d2) = (vec![0.0; d], vec![0.0; d], vec![0.0; d]);
+        sp.eval(s, &mut y, &mut d1, &mut d2);
+        (y, d1, d2)
+    }
+
+    #[test]
+    fn interpolates_and_is_c2_with_natural_ends() {
+        let s = vec![0.0, 0.3, 1.0, 1.4, 2.5];
+        let y: Vec<Vec<f64>> = s.iter().map(|&v: &f64| vec![v.sin(), v * v]).collect();
+        let sp = CubicSpline::natural(s.clone(), y.clone()).unwrap();
+        for (k, &sk) in s.iter().enumerate() {
+            let (v, _, _) = at(&sp, sk);
+            assert!((v[0] - y[k][0]).abs() < 1e-12 && (v[1] - y[k][1]).abs() < 1e-12);
+            if k > 0 && k + 1 < s.len() {
+                // Continuity of y' and y'' across the knot, from both sides.
+                let (_, l1, l2) = at(&sp, sk - 1e-9);
+                let (_, r1, r2) = at(&sp, sk + 1e-9);
+                for j in 0..2 {
+                    assert!((l1[j] - r1[j]).abs() < 1e-6, "y' jumps at knot {k}");
+                    assert!((l2[j] - r2[j]).abs() < 1e-6, "y'' jumps at knot {k}");
+                }
+            }
+        }
+        let (_, _, e0) = at(&sp, 0.0);
+        let (_, _, e1) = at(&sp, 2.5);
+        assert!(e0.iter().chain(&e1).all(|v| v.abs() < 1e-12));
+    }
+
+    #[test]
+    fn derivatives_match_finite_differences() {
+        let s: Vec<f64> = (0..9).map(|k| k as f64 * 0.25).collect();
+        let y: Vec<Vec<f64>> = s.iter().map(|&v| vec![(2.0 * v).cos()]).collect();
+        let sp = CubicSpline::natural(s, y).unwrap();
+        let h = 1e-5;
+        for &x in &[0.1, 0.6, 1.13, 1.9] {
+            let (a, d1, d2) = at(&sp, x);
+            let (p, p1, _) = at(&sp, x + h);
+            let (m, m1, _) = at(&sp, x - h);
+            assert!((d1[0] - (p[0] - m[0]) / (2.0 * h)).abs() < 1e-7);
+            assert!((d2[0] - (p1[0] - m1[0]) / (2.0 * h)).abs() < 1e-5);
+            // And the interpolant is close to the function it samples.
+            assert!((a[0] - (2.0 * x).cos()).abs() < 2e-3);
+        }
+    }
+
+    #[test]
+    fn two_knots_are_a_line_and_bad_knots_are_refused() {
+        let sp = CubicSpline::natural(vec![0.0, 2.0], vec![vec![1.0], vec![3.0]]).unwrap();
+        let (y, d1, d2) = at(&sp, 0.5);
+        assert!((y[0] - 1.5).abs() < 1e-15 && (d1[0] - 1.0).abs() < 1e-15 && d2[0] == 0.0);
+        assert!(CubicSpline::natural(vec![0.0, 0.0], vec![vec![1.0], vec![2.0]]).is_none());
+        assert!(CubicSpline::natural(vec![0.0], vec![vec![1.0]]).is_none());
+        assert!(CubicSpline::natural(vec![0.0, 1.0], vec![vec![1.0], vec![]]).is_none());
+    }
+}
