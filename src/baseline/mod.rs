@@ -95,6 +95,8 @@ pub struct IkOptions {
     /// angle of [`IkOptions::torso_grid`] per search and one ramped elevation per
     /// candidate.
     pub profiles: bool,
+    /// Sample the timed plan at this controller rate, Hz (None: at the timing's grid).
+    pub rate: Option<f64>,
     /// Spacing of the profiles' torso angles, rad; a profile moves at most one step per
     /// row of [`REACH_STRIDE`] path points.
     pub torso_step: f64,
@@ -133,6 +135,7 @@ impl Default for IkOptions {
             // 10 deg per row (2 cm of tool travel) lets the torso turn a right angle
             // within 18 cm of the fold.
             profiles: true,
+            rate: None,
             torso_step: 10f64.to_radians(),
             start_seeds: 12,
             seeds_per_step: 0,
@@ -437,6 +440,7 @@ impl IkBaseline {
         let fopts = {
             let mut f = FoldPlanOptions::from_task(task);
             f.approach.seed = opts.seed;
+            f.timing.rate = opts.rate;
             f
         };
         let ctx = Ctx {

@@ -38,6 +38,10 @@ pub struct FoldArgs {
     /// Format of --out.
     #[arg(long, value_enum, default_value = "json")]
     pub format: Format,
+    /// Sample the timed plan at this controller rate, Hz (default: the timing's own grid,
+    /// a state every 0.02 rad of joint motion).
+    #[arg(long, value_name = "HZ")]
+    pub rate: Option<f64>,
     /// Draw the fold (side view, top view, joint trajectories) into this SVG file.
     #[arg(long, value_name = "FILE")]
     pub svg: Option<PathBuf>,
@@ -68,9 +72,11 @@ pub fn plan_with(
     planner: &str,
     seed: Option<u64>,
     time_limit: Option<f64>,
+    rate: Option<f64>,
 ) -> Result<PlanOutcome, CliError> {
     if planner == "ik" {
         let mut o = IkOptions::from_task(task);
+        o.rate = rate;
         if let Some(s) = seed {
             o.seed = s;
         }
@@ -89,6 +95,7 @@ pub fn plan_with(
     if let Some(t) = time_limit {
         opts.time_limit = t;
     }
+    opts.timing.rate = rate;
     let outcome = plan_fold(task, &opts, Some(&CANCEL));
     Ok((
         outcome.map_err(|f| f.map_reason(|r| r.to_string())),
@@ -110,6 +117,13 @@ pub fn run(args: &FoldArgs) -> Result<(), CliError> {
             )));
         }
     }
+    if let Some(r) = args.rate {
+        if !(r.is_finite() && r > 0.0) {
+            return Err(CliError::BadInput(format!(
+                "--rate {r}: expected a positive number of samples per second (Hz)"
+            )));
+        }
+    }
     if let Some(out) = &args.out {
         if out.is_dir() {
             return Err(CliError::BadInput(format!(
@@ -120,7 +134,13 @@ pub fn run(args: &FoldArgs) -> Result<(), CliError> {
     }
     let _ = ctrlc::set_handler(|| CANCEL.store(true, Ordering::SeqCst));
     let task = Arc::new(args.problem.task()?);
-    let (outcome, seed) = plan_with(&task, &args.planner, args.seed, args.time_limit)?;
+    let (outcome, seed) = plan_with(
+        &task,
+        &args.planner,
+        args.seed,
+        args.time_limit,
+        args.rate,
+    )?;
     let (plan, stats, report) = match outcome {
         Ok(r) => r,
         Err(f) => {
@@ -143,7 +163,7 @@ pub fn run(args: &FoldArgs) -> Result<(), CliError> {
             }
             Format::Csv => plan_csv(&plan),
             Format::Ros => {
-                serde_json::to_string_pretty(&plan_ros(&plan)).expect("serialises") + "\n"
+                serde_json::to_string_pretty(&plan_ros(&plan)?).expect("serialises") + "\n"
             }
         };
         write_atomic(out, bytes.as_bytes())?;

@@ -13,7 +13,7 @@ use super::CliError;
 
 /// Schema name and version of the JSON plan file.
 pub const PLAN_SCHEMA: &str = "fold-plan/plan";
-pub const PLAN_VERSION: u32 = 1;
+pub const PLAN_VERSION: u32 = 2;
 
 /// Output formats of a plan.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -41,12 +41,14 @@ pub fn plan_json(
         "coordinates": plan.coordinates,
         "robot_joints": plan.robot_joints,
         "states": plan.states,
+        "timing": plan.timing,
         "planner": {
             "name": planner,
             "method": stats.planner,
             "planning_seconds": stats.planning_seconds,
             "sampling_seconds": stats.sampling_seconds,
             "verify_seconds": stats.verify_seconds,
+            "timing_seconds": stats.timing_seconds,
             "start_samples": stats.start_samples,
             "start_valid": stats.start_valid,
             "end_samples": stats.end_samples,
@@ -59,56 +61,80 @@ pub fn plan_json(
     })
 }
 
-/// CSV: `step,t,<coordinates...>`, one row per state.
+/// CSV: `step,t,<coordinates...>,<joint>.v...,<joint>.a...`, one row per state:
+/// positions of every coordinate, then the robot joints' velocities and accelerations.
 pub fn plan_csv(plan: &Plan) -> String {
     let mut out = String::from("step,t");
     for c in &plan.coordinates {
         out.push(',');
         out.push_str(c);
     }
+    for suffix in ["v", "a"] {
+        for j in &plan.robot_joints {
+            out.push_str(&format!(",{j}.{suffix}"));
+        }
+    }
     out.push('\n');
+    let n = plan.robot_joints.len();
     for s in &plan.states {
         out.push_str(s.step.name());
         out.push_str(&format!(",{}", s.t));
         for v in &s.x {
             out.push_str(&format!(",{v}"));
         }
+        for list in [&s.v, &s.a] {
+            for j in 0..n {
+                out.push_str(&format!(",{}", list.get(j).copied().unwrap_or(0.0)));
+            }
+        }
         out.push('\n');
     }
     out
 }
 
-/// trajectory_msgs/JointTrajectory of the robot joints: positions, velocities (central
-/// differences in time, zero at both ends) and time_from_start {secs, nsecs}.
-pub fn plan_ros(plan: &Plan) -> serde_json::Value {
+/// `time_from_start` as ROS's {secs, nsecs}: whole seconds and the nanoseconds left,
+/// 0 <= nsecs < 1e9, both within int32 (None past 2^31 s).
+pub fn ros_duration(t: f64) -> Option<(i32, i32)> {
+    if !(t.is_finite() && t >= 0.0) {
+        return None;
+    }
+    let total = (t * 1e9).round();
+    let secs = (total / 1e9).floor();
+    let nsecs = total - secs * 1e9;
+    if secs > i32::MAX as f64 {
+        return None;
+    }
+    Some((secs as i32, nsecs as i32))
+}
+
+/// trajectory_msgs/JointTrajectory of the robot joints: positions, velocities and
+/// accelerations of the timed plan, and time_from_start {secs, nsecs}. A controller needs
+/// strictly increasing times, so a state at the same instant as the one before it (the
+/// boundary of two steps, where the robot rests) is one point.
+pub fn plan_ros(plan: &Plan) -> Result<serde_json::Value, CliError> {
     let n = plan.robot_joints.len();
-    let k = plan.states.len();
-    let points: Vec<_> = (0..k)
-        .map(|i| {
-            let s = &plan.states[i];
-            let vel: Vec<f64> = (0..n)
-                .map(|j| {
-                    if i == 0 || i + 1 == k {
-                        return 0.0;
-                    }
-                    let (a, b) = (&plan.states[i - 1], &plan.states[i + 1]);
-                    let dt = b.t - a.t;
-                    if dt > 0.0 {
-                        (b.x[j] - a.x[j]) / dt
-                    } else {
-                        0.0
-                    }
-                })
-                .collect();
-            let secs = s.t.floor();
-            json!({
-                "positions": &s.x[..n],
-                "velocities": vel,
-                "time_from_start": {"secs": secs as i64, "nsecs": ((s.t - secs) * 1e9).round() as i64},
-            })
-        })
-        .collect();
-    json!({"joint_names": plan.robot_joints, "points": points})
+    let mut points = Vec::with_capacity(plan.states.len());
+    let mut last: Option<(i32, i32)> = None;
+    for s in &plan.states {
+        let stamp = ros_duration(s.t).ok_or_else(|| {
+            CliError::BadInput(format!(
+                "time {} s cannot be a ROS duration (int32 seconds)",
+                s.t
+            ))
+        })?;
+        if last == Some(stamp) {
+            continue;
+        }
+        last = Some(stamp);
+        let pick = |list: &[f64]| -> Vec<f64> { (0..n).map(|j| list.get(j).copied().unwrap_or(0.0)).collect() };
+        points.push(json!({
+            "positions": &s.x[..n],
+            "velocities": pick(&s.v),
+            "accelerations": pick(&s.a),
+            "time_from_start": {"secs": stamp.0, "nsecs": stamp.1},
+        }));
+    }
+    Ok(json!({"joint_names": plan.robot_joints, "points": points}))
 }
 
 /// Writes `contents` to `path` atomically.

@@ -12,7 +12,7 @@ use std::sync::Arc;
 use std::time::Instant;
 
 use super::approach::free_motion;
-use super::continuation::{follow, follow_coordinate, FollowFailure, SEGMENT_SAFETY};
+use super::continuation::{follow, follow_coordinate, FollowFailure};
 use super::failure::{
     AttemptFailure, BudgetStop, Direction, FoldFailure, FoldPlanFailure, FoldPlanStats, FollowPart,
 };
@@ -20,9 +20,9 @@ use super::fold_step::fold_on_manifold;
 use super::options::{FoldMethod, FoldPlanOptions, END_SEED_STRIDE, START_SEED_STRIDE};
 use super::plan::Plan;
 use super::trajectory::{timed_plan, StepStates};
-use super::verify::{VerifyOptions, VerifyReport};
+use super::verify::VerifyReport;
 use crate::planner::postprocess::{thin_indices, Scan};
-use crate::planner::{max_abs_diff, Budget, SegmentWalk};
+use crate::planner::{max_abs_diff, Budget};
 use crate::task::{Endpoint, FoldTask, StepKind};
 
 /// A verified plan, what the search did, and verify's report.
@@ -182,6 +182,7 @@ fn plan_from_end(
     end: &[f64],
     opts: &FoldPlanOptions,
 ) -> Result<(Plan, VerifyReport), AttemptFailure> {
+    let dbg_t = Instant::now();
     let fold_step = task.step(StepKind::Fold);
     let mut fold = follow_coordinate(
         task,
@@ -194,6 +195,7 @@ fn plan_from_end(
     )
     .map_err(follow_failure(FollowPart::Fold(Direction::Backward)))?;
     fold.reverse();
+    if std::env::var_os("FOLD_DEBUG").is_some() { eprintln!("T fold follow {:.3}", dbg_t.elapsed().as_secs_f64()); }
     // At p = 0: each elevation to zero, as a self-motion at constant progress. The states
     // run from the fold's first state to a state with flat elevations; reversed, they
     // lead from the grasp end into the fold.
@@ -214,6 +216,7 @@ fn plan_from_end(
     flatten.pop();
     flatten.extend(fold);
     let fold = flatten;
+    if std::env::var_os("FOLD_DEBUG").is_some() { eprintln!("T flatten {:.3}", dbg_t.elapsed().as_secs_f64()); }
     let grasp_end = fold[0].clone();
     let mut grasp = follow_coordinate(
         task,
@@ -226,6 +229,7 @@ fn plan_from_end(
     )
     .map_err(follow_failure(FollowPart::Grasp(Direction::Backward)))?;
     grasp.reverse();
+    if std::env::var_os("FOLD_DEBUG").is_some() { eprintln!("T grasp {:.3}", dbg_t.elapsed().as_secs_f64()); }
     release_and_assemble(task, grasp, fold, opts)
 }
 
@@ -302,8 +306,10 @@ pub fn assemble(
     let start = grasp[0].clone();
     let mut home = start.clone();
     home[..nr].copy_from_slice(task.home());
+    let dbg_t = Instant::now();
     let approach = free_motion(task, &home, &start, &opts.approach)
         .map_err(|e| AttemptFailure::Approach(Box::new(e)))?;
+    if std::env::var_os("FOLD_DEBUG").is_some() { eprintln!("T approach {:.3}", dbg_t.elapsed().as_secs_f64()); }
     let mut steps = Vec::with_capacity(4);
     for (kind, part) in [
         (StepKind::Approach, approach),
@@ -311,14 +317,16 @@ pub fn assemble(
         (StepKind::Fold, fold),
         (StepKind::Release, release),
     ] {
-        let knots = thin_knots(task, kind, &part, &opts.verify);
+        let knots = thin_knots(task, kind, &part);
         steps.push(StepStates {
             kind,
             states: part,
             knots,
         });
     }
+    if std::env::var_os("FOLD_DEBUG").is_some() { eprintln!("T knots {:.3}", dbg_t.elapsed().as_secs_f64()); }
     let (mut plan, report, timing) = timed_plan(task, &steps, &opts.timing, &opts.verify)?;
+    if std::env::var_os("FOLD_DEBUG").is_some() { eprintln!("T timed {:.3}", dbg_t.elapsed().as_secs_f64()); }
     plan.timing = Some(timing);
     Ok((plan, report))
 }
@@ -328,9 +336,9 @@ pub fn assemble(
 /// [`KNOT_SPACING`] whose chord stays within [`KNOT_RESIDUAL`] of the manifold: the
 /// spline's samples are projected back onto it, so the knots need not be close enough
 /// for the chords to pass verify, and knots far apart smooth out the small wobble of the
-/// continuation's states. The approach keeps the farthest state whose chord is free of
-/// collisions. Where the spline then fails a check, the timing adds knots back.
-fn thin_knots(task: &FoldTask, kind: StepKind, part: &[Vec<f64>], v: &VerifyOptions) -> Vec<usize> {
+/// continuation's states. The approach keeps the corners of its polyline. Where the spline
+/// then fails a check, the timing adds knots back.
+fn thin_knots(task: &FoldTask, kind: StepKind, part: &[Vec<f64>]) -> Vec<usize> {
     let mut s = task.scratch();
     if kind != StepKind::Approach {
         let nr = task.robot().dof();
@@ -345,10 +353,30 @@ fn thin_knots(task: &FoldTask, kind: StepKind, part: &[Vec<f64>], v: &VerifyOpti
                 })
         });
     }
-    let mut walk = SegmentWalk::new(task.coordinates().len());
-    thin_indices(part, Scan::Forward, |a, b| {
-        walk.interior(a, b, v.resolution, 2, |_, z| task.collision_free(z, &mut s))
-    })
+    // The approach is a polyline refined to the joint step: its corners.
+    corners(part)
+}
+
+/// The first and last state and every state where a polyline turns.
+fn corners(part: &[Vec<f64>]) -> Vec<usize> {
+    let mut out = vec![0];
+    for i in 1..part.len().saturating_sub(1) {
+        let (a, b, c) = (&part[i - 1], &part[i], &part[i + 1]);
+        let (mut dot, mut n1, mut n2) = (0.0, 0.0, 0.0);
+        for k in 0..a.len() {
+            let (u, w) = (b[k] - a[k], c[k] - b[k]);
+            dot += u * w;
+            n1 += u * u;
+            n2 += w * w;
+        }
+        if dot < (1.0 - 1e-9) * (n1 * n2).sqrt() {
+            out.push(i);
+        }
+    }
+    if part.len() > 1 {
+        out.push(part.len() - 1);
+    }
+    out
 }
 
 /// Largest joint move between the knots of a closed-chain step's spline, rad.

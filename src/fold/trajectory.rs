@@ -23,8 +23,10 @@ use serde::{Deserialize, Serialize};
 use super::failure::AttemptFailure;
 use super::plan::{Plan, PlanState};
 use super::verify::{verify, VerifyOptions, VerifyReport};
-use crate::manifold::{project, Fixed, ProjectOptions, ProjectScratch};
-use crate::planner::spline::CubicSpline;
+use crate::manifold::{
+    project, project_bounded, BoundedOptions, Fixed, ProjectOptions, ProjectScratch,
+};
+use crate::planner::spline::{CubicSpline, MonotoneCubic};
 use crate::planner::toppra::{parametrise, JointBounds, Parametrisation, PathGrid, Scheme};
 use crate::robot::FkData;
 use crate::task::{FoldTask, StepKind};
@@ -115,6 +117,9 @@ struct Piece {
     spline: CubicSpline,
     /// The parameters of the knots the piece was built from.
     knot_s: Vec<f64>,
+    /// The progress coordinate through the knots, monotone as the step requires (None
+    /// once the grid is sampled, when the grid's values are kept).
+    monotone: Option<MonotoneCubic>,
     /// The knots' states (exact at the knots).
     knot_states: Vec<Vec<f64>>,
     /// Held coordinates of a closed-chain step, and its progress coordinate.
@@ -146,10 +151,32 @@ fn distance(a: &[f64], b: &[f64]) -> f64 {
 }
 
 impl Piece {
-    /// The interval of the spline's knots that holds s.
-    fn interval(&self, s: f64) -> usize {
-        let k = self.spline.knots();
-        k.partition_point(|&v| v <= s).clamp(1, k.len() - 1) - 1
+    /// The knot intervals where the finite-difference acceleration of the grid states
+    /// (verify's formula) exceeds a limit by more than `slack`.
+    fn fast_intervals(&self, limits: &[f64], slack: f64) -> Vec<usize> {
+        let (x, t) = (&self.grid_states, &self.timing.t);
+        let mut out: Vec<usize> = Vec::new();
+        for i in 1..x.len().saturating_sub(1) {
+            let (h1, h2) = (t[i] - t[i - 1], t[i + 1] - t[i]);
+            if !(h1 > 0.0 && h2 > 0.0) {
+                continue;
+            }
+            let fast = limits.iter().enumerate().any(|(j, &lim)| {
+                let a = 2.0
+                    * ((x[i + 1][j] - x[i][j]) / h2 - (x[i][j] - x[i - 1][j]) / h1)
+                    / (h1 + h2);
+                a.abs() > lim * (1.0 + 0.5 * slack)
+            });
+            if fast {
+                for s in [self.grid[i - 1], self.grid[i + 1]] {
+                    let iv = self.knot_interval(s);
+                    if !out.contains(&iv) {
+                        out.push(iv);
+                    }
+                }
+            }
+        }
+        out
     }
 
     /// The interval of the knots the piece was built from that holds s.
@@ -174,10 +201,8 @@ impl Piece {
         if !self.closed {
             return x;
         }
-        let k = self.interval(s);
-        if let Some(p) = self.progress {
-            let (a, b) = (self.knot_states[k][p], self.knot_states[k + 1][p]);
-            x[p] = x[p].clamp(a.min(b), a.max(b));
+        if let (Some(p), Some(mono)) = (self.progress, &self.monotone) {
+            x[p] = mono.eval(s);
         }
         let mut fixed = self.locks.clone();
         if let Some(p) = self.progress {
@@ -191,7 +216,8 @@ impl Piece {
                 &mut slot.as_mut().expect("just set").1
             }
         };
-        let mut xr = c.reduce(&x);
+        let start = c.reduce(&x);
+        let mut xr = start.clone();
         let opts = ProjectOptions {
             tolerance: 1e-10,
             ..ProjectOptions::default()
@@ -199,8 +225,23 @@ impl Piece {
         // Not converging leaves the sample off the manifold; verify finds it and the
         // interval is refined.
         let _ = project(&c, &mut xr, &opts, ps);
-        c.expand(&xr, &mut x);
-        x
+        let mut out = x.clone();
+        c.expand(&xr, &mut out);
+        let step = task.step(self.kind);
+        if task.range_violation(step, &out).is_some() {
+            // The spline overshoots a range next to a knot at its bound: projected within
+            // the ranges instead (the path runs along the bound there).
+            let mut xr = start;
+            let bopts = BoundedOptions {
+                tolerance: 1e-10,
+                ..BoundedOptions::default()
+            };
+            let (lo, hi) = (c.reduce(&step.lower), c.reduce(&step.upper));
+            if project_bounded(&c, &mut xr, &lo, &hi, &bopts).converged() {
+                c.expand(&xr, &mut out);
+            }
+        }
+        out
     }
 }
 
@@ -243,21 +284,76 @@ pub fn timed_plan(
     };
     let mut fk = FkData::new(robot);
     let mut verify_seconds = 0.0;
+    let accel: Vec<f64> = robot
+        .acceleration_limits()
+        .iter()
+        .map(|a| a.unwrap_or(f64::INFINITY))
+        .collect();
     for round in 0..=timing.refinements {
         let mut pieces = Vec::with_capacity(steps.len());
         for (k, st) in steps.iter().enumerate() {
-            let piece = build_piece(task, st.kind, &raw[k], &knots[k], &density[k], timing, &mut sc)
+            // Built and timed; where the finite-difference accelerations of its states
+            // exceed the limits, the grid is made denser there and the step built again.
+            let mut tries = 0;
+            let piece = loop {
+                let p = build_piece(
+                    task,
+                    st.kind,
+                    &raw[k],
+                    &knots[k],
+                    &density[k],
+                    timing,
+                    vopts.segment_tolerance,
+                    &mut sc,
+                )
                 .and_then(|mut p| {
+                    let tt = std::time::Instant::now();
                     time_piece(task, &mut p, timing, &bounds, &mut fk)?;
+                    if std::env::var_os("FOLD_DEBUG").is_some() { eprintln!("T topp {:?} {} {:.4}", st.kind, p.grid.len(), tt.elapsed().as_secs_f64()); }
                     Ok(p)
                 })
                 .map_err(|w| fail(format!("{} step: {w}", st.kind.name())))?;
+                let mut again = false;
+                // A sample outside the step's ranges: the spline overshoots between its
+                // knots there, and gets a knot more (from the back, so that the knots
+                // still to refine keep their places).
+                let step = task.step(st.kind);
+                let mut outside: Vec<usize> = Vec::new();
+                for (x, &g) in p.grid_states.iter().zip(&p.grid) {
+                    if task.range_violation(step, x).is_some() {
+                        let iv = p.knot_interval(g);
+                        if !outside.contains(&iv) {
+                            outside.push(iv);
+                        }
+                    }
+                }
+                for &iv in outside.iter().rev() {
+                    if refine(task, &p, &mut raw[k], &mut knots[k], iv, &mut sc) {
+                        let d = density[k][iv];
+                        density[k].insert(iv, d);
+                        again = true;
+                    }
+                }
+                if outside.is_empty() {
+                    for iv in p.fast_intervals(&accel, vopts.dynamics_slack) {
+                        if let Some(d) = density[k].get_mut(iv).filter(|d| **d < MAX_DENSITY) {
+                            *d *= 2;
+                            again = true;
+                        }
+                    }
+                }
+                tries += 1;
+                if !again || tries > DENSER_TRIES {
+                    break p;
+                }
+            };
             pieces.push(piece);
         }
         let (plan, owners) = sample(task, &pieces, timing, nr, &mut sc);
         let tv = std::time::Instant::now();
         let report = verify(task, &plan, vopts);
         verify_seconds += tv.elapsed().as_secs_f64();
+        if std::env::var_os("FOLD_DEBUG").is_some() { eprintln!("T verify {:.4} total {:.4}", tv.elapsed().as_secs_f64(), clock.elapsed().as_secs_f64()); }
         let report_timing = || TimingReport {
             method: "TOPP-RA on a natural cubic spline per step".into(),
             velocity_limits: bounds.velocity.clone(),
@@ -301,6 +397,11 @@ pub fn timed_plan(
             }
         }
         denser.retain(|&(k, iv)| density[k].get(iv).is_some_and(|&d| d < MAX_DENSITY));
+        if std::env::var_os("FOLD_DEBUG").is_some() {
+            for v in report.violations.iter().take(6) {
+                eprintln!("round {round}: state {} ({:?}) {}: {}", v.state, plan.states[v.state.min(plan.states.len() - 1)].step, v.what, v.detail);
+            }
+        }
         if let Some(path) = std::env::var_os("FOLD_DEBUG_PLAN") {
             let _ = std::fs::write(path, serde_json::to_string(&plan).unwrap_or_default());
         }
@@ -336,6 +437,10 @@ const GEOMETRIC: [&str; 7] = [
 /// Violations a denser grid can mend: the limits hold at the grid points, and the path's
 /// curvature changed too fast between them.
 const DYNAMIC: [&str; 2] = ["acceleration", "jerk"];
+
+/// How many times a step is built again (knots added where samples leave the ranges, a
+/// denser grid where accelerations exceed the limits) before verify sees it.
+const DENSER_TRIES: usize = 4;
 
 /// The densest grid, as a multiple of the sample step's.
 const MAX_DENSITY: usize = 8;
@@ -386,6 +491,9 @@ fn refine(
             spline: CubicSpline::natural(vec![0.0, 1.0], vec![raw[a].clone(), raw[b].clone()])
                 .expect("two distinct knots"),
             knot_s: vec![0.0, 1.0],
+            monotone: piece
+                .progress
+                .and_then(|p| MonotoneCubic::new(vec![0.0, 1.0], vec![raw[a][p], raw[b][p]])),
             knot_states: vec![raw[a].clone(), raw[b].clone()],
             grid: vec![],
             grid_states: vec![],
@@ -421,6 +529,7 @@ fn build_piece(
     knots: &[usize],
     density: &[usize],
     timing: &TimingOptions,
+    segment_tolerance: f64,
     sc: &mut Scratch,
 ) -> Result<Piece, String> {
     let nr = task.robot().dof();
@@ -447,6 +556,7 @@ fn build_piece(
             kind,
             spline,
             knot_s: vec![0.0, 1.0],
+            monotone: None,
             knot_states: vec![x.clone(), x.clone()],
             locks,
             progress: step.progress,
@@ -468,6 +578,9 @@ fn build_piece(
         kind,
         spline,
         knot_s: s.clone(),
+        monotone: step.progress.and_then(|p| {
+            MonotoneCubic::new(s.clone(), knot_states.iter().map(|x| x[p]).collect())
+        }),
         knot_states,
         locks,
         progress: step.progress,
@@ -496,11 +609,43 @@ fn build_piece(
         let x = piece.state_at(task, g, sc);
         piece.grid_states.push(x);
     }
+    // Where the chord between two grid states leaves the manifold by more than half the
+    // segment tolerance at its quarter points (the path curves fast there), the interval
+    // is halved, up to four times.
+    if piece.closed {
+        let mut ts = task.scratch();
+        let mut mid = vec![0.0; piece.grid_states[0].len()];
+        let mut i = 0;
+        let mut depth = vec![0u8; grid.len()];
+        while i + 1 < grid.len() {
+            let (a, b) = (&piece.grid_states[i], &piece.grid_states[i + 1]);
+            let far = [0.25, 0.5, 0.75].iter().any(|&u| {
+                for (m, (x, y)) in mid.iter_mut().zip(a.iter().zip(b)) {
+                    *m = x + u * (y - x);
+                }
+                task.residual(&mid, &mut ts) > 0.5 * segment_tolerance
+            });
+            if depth[i] < 4 && far {
+                let g = 0.5 * (grid[i] + grid[i + 1]);
+                let x = piece.state_at(task, g, sc);
+                grid.insert(i + 1, g);
+                piece.grid_states.insert(i + 1, x);
+                depth[i] += 1;
+                let d = depth[i];
+                depth.insert(i + 1, d);
+                continue;
+            }
+            i += 1;
+        }
+    }
     // The projection moves the samples off the first spline (by its distance from the
     // manifold, which vanishes at the knots): the path is the spline through the samples.
     piece.spline = CubicSpline::natural(grid.clone(), piece.grid_states.clone())
         .ok_or_else(|| "the grid is not increasing".to_string())?;
     piece.knot_states = piece.grid_states.clone();
+    piece.monotone = piece.progress.and_then(|p| {
+        MonotoneCubic::new(grid.clone(), piece.grid_states.iter().map(|x| x[p]).collect())
+    });
     for &g in &grid {
         piece.spline.eval(g, &mut sc.y, &mut sc.d1, &mut sc.d2);
         piece.dq.push(sc.d1[..nr].to_vec());

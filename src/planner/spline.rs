@@ -85,6 +85,65 @@ impl CubicSpline {
     }
 }
 
+/// A monotone C1 cubic through scalar points (Fritsch and Carlson, SIAM J. Numer. Anal.
+/// 17(2), 1980, with the harmonic-mean tangents of Fritsch and Butland): between knots it
+/// stays within its knots' values, so monotone data give a monotone curve and a flat run
+/// stays flat.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MonotoneCubic {
+    s: Vec<f64>,
+    y: Vec<f64>,
+    m: Vec<f64>,
+}
+
+impl MonotoneCubic {
+    /// The interpolant of `y[k]` at `s[k]` (`s` strictly increasing, two knots or more).
+    pub fn new(s: Vec<f64>, y: Vec<f64>) -> Option<MonotoneCubic> {
+        let n = s.len();
+        if n < 2 || y.len() != n || s.windows(2).any(|w| !(w[1] > w[0])) {
+            return None;
+        }
+        let h: Vec<f64> = s.windows(2).map(|w| w[1] - w[0]).collect();
+        let d: Vec<f64> = (0..n - 1).map(|k| (y[k + 1] - y[k]) / h[k]).collect();
+        let mut m = vec![0.0; n];
+        for k in 1..n - 1 {
+            if d[k - 1] * d[k] > 0.0 {
+                let (w1, w2) = (2.0 * h[k] + h[k - 1], h[k] + 2.0 * h[k - 1]);
+                m[k] = (w1 + w2) / (w1 / d[k - 1] + w2 / d[k]);
+            }
+        }
+        // Ends: the secant, or zero next to a flat or turning interval; with the harmonic
+        // mean inside, every tangent is at most three times its secants (Fritsch and
+        // Carlson's sufficient condition for monotonicity).
+        m[0] = if n > 2 && d[0] * d[1] <= 0.0 { 0.0 } else { d[0] };
+        m[n - 1] = if n > 2 && d[n - 2] * d[n - 3] <= 0.0 {
+            0.0
+        } else {
+            d[n - 2]
+        };
+        Some(MonotoneCubic { s, y, m })
+    }
+
+    /// The value at s (the end values outside the knots).
+    pub fn eval(&self, s: f64) -> f64 {
+        let n = self.s.len();
+        if s <= self.s[0] {
+            return self.y[0];
+        }
+        if s >= self.s[n - 1] {
+            return self.y[n - 1];
+        }
+        let i = self.s.partition_point(|&v| v <= s).clamp(1, n - 1) - 1;
+        let h = self.s[i + 1] - self.s[i];
+        let u = (s - self.s[i]) / h;
+        let (u2, u3) = (u * u, u * u * u);
+        (2.0 * u3 - 3.0 * u2 + 1.0) * self.y[i]
+            + (u3 - 2.0 * u2 + u) * self.m[i] * h
+            + (-2.0 * u3 + 3.0 * u2) * self.y[i + 1]
+            + (u3 - u2) * self.m[i + 1] * h
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -134,6 +193,36 @@ mod tests {
             // And the interpolant is close to the function it samples.
             assert!((a[0] - (2.0 * x).cos()).abs() < 2e-3);
         }
+    }
+
+    /// Monotone data with a flat run and uneven steps: the curve never goes back, stays
+    /// flat on the run and interpolates; the natural spline through the same data does
+    /// go back (why the progress coordinate needs this one).
+    #[test]
+    fn the_monotone_cubic_keeps_monotone_data_monotone() {
+        let s = vec![0.0, 0.1, 0.2, 0.3, 0.35, 1.0, 1.1];
+        let y = vec![0.0, 0.0, 0.0, 0.01, 0.3, 0.32, 1.0];
+        let mc = MonotoneCubic::new(s.clone(), y.clone()).unwrap();
+        let sp = CubicSpline::natural(s.clone(), y.iter().map(|&v| vec![v]).collect()).unwrap();
+        let (mut prev, mut prev_sp, mut back) = (f64::NEG_INFINITY, f64::NEG_INFINITY, false);
+        for k in 0..=1100 {
+            let x = k as f64 * 1e-3;
+            let v = mc.eval(x);
+            assert!(v >= prev - 1e-15, "goes back at s = {x}");
+            if x <= 0.2 {
+                assert!(v.abs() < 1e-15, "leaves the flat run at s = {x}: {v}");
+            }
+            prev = v;
+            let (mut a, mut b, mut c) = ([0.0], [0.0], [0.0]);
+            sp.eval(x, &mut a, &mut b, &mut c);
+            back |= a[0] < prev_sp - 1e-12;
+            prev_sp = a[0];
+        }
+        assert!(back, "the natural spline stays monotone here; the test shows nothing");
+        for (k, &sk) in s.iter().enumerate() {
+            assert!((mc.eval(sk) - y[k]).abs() < 1e-14);
+        }
+        assert!(MonotoneCubic::new(vec![0.0, 0.0], vec![0.0, 1.0]).is_none());
     }
 
     #[test]
