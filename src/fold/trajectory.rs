@@ -26,7 +26,7 @@ use super::verify::{verify, VerifyOptions, VerifyReport};
 use crate::manifold::{
     project, project_bounded, BoundedOptions, Fixed, ProjectOptions, ProjectScratch,
 };
-use crate::planner::spline::{CubicSpline, MonotoneCubic};
+use crate::planner::spline::{quintic, CubicSpline, MonotoneCubic};
 use crate::planner::toppra::{parametrise, JointBounds, Parametrisation, PathGrid, Scheme};
 use crate::robot::FkData;
 use crate::task::{FoldTask, StepKind};
@@ -195,14 +195,21 @@ impl Piece {
         }
         self.spline.eval(s, &mut sc.y, &mut sc.d1, &mut sc.d2);
         let mut x = sc.y.clone();
+        if let (Some(p), Some(mono)) = (self.progress, &self.monotone) {
+            x[p] = mono.eval(s);
+        }
+        self.project_sample(task, x, sc)
+    }
+
+    /// `x` with the piece's locks in place and, in a closed-chain step, projected onto
+    /// the manifold with the locks and its progress value held (within the step's ranges
+    /// if the plain projection leaves them).
+    fn project_sample(&self, task: &FoldTask, mut x: Vec<f64>, sc: &mut Scratch) -> Vec<f64> {
         for &(i, v) in &self.locks {
             x[i] = v;
         }
         if !self.closed {
             return x;
-        }
-        if let (Some(p), Some(mono)) = (self.progress, &self.monotone) {
-            x[p] = mono.eval(s);
         }
         let mut fixed = self.locks.clone();
         if let Some(p) = self.progress {
@@ -436,7 +443,12 @@ const GEOMETRIC: [&str; 7] = [
 
 /// Violations a denser grid can mend: the limits hold at the grid points, and the path's
 /// curvature changed too fast between them.
-const DYNAMIC: [&str; 2] = ["acceleration", "jerk"];
+const DYNAMIC: [&str; 4] = [
+    "acceleration",
+    "jerk",
+    "stated acceleration",
+    "stated velocity",
+];
 
 /// How many times a step is built again (knots added where samples leave the ranges, a
 /// denser grid where accelerations exceed the limits) before verify sees it.
@@ -712,7 +724,13 @@ fn time_piece(
     Ok(())
 }
 
-/// The plan's states, and for each the (piece, knot interval) it belongs to.
+/// The plan's states, and for each the (piece, knot interval) it belongs to. At the grid
+/// points: each grid state with v = x' sdot and a = x' sddot + x'' sdot^2 (sddot of the
+/// interval that starts there). At a rate: between two grid points every coordinate
+/// follows the quintic in time that meets both ends' position, velocity and acceleration
+/// (the interval's sddot at both ends, where the timing keeps the limits), which is how a
+/// trajectory controller interpolates them; the samples of a closed-chain step are then
+/// projected onto its manifold.
 fn sample(
     task: &FoldTask,
     pieces: &[Piece],
@@ -725,42 +743,51 @@ fn sample(
     let mut t0 = 0.0;
     for (k, p) in pieces.iter().enumerate() {
         let n = p.grid.len();
+        if n < 2 {
+            states.push(PlanState {
+                step: p.kind,
+                x: p.grid_states[0].clone(),
+                t: t0,
+                v: vec![0.0; nr],
+                a: vec![0.0; nr],
+            });
+            owners.push((k, 0));
+            continue;
+        }
         let dim = p.spline.dim();
-        let (mut y, mut d1, mut d2) = (vec![0.0; dim], vec![0.0; dim], vec![0.0; dim]);
-        let mut push = |x: Vec<f64>, t: f64, s: f64, sd: f64, u: f64| {
-            p.spline.eval(s, &mut y, &mut d1, &mut d2);
-            let (v, a) = if n < 2 {
-                (vec![0.0; nr], vec![0.0; nr])
-            } else {
-                (
-                    (0..nr).map(|j| d1[j] * sd).collect(),
-                    (0..nr).map(|j| d1[j] * u + d2[j] * sd * sd).collect(),
-                )
-            };
+        // x' and x'' of every coordinate at the grid points.
+        let (mut y, mut d1s, mut d2s) = (vec![0.0; dim], Vec::with_capacity(n), Vec::with_capacity(n));
+        for &g in &p.grid {
+            let (mut d1, mut d2) = (vec![0.0; dim], vec![0.0; dim]);
+            p.spline.eval(g, &mut y, &mut d1, &mut d2);
+            d1s.push(d1);
+            d2s.push(d2);
+        }
+        let (sd, sdd) = (&p.timing.sd, &p.timing.sdd);
+        // Velocity and acceleration of every coordinate at grid point i, on interval `iv`.
+        let motion = |i: usize, iv: usize| -> (Vec<f64>, Vec<f64>) {
+            (
+                (0..dim).map(|j| d1s[i][j] * sd[i]).collect(),
+                (0..dim)
+                    .map(|j| d1s[i][j] * sdd[iv] + d2s[i][j] * sd[i] * sd[i])
+                    .collect(),
+            )
+        };
+        let mut push = |x: Vec<f64>, t: f64, v: &[f64], a: &[f64], s: f64| {
             states.push(PlanState {
                 step: p.kind,
                 x,
                 t: t0 + t,
-                v,
-                a,
+                v: v[..nr].to_vec(),
+                a: a[..nr].to_vec(),
             });
             owners.push((k, p.knot_interval(s)));
         };
         match timing.rate {
             None => {
                 for i in 0..n {
-                    let u = if n < 2 {
-                        0.0
-                    } else {
-                        p.timing.sdd[i.min(n - 2)]
-                    };
-                    push(
-                        p.grid_states[i].clone(),
-                        p.timing.t[i],
-                        p.grid[i],
-                        p.timing.sd[i],
-                        u,
-                    );
+                    let (v, a) = motion(i, i.min(n - 2));
+                    push(p.grid_states[i].clone(), p.timing.t[i], &v, &a, p.grid[i]);
                 }
             }
             Some(rate) => {
@@ -772,32 +799,32 @@ fn sample(
                 }
                 let mut i = 0;
                 for &t in &times {
-                    if n < 2 {
-                        push(p.grid_states[0].clone(), 0.0, 0.0, 0.0, 0.0);
-                        break;
-                    }
                     while i + 2 < n && p.timing.t[i + 1] <= t {
                         i += 1;
                     }
-                    let tau = t - p.timing.t[i];
-                    let u = p.timing.sdd[i];
-                    let (s, sd) = if t >= total {
-                        (p.grid[n - 1], 0.0)
-                    } else {
-                        let s = p.grid[i] + p.timing.sd[i] * tau + 0.5 * u * tau * tau;
-                        (
-                            s.clamp(p.grid[i], p.grid[i + 1]),
-                            (p.timing.sd[i] + u * tau).max(0.0),
-                        )
-                    };
-                    let x = if t >= total {
-                        p.grid_states[n - 1].clone()
-                    } else if t == 0.0 {
-                        p.grid_states[0].clone()
-                    } else {
-                        p.state_at(task, s, sc)
-                    };
-                    push(x, t, s, sd, u);
+                    let (t_a, t_b) = (p.timing.t[i], p.timing.t[i + 1]);
+                    let h = t_b - t_a;
+                    let tau = ((t - t_a) / h).clamp(0.0, 1.0);
+                    if tau == 0.0 || tau == 1.0 {
+                        let g = if tau == 0.0 { i } else { i + 1 };
+                        let (v, a) = motion(g, i);
+                        push(p.grid_states[g].clone(), t, &v, &a, p.grid[g]);
+                        continue;
+                    }
+                    let ((v0, a0), (v1, a1)) = (motion(i, i), motion(i + 1, i));
+                    let (xa, xb) = (&p.grid_states[i], &p.grid_states[i + 1]);
+                    let mut x = vec![0.0; dim];
+                    let (mut v, mut a) = (vec![0.0; dim], vec![0.0; dim]);
+                    for j in 0..dim {
+                        (x[j], v[j], a[j]) =
+                            quintic([xa[j], v0[j], a0[j]], [xb[j], v1[j], a1[j]], h, tau);
+                    }
+                    if let Some(pi) = p.progress {
+                        x[pi] = x[pi].clamp(xa[pi].min(xb[pi]), xa[pi].max(xb[pi]));
+                    }
+                    let s = p.grid[i] + tau * (p.grid[i + 1] - p.grid[i]);
+                    let x = p.project_sample(task, x, sc);
+                    push(x, t, &v, &a, s);
                 }
             }
         }

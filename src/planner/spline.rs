@@ -144,6 +144,56 @@ impl MonotoneCubic {
     }
 }
 
+/// The quintic on [0, h] through position, velocity and acceleration `start` at 0 and
+/// `end` at h: (position, velocity, acceleration) at tau * h, tau in [0, 1].
+pub fn quintic(start: [f64; 3], end: [f64; 3], h: f64, tau: f64) -> (f64, f64, f64) {
+    let (t, t2) = (tau, tau * tau);
+    let (t3, t4, t5) = (t2 * t, t2 * t2, t2 * t2 * t);
+    let [p0, v0, a0] = start;
+    let [p1, v1, a1] = end;
+    // Hermite basis: value, first and second derivative in tau, per end condition.
+    let basis: [[f64; 3]; 6] = [
+        [
+            1.0 - 10.0 * t3 + 15.0 * t4 - 6.0 * t5,
+            -30.0 * t2 + 60.0 * t3 - 30.0 * t4,
+            -60.0 * t + 180.0 * t2 - 120.0 * t3,
+        ],
+        [
+            t - 6.0 * t3 + 8.0 * t4 - 3.0 * t5,
+            1.0 - 18.0 * t2 + 32.0 * t3 - 15.0 * t4,
+            -36.0 * t + 96.0 * t2 - 60.0 * t3,
+        ],
+        [
+            0.5 * t2 - 1.5 * t3 + 1.5 * t4 - 0.5 * t5,
+            t - 4.5 * t2 + 6.0 * t3 - 2.5 * t4,
+            1.0 - 9.0 * t + 18.0 * t2 - 10.0 * t3,
+        ],
+        [
+            0.5 * t3 - t4 + 0.5 * t5,
+            1.5 * t2 - 4.0 * t3 + 2.5 * t4,
+            3.0 * t - 12.0 * t2 + 10.0 * t3,
+        ],
+        [
+            -4.0 * t3 + 7.0 * t4 - 3.0 * t5,
+            -12.0 * t2 + 28.0 * t3 - 15.0 * t4,
+            -24.0 * t + 84.0 * t2 - 60.0 * t3,
+        ],
+        [
+            10.0 * t3 - 15.0 * t4 + 6.0 * t5,
+            30.0 * t2 - 60.0 * t3 + 30.0 * t4,
+            60.0 * t - 180.0 * t2 + 120.0 * t3,
+        ],
+    ];
+    let coef = [p0, h * v0, h * h * a0, h * h * a1, h * v1, p1];
+    let mut out = [0.0; 3];
+    for (b, c) in basis.iter().zip(coef) {
+        for d in 0..3 {
+            out[d] += b[d] * c;
+        }
+    }
+    (out[0], out[1] / h, out[2] / (h * h))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -190,8 +240,11 @@ mod tests {
             let (m, m1, _) = at(&sp, x - h);
             assert!((d1[0] - (p[0] - m[0]) / (2.0 * h)).abs() < 1e-7);
             assert!((d2[0] - (p1[0] - m1[0]) / (2.0 * h)).abs() < 1e-5);
-            // And the interpolant is close to the function it samples.
-            assert!((a[0] - (2.0 * x).cos()).abs() < 2e-3);
+            // And, away from the natural ends (where the spline's y'' = 0 differs from
+            // the function's), the interpolant is close to the function it samples.
+            if (0.5..1.5).contains(&x) {
+                assert!((a[0] - (2.0 * x).cos()).abs() < 2e-3, "{x}: {}", a[0]);
+            }
         }
     }
 
@@ -223,6 +276,35 @@ mod tests {
             assert!((mc.eval(sk) - y[k]).abs() < 1e-14);
         }
         assert!(MonotoneCubic::new(vec![0.0, 0.0], vec![0.0, 1.0]).is_none());
+    }
+
+    /// The quintic reproduces a quintic polynomial from its end conditions, with its
+    /// derivatives.
+    #[test]
+    fn the_quintic_reproduces_a_quintic() {
+        let c = [0.3, -1.0, 2.0, 0.5, -4.0, 1.5];
+        let f = |x: f64| -> [f64; 3] {
+            let mut out = [0.0; 3];
+            for (k, &ck) in c.iter().enumerate() {
+                let k = k as i32;
+                out[0] += ck * x.powi(k);
+                if k >= 1 {
+                    out[1] += ck * k as f64 * x.powi(k - 1);
+                }
+                if k >= 2 {
+                    out[2] += ck * (k * (k - 1)) as f64 * x.powi(k - 2);
+                }
+            }
+            out
+        };
+        let h = 0.7;
+        for &tau in &[0.0, 0.2, 0.5, 0.9, 1.0] {
+            let (q, v, a) = quintic(f(0.0), f(h), h, tau);
+            let want = f(tau * h);
+            assert!((q - want[0]).abs() < 1e-12, "q at {tau}");
+            assert!((v - want[1]).abs() < 1e-11, "v at {tau}");
+            assert!((a - want[2]).abs() < 1e-10, "a at {tau}");
+        }
     }
 
     #[test]
