@@ -78,7 +78,6 @@ pub fn plan_fold(
             }
             Err(why) => why,
         };
-        if std::env::var_os("FOLD_DEBUG").is_some() { eprintln!("dropped: {why}"); }
         stats.dropped.push(why.to_string());
         *causes.entry(why.cause()).or_insert(0) += 1;
         last = Some(why);
@@ -182,7 +181,6 @@ fn plan_from_end(
     end: &[f64],
     opts: &FoldPlanOptions,
 ) -> Result<(Plan, VerifyReport), AttemptFailure> {
-    let dbg_t = Instant::now();
     let fold_step = task.step(StepKind::Fold);
     let mut fold = follow_coordinate(
         task,
@@ -195,7 +193,6 @@ fn plan_from_end(
     )
     .map_err(follow_failure(FollowPart::Fold(Direction::Backward)))?;
     fold.reverse();
-    if std::env::var_os("FOLD_DEBUG").is_some() { eprintln!("T fold follow {:.3}", dbg_t.elapsed().as_secs_f64()); }
     // At p = 0: each elevation to zero, as a self-motion at constant progress. The states
     // run from the fold's first state to a state with flat elevations; reversed, they
     // lead from the grasp end into the fold.
@@ -216,7 +213,6 @@ fn plan_from_end(
     flatten.pop();
     flatten.extend(fold);
     let fold = flatten;
-    if std::env::var_os("FOLD_DEBUG").is_some() { eprintln!("T flatten {:.3}", dbg_t.elapsed().as_secs_f64()); }
     let grasp_end = fold[0].clone();
     let mut grasp = follow_coordinate(
         task,
@@ -229,7 +225,6 @@ fn plan_from_end(
     )
     .map_err(follow_failure(FollowPart::Grasp(Direction::Backward)))?;
     grasp.reverse();
-    if std::env::var_os("FOLD_DEBUG").is_some() { eprintln!("T grasp {:.3}", dbg_t.elapsed().as_secs_f64()); }
     release_and_assemble(task, grasp, fold, opts)
 }
 
@@ -306,10 +301,8 @@ pub fn assemble(
     let start = grasp[0].clone();
     let mut home = start.clone();
     home[..nr].copy_from_slice(task.home());
-    let dbg_t = Instant::now();
     let approach = free_motion(task, &home, &start, &opts.approach)
         .map_err(|e| AttemptFailure::Approach(Box::new(e)))?;
-    if std::env::var_os("FOLD_DEBUG").is_some() { eprintln!("T approach {:.3}", dbg_t.elapsed().as_secs_f64()); }
     let mut steps = Vec::with_capacity(4);
     for (kind, part) in [
         (StepKind::Approach, approach),
@@ -324,9 +317,7 @@ pub fn assemble(
             knots,
         });
     }
-    if std::env::var_os("FOLD_DEBUG").is_some() { eprintln!("T knots {:.3}", dbg_t.elapsed().as_secs_f64()); }
     let (mut plan, report, timing) = timed_plan(task, &steps, &opts.timing, &opts.verify)?;
-    if std::env::var_os("FOLD_DEBUG").is_some() { eprintln!("T timed {:.3}", dbg_t.elapsed().as_secs_f64()); }
     plan.timing = Some(timing);
     Ok((plan, report))
 }

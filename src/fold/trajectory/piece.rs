@@ -1,145 +1,39 @@
-//! The executable trajectory of a plan: a smooth geometric path per step, timed
-//! time-optimally under the robot's velocity and acceleration limits and the garment's
-//! tool-speed limit, sampled into plan states that carry velocities and accelerations.
-//!
-//! Each step is one piece that starts and ends at rest (the gripper closes at the end of
-//! the grasp and opens at the end of the fold). A piece's geometry is the natural cubic
-//! spline ([`crate::planner::spline`]) through knots taken from the step's planned states,
-//! parametrised by chord length over all coordinates. The spline is sampled on a grid (no
-//! joint moves more than [`TimingOptions::sample_step`] between grid points); in a
-//! closed-chain step every sample is projected back onto the step's manifold with its locks
-//! and its progress value held, so closure holds at every state. TOPP-RA
-//! ([`crate::planner::toppra`]) times the grid. The states are the grid points, or, with a
-//! controller rate, the trajectory sampled at that rate.
-//!
-//! The plan is then checked by [`verify()`]. Where a state or a segment of the samples
-//! fails a geometric check (collision, closure, range, joint step), the spline left the
-//! planned path there: the knot interval that owns it gets a knot more (one of the planned
-//! states between its knots, or a new state halfway, projected), and the step is built
-//! again, up to [`TimingOptions::refinements`] times.
+//! A step's smooth path: the spline through its knots, its grid, its timing, and the
+//! plan states sampled from it.
 
-use serde::{Deserialize, Serialize};
-
-use super::failure::AttemptFailure;
-use super::plan::{Plan, PlanState};
-use super::verify::{verify, VerifyOptions, VerifyReport};
-use crate::manifold::{
-    project, project_bounded, BoundedOptions, Fixed, ProjectOptions, ProjectScratch,
-};
-use crate::planner::spline::{quintic, CubicSpline, MonotoneCubic};
-use crate::planner::toppra::{parametrise, JointBounds, Parametrisation, PathGrid, Scheme};
-use crate::robot::FkData;
-use crate::task::{FoldTask, StepKind};
-
-/// Largest joint move between consecutive grid points of the timing, rad: fine enough
-/// that the limits kept at the grid points hold between them within a few per mille
-/// (the curved-path test of [`crate::planner::toppra`] converges on grids this fine),
-/// and well under the plan's joint step.
-pub const SAMPLE_STEP: f64 = 0.02;
-
-/// The fraction of each acceleration limit the timing uses. The timing keeps its limits
-/// at both ends of every grid interval; inside one the acceleration q' sddot + q'' sdot^2
-/// can exceed them by the change of the path's curvature over the interval, which
-/// reached 2.1 % on the towel's fold step (a finite-difference acceleration of 5.105
-/// rad/s^2 under a 5 rad/s^2 limit, seed 1, 2026-12-17). 3 % below the limit keeps the
-/// motion within it, for about 1.5 % more time where accelerations bind.
-pub const ACCELERATION_MARGIN: f64 = 0.97;
-
-/// How many times the knots of a step may be refined before the attempt is given up.
-pub const TIMING_REFINEMENTS: usize = 8;
-
-/// The settings of the timing.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct TimingOptions {
-    /// Largest joint move between grid points, rad.
-    pub sample_step: f64,
-    /// Largest speed of any tool centre point while it holds the garment (grasp, fold,
-    /// release), m/s.
-    pub tool_speed: f64,
-    /// Sample the timed path at this rate, Hz, instead of at the grid points.
-    pub rate: Option<f64>,
-    /// Knot refinements allowed.
-    pub refinements: usize,
-}
-
-/// One step as planned: its dense states, and which of them start as the spline's knots.
-#[derive(Debug, Clone)]
-pub struct StepStates {
-    /// The step.
-    pub kind: StepKind,
-    /// Its states as planned (every straight segment between them passes verify).
-    pub states: Vec<Vec<f64>>,
-    /// Indices into `states` of the first knots, increasing, first and last included.
-    pub knots: Vec<usize>,
-}
-
-/// The timing of one step.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct StepTiming {
-    /// The step.
-    pub step: StepKind,
-    /// Knots of its spline.
-    pub knots: usize,
-    /// Grid points of its timing.
-    pub grid: usize,
-    /// Its duration, s.
-    pub duration: f64,
-}
-
-/// What the timing did, for the plan file and the summary.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct TimingReport {
-    /// The method.
-    pub method: String,
-    /// Velocity limits used, rad/s (or m/s), per robot joint.
-    pub velocity_limits: Vec<f64>,
-    /// Acceleration limits used per robot joint (None where the robot gives none).
-    pub acceleration_limits: Vec<Option<f64>>,
-    /// The tool-speed limit, m/s.
-    pub tool_speed: f64,
-    /// The rate the states were sampled at, Hz (None: the grid points).
-    pub rate: Option<f64>,
-    /// Rounds of knot refinement taken.
-    pub refinements: usize,
-    /// Per step.
-    pub steps: Vec<StepTiming>,
-    /// Time spent, s, verify's included.
-    pub seconds: f64,
-    /// Verify's share of it, s.
-    pub verify_seconds: f64,
-}
+use super::*;
 
 /// A step's smooth path, its grid and its timing.
-struct Piece {
-    kind: StepKind,
+pub(super) struct Piece {
+    pub(super) kind: StepKind,
     /// The path: first the spline through the knots; once the grid is sampled, the spline
     /// through the grid states (so that its derivatives are those of the states).
-    spline: CubicSpline,
+    pub(super) spline: CubicSpline,
     /// The parameters of the knots the piece was built from.
-    knot_s: Vec<f64>,
+    pub(super) knot_s: Vec<f64>,
     /// The progress coordinate through the knots, monotone as the step requires (None
     /// once the grid is sampled, when the grid's values are kept).
-    monotone: Option<MonotoneCubic>,
+    pub(super) monotone: Option<MonotoneCubic>,
     /// The knots' states (exact at the knots).
-    knot_states: Vec<Vec<f64>>,
+    pub(super) knot_states: Vec<Vec<f64>>,
     /// Held coordinates of a closed-chain step, and its progress coordinate.
-    locks: Vec<(usize, f64)>,
-    progress: Option<usize>,
-    closed: bool,
-    grid: Vec<f64>,
-    grid_states: Vec<Vec<f64>>,
+    pub(super) locks: Vec<(usize, f64)>,
+    pub(super) progress: Option<usize>,
+    pub(super) closed: bool,
+    pub(super) grid: Vec<f64>,
+    pub(super) grid_states: Vec<Vec<f64>>,
     /// q'(s), q''(s) of the robot joints at the grid points.
-    dq: Vec<Vec<f64>>,
-    ddq: Vec<Vec<f64>>,
-    timing: Parametrisation,
+    pub(super) dq: Vec<Vec<f64>>,
+    pub(super) ddq: Vec<Vec<f64>>,
+    pub(super) timing: Parametrisation,
 }
 
 /// Buffers for the projections of one build.
-struct Scratch {
-    ps: Option<(Vec<usize>, ProjectScratch)>,
-    y: Vec<f64>,
-    d1: Vec<f64>,
-    d2: Vec<f64>,
+pub(super) struct Scratch {
+    pub(super) ps: Option<(Vec<usize>, ProjectScratch)>,
+    pub(super) y: Vec<f64>,
+    pub(super) d1: Vec<f64>,
+    pub(super) d2: Vec<f64>,
 }
 
 fn distance(a: &[f64], b: &[f64]) -> f64 {
@@ -153,7 +47,7 @@ fn distance(a: &[f64], b: &[f64]) -> f64 {
 impl Piece {
     /// The knot intervals where the finite-difference acceleration of the grid states
     /// (verify's formula) exceeds a limit by more than `slack`.
-    fn fast_intervals(&self, limits: &[f64], slack: f64) -> Vec<usize> {
+    pub(super) fn fast_intervals(&self, limits: &[f64], slack: f64) -> Vec<usize> {
         let (x, t) = (&self.grid_states, &self.timing.t);
         let mut out: Vec<usize> = Vec::new();
         for i in 1..x.len().saturating_sub(1) {
@@ -180,7 +74,7 @@ impl Piece {
     }
 
     /// The interval of the knots the piece was built from that holds s.
-    fn knot_interval(&self, s: f64) -> usize {
+    pub(super) fn knot_interval(&self, s: f64) -> usize {
         let k = &self.knot_s;
         k.partition_point(|&v| v <= s).clamp(1, k.len() - 1) - 1
     }
@@ -188,7 +82,7 @@ impl Piece {
     /// The state at s: the spline's value, with the progress coordinate kept between its
     /// knots' values and, in a closed-chain step, projected onto the manifold with the
     /// locks and the progress held; exact at a knot.
-    fn state_at(&self, task: &FoldTask, s: f64, sc: &mut Scratch) -> Vec<f64> {
+    pub(super) fn state_at(&self, task: &FoldTask, s: f64, sc: &mut Scratch) -> Vec<f64> {
         let knots = self.spline.knots();
         if let Some(k) = knots.iter().position(|&v| v == s) {
             return self.knot_states[k].clone();
@@ -204,7 +98,7 @@ impl Piece {
     /// `x` with the piece's locks in place and, in a closed-chain step, projected onto
     /// the manifold with the locks and its progress value held (within the step's ranges
     /// if the plain projection leaves them).
-    fn project_sample(&self, task: &FoldTask, mut x: Vec<f64>, sc: &mut Scratch) -> Vec<f64> {
+    pub(super) fn project_sample(&self, task: &FoldTask, mut x: Vec<f64>, sc: &mut Scratch) -> Vec<f64> {
         for &(i, v) in &self.locks {
             x[i] = v;
         }
@@ -252,214 +146,9 @@ impl Piece {
     }
 }
 
-/// Builds the pieces, times them, samples them into a plan and verifies it, refining the
-/// knots where the samples fail a geometric check.
-pub fn timed_plan(
-    task: &FoldTask,
-    steps: &[StepStates],
-    timing: &TimingOptions,
-    vopts: &VerifyOptions,
-) -> Result<(Plan, VerifyReport, TimingReport), AttemptFailure> {
-    let clock = std::time::Instant::now();
-    let fail = |w: String| AttemptFailure::Timing(w);
-    let mut raw: Vec<Vec<Vec<f64>>> = steps.iter().map(|s| s.states.clone()).collect();
-    let mut knots: Vec<Vec<usize>> = steps
-        .iter()
-        .map(|s| distinct(&s.states, &s.knots))
-        .collect();
-    // Grid points per knot interval, as a multiple of what the sample step asks for.
-    let mut density: Vec<Vec<usize>> = knots
-        .iter()
-        .map(|k| vec![1; k.len().saturating_sub(1)])
-        .collect();
-    let robot = task.robot();
-    let nr = robot.dof();
-    let bounds = JointBounds {
-        velocity: robot.velocity_limits(),
-        acceleration: robot
-            .acceleration_limits()
-            .iter()
-            .map(|a| a.map_or(f64::INFINITY, |a| a * ACCELERATION_MARGIN))
-            .collect(),
-        scheme: Scheme::Interpolation,
-    };
-    let mut sc = Scratch {
-        ps: None,
-        y: vec![0.0; task.coordinates().len()],
-        d1: vec![0.0; task.coordinates().len()],
-        d2: vec![0.0; task.coordinates().len()],
-    };
-    let mut fk = FkData::new(robot);
-    let mut verify_seconds = 0.0;
-    let accel: Vec<f64> = robot
-        .acceleration_limits()
-        .iter()
-        .map(|a| a.unwrap_or(f64::INFINITY))
-        .collect();
-    for round in 0..=timing.refinements {
-        let mut pieces = Vec::with_capacity(steps.len());
-        for (k, st) in steps.iter().enumerate() {
-            // Built and timed; where the finite-difference accelerations of its states
-            // exceed the limits, the grid is made denser there and the step built again.
-            let mut tries = 0;
-            let piece = loop {
-                let p = build_piece(
-                    task,
-                    st.kind,
-                    &raw[k],
-                    &knots[k],
-                    &density[k],
-                    timing,
-                    vopts.segment_tolerance,
-                    &mut sc,
-                )
-                .and_then(|mut p| {
-                    let tt = std::time::Instant::now();
-                    time_piece(task, &mut p, timing, &bounds, &mut fk)?;
-                    if std::env::var_os("FOLD_DEBUG").is_some() { eprintln!("T topp {:?} {} {:.4}", st.kind, p.grid.len(), tt.elapsed().as_secs_f64()); }
-                    Ok(p)
-                })
-                .map_err(|w| fail(format!("{} step: {w}", st.kind.name())))?;
-                let mut again = false;
-                // A sample outside the step's ranges: the spline overshoots between its
-                // knots there, and gets a knot more (from the back, so that the knots
-                // still to refine keep their places).
-                let step = task.step(st.kind);
-                let mut outside: Vec<usize> = Vec::new();
-                for (x, &g) in p.grid_states.iter().zip(&p.grid) {
-                    if task.range_violation(step, x).is_some() {
-                        let iv = p.knot_interval(g);
-                        if !outside.contains(&iv) {
-                            outside.push(iv);
-                        }
-                    }
-                }
-                for &iv in outside.iter().rev() {
-                    if refine(task, &p, &mut raw[k], &mut knots[k], iv, &mut sc) {
-                        let d = density[k][iv];
-                        density[k].insert(iv, d);
-                        again = true;
-                    }
-                }
-                if outside.is_empty() {
-                    for iv in p.fast_intervals(&accel, vopts.dynamics_slack) {
-                        if let Some(d) = density[k].get_mut(iv).filter(|d| **d < MAX_DENSITY) {
-                            *d *= 2;
-                            again = true;
-                        }
-                    }
-                }
-                tries += 1;
-                if !again || tries > DENSER_TRIES {
-                    break p;
-                }
-            };
-            pieces.push(piece);
-        }
-        let (plan, owners) = sample(task, &pieces, timing, nr, &mut sc);
-        let tv = std::time::Instant::now();
-        let report = verify(task, &plan, vopts);
-        verify_seconds += tv.elapsed().as_secs_f64();
-        if std::env::var_os("FOLD_DEBUG").is_some() { eprintln!("T verify {:.4} total {:.4}", tv.elapsed().as_secs_f64(), clock.elapsed().as_secs_f64()); }
-        let report_timing = || TimingReport {
-            method: "TOPP-RA on a natural cubic spline per step".into(),
-            velocity_limits: bounds.velocity.clone(),
-            acceleration_limits: robot.acceleration_limits(),
-            tool_speed: timing.tool_speed,
-            rate: timing.rate,
-            refinements: round,
-            steps: pieces
-                .iter()
-                .map(|p| StepTiming {
-                    step: p.kind,
-                    knots: p.knot_states.len(),
-                    grid: p.grid.len(),
-                    duration: p.timing.duration(),
-                })
-                .collect(),
-            seconds: clock.elapsed().as_secs_f64(),
-            verify_seconds,
-        };
-        if report.valid {
-            return Ok((plan, report, report_timing()));
-        }
-        // The knot intervals to refine; the plan as it is (for the caller to refuse) if
-        // no violation is one a knot more can mend, or the refinements are spent.
-        let mut todo: Vec<(usize, usize)> = Vec::new();
-        let mut denser: Vec<(usize, usize)> = Vec::new();
-        for v in &report.violations {
-            let list = if GEOMETRIC.contains(&v.what.as_str()) {
-                &mut todo
-            } else if DYNAMIC.contains(&v.what.as_str()) {
-                &mut denser
-            } else {
-                continue;
-            };
-            for i in [v.state.saturating_sub(1), v.state, v.state + 1] {
-                if let Some(&o) = owners.get(i) {
-                    if !list.contains(&o) {
-                        list.push(o);
-                    }
-                }
-            }
-        }
-        denser.retain(|&(k, iv)| density[k].get(iv).is_some_and(|&d| d < MAX_DENSITY));
-        if std::env::var_os("FOLD_DEBUG").is_some() {
-            for v in report.violations.iter().take(6) {
-                eprintln!("round {round}: state {} ({:?}) {}: {}", v.state, plan.states[v.state.min(plan.states.len() - 1)].step, v.what, v.detail);
-            }
-        }
-        if let Some(path) = std::env::var_os("FOLD_DEBUG_PLAN") {
-            let _ = std::fs::write(path, serde_json::to_string(&plan).unwrap_or_default());
-        }
-        if (todo.is_empty() && denser.is_empty()) || round == timing.refinements {
-            return Ok((plan, report, report_timing()));
-        }
-        for &(k, iv) in &denser {
-            density[k][iv] *= 2;
-        }
-        todo.sort_unstable();
-        // From the back, so that inserted states do not shift the intervals still to do.
-        for &(k, iv) in todo.iter().rev() {
-            if refine(task, &pieces[k], &mut raw[k], &mut knots[k], iv, &mut sc) {
-                let d = density[k][iv];
-                density[k].insert(iv, d);
-            }
-        }
-    }
-    unreachable!("the last round returns")
-}
-
-/// Violations a knot more can mend: the spline left the planned path there.
-const GEOMETRIC: [&str; 7] = [
-    "closure",
-    "segment closure",
-    "collision",
-    "segment collision",
-    "range",
-    "joint step",
-    "progress",
-];
-
-/// Violations a denser grid can mend: the limits hold at the grid points, and the path's
-/// curvature changed too fast between them.
-const DYNAMIC: [&str; 4] = [
-    "acceleration",
-    "jerk",
-    "stated acceleration",
-    "stated velocity",
-];
-
-/// How many times a step is built again (knots added where samples leave the ranges, a
-/// denser grid where accelerations exceed the limits) before verify sees it.
-const DENSER_TRIES: usize = 4;
-
-/// The densest grid, as a multiple of the sample step's.
-const MAX_DENSITY: usize = 8;
-
 /// `knots` without the knots that repeat the one before (the last kept knot is replaced
 /// by the step's last state).
-fn distinct(states: &[Vec<f64>], knots: &[usize]) -> Vec<usize> {
+pub(super) fn distinct(states: &[Vec<f64>], knots: &[usize]) -> Vec<usize> {
     let mut out: Vec<usize> = Vec::with_capacity(knots.len());
     for &k in knots {
         match out.last() {
@@ -477,7 +166,7 @@ fn distinct(states: &[Vec<f64>], knots: &[usize]) -> Vec<usize> {
 /// One knot more in interval `iv` of a piece: the planned state halfway between its knots,
 /// or, where they are neighbours, a new state halfway along their segment (projected in a
 /// closed-chain step).
-fn refine(
+pub(super) fn refine(
     task: &FoldTask,
     piece: &Piece,
     raw: &mut Vec<Vec<f64>>,
@@ -534,7 +223,7 @@ fn refine(
 }
 
 /// The spline through the knots and its grid, with every grid state.
-fn build_piece(
+pub(super) fn build_piece(
     task: &FoldTask,
     kind: StepKind,
     raw: &[Vec<f64>],
@@ -670,7 +359,7 @@ fn build_piece(
 /// Times a piece from rest to rest: TOPP-RA under the joint limits and, while a gripper
 /// holds the garment, the tool-speed limit (sdot <= v_tool / |dp/ds| for every tool
 /// centre point p, dp/ds by differences of forward kinematics along the grid).
-fn time_piece(
+pub(super) fn time_piece(
     task: &FoldTask,
     piece: &mut Piece,
     timing: &TimingOptions,
@@ -731,7 +420,7 @@ fn time_piece(
 /// (the interval's sddot at both ends, where the timing keeps the limits), which is how a
 /// trajectory controller interpolates them; the samples of a closed-chain step are then
 /// projected onto its manifold.
-fn sample(
+pub(super) fn sample(
     task: &FoldTask,
     pieces: &[Piece],
     timing: &TimingOptions,
