@@ -250,6 +250,46 @@ fn print_summary(
         grippers.join(", ")
     );
     println!("planning time: {seconds:.3} s ({planner})");
+    if let Some(timing) = &plan.timing {
+        let steps: Vec<String> = timing
+            .steps
+            .iter()
+            .map(|s| format!("{} {:.2} s", s.step.name(), s.duration))
+            .collect();
+        let rate = timing
+            .rate
+            .map(|r| format!(", states at {r} Hz"))
+            .unwrap_or_default();
+        println!(
+            "timing: time-optimal under the joint limits and a tool speed of {} m/s while holding ({}{rate})",
+            timing.tool_speed,
+            steps.join(", ")
+        );
+        let names = robot.joint_names();
+        let peak = |pick: fn(&fold_plan::fold::PlanState) -> &Vec<f64>, limits: &[Option<f64>]| {
+            let mut best: Option<(f64, usize)> = None;
+            for s in &plan.states {
+                for (j, v) in pick(s).iter().enumerate() {
+                    if let Some(l) = limits.get(j).copied().flatten() {
+                        let r = v.abs() / l;
+                        if best.is_none_or(|(b, _)| r > b) {
+                            best = Some((r, j));
+                        }
+                    }
+                }
+            }
+            best.map(|(r, j)| format!("{:.0} % ({})", 100.0 * r, names[j]))
+                .unwrap_or_else(|| "no limits given".into())
+        };
+        let v_lim: Vec<Option<f64>> = robot.velocity_limits().into_iter().map(Some).collect();
+        println!(
+            "peak joint speed {} of its limit, peak acceleration {} (finite differences: {:.0} % and {:.0} %)",
+            peak(|s| &s.v, &v_lim),
+            peak(|s| &s.a, &robot.acceleration_limits()),
+            100.0 * report.max_velocity_ratio,
+            100.0 * report.max_acceleration_ratio
+        );
+    }
     let fold: Vec<&Vec<f64>> = plan
         .step_states(StepKind::Fold)
         .map(|(_, s)| &s.x)

@@ -31,13 +31,24 @@ fn bounds(points: impl Iterator<Item = (f64, f64)>, pad: f64) -> (f64, f64, f64,
 pub fn draw(task: &FoldTask, plan: &Plan, file: &Path) -> Result<(), CliError> {
     let mut svg = String::new();
     {
-        let root = SVGBackend::with_string(&mut svg, (1400, 1000)).into_drawing_area();
+        let root = SVGBackend::with_string(&mut svg, (1400, 1350)).into_drawing_area();
         root.fill(&WHITE).map_err(perr)?;
         let (top, bottom) = root.split_vertically(600);
         let (left, right) = top.split_horizontally(700);
         side_view(task, plan, &left)?;
         top_view(task, plan, &right)?;
-        joints(task, plan, &bottom)?;
+        let (middle, lowest) = bottom.split_vertically(400);
+        joints(task, plan, &middle)?;
+        let (vel, acc) = lowest.split_horizontally(700);
+        let robot = task.robot();
+        let v_max = robot.velocity_limits();
+        let a_max: Vec<f64> = robot
+            .acceleration_limits()
+            .iter()
+            .map(|a| a.unwrap_or(f64::NAN))
+            .collect();
+        against_limits(task, plan, &vel, "velocity", |s| &s.v, &v_max)?;
+        against_limits(task, plan, &acc, "acceleration", |s| &s.a, &a_max)?;
         root.present().map_err(perr)?;
     }
     write_atomic(file, svg.as_bytes())
@@ -368,5 +379,60 @@ where
         .border_style(BLACK)
         .draw()
         .map_err(perr)?;
+    Ok(())
+}
+
+/// Every joint's stated velocity or acceleration over time as a fraction of its limit, with
+/// the limits at +-1 (joints without a limit are left out).
+fn against_limits<DB: DrawingBackend>(
+    task: &FoldTask,
+    plan: &Plan,
+    area: &DrawingArea<DB, plotters::coord::Shift>,
+    what: &str,
+    values: impl Fn(&fold_plan::fold::PlanState) -> &Vec<f64>,
+    limits: &[f64],
+) -> Result<(), CliError>
+where
+    DB::ErrorType: 'static,
+{
+    let tmax = plan.duration().max(1e-3);
+    let mut chart = ChartBuilder::on(area)
+        .caption(
+            format!("joint {what} / its limit over time (s)"),
+            ("sans-serif", 18),
+        )
+        .margin(12)
+        .x_label_area_size(35)
+        .y_label_area_size(50)
+        .build_cartesian_2d(0.0..tmax, -1.15..1.15)
+        .map_err(perr)?;
+    chart
+        .configure_mesh()
+        .x_desc("t (s)")
+        .y_desc(format!("{what} / limit"))
+        .draw()
+        .map_err(perr)?;
+    for bound in [-1.0, 1.0] {
+        chart
+            .draw_series(LineSeries::new(
+                vec![(0.0, bound), (tmax, bound)],
+                RED.stroke_width(2),
+            ))
+            .map_err(perr)?;
+    }
+    for (j, &limit) in limits.iter().enumerate().take(task.robot().dof()) {
+        if !(limit.is_finite() && limit > 0.0) {
+            continue;
+        }
+        let c = if j == 0 { BLACK } else { COLORS[(j - 1) % 7] };
+        let pts: Vec<(f64, f64)> = plan
+            .states
+            .iter()
+            .filter_map(|s| values(s).get(j).map(|v| (s.t, v / limit)))
+            .collect();
+        chart
+            .draw_series(LineSeries::new(pts, c.stroke_width(1)))
+            .map_err(perr)?;
+    }
     Ok(())
 }

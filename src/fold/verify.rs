@@ -433,9 +433,14 @@ impl Checker<'_> {
                     }
                     (None, None) => continue,
                 };
-                // The velocity changes by up to a_max dt over an interval; without an
-                // acceleration limit, by what the positions show.
-                let scale = if lim_a.is_finite() { lim_a * dt } else { jump };
+                // The velocity changes by up to a_max dt over an interval. Without an
+                // acceleration limit it may jump (a step that starts from rest starts at
+                // speed), and no velocity is implied by the positions.
+                if !lim_a.is_finite() {
+                    continue;
+                }
+                let _ = jump;
+                let scale = lim_a * dt;
                 let tol = opts.dynamics_slack * v_max[j] + scale;
                 if (s.v[j] - fd).abs() > tol {
                     let detail = format!(

@@ -8,8 +8,18 @@ use rand_chacha::ChaCha8Rng;
 pub const URDF: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/robots/clopema.urdf");
 pub const SRDF: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/robots/clopema.srdf");
 
+/// CloPeMa as the tool loads it: robots/clopema.urdf with robots/clopema.joint_limits.yaml.
 pub fn clopema() -> Robot {
-    Robot::from_urdf_file(URDF).expect("robots/clopema.urdf loads")
+    let robot = Robot::from_urdf_file(URDF).expect("robots/clopema.urdf loads");
+    let limits = fold_plan::robot::JointLimitsFile::load(
+        &robot,
+        std::path::Path::new(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/robots/clopema.joint_limits.yaml"
+        )),
+    )
+    .expect("robots/clopema.joint_limits.yaml loads");
+    robot.with_joint_limits(&limits)
 }
 
 /// CloPeMa's SRDF, robots/clopema.srdf.

@@ -202,7 +202,7 @@ pub fn timed_plan(
                     }
                 }
                 if outside.is_empty() {
-                    for iv in p.fast_intervals(&accel, vopts.dynamics_slack) {
+                    for iv in p.fast_intervals(&bounds.velocity, &accel, vopts.dynamics_slack) {
                         if let Some(d) = density[k].get_mut(iv).filter(|d| **d < MAX_DENSITY) {
                             *d *= 2;
                             again = true;
@@ -294,7 +294,8 @@ const GEOMETRIC: [&str; 7] = [
 
 /// Violations a denser grid can mend: the limits hold at the grid points, and the path's
 /// curvature changed too fast between them.
-const DYNAMIC: [&str; 4] = [
+const DYNAMIC: [&str; 5] = [
+    "velocity",
     "acceleration",
     "jerk",
     "stated acceleration",

@@ -45,9 +45,9 @@ fn distance(a: &[f64], b: &[f64]) -> f64 {
 }
 
 impl Piece {
-    /// The knot intervals where the finite-difference acceleration of the grid states
-    /// (verify's formula) exceeds a limit by more than `slack`.
-    pub(super) fn fast_intervals(&self, limits: &[f64], slack: f64) -> Vec<usize> {
+    /// The knot intervals where the finite-difference velocity or acceleration of the
+    /// grid states (verify's formulas) exceeds a limit by more than half of `slack`.
+    pub(super) fn fast_intervals(&self, velocity: &[f64], limits: &[f64], slack: f64) -> Vec<usize> {
         let (x, t) = (&self.grid_states, &self.timing.t);
         let mut out: Vec<usize> = Vec::new();
         for i in 1..x.len().saturating_sub(1) {
@@ -56,10 +56,10 @@ impl Piece {
                 continue;
             }
             let fast = limits.iter().enumerate().any(|(j, &lim)| {
-                let a = 2.0
-                    * ((x[i + 1][j] - x[i][j]) / h2 - (x[i][j] - x[i - 1][j]) / h1)
-                    / (h1 + h2);
-                a.abs() > lim * (1.0 + 0.5 * slack)
+                let (v1, v2) = ((x[i][j] - x[i - 1][j]) / h1, (x[i + 1][j] - x[i][j]) / h2);
+                let a = 2.0 * (v2 - v1) / (h1 + h2);
+                let vl = velocity[j] * (1.0 + 0.5 * slack);
+                a.abs() > lim * (1.0 + 0.5 * slack) || v1.abs() > vl || v2.abs() > vl
             });
             if fast {
                 for s in [self.grid[i - 1], self.grid[i + 1]] {
