@@ -56,7 +56,7 @@ fn write_json(path: &Path, v: &serde_json::Value) {
 fn plan_file_has_the_documented_fields() {
     let (_, v) = denim_plan();
     assert_eq!(v["schema"], "fold-plan/plan");
-    assert_eq!(v["version"], 1);
+    assert_eq!(v["version"], 2);
     assert_eq!(v["seed"], 3);
     assert_eq!(v["problem"]["name"], "denim-strip");
     assert_eq!(v["coordinates"].as_array().unwrap().len(), 17);
@@ -89,9 +89,17 @@ fn verify_passes_the_plan_and_fails_tampered_copies() {
     let mut a = v.clone();
     let x = a["states"][mid]["x"][3].as_f64().unwrap();
     a["states"][mid]["x"][3] = serde_json::json!(x + 0.05);
-    // 2. A fold state deleted.
+    // 2. Fold states deleted after mid until a joint moves more than the joint step (0.05
+    // rad) to the next one left.
     let mut b = v.clone();
-    b["states"].as_array_mut().unwrap().remove(mid);
+    let jump = |a: &serde_json::Value, b: &serde_json::Value| -> f64 {
+        (0..13)
+            .map(|j| (a["x"][j].as_f64().unwrap() - b["x"][j].as_f64().unwrap()).abs())
+            .fold(0.0, f64::max)
+    };
+    while jump(&b["states"][mid], &b["states"][mid + 1]) <= 0.06 {
+        b["states"].as_array_mut().unwrap().remove(mid + 1);
+    }
     // 3. The azimuth changed mid-fold (coordinate 13 is r1_azimuth).
     assert_eq!(v["coordinates"][13], "r1_azimuth");
     let mut c = v.clone();
@@ -99,10 +107,18 @@ fn verify_passes_the_plan_and_fails_tampered_copies() {
         let az = c["states"][i]["x"][13].as_f64().unwrap();
         c["states"][i]["x"][13] = serde_json::json!(az + 0.05);
     }
+    // 4. The plan run 30 % faster: every time stamp scaled by 0.7 (accelerations 2 times
+    // the timing's).
+    let mut d = v.clone();
+    for s in d["states"].as_array_mut().unwrap() {
+        let t = s["t"].as_f64().unwrap();
+        s["t"] = serde_json::json!(0.7 * t);
+    }
     for (name, doc, needle) in [
         ("nudged", a, "closure"),
         ("deleted", b, "joint step"),
         ("azimuth", c, "lock"),
+        ("faster", d, "acceleration"),
     ] {
         let p = tmp(&format!("tampered-{name}.json"));
         write_json(&p, &doc);
@@ -134,8 +150,16 @@ fn same_seed_gives_the_same_plan_file_apart_from_timing() {
         serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
     let mut first = first.clone();
     for v in [&mut first, &mut second] {
-        for timing in ["planning_seconds", "sampling_seconds", "verify_seconds"] {
+        for timing in [
+            "planning_seconds",
+            "sampling_seconds",
+            "verify_seconds",
+            "timing_seconds",
+        ] {
             v["planner"][timing] = serde_json::json!(0);
+        }
+        for timing in ["seconds", "verify_seconds"] {
+            v["timing"][timing] = serde_json::json!(0);
         }
     }
     assert_eq!(

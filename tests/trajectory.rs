@@ -187,7 +187,11 @@ fn check(label: &str, points: &[Point], names: &[String]) -> [f64; 6] {
         "stated acceleration",
     ];
     for (k, w) in what.iter().enumerate() {
-        assert!(r[k] <= 1.0 + SLACK, "{label}: {w} at {:.3} of its limit", r[k]);
+        assert!(
+            r[k] <= 1.0 + SLACK,
+            "{label}: {w} at {:.3} of its limit",
+            r[k]
+        );
     }
     assert!(
         r[5] <= SLACK,
@@ -216,7 +220,11 @@ fn the_main_job_is_within_the_limits_as_a_controller_reads_it() {
             points.len(), r[0], r[1], r[2], r[3], r[4]
         );
         // The timing uses the limits: some joint comes near its acceleration limit.
-        assert!(r[1] > 0.8, "seed {seed}: accelerations reach only {:.2} of the limit", r[1]);
+        assert!(
+            r[1] > 0.8,
+            "seed {seed}: accelerations reach only {:.2} of the limit",
+            r[1]
+        );
     }
 }
 
@@ -251,7 +259,11 @@ fn the_denim_strip_and_a_controller_rate_are_within_the_limits() {
     let steps: Vec<f64> = points.windows(2).map(|w| w[1].t - w[0].t).collect();
     let at_rate = steps.iter().filter(|&&h| (h - 0.01).abs() < 1e-8).count();
     // Only a step's last interval is shorter (each step ends at its own time).
-    assert!(at_rate + 4 >= steps.len(), "{at_rate} of {} steps are 10 ms", steps.len());
+    assert!(
+        at_rate + 4 >= steps.len(),
+        "{at_rate} of {} steps are 10 ms",
+        steps.len()
+    );
     assert!(steps.iter().all(|&h| h <= 0.01 + 1e-8));
 }
 
@@ -260,13 +272,8 @@ fn the_denim_strip_and_a_controller_rate_are_within_the_limits() {
 fn a_rate_that_is_not_positive_is_refused() {
     for bad in ["0", "-5", "nan", "inf"] {
         let rate = format!("--rate={bad}");
-        let (code, _, err) = common::run_fold_plan(&[
-            "--robot",
-            "robots/clopema.urdf",
-            "--fold",
-            "x_f=0.4",
-            &rate,
-        ]);
+        let (code, _, err) =
+            common::run_fold_plan(&["--robot", "robots/clopema.urdf", "--fold", "x_f=0.4", &rate]);
         assert_eq!(code, 2, "--rate {bad}: {err}");
         assert!(err.contains("--rate"), "{err}");
     }

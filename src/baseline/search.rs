@@ -36,7 +36,7 @@ pub const LADDER_ALTERNATIVES: usize = 4;
 /// How the ladders along one profile ended.
 enum Along {
     /// A verified plan.
-    Planned((Plan, VerifyReport)),
+    Planned(Box<(Plan, VerifyReport)>),
     /// Some arm's ladder failed at this path point.
     Failed(usize),
     /// Every ladder passed; the combined path failed.
@@ -305,7 +305,7 @@ impl Search<'_> {
                     blocked.extend(hits.into_iter().map(|r| (r, prof.states[r])));
                 };
                 match self.along_profile(combo, azimuths, &prof, &mut Vec::new())? {
-                    Along::Planned(done) => return Ok(Some(done)),
+                    Along::Planned(done) => return Ok(Some(*done)),
                     Along::Failed(at) => {
                         let r = rows.partition_point(|&i| i <= at).saturating_sub(1);
                         for rr in r..(r + 2).min(rows.len()) {
@@ -416,7 +416,7 @@ impl Search<'_> {
                 self.fopts,
                 &mut self.scratch,
             ) {
-                Ok(done) => Ok(Along::Planned(done)),
+                Ok(done) => Ok(Along::Planned(Box::new(done))),
                 Err(why) => {
                     self.drops.add(
                         format!("combined path: {}", why.kind()),

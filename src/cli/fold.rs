@@ -134,13 +134,7 @@ pub fn run(args: &FoldArgs) -> Result<(), CliError> {
     }
     let _ = ctrlc::set_handler(|| CANCEL.store(true, Ordering::SeqCst));
     let task = Arc::new(args.problem.task()?);
-    let (outcome, seed) = plan_with(
-        &task,
-        &args.planner,
-        args.seed,
-        args.time_limit,
-        args.rate,
-    )?;
+    let (outcome, seed) = plan_with(&task, &args.planner, args.seed, args.time_limit, args.rate)?;
     let (plan, stats, report) = match outcome {
         Ok(r) => r,
         Err(f) => {

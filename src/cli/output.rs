@@ -126,7 +126,11 @@ pub fn plan_ros(plan: &Plan) -> Result<serde_json::Value, CliError> {
             continue;
         }
         last = Some(stamp);
-        let pick = |list: &[f64]| -> Vec<f64> { (0..n).map(|j| list.get(j).copied().unwrap_or(0.0)).collect() };
+        let pick = |list: &[f64]| -> Vec<f64> {
+            (0..n)
+                .map(|j| list.get(j).copied().unwrap_or(0.0))
+                .collect()
+        };
         points.push(json!({
             "positions": &s.x[..n],
             "velocities": pick(&s.v),

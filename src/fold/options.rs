@@ -41,6 +41,11 @@ pub const FOLLOW_TOLERANCE_FACTOR: f64 = 1e-2;
 /// looks at twice as many points as the planner did, so it is the stricter check.
 pub const VERIFY_RESOLUTION_FACTOR: f64 = 0.5;
 
+/// Shortcut attempts on the fold step: the towel's fold step at x_f = 0.4 (seeds 1-3,
+/// 2026-12-17) moved 12.3-12.8 rad without shortcuts, 8.6-10.1 with 40 attempts, 8.1-8.6
+/// with 200 and 8.0-8.7 with 400, the planning time within its seed-to-seed spread.
+pub const SHORTCUTS: usize = 200;
+
 /// Seed streams of the pipeline: the fold-end samples of batch b use
 /// seed * END_SEED_STRIDE + b, the grasp-start samples seed * START_SEED_STRIDE + b
 /// (two primes, so the streams of different seeds and batches do not coincide).
@@ -88,6 +93,8 @@ pub struct FoldPlanOptions {
     pub approach: ApproachOptions,
     /// The timing of the states.
     pub timing: TimingOptions,
+    /// Shortcut attempts on the fold step ([`crate::fold::shorten`]); 0 for none.
+    pub shortcuts: usize,
     /// What verify checks against.
     pub verify: VerifyOptions,
 }
@@ -121,6 +128,7 @@ impl FoldPlanOptions {
                 seed: p.seed,
                 iterations: APPROACH_ITERATIONS,
             },
+            shortcuts: SHORTCUTS,
             timing: TimingOptions {
                 sample_step: SAMPLE_STEP,
                 tool_speed: task.spec().garment.max_tool_speed,

@@ -19,6 +19,7 @@ use super::failure::{
 use super::fold_step::fold_on_manifold;
 use super::options::{FoldMethod, FoldPlanOptions, END_SEED_STRIDE, START_SEED_STRIDE};
 use super::plan::Plan;
+use super::shorten::{shorten_step, ShortenOptions};
 use super::trajectory::{timed_plan, StepStates};
 use super::verify::VerifyReport;
 use crate::planner::postprocess::{thin_indices, Scan};
@@ -310,6 +311,16 @@ pub fn assemble(
         (StepKind::Fold, fold),
         (StepKind::Release, release),
     ] {
+        let part = if kind == StepKind::Fold && opts.shortcuts > 0 {
+            let o = ShortenOptions {
+                attempts: opts.shortcuts,
+                max_joint_step: opts.verify.max_joint_step,
+                seed: opts.seed,
+            };
+            shorten_step(task, kind, part, &o)
+        } else {
+            part
+        };
         let knots = thin_knots(task, kind, &part);
         steps.push(StepStates {
             kind,

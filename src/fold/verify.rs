@@ -357,7 +357,9 @@ impl Checker<'_> {
             }
         }
         // Velocity on each interval between distinct instants.
-        let vel = |w: &[usize], j: usize| (states[w[1]].x[j] - states[w[0]].x[j]) / (states[w[1]].t - states[w[0]].t);
+        let vel = |w: &[usize], j: usize| {
+            (states[w[1]].x[j] - states[w[0]].x[j]) / (states[w[1]].t - states[w[0]].t)
+        };
         let mut acc: Vec<Vec<f64>> = Vec::new();
         for w in idx.windows(3) {
             let (t0, t1, t2) = (states[w[0]].t, states[w[1]].t, states[w[2]].t);
@@ -403,7 +405,8 @@ impl Checker<'_> {
         }
         for (p, &i) in idx.iter().enumerate() {
             let s = &states[i];
-            if s.v.len() != nr || s.a.len() != nr || s.v.iter().chain(&s.a).any(|v| !v.is_finite()) {
+            if s.v.len() != nr || s.a.len() != nr || s.v.iter().chain(&s.a).any(|v| !v.is_finite())
+            {
                 let detail = format!("expected {nr} finite velocities and accelerations");
                 self.add(i, "stated dynamics", detail, 0.0);
                 continue;
@@ -414,14 +417,25 @@ impl Checker<'_> {
             for j in 0..nr {
                 let lim_a = a_max[j].unwrap_or(f64::INFINITY);
                 if s.v[j].abs() > v_max[j] * slack {
-                    let detail = format!("{} is stated to move at {:.3} rad/s, limit {}", self.name(j), s.v[j], v_max[j]);
+                    let detail = format!(
+                        "{} is stated to move at {:.3} rad/s, limit {}",
+                        self.name(j),
+                        s.v[j],
+                        v_max[j]
+                    );
                     self.add(i, "stated velocity", detail, s.v[j].abs() - v_max[j]);
                 }
                 if s.a[j].abs() > lim_a * slack {
-                    let detail = format!("{} is stated to accelerate at {:.3} rad/s^2, limit {lim_a}", self.name(j), s.a[j]);
+                    let detail = format!(
+                        "{} is stated to accelerate at {:.3} rad/s^2, limit {lim_a}",
+                        self.name(j),
+                        s.a[j]
+                    );
                     self.add(i, "stated acceleration", detail, s.a[j].abs() - lim_a);
                 }
-                let q = |a: usize, b: usize| (states[b].x[j] - states[a].x[j]) / (states[b].t - states[a].t);
+                let q = |a: usize, b: usize| {
+                    (states[b].x[j] - states[a].x[j]) / (states[b].t - states[a].t)
+                };
                 let (fd, dt, jump) = match (before, after) {
                     (Some((a, b)), Some((c, d))) => {
                         let (h1, h2) = (states[b].t - states[a].t, states[d].t - states[c].t);

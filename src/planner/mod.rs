@@ -20,8 +20,8 @@ pub mod postprocess;
 pub mod projection_rrt;
 mod rrt;
 pub mod space;
-pub mod stats;
 pub mod spline;
+pub mod stats;
 pub mod toppra;
 mod tree;
 

@@ -77,9 +77,8 @@ impl CubicSpline {
             y[j] = a * y0[j]
                 + b * y1[j]
                 + ((a * a * a - a) * m0[j] + (b * b * b - b) * m1[j]) * h * h / 6.0;
-            d1[j] = (y1[j] - y0[j]) / h + ((1.0 - 3.0 * a * a) * m0[j] + (3.0 * b * b - 1.0) * m1[j])
-                * h
-                / 6.0;
+            d1[j] = (y1[j] - y0[j]) / h
+                + ((1.0 - 3.0 * a * a) * m0[j] + (3.0 * b * b - 1.0) * m1[j]) * h / 6.0;
             d2[j] = a * m0[j] + b * m1[j];
         }
     }
@@ -115,7 +114,11 @@ impl MonotoneCubic {
         // Ends: the secant, or zero next to a flat or turning interval; with the harmonic
         // mean inside, every tangent is at most three times its secants (Fritsch and
         // Carlson's sufficient condition for monotonicity).
-        m[0] = if n > 2 && d[0] * d[1] <= 0.0 { 0.0 } else { d[0] };
+        m[0] = if n > 2 && d[0] * d[1] <= 0.0 {
+            0.0
+        } else {
+            d[0]
+        };
         m[n - 1] = if n > 2 && d[n - 2] * d[n - 3] <= 0.0 {
             0.0
         } else {
@@ -271,7 +274,10 @@ mod tests {
             back |= a[0] < prev_sp - 1e-12;
             prev_sp = a[0];
         }
-        assert!(back, "the natural spline stays monotone here; the test shows nothing");
+        assert!(
+            back,
+            "the natural spline stays monotone here; the test shows nothing"
+        );
         for (k, &sk) in s.iter().enumerate() {
             assert!((mc.eval(sk) - y[k]).abs() < 1e-14);
         }

@@ -35,6 +35,9 @@ pub struct PathGrid {
     /// An upper bound on sdot per grid point besides the joints' (a tool-speed limit, for
     /// example); empty for none.
     pub sd_max: Vec<f64>,
+    /// A factor in (0, 1] on every acceleration limit per grid point (a stricter limit
+    /// where the caller found the grid too coarse); empty for 1 everywhere.
+    pub acceleration_scale: Vec<f64>,
 }
 
 /// Per-joint limits; `f64::INFINITY` where a joint has none.
@@ -151,7 +154,7 @@ fn point_constraints(path: &PathGrid, lim: &JointBounds, i: usize, out: &mut Vec
         if d != 0.0 && lim.velocity[j].is_finite() {
             xmax = xmax.min((lim.velocity[j] / d).powi(2));
         }
-        let a = lim.acceleration[j];
+        let a = lim.acceleration[j] * path.acceleration_scale.get(i).copied().unwrap_or(1.0);
         if a.is_finite() {
             let dd = path.ddq[i][j];
             out.push(Half { a: d, b: dd, c: a });
@@ -165,7 +168,8 @@ fn point_constraints(path: &PathGrid, lim: &JointBounds, i: usize, out: &mut Vec
     if lim.scheme == Scheme::Interpolation && i + 1 < path.s.len() {
         let d2 = 2.0 * (path.s[i + 1] - path.s[i]);
         for j in 0..lim.acceleration.len() {
-            let a = lim.acceleration[j];
+            let scale = path.acceleration_scale.get(i + 1).copied().unwrap_or(1.0);
+            let a = lim.acceleration[j] * scale;
             if a.is_finite() {
                 let (d, dd) = (path.dq[i + 1][j], path.ddq[i + 1][j]);
                 out.push(Half {
@@ -242,6 +246,15 @@ fn check(path: &PathGrid, lim: &JointBounds) -> Result<(), ToppError> {
         && (path.sd_max.len() != path.s.len() || path.sd_max.iter().any(|v| !(*v > 0.0)))
     {
         return bad("sd_max needs one positive value per grid point (or none)".into());
+    }
+    if !path.acceleration_scale.is_empty()
+        && (path.acceleration_scale.len() != path.s.len()
+            || path
+                .acceleration_scale
+                .iter()
+                .any(|v| !(*v > 0.0 && *v <= 1.0)))
+    {
+        return bad("acceleration_scale needs one value in (0, 1] per grid point (or none)".into());
     }
     if lim.acceleration.len() != n {
         return bad("one acceleration limit per joint is needed".into());
@@ -405,6 +418,7 @@ mod tests {
             dq: vec![d.to_vec(); n + 1],
             ddq: vec![vec![0.0; d.len()]; n + 1],
             sd_max: vec![],
+            acceleration_scale: vec![],
         }
     }
 
@@ -455,6 +469,7 @@ mod tests {
                 ddq: s.iter().map(|&s| vec![-s.cos(), -s.sin(), 0.5]).collect(),
                 s,
                 sd_max: vec![],
+                acceleration_scale: vec![],
             }
         };
         let lim = JointBounds {

@@ -113,7 +113,6 @@ pub struct TimingReport {
     pub verify_seconds: f64,
 }
 
-
 /// Builds the pieces, times them, samples them into a plan and verifies it, refining the
 /// knots where the samples fail a geometric check.
 pub fn timed_plan(
@@ -128,6 +127,11 @@ pub fn timed_plan(
     let mut knots: Vec<Vec<usize>> = steps
         .iter()
         .map(|s| distinct(&s.states, &s.knots))
+        .collect();
+    // Factor on the acceleration limits per knot interval.
+    let mut slow: Vec<Vec<f64>> = knots
+        .iter()
+        .map(|k| vec![1.0; k.len().saturating_sub(1)])
         .collect();
     // Grid points per knot interval, as a multiple of what the sample step asks for.
     let mut density: Vec<Vec<usize>> = knots
@@ -176,7 +180,7 @@ pub fn timed_plan(
                     &mut sc,
                 )
                 .and_then(|mut p| {
-                    time_piece(task, &mut p, timing, &bounds, &mut fk)?;
+                    time_piece(task, &mut p, timing, &bounds, &slow[k], &mut fk)?;
                     Ok(p)
                 })
                 .map_err(|w| fail(format!("{} step: {w}", st.kind.name())))?;
@@ -196,15 +200,23 @@ pub fn timed_plan(
                 }
                 for &iv in outside.iter().rev() {
                     if refine(task, &p, &mut raw[k], &mut knots[k], iv, &mut sc) {
-                        let d = density[k][iv];
+                        let (d, f) = (density[k][iv], slow[k][iv]);
                         density[k].insert(iv, d);
+                        slow[k].insert(iv, f);
                         again = true;
                     }
                 }
                 if outside.is_empty() {
                     for iv in p.fast_intervals(&bounds.velocity, &accel, vopts.dynamics_slack) {
-                        if let Some(d) = density[k].get_mut(iv).filter(|d| **d < MAX_DENSITY) {
+                        let Some(d) = density[k].get_mut(iv) else {
+                            continue;
+                        };
+                        if *d < MAX_DENSITY {
                             *d *= 2;
+                            again = true;
+                        } else if slow[k][iv] > MIN_SLOW {
+                            // As dense as allowed: a stricter limit on this interval.
+                            slow[k][iv] *= SLOWER;
                             again = true;
                         }
                     }
@@ -262,19 +274,27 @@ pub fn timed_plan(
                 }
             }
         }
-        denser.retain(|&(k, iv)| density[k].get(iv).is_some_and(|&d| d < MAX_DENSITY));
+        denser.retain(|&(k, iv)| {
+            density[k].get(iv).is_some_and(|&d| d < MAX_DENSITY)
+                || slow[k].get(iv).is_some_and(|&s| s > MIN_SLOW)
+        });
         if (todo.is_empty() && denser.is_empty()) || round == timing.refinements {
             return Ok((plan, report, report_timing()));
         }
         for &(k, iv) in &denser {
-            density[k][iv] *= 2;
+            if density[k][iv] < MAX_DENSITY {
+                density[k][iv] *= 2;
+            } else if slow[k][iv] > MIN_SLOW {
+                slow[k][iv] *= SLOWER;
+            }
         }
         todo.sort_unstable();
         // From the back, so that inserted states do not shift the intervals still to do.
         for &(k, iv) in todo.iter().rev() {
             if refine(task, &pieces[k], &mut raw[k], &mut knots[k], iv, &mut sc) {
-                let d = density[k][iv];
+                let (d, f) = (density[k][iv], slow[k][iv]);
                 density[k].insert(iv, d);
+                slow[k].insert(iv, f);
             }
         }
     }
@@ -304,8 +324,15 @@ const DYNAMIC: [&str; 5] = [
 
 /// How many times a step is built again (knots added where samples leave the ranges, a
 /// denser grid where accelerations exceed the limits) before verify sees it.
-const DENSER_TRIES: usize = 4;
+const DENSER_TRIES: usize = 5;
+
+/// Where the grid is as dense as allowed and accelerations still exceed the limits
+/// between its points (next to a sharp turn of the path, where the timing nearly stops),
+/// the interval's limits are lowered by this factor, down to [`MIN_SLOW`].
+const SLOWER: f64 = 0.85;
+
+/// See [`SLOWER`].
+const MIN_SLOW: f64 = 0.3;
 
 /// The densest grid, as a multiple of the sample step's.
-const MAX_DENSITY: usize = 8;
-
+const MAX_DENSITY: usize = 16;

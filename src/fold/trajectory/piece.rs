@@ -47,7 +47,12 @@ fn distance(a: &[f64], b: &[f64]) -> f64 {
 impl Piece {
     /// The knot intervals where the finite-difference velocity or acceleration of the
     /// grid states (verify's formulas) exceeds a limit by more than half of `slack`.
-    pub(super) fn fast_intervals(&self, velocity: &[f64], limits: &[f64], slack: f64) -> Vec<usize> {
+    pub(super) fn fast_intervals(
+        &self,
+        velocity: &[f64],
+        limits: &[f64],
+        slack: f64,
+    ) -> Vec<usize> {
         let (x, t) = (&self.grid_states, &self.timing.t);
         let mut out: Vec<usize> = Vec::new();
         for i in 1..x.len().saturating_sub(1) {
@@ -98,7 +103,12 @@ impl Piece {
     /// `x` with the piece's locks in place and, in a closed-chain step, projected onto
     /// the manifold with the locks and its progress value held (within the step's ranges
     /// if the plain projection leaves them).
-    pub(super) fn project_sample(&self, task: &FoldTask, mut x: Vec<f64>, sc: &mut Scratch) -> Vec<f64> {
+    pub(super) fn project_sample(
+        &self,
+        task: &FoldTask,
+        mut x: Vec<f64>,
+        sc: &mut Scratch,
+    ) -> Vec<f64> {
         for &(i, v) in &self.locks {
             x[i] = v;
         }
@@ -223,6 +233,9 @@ pub(super) fn refine(
 }
 
 /// The spline through the knots and its grid, with every grid state.
+// The step's planned states, its knots and their grid densities are three views of one
+// step that the refinement loop edits separately.
+#[allow(clippy::too_many_arguments)]
 pub(super) fn build_piece(
     task: &FoldTask,
     kind: StepKind,
@@ -240,7 +253,7 @@ pub(super) fn build_piece(
     for w in knot_states.windows(2) {
         s.push(s.last().expect("not empty") + distance(&w[0], &w[1]));
     }
-    let locks = if step.closed {
+    let mut locks: Vec<(usize, f64)> = if step.closed {
         step.lock_values(&knot_states[0])
     } else {
         // The approach moves the robot joints only.
@@ -248,11 +261,17 @@ pub(super) fn build_piece(
             .map(|i| (i, knot_states[0][i]))
             .collect()
     };
+    // The joints the task holds stay exactly where they are.
+    for &j in task.held_joints() {
+        if !locks.iter().any(|&(i, _)| i == j) {
+            locks.push((j, knot_states[0][j]));
+        }
+    }
     // A step that does not move is one state at rest.
     if knot_states.len() < 2 {
         let x = knot_states[0].clone();
-        let spline = CubicSpline::natural(vec![0.0, 1.0], vec![x.clone(), x.clone()])
-            .expect("two knots");
+        let spline =
+            CubicSpline::natural(vec![0.0, 1.0], vec![x.clone(), x.clone()]).expect("two knots");
         return Ok(Piece {
             kind,
             spline,
@@ -345,7 +364,10 @@ pub(super) fn build_piece(
         .ok_or_else(|| "the grid is not increasing".to_string())?;
     piece.knot_states = piece.grid_states.clone();
     piece.monotone = piece.progress.and_then(|p| {
-        MonotoneCubic::new(grid.clone(), piece.grid_states.iter().map(|x| x[p]).collect())
+        MonotoneCubic::new(
+            grid.clone(),
+            piece.grid_states.iter().map(|x| x[p]).collect(),
+        )
     });
     for &g in &grid {
         piece.spline.eval(g, &mut sc.y, &mut sc.d1, &mut sc.d2);
@@ -364,6 +386,7 @@ pub(super) fn time_piece(
     piece: &mut Piece,
     timing: &TimingOptions,
     bounds: &JointBounds,
+    slow: &[f64],
     fk: &mut FkData,
 ) -> Result<(), String> {
     let n = piece.grid.len();
@@ -408,6 +431,11 @@ pub(super) fn time_piece(
         dq: piece.dq.clone(),
         ddq: piece.ddq.clone(),
         sd_max,
+        acceleration_scale: piece
+            .grid
+            .iter()
+            .map(|&g| slow.get(piece.knot_interval(g)).copied().unwrap_or(1.0))
+            .collect(),
     };
     piece.timing = parametrise(&grid, bounds, 0.0, 0.0).map_err(|e| e.to_string())?;
     Ok(())
@@ -445,7 +473,8 @@ pub(super) fn sample(
         }
         let dim = p.spline.dim();
         // x' and x'' of every coordinate at the grid points.
-        let (mut y, mut d1s, mut d2s) = (vec![0.0; dim], Vec::with_capacity(n), Vec::with_capacity(n));
+        let (mut y, mut d1s, mut d2s) =
+            (vec![0.0; dim], Vec::with_capacity(n), Vec::with_capacity(n));
         for &g in &p.grid {
             let (mut d1, mut d2) = (vec![0.0; dim], vec![0.0; dim]);
             p.spline.eval(g, &mut y, &mut d1, &mut d2);

@@ -1,0 +1,131 @@
+//! Shortcuts of a closed-chain step on its manifold (the random shortcutting of Geraerts
+//! and Overmars, "Creating high-quality paths for motion planning", IJRR 26(8), 2007, on a
+//! constraint manifold as in OMPL's constrained path simplification): two states of the
+//! step are joined by the straight line between them, sampled at the joint step and each
+//! sample projected back onto the step's manifold with the step's locks and the progress
+//! coordinate (interpolated, so it stays monotone) held. The new stretch replaces the old
+//! one if every projected state is in range and free of collisions, no joint jumps between
+//! neighbours, and it is shorter in joint space. The segments between the new states are
+//! left to the timing, which verifies its samples and adds these states back as knots where
+//! a check fails.
+
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+use crate::manifold::{project, Fixed, ProjectOptions, ProjectScratch};
+use crate::planner::max_abs_diff;
+use crate::task::{FoldTask, StepKind};
+
+/// How hard to try.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ShortenOptions {
+    /// Shortcut attempts.
+    pub attempts: usize,
+    /// Largest joint move between the states of a shortcut, rad.
+    pub max_joint_step: f64,
+    /// Seed of the choice of the states joined.
+    pub seed: u64,
+}
+
+fn joint_length(path: &[Vec<f64>], nr: usize) -> Vec<f64> {
+    let mut out = vec![0.0];
+    for w in path.windows(2) {
+        let d: f64 = w[0][..nr]
+            .iter()
+            .zip(&w[1][..nr])
+            .map(|(a, b)| (a - b) * (a - b))
+            .sum::<f64>()
+            .sqrt();
+        out.push(out.last().expect("not empty") + d);
+    }
+    out
+}
+
+/// The states of step `kind`, shortened by up to `opts.attempts` shortcuts; the first and
+/// last state stay.
+pub fn shorten_step(
+    task: &FoldTask,
+    kind: StepKind,
+    states: Vec<Vec<f64>>,
+    opts: &ShortenOptions,
+) -> Vec<Vec<f64>> {
+    let step = task.step(kind);
+    if !step.closed || states.len() < 3 {
+        return states;
+    }
+    let nr = task.robot().dof();
+    let mut locks = step.lock_values(&states[0]);
+    for &j in task.held_joints() {
+        if !locks.iter().any(|&(i, _)| i == j) {
+            locks.push((j, states[0][j]));
+        }
+    }
+    let mut rng = ChaCha8Rng::seed_from_u64(opts.seed);
+    let mut scratch = task.scratch();
+    let mut path = states;
+    let popts = ProjectOptions {
+        tolerance: 1e-10,
+        ..ProjectOptions::default()
+    };
+    let mut ps: Option<ProjectScratch> = None;
+    for _ in 0..opts.attempts {
+        let n = path.len();
+        if n < 3 {
+            break;
+        }
+        let mut i = rng.random_range(0..n);
+        let mut j = rng.random_range(0..n);
+        if i > j {
+            std::mem::swap(&mut i, &mut j);
+        }
+        if j < i + 2 {
+            continue;
+        }
+        let (a, b) = (&path[i], &path[j]);
+        let count = (max_abs_diff(&a[..nr], &b[..nr]) / opts.max_joint_step).ceil() as usize;
+        let count = count.max(1);
+        let mut stretch: Vec<Vec<f64>> = Vec::with_capacity(count);
+        let mut ok = true;
+        let mut prev = a.clone();
+        for k in 1..count {
+            let u = k as f64 / count as f64;
+            let mut z: Vec<f64> = a.iter().zip(b).map(|(x, y)| x + u * (y - x)).collect();
+            for &(c, v) in &locks {
+                z[c] = v;
+            }
+            let mut fixed = locks.clone();
+            if let Some(p) = step.progress {
+                fixed.push((p, z[p]));
+            }
+            let c = Fixed::new(task, &fixed);
+            let ps = ps.get_or_insert_with(|| ProjectScratch::for_constraint(&c));
+            let mut zr = c.reduce(&z);
+            if !project(&c, &mut zr, &popts, ps).converged() {
+                ok = false;
+                break;
+            }
+            c.expand(&zr, &mut z);
+            if task.range_violation(step, &z).is_some()
+                || max_abs_diff(&prev[..nr], &z[..nr]) > 2.0 * opts.max_joint_step
+                || !task.collision_free(&z, &mut scratch)
+            {
+                ok = false;
+                break;
+            }
+            prev = z.clone();
+            stretch.push(z);
+        }
+        if !ok || max_abs_diff(&prev[..nr], &b[..nr]) > 2.0 * opts.max_joint_step {
+            continue;
+        }
+        let mut candidate = vec![a.clone()];
+        candidate.extend(stretch.iter().cloned());
+        candidate.push(b.clone());
+        let before = joint_length(&path[i..=j], nr);
+        let after = joint_length(&candidate, nr);
+        if after.last() < before.last() {
+            path.splice(i + 1..j, stretch);
+        }
+    }
+    path
+}
