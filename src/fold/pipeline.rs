@@ -289,7 +289,7 @@ fn release_and_assemble(
 
 /// The plan from its closed-chain parts, timed and verified: the approach from the task's
 /// home configuration to the first grasp state, each step's states thinned to the knots of
-/// its smooth path ([`thin_step`]; the approach's by collision alone), then
+/// its smooth path (`thin_knots`), then
 /// [`timed_plan`]. The report is verify's on the returned plan.
 pub fn assemble(
     task: &Arc<FoldTask>,

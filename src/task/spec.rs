@@ -123,7 +123,7 @@ pub struct GarmentSpec {
     /// axis, measured along the fold frame's -y (towards the far side of the table), m.
     pub near_side: f64,
     /// Largest speed of a tool centre point while it holds the garment, m/s
-    /// ([`DEFAULT_MAX_TOOL_SPEED`]).
+    /// (default 0.2, `DEFAULT_MAX_TOOL_SPEED` in this module says why).
     #[serde(default = "default_max_tool_speed")]
     pub max_tool_speed: f64,
 }
