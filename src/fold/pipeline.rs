@@ -338,8 +338,8 @@ pub fn assemble(
 /// [`KNOT_SPACING`] whose chord stays within [`KNOT_RESIDUAL`] of the manifold: the
 /// spline's samples are projected back onto it, so the knots need not be close enough
 /// for the chords to pass verify, and knots far apart smooth out the small wobble of the
-/// continuation's states. The approach keeps the corners of its polyline. Where the spline
-/// then fails a check, the timing adds knots back.
+/// continuation's states. The approach keeps all its states. Where the spline then fails a
+/// check, the timing adds knots back.
 fn thin_knots(task: &FoldTask, kind: StepKind, part: &[Vec<f64>]) -> Vec<usize> {
     let mut s = task.scratch();
     if kind != StepKind::Approach {
@@ -355,30 +355,11 @@ fn thin_knots(task: &FoldTask, kind: StepKind, part: &[Vec<f64>]) -> Vec<usize> 
                 })
         });
     }
-    // The approach is a polyline refined to the joint step: its corners.
-    corners(part)
-}
-
-/// The first and last state and every state where a polyline turns.
-fn corners(part: &[Vec<f64>]) -> Vec<usize> {
-    let mut out = vec![0];
-    for i in 1..part.len().saturating_sub(1) {
-        let (a, b, c) = (&part[i - 1], &part[i], &part[i + 1]);
-        let (mut dot, mut n1, mut n2) = (0.0, 0.0, 0.0);
-        for k in 0..a.len() {
-            let (u, w) = (b[k] - a[k], c[k] - b[k]);
-            dot += u * w;
-            n1 += u * u;
-            n2 += w * w;
-        }
-        if dot < (1.0 - 1e-9) * (n1 * n2).sqrt() {
-            out.push(i);
-        }
-    }
-    if part.len() > 1 {
-        out.push(part.len() - 1);
-    }
-    out
+    // The approach is a polyline refined to the joint step: every state is a knot, so the
+    // spline only rounds its corners. Its corners alone as knots let the spline bulge
+    // between them (seed 1: the approach 5.57 rad instead of 5.18, gripper r1 travelling
+    // 3.54 m instead of 2.67).
+    (0..part.len()).collect()
 }
 
 /// Largest joint move between the knots of a closed-chain step's spline, rad.
