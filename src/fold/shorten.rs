@@ -27,6 +27,10 @@ pub struct ShortenOptions {
     pub seed: u64,
 }
 
+/// A shortcut is tried only if its chord is this fraction shorter than the stretch it
+/// would replace.
+const MIN_GAIN: f64 = 0.02;
+
 fn joint_length(path: &[Vec<f64>], nr: usize) -> Vec<f64> {
     let mut out = vec![0.0];
     for w in path.windows(2) {
@@ -82,6 +86,12 @@ pub fn shorten_step(
             continue;
         }
         let (a, b) = (&path[i], &path[j]);
+        // The projected line is at least as long as the chord: no gain, no try.
+        let before = joint_length(&path[i..=j], nr);
+        let chord = joint_length(&[a.clone(), b.clone()], nr);
+        if chord[1] >= before.last().copied().unwrap_or(0.0) * (1.0 - MIN_GAIN) {
+            continue;
+        }
         let count = (max_abs_diff(&a[..nr], &b[..nr]) / opts.max_joint_step).ceil() as usize;
         let count = count.max(1);
         let mut stretch: Vec<Vec<f64>> = Vec::with_capacity(count);
@@ -107,7 +117,6 @@ pub fn shorten_step(
             c.expand(&zr, &mut z);
             if task.range_violation(step, &z).is_some()
                 || max_abs_diff(&prev[..nr], &z[..nr]) > 2.0 * opts.max_joint_step
-                || !task.collision_free(&z, &mut scratch)
             {
                 ok = false;
                 break;
@@ -115,13 +124,16 @@ pub fn shorten_step(
             prev = z.clone();
             stretch.push(z);
         }
-        if !ok || max_abs_diff(&prev[..nr], &b[..nr]) > 2.0 * opts.max_joint_step {
+        // Collisions last: the costliest check, on a stretch that is otherwise good.
+        if !ok
+            || max_abs_diff(&prev[..nr], &b[..nr]) > 2.0 * opts.max_joint_step
+            || !stretch.iter().all(|z| task.collision_free(z, &mut scratch))
+        {
             continue;
         }
         let mut candidate = vec![a.clone()];
         candidate.extend(stretch.iter().cloned());
         candidate.push(b.clone());
-        let before = joint_length(&path[i..=j], nr);
         let after = joint_length(&candidate, nr);
         if after.last() < before.last() {
             path.splice(i + 1..j, stretch);
