@@ -33,8 +33,12 @@ fn plans_and_verifies(problem: Option<&str>, path: PathKind, x_f: f64) {
     opts.manifold_iterations = 400;
     opts.manifold_seconds = 60.0;
     let name = format!("{problem:?} {path:?} x_f = {x_f}");
-    let (plan, _, report) =
-        plan_fold(&t, &opts, None).unwrap_or_else(|f| panic!("{name}: no plan: {}", f.reason));
+    let (plan, _, report) = plan_fold(&t, &opts, None).unwrap_or_else(|f| {
+        panic!(
+            "{name}: no plan: {}; dropped: {:#?}",
+            f.reason, f.stats.dropped
+        )
+    });
     assert!(report.valid, "{name}: {:?}", report.violations);
     // Checked again at twice verify's resolution: the closure along every segment, ranges,
     // locks, progress, collisions.

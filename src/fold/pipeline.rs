@@ -288,9 +288,10 @@ fn release_and_assemble(
 }
 
 /// The plan from its closed-chain parts, timed and verified: the approach from the task's
-/// home configuration to the first grasp state, each step's states thinned to the knots of
-/// its smooth path (`thin_knots`), then
-/// [`timed_plan`]. The report is verify's on the returned plan.
+/// home configuration to the first grasp state, the fold step shortened on its manifold
+/// ([`shorten_step`]), each step's states thinned to the knots of its smooth path
+/// (`thin_knots`), then [`timed_plan`]; if the shortened fold cannot be timed into a plan
+/// that verifies, the fold as planned. The report is verify's on the returned plan.
 pub fn assemble(
     task: &Arc<FoldTask>,
     grasp: Vec<Vec<f64>>,
@@ -304,29 +305,35 @@ pub fn assemble(
     home[..nr].copy_from_slice(task.home());
     let approach = free_motion(task, &home, &start, &opts.approach)
         .map_err(|e| AttemptFailure::Approach(Box::new(e)))?;
-    let mut steps = Vec::with_capacity(4);
-    for (kind, part) in [
-        (StepKind::Approach, approach),
-        (StepKind::Grasp, grasp),
-        (StepKind::Fold, fold),
-        (StepKind::Release, release),
-    ] {
-        let part = if kind == StepKind::Fold && opts.shortcuts > 0 {
-            let o = ShortenOptions {
-                attempts: opts.shortcuts,
-                max_joint_step: opts.verify.max_joint_step,
-                seed: opts.seed,
-            };
-            shorten_step(task, kind, part, &o)
-        } else {
-            part
+    let step = |kind: StepKind, states: Vec<Vec<f64>>| StepStates {
+        kind,
+        knots: thin_knots(task, kind, &states),
+        states,
+    };
+    let steps = vec![
+        step(StepKind::Approach, approach),
+        step(StepKind::Grasp, grasp),
+        step(StepKind::Fold, fold.clone()),
+        step(StepKind::Release, release),
+    ];
+    if opts.shortcuts > 0 {
+        let o = ShortenOptions {
+            attempts: opts.shortcuts,
+            max_joint_step: opts.verify.max_joint_step,
+            seed: opts.seed,
         };
-        let knots = thin_knots(task, kind, &part);
-        steps.push(StepStates {
-            kind,
-            states: part,
-            knots,
-        });
+        let short = step(StepKind::Fold, shorten_step(task, StepKind::Fold, fold, &o));
+        let mut shortened = steps.clone();
+        shortened[2] = short;
+        // The shortened fold if it can be timed and verified, else the fold as planned.
+        if let Ok((mut plan, report, timing)) =
+            timed_plan(task, &shortened, &opts.timing, &opts.verify)
+        {
+            if report.valid {
+                plan.timing = Some(timing);
+                return Ok((plan, report));
+            }
+        }
     }
     let (mut plan, report, timing) = timed_plan(task, &steps, &opts.timing, &opts.verify)?;
     plan.timing = Some(timing);
