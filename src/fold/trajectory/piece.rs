@@ -45,6 +45,41 @@ fn distance(a: &[f64], b: &[f64]) -> f64 {
 }
 
 impl Piece {
+    /// The piece through `knot_states` at parameters `s`, not yet sampled or timed (None
+    /// if the parameters do not increase).
+    fn through(
+        kind: StepKind,
+        s: Vec<f64>,
+        knot_states: Vec<Vec<f64>>,
+        locks: Vec<(usize, f64)>,
+        progress: Option<usize>,
+        closed: bool,
+    ) -> Option<Piece> {
+        let spline = CubicSpline::natural(s.clone(), knot_states.clone())?;
+        let monotone = progress.and_then(|p| {
+            MonotoneCubic::new(s.clone(), knot_states.iter().map(|x| x[p]).collect())
+        });
+        Some(Piece {
+            kind,
+            spline,
+            knot_s: s,
+            monotone,
+            knot_states,
+            locks,
+            progress,
+            closed,
+            grid: vec![],
+            grid_states: vec![],
+            dq: vec![],
+            ddq: vec![],
+            timing: Parametrisation {
+                sd: vec![],
+                sdd: vec![],
+                t: vec![],
+            },
+        })
+    }
+
     /// The knot intervals where the finite-difference velocity or acceleration of the
     /// grid states (verify's formulas) exceeds a limit by more than half of `slack`.
     pub(super) fn fast_intervals(
@@ -198,28 +233,15 @@ pub(super) fn refine(
         .map(|(x, y)| 0.5 * (x + y))
         .collect();
     let mid = if piece.closed {
-        let line = Piece {
-            spline: CubicSpline::natural(vec![0.0, 1.0], vec![raw[a].clone(), raw[b].clone()])
-                .expect("two distinct knots"),
-            knot_s: vec![0.0, 1.0],
-            monotone: piece
-                .progress
-                .and_then(|p| MonotoneCubic::new(vec![0.0, 1.0], vec![raw[a][p], raw[b][p]])),
-            knot_states: vec![raw[a].clone(), raw[b].clone()],
-            grid: vec![],
-            grid_states: vec![],
-            dq: vec![],
-            ddq: vec![],
-            timing: Parametrisation {
-                sd: vec![],
-                sdd: vec![],
-                t: vec![],
-            },
-            locks: piece.locks.clone(),
-            progress: piece.progress,
-            closed: true,
-            kind: piece.kind,
-        };
+        let line = Piece::through(
+            piece.kind,
+            vec![0.0, 1.0],
+            vec![raw[a].clone(), raw[b].clone()],
+            piece.locks.clone(),
+            piece.progress,
+            true,
+        )
+        .expect("two knots at 0 and 1");
         line.state_at(task, 0.5, sc)
     } else {
         mid
@@ -270,51 +292,33 @@ pub(super) fn build_piece(
     // A step that does not move is one state at rest.
     if knot_states.len() < 2 {
         let x = knot_states[0].clone();
-        let spline =
-            CubicSpline::natural(vec![0.0, 1.0], vec![x.clone(), x.clone()]).expect("two knots");
-        return Ok(Piece {
+        let mut p = Piece::through(
             kind,
-            spline,
-            knot_s: vec![0.0, 1.0],
-            monotone: None,
-            knot_states: vec![x.clone(), x.clone()],
+            vec![0.0, 1.0],
+            vec![x.clone(), x.clone()],
             locks,
-            progress: step.progress,
-            closed: step.closed,
-            grid: vec![0.0],
-            grid_states: vec![x],
-            dq: vec![vec![0.0; nr]],
-            ddq: vec![vec![0.0; nr]],
-            timing: Parametrisation {
-                sd: vec![0.0],
-                sdd: vec![],
-                t: vec![0.0],
-            },
-        });
+            None,
+            step.closed,
+        )
+        .expect("two knots at 0 and 1");
+        p.progress = step.progress;
+        p.grid = vec![0.0];
+        p.grid_states = vec![x];
+        p.dq = vec![vec![0.0; nr]];
+        p.ddq = vec![vec![0.0; nr]];
+        p.timing.sd = vec![0.0];
+        p.timing.t = vec![0.0];
+        return Ok(p);
     }
-    let spline = CubicSpline::natural(s.clone(), knot_states.clone())
-        .ok_or_else(|| "the knots are not distinct".to_string())?;
-    let mut piece = Piece {
+    let mut piece = Piece::through(
         kind,
-        spline,
-        knot_s: s.clone(),
-        monotone: step.progress.and_then(|p| {
-            MonotoneCubic::new(s.clone(), knot_states.iter().map(|x| x[p]).collect())
-        }),
+        s.clone(),
         knot_states,
         locks,
-        progress: step.progress,
-        closed: step.closed,
-        grid: vec![],
-        grid_states: vec![],
-        dq: vec![],
-        ddq: vec![],
-        timing: Parametrisation {
-            sd: vec![],
-            sdd: vec![],
-            t: vec![],
-        },
-    };
+        step.progress,
+        step.closed,
+    )
+    .ok_or_else(|| "the knots are not distinct".to_string())?;
     let mut grid = vec![0.0];
     for k in 0..s.len() - 1 {
         let (a, b) = (&piece.knot_states[k], &piece.knot_states[k + 1]);
