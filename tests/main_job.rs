@@ -22,16 +22,7 @@ fn tmp(name: &str) -> PathBuf {
     dir.join(name)
 }
 
-const DENIM: [&str; 8] = [
-    "--robot",
-    "robots/clopema.urdf",
-    "--problem",
-    "problems/denim-strip.toml",
-    "--path",
-    "circular",
-    "--fold",
-    "x_f=0.4",
-];
+use common::DENIM;
 
 /// One plan file of the denim strip (planned once per test binary).
 fn denim_plan() -> &'static (PathBuf, serde_json::Value) {

@@ -125,7 +125,7 @@ fn ratios(points: &[Point], lim: &Limits) -> [f64; 6] {
             }
         }
     }
-    for (i, w) in points.windows(3).enumerate() {
+    for w in points.windows(3) {
         let (h1, h2) = (w[1].t - w[0].t, w[2].t - w[1].t);
         for j in 0..n {
             let (v1, v2) = ((w[1].q[j] - w[0].q[j]) / h1, (w[2].q[j] - w[1].q[j]) / h2);
@@ -137,7 +137,6 @@ fn ratios(points: &[Point], lim: &Limits) -> [f64; 6] {
             let allowed = lim.acceleration[j] * h1.max(h2);
             let miss = ((w[1].v[j] - fd).abs() - allowed).max(0.0);
             r[5] = r[5].max(miss / lim.velocity[j]);
-            let _ = i;
         }
     }
     for p in points {
@@ -232,18 +231,7 @@ fn the_main_job_is_within_the_limits_as_a_controller_reads_it() {
 /// within each step the points are 10 ms apart.
 #[test]
 fn the_denim_strip_and_a_controller_rate_are_within_the_limits() {
-    let (names, points) = plan_ros(&[
-        "--robot",
-        "robots/clopema.urdf",
-        "--problem",
-        "problems/denim-strip.toml",
-        "--path",
-        "circular",
-        "--fold",
-        "x_f=0.4",
-        "--seed",
-        "3",
-    ]);
+    let (names, points) = plan_ros(&[&common::DENIM[..], &["--seed", "3"]].concat());
     check("denim", &points, &names);
     let (names, points) = plan_ros(&[
         "--robot",

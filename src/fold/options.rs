@@ -42,8 +42,9 @@ pub const FOLLOW_TOLERANCE_FACTOR: f64 = 1e-2;
 pub const VERIFY_RESOLUTION_FACTOR: f64 = 0.5;
 
 /// Shortcut attempts on the fold step: the towel's fold step at x_f = 0.4 (seeds 1-3,
-/// 2026-12-17) moved 12.3-12.8 rad without shortcuts, 8.6-10.1 with 40 attempts, 8.1-8.6
-/// with 200 and 8.0-8.7 with 400, the planning time within its seed-to-seed spread.
+/// 2026-12-17, before pairs were filtered by their chord) moved 12.3-12.8 rad without
+/// shortcuts, 8.6-10.1 with 40 attempts, 8.1-8.6 with 200 and 8.0-8.7 with 400 (seeds
+/// 1-5), the planning time within its seed-to-seed spread.
 pub const SHORTCUTS: usize = 200;
 
 /// Seed streams of the pipeline: the fold-end samples of batch b use

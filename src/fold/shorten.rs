@@ -13,6 +13,7 @@ use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 use crate::manifold::{project, Fixed, ProjectOptions, ProjectScratch};
+use crate::planner::geodesic::dist;
 use crate::planner::max_abs_diff;
 use crate::task::{FoldTask, StepKind};
 
@@ -31,18 +32,11 @@ pub struct ShortenOptions {
 /// would replace.
 const MIN_GAIN: f64 = 0.02;
 
-fn joint_length(path: &[Vec<f64>], nr: usize) -> Vec<f64> {
-    let mut out = vec![0.0];
-    for w in path.windows(2) {
-        let d: f64 = w[0][..nr]
-            .iter()
-            .zip(&w[1][..nr])
-            .map(|(a, b)| (a - b) * (a - b))
-            .sum::<f64>()
-            .sqrt();
-        out.push(out.last().expect("not empty") + d);
-    }
-    out
+/// Length of a path in the robot joints (the first `nr` coordinates).
+fn joint_length(path: &[Vec<f64>], nr: usize) -> f64 {
+    path.windows(2)
+        .map(|w| dist(&w[0][..nr], &w[1][..nr]))
+        .sum()
 }
 
 /// The states of step `kind`, shortened by up to `opts.attempts` shortcuts; the first and
@@ -58,12 +52,11 @@ pub fn shorten_step(
         return states;
     }
     let nr = task.robot().dof();
-    let mut locks = step.lock_values(&states[0]);
-    for &j in task.held_joints() {
-        if !locks.iter().any(|&(i, _)| i == j) {
-            locks.push((j, states[0][j]));
-        }
-    }
+    let mut held = step.lock_values(&states[0]);
+    held.extend(step.progress.map(|p| (p, 0.0)));
+    // One reduced constraint for every projection; the progress value moves per sample.
+    let mut c = Fixed::new(task, &held);
+    let mut ps = ProjectScratch::for_constraint(&c);
     let mut rng = ChaCha8Rng::seed_from_u64(opts.seed);
     let mut scratch = task.scratch();
     let mut path = states;
@@ -71,7 +64,6 @@ pub fn shorten_step(
         tolerance: 1e-10,
         ..ProjectOptions::default()
     };
-    let mut ps: Option<ProjectScratch> = None;
     for _ in 0..opts.attempts {
         let n = path.len();
         if n < 3 {
@@ -88,54 +80,52 @@ pub fn shorten_step(
         let (a, b) = (&path[i], &path[j]);
         // The projected line is at least as long as the chord: no gain, no try.
         let before = joint_length(&path[i..=j], nr);
-        let chord = joint_length(&[a.clone(), b.clone()], nr);
-        if chord[1] >= before.last().copied().unwrap_or(0.0) * (1.0 - MIN_GAIN) {
+        if dist(&a[..nr], &b[..nr]) >= before * (1.0 - MIN_GAIN) {
             continue;
         }
         let count = (max_abs_diff(&a[..nr], &b[..nr]) / opts.max_joint_step).ceil() as usize;
         let count = count.max(1);
         let mut stretch: Vec<Vec<f64>> = Vec::with_capacity(count);
         let mut ok = true;
-        let mut prev = a.clone();
         for k in 1..count {
             let u = k as f64 / count as f64;
             let mut z: Vec<f64> = a.iter().zip(b).map(|(x, y)| x + u * (y - x)).collect();
-            for &(c, v) in &locks {
-                z[c] = v;
-            }
-            let mut fixed = locks.clone();
+            // The locks come back with the expansion; the progress is held where it is.
             if let Some(p) = step.progress {
-                fixed.push((p, z[p]));
+                c.hold(p, z[p]);
             }
-            let c = Fixed::new(task, &fixed);
-            let ps = ps.get_or_insert_with(|| ProjectScratch::for_constraint(&c));
             let mut zr = c.reduce(&z);
-            if !project(&c, &mut zr, &popts, ps).converged() {
+            if !project(&c, &mut zr, &popts, &mut ps).converged() {
                 ok = false;
                 break;
             }
             c.expand(&zr, &mut z);
+            let prev = stretch.last().unwrap_or(a);
             if task.range_violation(step, &z).is_some()
                 || max_abs_diff(&prev[..nr], &z[..nr]) > 2.0 * opts.max_joint_step
             {
                 ok = false;
                 break;
             }
-            prev = z.clone();
             stretch.push(z);
         }
+        let last = stretch.last().unwrap_or(a);
         // Collisions last: the costliest check, on a stretch that is otherwise good.
         if !ok
-            || max_abs_diff(&prev[..nr], &b[..nr]) > 2.0 * opts.max_joint_step
+            || max_abs_diff(&last[..nr], &b[..nr]) > 2.0 * opts.max_joint_step
             || !stretch.iter().all(|z| task.collision_free(z, &mut scratch))
         {
             continue;
         }
-        let mut candidate = vec![a.clone()];
-        candidate.extend(stretch.iter().cloned());
-        candidate.push(b.clone());
-        let after = joint_length(&candidate, nr);
-        if after.last() < before.last() {
+        let after = match (stretch.first(), stretch.last()) {
+            (Some(first), Some(last)) => {
+                dist(&a[..nr], &first[..nr])
+                    + joint_length(&stretch, nr)
+                    + dist(&last[..nr], &b[..nr])
+            }
+            _ => dist(&a[..nr], &b[..nr]),
+        };
+        if after < before {
             path.splice(i + 1..j, stretch);
         }
     }

@@ -436,14 +436,14 @@ impl Checker<'_> {
                 let q = |a: usize, b: usize| {
                     (states[b].x[j] - states[a].x[j]) / (states[b].t - states[a].t)
                 };
-                let (fd, dt, jump) = match (before, after) {
+                let (fd, dt) = match (before, after) {
                     (Some((a, b)), Some((c, d))) => {
                         let (h1, h2) = (states[b].t - states[a].t, states[d].t - states[c].t);
                         let (v1, v2) = (q(a, b), q(c, d));
-                        ((h2 * v1 + h1 * v2) / (h1 + h2), h1.max(h2), (v2 - v1).abs())
+                        ((h2 * v1 + h1 * v2) / (h1 + h2), h1.max(h2))
                     }
                     (Some((a, b)), None) | (None, Some((a, b))) => {
-                        (q(a, b), states[b].t - states[a].t, 0.0)
+                        (q(a, b), states[b].t - states[a].t)
                     }
                     (None, None) => continue,
                 };
@@ -453,7 +453,6 @@ impl Checker<'_> {
                 if !lim_a.is_finite() {
                     continue;
                 }
-                let _ = jump;
                 let scale = lim_a * dt;
                 let tol = opts.dynamics_slack * v_max[j] + scale;
                 if (s.v[j] - fd).abs() > tol {

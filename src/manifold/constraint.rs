@@ -303,6 +303,14 @@ impl<'a> Fixed<'a> {
         }
     }
 
+    /// Holds coordinate `i`, which must be one of the held ones, at `v` from now on (a
+    /// projection that moves along a held coordinate, the progress of a path, needs no new
+    /// `Fixed` per point).
+    pub fn hold(&mut self, i: usize, v: f64) {
+        debug_assert!(!self.free.contains(&i), "coordinate {i} is free");
+        self.template[i] = v;
+    }
+
     /// Indices of the free coordinates in the full state.
     pub fn free(&self) -> &[usize] {
         &self.free
@@ -363,6 +371,23 @@ pub(crate) mod tests {
         Sphere.jacobian(&x, &mut ja, &mut Workspace::new());
         fd_jacobian(&Sphere, &x, &mut jf);
         assert!((ja - jf).norm() < 1e-8);
+    }
+
+    /// A held value changed in place is the one the constraint then sees.
+    #[test]
+    fn a_held_value_can_be_moved() {
+        let mut c = Fixed::new(&Sphere, &[(1, -0.5)]);
+        c.hold(1, 0.6);
+        let mut x = [9.0; 3];
+        c.expand(&[0.0, 0.8], &mut x);
+        assert_eq!(x, [0.0, 0.6, 0.8]);
+        let mut f = [0.0];
+        c.eval(&[0.0, 0.8], &mut f, &mut c.workspace());
+        assert!(
+            f[0].abs() < 1e-12,
+            "the point (0, 0.6, 0.8) is on the sphere: {}",
+            f[0]
+        );
     }
 
     /// Fixing a coordinate drops its column: F and J of the reduced constraint are the

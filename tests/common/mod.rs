@@ -8,6 +8,18 @@ use rand_chacha::ChaCha8Rng;
 pub const URDF: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/robots/clopema.urdf");
 pub const SRDF: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/robots/clopema.srdf");
 
+/// The denim strip's main job as a user types it (one gripper, circular path, x_f = 0.4).
+pub const DENIM: [&str; 8] = [
+    "--robot",
+    "robots/clopema.urdf",
+    "--problem",
+    "problems/denim-strip.toml",
+    "--path",
+    "circular",
+    "--fold",
+    "x_f=0.4",
+];
+
 /// CloPeMa as the tool loads it: robots/clopema.urdf with robots/clopema.joint_limits.yaml.
 pub fn clopema() -> Robot {
     let robot = Robot::from_urdf_file(URDF).expect("robots/clopema.urdf loads");

@@ -26,6 +26,7 @@ use super::verify::{verify, VerifyOptions, VerifyReport};
 use crate::manifold::{
     project, project_bounded, BoundedOptions, Fixed, ProjectOptions, ProjectScratch,
 };
+use crate::planner::geodesic::dist;
 use crate::planner::spline::{quintic, CubicSpline, MonotoneCubic};
 use crate::planner::toppra::{parametrise, JointBounds, Parametrisation, PathGrid, Scheme};
 use crate::robot::FkData;
@@ -150,7 +151,7 @@ pub fn timed_plan(
         scheme: Scheme::Interpolation,
     };
     let mut sc = Scratch {
-        ps: None,
+        fixed: None,
         y: vec![0.0; task.coordinates().len()],
         d1: vec![0.0; task.coordinates().len()],
         d2: vec![0.0; task.coordinates().len()],

@@ -7,12 +7,12 @@ use super::*;
 pub(super) struct Piece {
     pub(super) kind: StepKind,
     /// The path: first the spline through the knots; once the grid is sampled, the spline
-    /// through the grid states (so that its derivatives are those of the states).
+    /// through the grid states (so that its derivatives are those of the states). The
+    /// knots, their states and `monotone` describe the first one, used to sample the grid.
     pub(super) spline: CubicSpline,
     /// The parameters of the knots the piece was built from.
     pub(super) knot_s: Vec<f64>,
-    /// The progress coordinate through the knots, monotone as the step requires (None
-    /// once the grid is sampled, when the grid's values are kept).
+    /// The progress coordinate through the knots, monotone as the step requires.
     pub(super) monotone: Option<MonotoneCubic>,
     /// The knots' states (exact at the knots).
     pub(super) knot_states: Vec<Vec<f64>>,
@@ -28,20 +28,14 @@ pub(super) struct Piece {
     pub(super) timing: Parametrisation,
 }
 
-/// Buffers for the projections of one build.
-pub(super) struct Scratch {
-    pub(super) ps: Option<(Vec<usize>, ProjectScratch)>,
+/// Buffers for the projections of one build: the reduced constraint of the step being
+/// projected (its locks and progress held; the progress value moved per sample) and its
+/// projection buffers.
+pub(super) struct Scratch<'a> {
+    pub(super) fixed: Option<(StepKind, Fixed<'a>, ProjectScratch)>,
     pub(super) y: Vec<f64>,
     pub(super) d1: Vec<f64>,
     pub(super) d2: Vec<f64>,
-}
-
-fn distance(a: &[f64], b: &[f64]) -> f64 {
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| (x - y) * (x - y))
-        .sum::<f64>()
-        .sqrt()
 }
 
 impl Piece {
@@ -122,7 +116,12 @@ impl Piece {
     /// The state at s: the spline's value, with the progress coordinate kept between its
     /// knots' values and, in a closed-chain step, projected onto the manifold with the
     /// locks and the progress held; exact at a knot.
-    pub(super) fn state_at(&self, task: &FoldTask, s: f64, sc: &mut Scratch) -> Vec<f64> {
+    pub(super) fn state_at<'a>(
+        &self,
+        task: &'a FoldTask,
+        s: f64,
+        sc: &mut Scratch<'a>,
+    ) -> Vec<f64> {
         let knots = self.spline.knots();
         if let Some(k) = knots.iter().position(|&v| v == s) {
             return self.knot_states[k].clone();
@@ -138,11 +137,11 @@ impl Piece {
     /// `x` with the piece's locks in place and, in a closed-chain step, projected onto
     /// the manifold with the locks and its progress value held (within the step's ranges
     /// if the plain projection leaves them).
-    pub(super) fn project_sample(
+    pub(super) fn project_sample<'a>(
         &self,
-        task: &FoldTask,
+        task: &'a FoldTask,
         mut x: Vec<f64>,
-        sc: &mut Scratch,
+        sc: &mut Scratch<'a>,
     ) -> Vec<f64> {
         for &(i, v) in &self.locks {
             x[i] = v;
@@ -150,18 +149,20 @@ impl Piece {
         if !self.closed {
             return x;
         }
-        let mut fixed = self.locks.clone();
-        if let Some(p) = self.progress {
-            fixed.push((p, x[p]));
+        // One reduced constraint per step (a build times every step once, and a step's
+        // locks are the same for all its samples); the progress value moves per sample.
+        if !matches!(&sc.fixed, Some((k, _, _)) if *k == self.kind) {
+            let mut held = self.locks.clone();
+            held.extend(self.progress.map(|p| (p, x[p])));
+            let c = Fixed::new(task, &held);
+            let ps = ProjectScratch::for_constraint(&c);
+            sc.fixed = Some((self.kind, c, ps));
         }
-        let c = Fixed::new(task, &fixed);
-        let ps = match &mut sc.ps {
-            Some((f, ps)) if *f == c.free() => ps,
-            slot => {
-                *slot = Some((c.free().to_vec(), ProjectScratch::for_constraint(&c)));
-                &mut slot.as_mut().expect("just set").1
-            }
-        };
+        let (_, c, ps) = sc.fixed.as_mut().expect("just set");
+        if let Some(p) = self.progress {
+            c.hold(p, x[p]);
+        }
+        let c = &*c;
         let start = c.reduce(&x);
         let mut xr = start.clone();
         let opts = ProjectOptions {
@@ -170,7 +171,7 @@ impl Piece {
         };
         // Not converging leaves the sample off the manifold; verify finds it and the
         // interval is refined.
-        let _ = project(&c, &mut xr, &opts, ps);
+        let _ = project(c, &mut xr, &opts, ps);
         let mut out = x.clone();
         c.expand(&xr, &mut out);
         let step = task.step(self.kind);
@@ -183,7 +184,7 @@ impl Piece {
                 ..BoundedOptions::default()
             };
             let (lo, hi) = (c.reduce(&step.lower), c.reduce(&step.upper));
-            if project_bounded(&c, &mut xr, &lo, &hi, &bopts).converged() {
+            if project_bounded(c, &mut xr, &lo, &hi, &bopts).converged() {
                 c.expand(&xr, &mut out);
             }
         }
@@ -197,7 +198,7 @@ pub(super) fn distinct(states: &[Vec<f64>], knots: &[usize]) -> Vec<usize> {
     let mut out: Vec<usize> = Vec::with_capacity(knots.len());
     for &k in knots {
         match out.last() {
-            Some(&prev) if distance(&states[prev], &states[k]) < 1e-12 => {
+            Some(&prev) if dist(&states[prev], &states[k]) < 1e-12 => {
                 if k + 1 == states.len() {
                     *out.last_mut().expect("not empty") = k;
                 }
@@ -211,13 +212,13 @@ pub(super) fn distinct(states: &[Vec<f64>], knots: &[usize]) -> Vec<usize> {
 /// One knot more in interval `iv` of a piece: the planned state halfway between its knots,
 /// or, where they are neighbours, a new state halfway along their segment (projected in a
 /// closed-chain step).
-pub(super) fn refine(
-    task: &FoldTask,
+pub(super) fn refine<'a>(
+    task: &'a FoldTask,
     piece: &Piece,
     raw: &mut Vec<Vec<f64>>,
     knots: &mut Vec<usize>,
     iv: usize,
-    sc: &mut Scratch,
+    sc: &mut Scratch<'a>,
 ) -> bool {
     if iv + 1 >= knots.len() {
         return false;
@@ -258,35 +259,31 @@ pub(super) fn refine(
 // The step's planned states, its knots and their grid densities are three views of one
 // step that the refinement loop edits separately.
 #[allow(clippy::too_many_arguments)]
-pub(super) fn build_piece(
-    task: &FoldTask,
+pub(super) fn build_piece<'a>(
+    task: &'a FoldTask,
     kind: StepKind,
     raw: &[Vec<f64>],
     knots: &[usize],
     density: &[usize],
     timing: &TimingOptions,
     segment_tolerance: f64,
-    sc: &mut Scratch,
+    sc: &mut Scratch<'a>,
 ) -> Result<Piece, String> {
     let nr = task.robot().dof();
     let step = task.step(kind);
     let knot_states: Vec<Vec<f64>> = knots.iter().map(|&k| raw[k].clone()).collect();
     let mut s = vec![0.0];
     for w in knot_states.windows(2) {
-        s.push(s.last().expect("not empty") + distance(&w[0], &w[1]));
+        s.push(s.last().expect("not empty") + dist(&w[0], &w[1]));
     }
-    let mut locks: Vec<(usize, f64)> = if step.closed {
-        step.lock_values(&knot_states[0])
-    } else {
-        // The approach moves the robot joints only.
-        (nr..knot_states[0].len())
-            .map(|i| (i, knot_states[0][i]))
-            .collect()
-    };
-    // The joints the task holds stay exactly where they are.
-    for &j in task.held_joints() {
-        if !locks.iter().any(|&(i, _)| i == j) {
-            locks.push((j, knot_states[0][j]));
+    // The step's locks (the joints the task holds among them); the approach moves the
+    // robot joints only.
+    let mut locks = step.lock_values(&knot_states[0]);
+    if !step.closed {
+        for (i, &v) in knot_states[0].iter().enumerate().skip(nr) {
+            if !locks.iter().any(|&(j, _)| j == i) {
+                locks.push((i, v));
+            }
         }
     }
     // A step that does not move is one state at rest.
@@ -366,13 +363,6 @@ pub(super) fn build_piece(
     // manifold, which vanishes at the knots): the path is the spline through the samples.
     piece.spline = CubicSpline::natural(grid.clone(), piece.grid_states.clone())
         .ok_or_else(|| "the grid is not increasing".to_string())?;
-    piece.knot_states = piece.grid_states.clone();
-    piece.monotone = piece.progress.and_then(|p| {
-        MonotoneCubic::new(
-            grid.clone(),
-            piece.grid_states.iter().map(|x| x[p]).collect(),
-        )
-    });
     for &g in &grid {
         piece.spline.eval(g, &mut sc.y, &mut sc.d1, &mut sc.d2);
         piece.dq.push(sc.d1[..nr].to_vec());
@@ -452,12 +442,12 @@ pub(super) fn time_piece(
 /// (the interval's sddot at both ends, where the timing keeps the limits), which is how a
 /// trajectory controller interpolates them; the samples of a closed-chain step are then
 /// projected onto its manifold.
-pub(super) fn sample(
-    task: &FoldTask,
+pub(super) fn sample<'a>(
+    task: &'a FoldTask,
     pieces: &[Piece],
     timing: &TimingOptions,
     nr: usize,
-    sc: &mut Scratch,
+    sc: &mut Scratch<'a>,
 ) -> (Plan, Vec<(usize, usize)>) {
     let mut states = Vec::new();
     let mut owners = Vec::new();
