@@ -209,3 +209,20 @@ fn garment_physics_approaches_linear_as_eta_rises() {
     // Stiff material: far from both (several cm on a 0.5 m moving part).
     assert!(report[0].1 > 0.02 && report[0].2 > 0.02, "{report:?}");
 }
+
+#[test]
+fn pose_and_derivative_together_equal_them_apart() {
+    // The physics path shares one knot search between the two; the values must be the
+    // ones pose and derivative give on their own, at knots, between them and outside.
+    let s = Strip::new(1.0, 1.0, 1e-3).unwrap();
+    let phys = PhysicsPath::solve(&s, 1e4, 0.3, 40).unwrap();
+    let mut seed = 7;
+    let mut ps: Vec<f64> = (0..300).map(|_| lcg(&mut seed)).collect();
+    ps.extend([-0.5, 0.0, 1.0, 1.5]);
+    ps.extend(phys.junctions().iter().copied());
+    for p in ps {
+        let (u, v) = phys.pose_and_derivative(p);
+        assert_eq!(u, phys.pose(p), "pose at {p}");
+        assert_eq!(v, phys.derivative(p), "derivative at {p}");
+    }
+}

@@ -45,6 +45,11 @@ pub trait FoldPath: Send + Sync {
     fn pose(&self, p: f64) -> PathPose;
     /// d(pose)/dp at p, same struct holding the derivative components.
     fn derivative(&self, p: f64) -> PathPose;
+    /// [`FoldPath::pose`] and [`FoldPath::derivative`] at p together (a path that can
+    /// share work between them overrides this; the closure needs both at every call).
+    fn pose_and_derivative(&self, p: f64) -> (PathPose, PathPose) {
+        (self.pose(p), self.derivative(p))
+    }
     /// Length L of the moving part, metres.
     fn length_moving(&self) -> f64;
     /// Which model made the path, with its material parameter (so that a task can check
@@ -219,17 +224,35 @@ impl Hermite {
 
     /// (value, derivative) at t; linear extrapolation outside the knots.
     fn eval(&self, t: f64) -> (f64, f64) {
+        self.eval_on(self.interval(t), t)
+    }
+
+    /// Where t lies: `None` before the first knot, `Some(n - 1)` after the last, else
+    /// `Some(i)` with t in [t_i, t_{i+1}). Splines on the same knots share it.
+    fn interval(&self, t: f64) -> Option<usize> {
         let n = self.t.len();
         if t <= self.t[0] {
-            return (self.y[0] + self.m[0] * (t - self.t[0]), self.m[0]);
+            None
+        } else if t >= self.t[n - 1] {
+            Some(n - 1)
+        } else {
+            Some(self.t.partition_point(|&v| v <= t).clamp(1, n - 1) - 1)
         }
-        if t >= self.t[n - 1] {
+    }
+
+    /// (value, derivative) at t, which lies in `interval` (from [`Hermite::interval`] on
+    /// these knots).
+    fn eval_on(&self, interval: Option<usize>, t: f64) -> (f64, f64) {
+        let n = self.t.len();
+        let Some(i) = interval else {
+            return (self.y[0] + self.m[0] * (t - self.t[0]), self.m[0]);
+        };
+        if i == n - 1 {
             return (
                 self.y[n - 1] + self.m[n - 1] * (t - self.t[n - 1]),
                 self.m[n - 1],
             );
         }
-        let i = self.t.partition_point(|&v| v <= t).clamp(1, n - 1) - 1;
         let h = self.t[i + 1] - self.t[i];
         let u = (t - self.t[i]) / h;
         let (y0, y1, m0, m1) = (self.y[i], self.y[i + 1], self.m[i] * h, self.m[i + 1] * h);
@@ -379,6 +402,23 @@ impl FoldPath for PhysicsPath {
             z: self.sz.eval(p).1,
             angle: self.sa.eval(p).1,
         }
+    }
+    fn pose_and_derivative(&self, p: f64) -> (PathPose, PathPose) {
+        // The three splines share their knots: one search.
+        let i = self.sx.interval(p);
+        let ((x, dx), (z, dz), (angle, da)) = (
+            self.sx.eval_on(i, p),
+            self.sz.eval_on(i, p),
+            self.sa.eval_on(i, p),
+        );
+        (
+            PathPose { x, z, angle },
+            PathPose {
+                x: dx,
+                z: dz,
+                angle: da,
+            },
+        )
     }
     fn length_moving(&self) -> f64 {
         self.l

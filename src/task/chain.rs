@@ -75,7 +75,13 @@ impl TaskGeometry {
     /// The orientation angle a_b(p) (the path angle blended into the flat end values) and
     /// its derivative.
     pub fn blended_angle(path: &dyn FoldPath, p: f64) -> (f64, f64) {
-        let (a, da) = (path.pose(p).angle, path.derivative(p).angle);
+        let (e, de) = path.pose_and_derivative(p);
+        Self::blend(e.angle, de.angle, p)
+    }
+
+    /// [`TaskGeometry::blended_angle`] from the path's angle `a` and its derivative `da`
+    /// at p.
+    fn blend(a: f64, da: f64, p: f64) -> (f64, f64) {
         let (flat0, flat1) = (0.0, -std::f64::consts::PI);
         let smooth = |t: f64| -> (f64, f64) {
             if !(0.0..=1.0).contains(&t) {
@@ -112,9 +118,8 @@ impl TaskGeometry {
         d_f: f64,
         p: f64,
     ) -> ([f64; 2], [f64; 2], [f64; 2], f64, f64) {
-        let e = path.pose(p);
-        let de = path.derivative(p);
-        let (a, da) = Self::blended_angle(path, p);
+        let (e, de) = path.pose_and_derivative(p);
+        let (a, da) = Self::blend(e.angle, de.angle, p);
         let g = self.grasp_depth;
         let slide = self.approach_gap + g;
         let (s, c) = a.sin_cos();
