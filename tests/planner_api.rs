@@ -346,3 +346,62 @@ fn out_of_bounds_and_empty_goal_sets_are_reported() {
         assert!(matches!(r, Err(PlanError::NoGoalSample { .. })), "{r:?}");
     }
 }
+
+/// Outside a disc of radius 0.5 at the origin (the obstacle of the partial-shortcut test).
+struct OutsideDisc;
+
+impl fold_plan::planner::StateValidity for OutsideDisc {
+    fn is_valid(&self, x: &[f64], _: &mut fold_plan::manifold::Workspace) -> bool {
+        x[0] * x[0] + x[1] * x[1] > 0.25
+    }
+}
+
+#[test]
+fn partial_shortcuts_cut_corners_down_to_the_shortest_way_round() {
+    use fold_plan::manifold::Unconstrained;
+    use fold_plan::planner::postprocess::partial_shortcut;
+    use fold_plan::planner::Space;
+    use std::sync::Arc;
+    let space = Space::builder(Arc::new(Unconstrained::new(2)))
+        .bounds(vec![-2.0; 2], vec![2.0; 2])
+        .validity(OutsideDisc)
+        .resolution(0.002)
+        .build()
+        .unwrap();
+    // From (-1, 0) to (1, 0) the long way: up, across, down (length 4). Its three
+    // states are its corners, so no shortcut between states can shorten it.
+    let path = vec![
+        vec![-1.0, 0.0],
+        vec![-1.0, 1.0],
+        vec![1.0, 1.0],
+        vec![1.0, 0.0],
+    ];
+    let len = |p: &[Vec<f64>]| -> f64 {
+        p.windows(2)
+            .map(|w| space.segment_length(&w[0], &w[1]))
+            .sum()
+    };
+    let mut scratch = space.scratch();
+    let short = partial_shortcut(&space, &path, 300, 0.0, 3, |a, b| {
+        space.segment_valid(a, b, &mut scratch)
+    });
+    assert_eq!(short.first(), path.first());
+    assert_eq!(short.last(), path.last());
+    for w in short.windows(2) {
+        assert!(space.segment_valid(&w[0], &w[1], &mut scratch), "{w:?}");
+    }
+    // The shortest way round: two tangents of length sqrt(1 - r^2) and the arc between
+    // their points, r (pi - 2 acos r), for r = 0.5: 2.2556. No valid path is shorter;
+    // 300 attempts come within 2 % of it (0.5 % for this seed).
+    let r: f64 = 0.5;
+    let shortest = 2.0 * (1.0 - r * r).sqrt() + r * (std::f64::consts::PI - 2.0 * r.acos());
+    let l = len(&short);
+    eprintln!("partial shortcuts: {l:.4} from 4, the shortest way round {shortest:.4}");
+    assert!(l >= shortest - 1e-9, "{l} below the shortest {shortest}");
+    assert!(l <= 1.02 * shortest, "{l} against the shortest {shortest}");
+    // Same seed, same path.
+    let again = partial_shortcut(&space, &path, 300, 0.0, 3, |a, b| {
+        space.segment_valid(a, b, &mut scratch)
+    });
+    assert_eq!(short, again);
+}

@@ -9,7 +9,7 @@ use std::sync::Arc;
 
 use crate::collision::PaddingError;
 use crate::manifold::{AtlasParams, Unconstrained};
-use crate::planner::postprocess::{subdivide, thin, Scan};
+use crate::planner::postprocess::{partial_shortcut, subdivide, thin, Scan};
 use crate::planner::{Budget, Goal, PlanError, PlannerOptions, ProjectionRrt, Space, SpaceError};
 use crate::task::FoldTask;
 
@@ -35,6 +35,14 @@ pub const APPROACH_ITERATIONS: usize = 2000;
 /// and touched between two of them, which verify at a finer resolution found
 /// (tests/fold_range.rs, towel, x_f = 0.26).
 pub const APPROACH_PADDING: f64 = 0.01;
+
+/// Partial shortcuts of the approach's corners
+/// ([`crate::planner::postprocess::partial_shortcut`]).
+pub const APPROACH_SHORTCUTS: usize = 300;
+
+/// A partial shortcut of the approach is tried only if it is this fraction shorter than
+/// the stretch it replaces.
+pub const APPROACH_MIN_GAIN: f64 = 0.02;
 
 /// Settings of [`free_motion`].
 #[derive(Debug, Clone)]
@@ -148,9 +156,17 @@ pub fn free_motion(
         let found = planner
             .plan(&space, q_from, &Goal::State(q_to.to_vec()))
             .map_err(ApproachFailure::Planner)?;
-        thin(&found.path, Scan::Farthest, |a, b| {
+        let corners = thin(&found.path, Scan::Farthest, |a, b| {
             space.segment_valid(a, b, &mut scratch)
-        })
+        });
+        partial_shortcut(
+            &space,
+            &corners,
+            APPROACH_SHORTCUTS,
+            APPROACH_MIN_GAIN,
+            opts.seed,
+            |a, b| space.segment_valid(a, b, &mut scratch),
+        )
     };
     let path = subdivide(&space, &path, opts.max_joint_step);
     Ok(path

@@ -4,6 +4,7 @@ use super::approach::{ApproachOptions, APPROACH_ITERATIONS};
 use super::continuation::{
     FollowOptions, CLEARANCE_MARGIN, INITIAL_PROGRESS_STEP, MIN_PROGRESS_STEP,
 };
+use super::shorten::RELAX_SWEEPS;
 use super::trajectory::{TimingOptions, SAMPLE_STEP, TIMING_REFINEMENTS};
 use super::verify::{VerifyOptions, DYNAMICS_SLACK};
 use crate::planner::{Budget, PlannerKind};
@@ -96,6 +97,8 @@ pub struct FoldPlanOptions {
     pub timing: TimingOptions,
     /// Shortcut attempts on the fold step ([`crate::fold::shorten`]); 0 for none.
     pub shortcuts: usize,
+    /// Sweeps of the fold step's waypoint relaxation after them; 0 for none.
+    pub relax_sweeps: usize,
     /// What verify checks against.
     pub verify: VerifyOptions,
 }
@@ -130,6 +133,7 @@ impl FoldPlanOptions {
                 iterations: APPROACH_ITERATIONS,
             },
             shortcuts: SHORTCUTS,
+            relax_sweeps: RELAX_SWEEPS,
             timing: TimingOptions {
                 sample_step: SAMPLE_STEP,
                 tool_speed: task.spec().garment.max_tool_speed,

@@ -316,22 +316,34 @@ pub fn assemble(
         step(StepKind::Fold, fold.clone()),
         step(StepKind::Release, release),
     ];
-    if opts.shortcuts > 0 {
+    if opts.shortcuts > 0 || opts.relax_sweeps > 0 {
         let o = ShortenOptions {
             attempts: opts.shortcuts,
+            sweeps: opts.relax_sweeps,
+            free_end: true,
             max_joint_step: opts.verify.max_joint_step,
             seed: opts.seed,
         };
-        let short = step(StepKind::Fold, shorten_step(task, StepKind::Fold, fold, &o));
-        let mut shortened = steps.clone();
-        shortened[2] = short;
-        // The shortened fold if it can be timed and verified, else the fold as planned.
-        if let Ok((mut plan, report, timing)) =
-            timed_plan(task, &shortened, &opts.timing, &opts.verify)
-        {
-            if report.valid {
-                plan.timing = Some(timing);
-                return Ok((plan, report));
+        let short = shorten_step(task, StepKind::Fold, fold.clone(), &o);
+        let end = short.last().expect("a step has states");
+        // Where the fold now ends elsewhere, the release is followed again from there.
+        let release = if Some(end) == fold.last() {
+            Ok(steps[3].states.clone())
+        } else {
+            follow(task, task.step(StepKind::Release), end, &opts.follow)
+        };
+        if let Ok(release) = release {
+            let mut shortened = steps.clone();
+            shortened[2] = step(StepKind::Fold, short);
+            shortened[3] = step(StepKind::Release, release);
+            // The shortened fold if it can be timed and verified, else the fold as planned.
+            if let Ok((mut plan, report, timing)) =
+                timed_plan(task, &shortened, &opts.timing, &opts.verify)
+            {
+                if report.valid {
+                    plan.timing = Some(timing);
+                    return Ok((plan, report));
+                }
             }
         }
     }

@@ -1,27 +1,44 @@
-//! Shortcuts of a closed-chain step on its manifold (the random shortcutting of Geraerts
-//! and Overmars, "Creating high-quality paths for motion planning", IJRR 26(8), 2007, on a
-//! constraint manifold as in OMPL's constrained path simplification): two states of the
-//! step are joined by the straight line between them, sampled at the joint step and each
-//! sample projected back onto the step's manifold with the step's locks and the progress
-//! coordinate (interpolated, so it stays monotone) held. The new stretch replaces the old
-//! one if every projected state is in range and free of collisions, no joint jumps between
-//! neighbours, and it is shorter in joint space. The segments between the new states are
-//! left to the timing, which verifies its samples and adds these states back as knots where
-//! a check fails.
+//! Shortening of a closed-chain step on its manifold, in two passes that keep closure at
+//! every state:
+//! - random shortcuts (Geraerts and Overmars, "Creating high-quality paths for motion
+//!   planning", IJRR 26(8), 2007, on a constraint manifold as in OMPL's constrained path
+//!   simplification): two states of the step are joined by the straight line between them,
+//!   sampled at the joint step and each sample projected back onto the step's manifold with
+//!   the step's locks and the progress coordinate (interpolated, so it stays monotone)
+//!   held. The new stretch replaces the old one if every projected state is in range and
+//!   free of collisions, no joint jumps between neighbours, and it is shorter in joint
+//!   space. Shortcuts straighten the path on the large scale;
+//! - relaxation of waypoints (the discrete geodesic of an elastic band): the path is
+//!   reduced to waypoints about [`WAYPOINT_SPACING`] apart, and each waypoint in turn is
+//!   moved to the projection of the midpoint of its neighbours (progress included, so it
+//!   stays monotone) where that is in range, keeps its clearance and shortens the path,
+//!   over up to [`RELAX_SWEEPS`] sweeps; the waypoints are then joined by projected lines
+//!   as the shortcuts are. This removes the small-scale detours that no shortcut between
+//!   two states of the path can: each waypoint leaves the path.
+//!
+//! The segments between the new states are left to the timing, which verifies its samples
+//! and adds these states back as knots where a check fails.
 
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-use crate::manifold::{project, Fixed, ProjectOptions, ProjectScratch};
+use crate::manifold::{
+    project, project_bounded, BoundedOptions, Fixed, ProjectOptions, ProjectScratch,
+};
 use crate::planner::geodesic::dist;
 use crate::planner::max_abs_diff;
-use crate::task::{FoldTask, StepKind};
+use crate::task::{FoldTask, Step, StepKind, TaskScratch};
 
 /// How hard to try.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ShortenOptions {
     /// Shortcut attempts.
     pub attempts: usize,
+    /// Sweeps of the waypoint relaxation after the shortcuts; 0 for none.
+    pub sweeps: usize,
+    /// The relaxation may move the last state within the step's end (its progress and
+    /// the locks held); the caller then plans the next step from where this one ends.
+    pub free_end: bool,
     /// Largest joint move between the states of a shortcut, rad.
     pub max_joint_step: f64,
     /// Seed of the choice of the states joined.
@@ -32,6 +49,16 @@ pub struct ShortenOptions {
 /// would replace.
 const MIN_GAIN: f64 = 0.02;
 
+/// Largest joint move between the waypoints of the relaxation, rad.
+pub const WAYPOINT_SPACING: f64 = 0.25;
+
+/// Sweeps of the waypoint relaxation.
+pub const RELAX_SWEEPS: usize = 30;
+
+/// A relaxed waypoint keeps at least this clearance, m, or its old one where that was less:
+/// the relaxation pulls the path towards whatever it bends around.
+pub const RELAX_CLEARANCE: f64 = 0.01;
+
 /// Length of a path in the robot joints (the first `nr` coordinates).
 fn joint_length(path: &[Vec<f64>], nr: usize) -> f64 {
     path.windows(2)
@@ -39,8 +66,110 @@ fn joint_length(path: &[Vec<f64>], nr: usize) -> f64 {
         .sum()
 }
 
-/// The states of step `kind`, shortened by up to `opts.attempts` shortcuts; the first and
-/// last state stay.
+/// Projected lines of one step: its locks held, the progress moved per sample.
+struct Lines<'a> {
+    task: &'a FoldTask,
+    step: &'a Step,
+    c: Fixed<'a>,
+    ps: ProjectScratch,
+    lower: Vec<f64>,
+    upper: Vec<f64>,
+    scratch: TaskScratch,
+    popts: ProjectOptions,
+    max_joint_step: f64,
+    nr: usize,
+}
+
+impl<'a> Lines<'a> {
+    fn new(task: &'a FoldTask, step: &'a Step, start: &[f64], max_joint_step: f64) -> Self {
+        let mut held = step.lock_values(start);
+        held.extend(step.progress.map(|p| (p, 0.0)));
+        let c = Fixed::new(task, &held);
+        let ps = ProjectScratch::for_constraint(&c);
+        let (lower, upper) = (c.reduce(&step.lower), c.reduce(&step.upper));
+        Lines {
+            task,
+            step,
+            c,
+            ps,
+            lower,
+            upper,
+            scratch: task.scratch(),
+            popts: ProjectOptions {
+                tolerance: 1e-10,
+                ..ProjectOptions::default()
+            },
+            max_joint_step,
+            nr: task.robot().dof(),
+        }
+    }
+
+    /// `z` projected onto the step's manifold with its progress held, within the step's
+    /// ranges (a projection that leaves them is done again inside them, as the timing
+    /// does: the path then runs along the bound); false if neither converges.
+    fn project(&mut self, z: &mut [f64]) -> bool {
+        if let Some(p) = self.step.progress {
+            self.c.hold(p, z[p]);
+        }
+        let start = self.c.reduce(z);
+        let mut zr = start.clone();
+        if project(&self.c, &mut zr, &self.popts, &mut self.ps).converged() {
+            self.c.expand(&zr, z);
+            if self.task.range_violation(self.step, z).is_none() {
+                return true;
+            }
+        }
+        let bopts = BoundedOptions {
+            tolerance: self.popts.tolerance,
+            ..BoundedOptions::default()
+        };
+        zr.copy_from_slice(&start);
+        if !project_bounded(&self.c, &mut zr, &self.lower, &self.upper, &bopts).converged() {
+            return false;
+        }
+        self.c.expand(&zr, z);
+        self.task.range_violation(self.step, z).is_none()
+    }
+
+    /// The interior states of the projected line from `a` to `b`, if every one projects,
+    /// is in range and free of collisions, no joint jumps more than twice the joint step
+    /// between neighbours, and the line may still be shorter than `budget` in joint space
+    /// (its length so far plus the chord to `b`: a lower bound of its length).
+    fn line(&mut self, a: &[f64], b: &[f64], budget: f64) -> Option<Vec<Vec<f64>>> {
+        let nr = self.nr;
+        let count = (max_abs_diff(&a[..nr], &b[..nr]) / self.max_joint_step).ceil() as usize;
+        let count = count.max(1);
+        let jump = 2.0 * self.max_joint_step;
+        let mut stretch: Vec<Vec<f64>> = Vec::with_capacity(count);
+        let mut length = 0.0;
+        for k in 1..count {
+            let u = k as f64 / count as f64;
+            let mut z: Vec<f64> = a.iter().zip(b).map(|(x, y)| x + u * (y - x)).collect();
+            let prev = stretch.last().map_or(a, |s| s.as_slice());
+            if !self.project(&mut z) || max_abs_diff(&prev[..nr], &z[..nr]) > jump {
+                return None;
+            }
+            length += dist(&prev[..nr], &z[..nr]);
+            if length + dist(&z[..nr], &b[..nr]) >= budget {
+                return None;
+            }
+            stretch.push(z);
+        }
+        let last = stretch.last().map_or(a, |s| s.as_slice());
+        // Collisions last: the costliest check, on a stretch that is otherwise good.
+        if max_abs_diff(&last[..nr], &b[..nr]) > jump
+            || !stretch
+                .iter()
+                .all(|z| self.task.collision_free(z, &mut self.scratch))
+        {
+            return None;
+        }
+        Some(stretch)
+    }
+}
+
+/// The states of step `kind`, shortened by up to `opts.attempts` shortcuts and then
+/// `opts.sweeps` sweeps of the waypoint relaxation; the first and last state stay.
 pub fn shorten_step(
     task: &FoldTask,
     kind: StepKind,
@@ -51,19 +180,19 @@ pub fn shorten_step(
     if !step.closed || states.len() < 3 {
         return states;
     }
-    let nr = task.robot().dof();
-    let mut held = step.lock_values(&states[0]);
-    held.extend(step.progress.map(|p| (p, 0.0)));
-    // One reduced constraint for every projection; the progress value moves per sample.
-    let mut c = Fixed::new(task, &held);
-    let mut ps = ProjectScratch::for_constraint(&c);
+    let mut lines = Lines::new(task, step, &states[0], opts.max_joint_step);
+    let path = shortcut(&mut lines, states, opts);
+    if opts.sweeps == 0 {
+        return path;
+    }
+    relax(&mut lines, &path, opts.sweeps, opts.free_end).unwrap_or(path)
+}
+
+/// Random shortcuts (module docs).
+fn shortcut(lines: &mut Lines, states: Vec<Vec<f64>>, opts: &ShortenOptions) -> Vec<Vec<f64>> {
+    let nr = lines.nr;
     let mut rng = ChaCha8Rng::seed_from_u64(opts.seed);
-    let mut scratch = task.scratch();
     let mut path = states;
-    let popts = ProjectOptions {
-        tolerance: 1e-10,
-        ..ProjectOptions::default()
-    };
     for _ in 0..opts.attempts {
         let n = path.len();
         if n < 3 {
@@ -83,40 +212,10 @@ pub fn shorten_step(
         if dist(&a[..nr], &b[..nr]) >= before * (1.0 - MIN_GAIN) {
             continue;
         }
-        let count = (max_abs_diff(&a[..nr], &b[..nr]) / opts.max_joint_step).ceil() as usize;
-        let count = count.max(1);
-        let mut stretch: Vec<Vec<f64>> = Vec::with_capacity(count);
-        let mut ok = true;
-        for k in 1..count {
-            let u = k as f64 / count as f64;
-            let mut z: Vec<f64> = a.iter().zip(b).map(|(x, y)| x + u * (y - x)).collect();
-            // The locks come back with the expansion; the progress is held where it is.
-            if let Some(p) = step.progress {
-                c.hold(p, z[p]);
-            }
-            let mut zr = c.reduce(&z);
-            if !project(&c, &mut zr, &popts, &mut ps).converged() {
-                ok = false;
-                break;
-            }
-            c.expand(&zr, &mut z);
-            let prev = stretch.last().unwrap_or(a);
-            if task.range_violation(step, &z).is_some()
-                || max_abs_diff(&prev[..nr], &z[..nr]) > 2.0 * opts.max_joint_step
-            {
-                ok = false;
-                break;
-            }
-            stretch.push(z);
-        }
-        let last = stretch.last().unwrap_or(a);
-        // Collisions last: the costliest check, on a stretch that is otherwise good.
-        if !ok
-            || max_abs_diff(&last[..nr], &b[..nr]) > 2.0 * opts.max_joint_step
-            || !stretch.iter().all(|z| task.collision_free(z, &mut scratch))
-        {
+        let (a, b) = (a.clone(), b.clone());
+        let Some(stretch) = lines.line(&a, &b, before) else {
             continue;
-        }
+        };
         let after = match (stretch.first(), stretch.last()) {
             (Some(first), Some(last)) => {
                 dist(&a[..nr], &first[..nr])
@@ -130,4 +229,82 @@ pub fn shorten_step(
         }
     }
     path
+}
+
+/// The waypoint relaxation (module docs); None if the relaxed waypoints cannot be joined
+/// or the result is not shorter. With `free_end` the last waypoint moves too, towards its
+/// neighbour within the step's end (progress and locks held).
+fn relax(
+    lines: &mut Lines,
+    path: &[Vec<f64>],
+    sweeps: usize,
+    free_end: bool,
+) -> Option<Vec<Vec<f64>>> {
+    let nr = lines.nr;
+    let task = lines.task;
+    // Waypoints: from each, the last state within the spacing.
+    let mut w: Vec<Vec<f64>> = vec![path[0].clone()];
+    let mut last = 0;
+    for i in 1..path.len() {
+        if i == path.len() - 1
+            || max_abs_diff(&path[last][..nr], &path[i + 1][..nr]) > WAYPOINT_SPACING
+        {
+            w.push(path[i].clone());
+            last = i;
+        }
+    }
+    let n = w.len();
+    if n < 3 {
+        return None;
+    }
+    let mut clear: Vec<f64> = w
+        .iter()
+        .map(|x| task.clearance_within(x, RELAX_CLEARANCE, &mut lines.scratch))
+        .collect();
+    let mut z = vec![0.0; path[0].len()];
+    let moves = if free_end { n } else { n - 1 };
+    for _ in 0..sweeps {
+        let mut moved = false;
+        for k in 1..moves {
+            // Interior: the midpoint of the neighbours. The end: halfway to its neighbour,
+            // at its own progress.
+            let (a, b) = if k < n - 1 {
+                (&w[k - 1], &w[k + 1])
+            } else {
+                (&w[k - 1], &w[k])
+            };
+            for ((zi, ai), bi) in z.iter_mut().zip(a).zip(b) {
+                *zi = 0.5 * (ai + bi);
+            }
+            if let (true, Some(p)) = (k == n - 1, lines.step.progress) {
+                z[p] = w[k][p];
+            }
+            if !lines.project(&mut z) {
+                continue;
+            }
+            let span = |x: &[f64]| {
+                dist(&w[k - 1][..nr], &x[..nr])
+                    + w.get(k + 1).map_or(0.0, |b| dist(&x[..nr], &b[..nr]))
+            };
+            if span(&z) >= span(&w[k]) - 1e-9 {
+                continue;
+            }
+            let c = task.clearance_within(&z, RELAX_CLEARANCE, &mut lines.scratch);
+            if c < clear[k].min(RELAX_CLEARANCE) {
+                continue;
+            }
+            w[k].copy_from_slice(&z);
+            clear[k] = c;
+            moved = true;
+        }
+        if !moved {
+            break;
+        }
+    }
+    let mut out = vec![w[0].clone()];
+    for pair in w.windows(2) {
+        out.extend(lines.line(&pair[0], &pair[1], f64::INFINITY)?);
+        out.push(pair[1].clone());
+    }
+    (joint_length(&out, nr) < joint_length(path, nr)).then_some(out)
 }

@@ -263,6 +263,67 @@ pub fn shortcut(
     refine(space, &p, None)
 }
 
+/// Partial shortcuts (Geraerts and Overmars, "Creating high-quality paths for motion
+/// planning", IJRR 26(8), 2007) of a path whose straight segments are the motion
+/// (unconstrained spaces): `attempts` times, two points at random arc lengths along the
+/// path, on its segments rather than only at its states, are joined by the straight
+/// segment between them if it is at least `min_gain` (a fraction) shorter than the stretch
+/// it replaces and `valid` accepts it. Shortcuts between states alone cannot cut a corner
+/// of a path with few states; these can.
+pub fn partial_shortcut(
+    space: &Space,
+    path: &[Vec<f64>],
+    attempts: usize,
+    min_gain: f64,
+    seed: u64,
+    mut valid: impl FnMut(&[f64], &[f64]) -> bool,
+) -> Vec<Vec<f64>> {
+    let mut p = path.to_vec();
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let n = space.dim();
+    let (mut a, mut b) = (vec![0.0; n], vec![0.0; n]);
+    let mut cum = Vec::new();
+    for _ in 0..attempts {
+        if p.len() < 3 {
+            break;
+        }
+        cum.clear();
+        cum.push(0.0);
+        for w in p.windows(2) {
+            cum.push(cum[cum.len() - 1] + space.segment_length(&w[0], &w[1]));
+        }
+        let total = cum[cum.len() - 1];
+        let (mut u, mut v) = (rng.random::<f64>() * total, rng.random::<f64>() * total);
+        if u > v {
+            std::mem::swap(&mut u, &mut v);
+        }
+        // The segments the two points lie on.
+        let seg = |s: f64| (cum.partition_point(|&c| c <= s).max(1) - 1).min(p.len() - 2);
+        let (i, j) = (seg(u), seg(v));
+        if i == j {
+            continue;
+        }
+        let before = v - u;
+        let at = |k: usize, s: f64, out: &mut Vec<f64>| {
+            let len = cum[k + 1] - cum[k];
+            let t = if len > 0.0 { (s - cum[k]) / len } else { 0.0 };
+            space.interpolate(&p[k], &p[k + 1], t.clamp(0.0, 1.0), out);
+            space.wrap(out);
+        };
+        at(i, u, &mut a);
+        at(j, v, &mut b);
+        if space.segment_length(&a, &b) > before * (1.0 - min_gain) || !valid(&a, &b) {
+            continue;
+        }
+        let mut next = p[..=i].to_vec();
+        next.push(a.clone());
+        next.push(b.clone());
+        next.extend_from_slice(&p[j + 1..]);
+        p = next;
+    }
+    p
+}
+
 /// How [`thin`] looks for the next state to keep.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Scan {

@@ -1,0 +1,68 @@
+//! Issue 13: the fold step shortened on its manifold (random shortcuts, then the waypoint
+//! relaxation with a free end) moves the joints less than the fold as planned, and the
+//! shortened plan still passes verify, also at twice its resolution.
+
+mod common;
+
+use std::sync::Arc;
+
+use fold_plan::fold::{plan_fold, verify, FoldPlanOptions, Plan, VerifyOptions};
+use fold_plan::task::{build_path, FoldSpec, FoldTask, StepKind};
+
+fn towel() -> Arc<FoldTask> {
+    let robot = Arc::new(common::clopema());
+    let allowed = common::clopema_srdf(&robot);
+    let spec = FoldSpec::towel();
+    let path = build_path(&spec).unwrap();
+    Arc::new(FoldTask::new(robot, &allowed, spec, path).unwrap())
+}
+
+/// Joint-space length of the fold and release steps (what the shortening changes).
+fn fold_and_release(task: &FoldTask, plan: &Plan) -> f64 {
+    let nr = task.robot().dof();
+    let mut len = 0.0;
+    for w in plan.states.windows(2) {
+        let moved = |s: StepKind| matches!(s, StepKind::Fold | StepKind::Release);
+        if moved(w[0].step) && moved(w[1].step) {
+            len += w[0].x[..nr]
+                .iter()
+                .zip(&w[1].x[..nr])
+                .map(|(a, b)| (a - b) * (a - b))
+                .sum::<f64>()
+                .sqrt();
+        }
+    }
+    len
+}
+
+#[test]
+fn shortening_the_fold_keeps_every_check_and_moves_less() {
+    let t = towel();
+    let plan_with = |shortcuts: usize, sweeps: usize| {
+        let mut opts = FoldPlanOptions::from_task(&t).with_seed(1);
+        // A budget of work, not time: the same attempt on a slow build.
+        opts.max_batches = Some(10);
+        opts.time_limit = 600.0;
+        opts.shortcuts = shortcuts;
+        opts.relax_sweeps = sweeps;
+        let (plan, _, report) = plan_fold(&t, &opts, None)
+            .unwrap_or_else(|f| panic!("{shortcuts} shortcuts, {sweeps} sweeps: {}", f.reason));
+        assert!(report.valid, "{:?}", report.violations);
+        let finer = VerifyOptions {
+            resolution: opts.verify.resolution / 2.0,
+            ..opts.verify.clone()
+        };
+        let again = verify(&t, &plan, &finer);
+        assert!(again.valid, "finer: {:?}", again.violations);
+        fold_and_release(&t, &plan)
+    };
+    let planned = plan_with(0, 0);
+    let shortcut = plan_with(200, 0);
+    let relaxed = plan_with(200, 30);
+    eprintln!(
+        "fold and release: {planned:.3} rad as planned, {shortcut:.3} with shortcuts, \
+         {relaxed:.3} relaxed too"
+    );
+    assert!(shortcut < 0.9 * planned, "{shortcut} against {planned}");
+    assert!(relaxed < shortcut, "{relaxed} against {shortcut}");
+}
