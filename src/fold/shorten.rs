@@ -26,7 +26,7 @@ use crate::manifold::{
     project, project_bounded, BoundedOptions, Fixed, ProjectOptions, ProjectScratch,
 };
 use crate::planner::geodesic::dist;
-use crate::planner::max_abs_diff;
+use crate::planner::{max_abs_diff, SegmentWalk};
 use crate::task::{FoldTask, Step, StepKind, TaskScratch};
 
 /// How hard to try.
@@ -77,6 +77,8 @@ struct Lines<'a> {
     scratch: TaskScratch,
     popts: ProjectOptions,
     max_joint_step: f64,
+    walk: SegmentWalk,
+    resolution: f64,
     nr: usize,
 }
 
@@ -100,6 +102,8 @@ impl<'a> Lines<'a> {
                 ..ProjectOptions::default()
             },
             max_joint_step,
+            walk: SegmentWalk::new(task.coordinates().len()),
+            resolution: task.spec().planner.check_resolution,
             nr: task.robot().dof(),
         }
     }
@@ -156,13 +160,33 @@ impl<'a> Lines<'a> {
             stretch.push(z);
         }
         let last = stretch.last().map_or(a, |s| s.as_slice());
-        // Collisions last: the costliest check, on a stretch that is otherwise good.
+        // Collisions last: the costliest check, on a stretch that is otherwise good; at
+        // its states first, then along its segments at the planner's check resolution
+        // (the continuation's guarantee: where the timing's spline needs these states as
+        // knots, the path between them is free).
         if max_abs_diff(&last[..nr], &b[..nr]) > jump
             || !stretch
                 .iter()
                 .all(|z| self.task.collision_free(z, &mut self.scratch))
         {
             return None;
+        }
+        let (task, scratch, walk, res) = (
+            self.task,
+            &mut self.scratch,
+            &mut self.walk,
+            self.resolution,
+        );
+        let mut prev = a;
+        for z in stretch
+            .iter()
+            .map(|z| z.as_slice())
+            .chain(std::iter::once(b))
+        {
+            if !walk.interior(prev, z, res, 2, |_, p| task.collision_free(p, scratch)) {
+                return None;
+            }
+            prev = z;
         }
         Some(stretch)
     }
