@@ -1,11 +1,13 @@
 //! Issue 13: the fold step shortened on its manifold (random shortcuts, then the waypoint
 //! relaxation with a free end) moves the joints less than the fold as planned, and the
-//! shortened plan still passes verify, also at twice its resolution.
+//! shortened plan still passes verify, also at twice its resolution, and keeps its
+//! clearance.
 
 mod common;
 
 use std::sync::Arc;
 
+use fold_plan::fold::shorten::SHORTEN_CLEARANCE;
 use fold_plan::fold::{plan_fold, verify, FoldPlanOptions, Plan, VerifyOptions};
 use fold_plan::task::{build_path, FoldSpec, FoldTask, StepKind};
 
@@ -35,6 +37,14 @@ fn fold_and_release(task: &FoldTask, plan: &Plan) -> f64 {
     len
 }
 
+/// The smallest clearance of the fold step's states, m.
+fn fold_clearance(task: &FoldTask, plan: &Plan) -> f64 {
+    let mut s = task.scratch();
+    plan.step_states(StepKind::Fold)
+        .map(|(_, st)| task.clearance(&st.x, &mut s).distance)
+        .fold(f64::INFINITY, f64::min)
+}
+
 #[test]
 fn shortening_the_fold_keeps_every_check_and_moves_less() {
     let t = towel();
@@ -54,15 +64,21 @@ fn shortening_the_fold_keeps_every_check_and_moves_less() {
         };
         let again = verify(&t, &plan, &finer);
         assert!(again.valid, "finer: {:?}", again.violations);
-        fold_and_release(&t, &plan)
+        (fold_and_release(&t, &plan), fold_clearance(&t, &plan))
     };
-    let planned = plan_with(0, 0);
-    let shortcut = plan_with(200, 0);
-    let relaxed = plan_with(200, 30);
+    let (planned, clear) = plan_with(0, 0);
+    let (shortcut, clear_shortcut) = plan_with(200, 0);
+    let (relaxed, clear_relaxed) = plan_with(200, 30);
     eprintln!(
         "fold and release: {planned:.3} rad as planned, {shortcut:.3} with shortcuts, \
-         {relaxed:.3} relaxed too"
+         {relaxed:.3} relaxed too; the fold's clearance {clear:.4}, {clear_shortcut:.4}, \
+         {clear_relaxed:.4} m"
     );
+    // The floor holds at the shortened states; the plan's states are the timing's spline
+    // samples between them, which may come a little closer: 1 mm allowed for that.
+    let floor = SHORTEN_CLEARANCE.min(clear) - 1e-3;
+    assert!(clear_shortcut >= floor, "{clear_shortcut} against {floor}");
+    assert!(clear_relaxed >= floor, "{clear_relaxed} against {floor}");
     assert!(shortcut < 0.9 * planned, "{shortcut} against {planned}");
     assert!(relaxed < shortcut, "{relaxed} against {shortcut}");
 }

@@ -5,19 +5,23 @@
 //!   simplification): two states of the step are joined by the straight line between them,
 //!   sampled at the joint step and each sample projected back onto the step's manifold with
 //!   the step's locks and the progress coordinate (interpolated, so it stays monotone)
-//!   held. The new stretch replaces the old one if every projected state is in range and
-//!   free of collisions, no joint jumps between neighbours, and it is shorter in joint
-//!   space. Shortcuts straighten the path on the large scale;
+//!   held. The new stretch replaces the old one if it is shorter in joint space, every
+//!   projected state is in range and at least [`SHORTEN_CLEARANCE`] from contact (less
+//!   where its ends are closer), its segments are free at the planner's check resolution,
+//!   and no joint jumps between neighbours. Shortcuts straighten the path on the large
+//!   scale;
 //! - relaxation of waypoints (the discrete geodesic of an elastic band): the path is
 //!   reduced to waypoints about [`WAYPOINT_SPACING`] apart, and each waypoint in turn is
 //!   moved to the projection of the midpoint of its neighbours (progress included, so it
 //!   stays monotone) where that is in range, keeps its clearance and shortens the path,
-//!   over up to [`RELAX_SWEEPS`] sweeps; the waypoints are then joined by projected lines
-//!   as the shortcuts are. This removes the small-scale detours that no shortcut between
-//!   two states of the path can: each waypoint leaves the path.
+//!   over up to [`RELAX_SWEEPS`] sweeps; the last waypoint may slide within the step's end.
+//!   The waypoints are then joined by projected lines checked as the shortcuts are. This
+//!   removes the small-scale detours that no shortcut between two states of the path can
+//!   remove, because each waypoint leaves the path.
 //!
-//! The segments between the new states are left to the timing, which verifies its samples
-//! and adds these states back as knots where a check fails.
+//! Closure, ranges and collisions along the timing's spline through these states are left
+//! to the timing, which verifies its samples and adds these states back as knots where a
+//! check fails.
 
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -55,9 +59,13 @@ pub const WAYPOINT_SPACING: f64 = 0.25;
 /// Sweeps of the waypoint relaxation.
 pub const RELAX_SWEEPS: usize = 30;
 
-/// A relaxed waypoint keeps at least this clearance, m, or its old one where that was less:
-/// the relaxation pulls the path towards whatever it bends around.
-pub const RELAX_CLEARANCE: f64 = 0.01;
+/// Clearance a shortened path keeps, m: every new state at least this far from contact, or
+/// as far as the states it joins where they are closer. Shortcuts and the relaxation pull
+/// the path towards whatever it bends around; without a floor the towel's fold came within
+/// 1.2 mm of contact (seed 2, against 19 mm as planned). 1 cm is the approach's padding
+/// ([`super::approach::APPROACH_PADDING`]) for the same reason: at the check resolution of
+/// 0.01 rad a link point 1 m from a moving joint moves 1 cm between check points.
+pub const SHORTEN_CLEARANCE: f64 = 0.01;
 
 /// Length of a path in the robot joints (the first `nr` coordinates).
 fn joint_length(path: &[Vec<f64>], nr: usize) -> f64 {
@@ -135,8 +143,18 @@ impl<'a> Lines<'a> {
         self.task.range_violation(self.step, z).is_none()
     }
 
+    /// The clearance a line from `a` to `b` keeps: [`SHORTEN_CLEARANCE`], or less where an
+    /// end has less.
+    fn floor(&mut self, a: &[f64], b: &[f64]) -> f64 {
+        let mut c = SHORTEN_CLEARANCE;
+        for x in [a, b] {
+            c = c.min(self.task.clearance_within(x, c, &mut self.scratch));
+        }
+        c
+    }
+
     /// The interior states of the projected line from `a` to `b`, if every one projects,
-    /// is in range and free of collisions, no joint jumps more than twice the joint step
+    /// is in range and keeps the clearance of [`Lines::floor`], no joint jumps more than twice the joint step
     /// between neighbours, and the line may still be shorter than `budget` in joint space
     /// (its length so far plus the chord to `b`: a lower bound of its length).
     fn line(&mut self, a: &[f64], b: &[f64], budget: f64) -> Option<Vec<Vec<f64>>> {
@@ -164,10 +182,13 @@ impl<'a> Lines<'a> {
         // its states first, then along its segments at the planner's check resolution
         // (the continuation's guarantee: where the timing's spline needs these states as
         // knots, the path between them is free).
-        if max_abs_diff(&last[..nr], &b[..nr]) > jump
-            || !stretch
-                .iter()
-                .all(|z| self.task.collision_free(z, &mut self.scratch))
+        if max_abs_diff(&last[..nr], &b[..nr]) > jump {
+            return None;
+        }
+        let floor = self.floor(a, b);
+        if !stretch
+            .iter()
+            .all(|z| self.task.clearance_within(z, floor, &mut self.scratch) >= floor)
         {
             return None;
         }
@@ -255,9 +276,11 @@ fn shortcut(lines: &mut Lines, states: Vec<Vec<f64>>, opts: &ShortenOptions) -> 
     path
 }
 
-/// The waypoint relaxation (module docs); None if the relaxed waypoints cannot be joined
-/// or the result is not shorter. With `free_end` the last waypoint moves too, towards its
-/// neighbour within the step's end (progress and locks held).
+/// The waypoint relaxation (module docs); None if the result is not shorter. With
+/// `free_end` the last waypoint moves too, towards its neighbour within the step's end
+/// (progress and locks held). Where two relaxed waypoints cannot be joined, both go back
+/// to where they were (and the path between unmoved neighbours is the path as it was), so
+/// the result is the relaxation of as many waypoints as keep every check.
 fn relax(
     lines: &mut Lines,
     path: &[Vec<f64>],
@@ -267,29 +290,29 @@ fn relax(
     let nr = lines.nr;
     let task = lines.task;
     // Waypoints: from each, the last state within the spacing.
-    let mut w: Vec<Vec<f64>> = vec![path[0].clone()];
-    let mut last = 0;
+    let mut at: Vec<usize> = vec![0];
     for i in 1..path.len() {
         if i == path.len() - 1
-            || max_abs_diff(&path[last][..nr], &path[i + 1][..nr]) > WAYPOINT_SPACING
+            || max_abs_diff(&path[at[at.len() - 1]][..nr], &path[i + 1][..nr]) > WAYPOINT_SPACING
         {
-            w.push(path[i].clone());
-            last = i;
+            at.push(i);
         }
     }
-    let n = w.len();
+    let n = at.len();
     if n < 3 {
         return None;
     }
+    let mut w: Vec<Vec<f64>> = at.iter().map(|&i| path[i].clone()).collect();
+    let mut moved = vec![false; n];
     let mut clear: Vec<f64> = w
         .iter()
-        .map(|x| task.clearance_within(x, RELAX_CLEARANCE, &mut lines.scratch))
+        .map(|x| task.clearance_within(x, SHORTEN_CLEARANCE, &mut lines.scratch))
         .collect();
     let mut z = vec![0.0; path[0].len()];
-    let moves = if free_end { n } else { n - 1 };
+    let movable = if free_end { n } else { n - 1 };
     for _ in 0..sweeps {
-        let mut moved = false;
-        for k in 1..moves {
+        let mut any = false;
+        for k in 1..movable {
             // Interior: the midpoint of the neighbours. The end: halfway to its neighbour,
             // at its own progress.
             let (a, b) = if k < n - 1 {
@@ -313,22 +336,56 @@ fn relax(
             if span(&z) >= span(&w[k]) - 1e-9 {
                 continue;
             }
-            let c = task.clearance_within(&z, RELAX_CLEARANCE, &mut lines.scratch);
-            if c < clear[k].min(RELAX_CLEARANCE) {
+            let c = task.clearance_within(&z, SHORTEN_CLEARANCE, &mut lines.scratch);
+            if c < clear[k].min(SHORTEN_CLEARANCE) {
                 continue;
             }
             w[k].copy_from_slice(&z);
             clear[k] = c;
-            moved = true;
+            moved[k] = true;
+            any = true;
         }
-        if !moved {
+        if !any {
+            break;
+        }
+    }
+    // Join the waypoints; a pair that cannot be joined goes back, and its neighbours'
+    // joins are made again.
+    let mut joins: Vec<Option<Vec<Vec<f64>>>> = vec![None; n - 1];
+    loop {
+        let mut back = false;
+        for k in 0..n - 1 {
+            if joins[k].is_some() {
+                continue;
+            }
+            if !moved[k] && !moved[k + 1] {
+                joins[k] = Some(path[at[k] + 1..at[k + 1]].to_vec());
+                continue;
+            }
+            if let Some(l) = lines.line(&w[k], &w[k + 1], f64::INFINITY) {
+                joins[k] = Some(l);
+                continue;
+            }
+            for e in [k, k + 1] {
+                if moved[e] {
+                    w[e].copy_from_slice(&path[at[e]]);
+                    moved[e] = false;
+                    joins[e.saturating_sub(1)] = None;
+                    if e < n - 1 {
+                        joins[e] = None;
+                    }
+                }
+            }
+            back = true;
+        }
+        if !back {
             break;
         }
     }
     let mut out = vec![w[0].clone()];
-    for pair in w.windows(2) {
-        out.extend(lines.line(&pair[0], &pair[1], f64::INFINITY)?);
-        out.push(pair[1].clone());
+    for (k, join) in joins.into_iter().enumerate() {
+        out.extend(join.expect("every pair joined"));
+        out.push(w[k + 1].clone());
     }
     (joint_length(&out, nr) < joint_length(path, nr)).then_some(out)
 }
