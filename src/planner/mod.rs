@@ -13,6 +13,7 @@
 // deliberate NaN-rejecting form of a tolerance test.
 #![allow(clippy::needless_range_loop, clippy::neg_cmp_op_on_partial_ord)]
 pub mod atlas_rrt;
+pub mod convex_topp;
 pub mod geodesic;
 pub mod motion;
 pub mod path_check;

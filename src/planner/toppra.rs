@@ -104,6 +104,10 @@ pub enum ToppError {
         /// The interval.
         at: usize,
     },
+    /// A numerical solver certified that no admissible motion exists (what it found).
+    Infeasible(String),
+    /// A numerical solver stopped without a solution or a certificate (why).
+    Solver(String),
 }
 
 impl fmt::Display for ToppError {
@@ -121,6 +125,10 @@ impl fmt::Display for ToppError {
             ToppError::Stalled { at } => {
                 write!(f, "time parametrisation: the path stops on interval {at}")
             }
+            ToppError::Infeasible(w) => {
+                write!(f, "time parametrisation: no admissible motion ({w})")
+            }
+            ToppError::Solver(w) => write!(f, "time parametrisation: the solver failed ({w})"),
         }
     }
 }
@@ -233,7 +241,9 @@ fn x_range(hs: &[Half]) -> Option<(f64, f64)> {
     (lo <= hi).then_some((lo, hi))
 }
 
-fn check(path: &PathGrid, lim: &JointBounds) -> Result<(), ToppError> {
+/// Checks the grid, its derivatives and the limits for form (shared with
+/// [`super::convex_topp`], which solves the same problem).
+pub(super) fn check(path: &PathGrid, lim: &JointBounds) -> Result<(), ToppError> {
     let bad = |w: String| Err(ToppError::BadInput(w));
     let n = lim.velocity.len();
     if path.s.len() < 2 {
