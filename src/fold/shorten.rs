@@ -156,8 +156,15 @@ impl<'a> Lines<'a> {
     /// The interior states of the projected line from `a` to `b`, if every one projects,
     /// is in range and keeps the clearance of [`Lines::floor`], no joint jumps more than twice the joint step
     /// between neighbours, and the line may still be shorter than `budget` in joint space
-    /// (its length so far plus the chord to `b`: a lower bound of its length).
-    fn line(&mut self, a: &[f64], b: &[f64], budget: f64) -> Option<Vec<Vec<f64>>> {
+    /// (its length so far plus the chord to `b`: a lower bound of its length); with
+    /// `walk_segments`, also free along its segments.
+    fn line(
+        &mut self,
+        a: &[f64],
+        b: &[f64],
+        budget: f64,
+        walk_segments: bool,
+    ) -> Option<Vec<Vec<f64>>> {
         let nr = self.nr;
         let count = (max_abs_diff(&a[..nr], &b[..nr]) / self.max_joint_step).ceil() as usize;
         let count = count.max(1);
@@ -179,9 +186,9 @@ impl<'a> Lines<'a> {
         }
         let last = stretch.last().map_or(a, |s| s.as_slice());
         // Collisions last: the costliest check, on a stretch that is otherwise good; at
-        // its states first, then along its segments at the planner's check resolution
-        // (the continuation's guarantee: where the timing's spline needs these states as
-        // knots, the path between them is free).
+        // its states first, then (with `walk_segments`) along its segments at the
+        // planner's check resolution (the continuation's guarantee: where the timing's
+        // spline needs these states as knots, the path between them is free).
         if max_abs_diff(&last[..nr], &b[..nr]) > jump {
             return None;
         }
@@ -192,24 +199,28 @@ impl<'a> Lines<'a> {
         {
             return None;
         }
-        let (task, scratch, walk, res) = (
-            self.task,
-            &mut self.scratch,
-            &mut self.walk,
-            self.resolution,
-        );
-        let mut prev = a;
-        for z in stretch
-            .iter()
-            .map(|z| z.as_slice())
-            .chain(std::iter::once(b))
-        {
-            if !walk.interior(prev, z, res, 2, |_, p| task.collision_free(p, scratch)) {
-                return None;
+        if walk_segments {
+            let mut prev = a;
+            for z in stretch
+                .iter()
+                .map(|z| z.as_slice())
+                .chain(std::iter::once(b))
+            {
+                if !self.segment_free(prev, z) {
+                    return None;
+                }
+                prev = z;
             }
-            prev = z;
         }
         Some(stretch)
+    }
+
+    /// Whether the straight segment a -> b is free at the planner's check resolution.
+    fn segment_free(&mut self, a: &[f64], b: &[f64]) -> bool {
+        let (task, scratch) = (self.task, &mut self.scratch);
+        self.walk.interior(a, b, self.resolution, 2, |_, p| {
+            task.collision_free(p, scratch)
+        })
     }
 }
 
@@ -226,18 +237,30 @@ pub fn shorten_step(
         return states;
     }
     let mut lines = Lines::new(task, step, &states[0], opts.max_joint_step);
-    let path = shortcut(&mut lines, states, opts);
+    let Some(path) = shortcut(&mut lines, states.clone(), opts) else {
+        return states;
+    };
     if opts.sweeps == 0 {
         return path;
     }
     relax(&mut lines, &path, opts.sweeps, opts.free_end).unwrap_or(path)
 }
 
-/// Random shortcuts (module docs).
-fn shortcut(lines: &mut Lines, states: Vec<Vec<f64>>, opts: &ShortenOptions) -> Vec<Vec<f64>> {
+/// Random shortcuts (module docs); None if a segment of theirs that survived is not free
+/// and cannot be mended. The segments of a shortcut are walked once, at the end, if they
+/// are still in the path then (most are replaced by later shortcuts), and a segment that
+/// is not free gets the projected midpoint of its ends, up to [`MEND_DEPTH`] times.
+fn shortcut(
+    lines: &mut Lines,
+    states: Vec<Vec<f64>>,
+    opts: &ShortenOptions,
+) -> Option<Vec<Vec<f64>>> {
     let nr = lines.nr;
     let mut rng = ChaCha8Rng::seed_from_u64(opts.seed);
     let mut path = states;
+    // Per segment (state k to k + 1): whether it is known to be free (the planned
+    // path's are).
+    let mut free = vec![true; path.len() - 1];
     for _ in 0..opts.attempts {
         let n = path.len();
         if n < 3 {
@@ -258,7 +281,7 @@ fn shortcut(lines: &mut Lines, states: Vec<Vec<f64>>, opts: &ShortenOptions) -> 
             continue;
         }
         let (a, b) = (a.clone(), b.clone());
-        let Some(stretch) = lines.line(&a, &b, before) else {
+        let Some(stretch) = lines.line(&a, &b, before, false) else {
             continue;
         };
         let after = match (stretch.first(), stretch.last()) {
@@ -270,11 +293,47 @@ fn shortcut(lines: &mut Lines, states: Vec<Vec<f64>>, opts: &ShortenOptions) -> 
             _ => dist(&a[..nr], &b[..nr]),
         };
         if after < before {
+            free.splice(i..j, std::iter::repeat_n(false, stretch.len() + 1));
             path.splice(i + 1..j, stretch);
         }
     }
-    path
+    // The surviving new segments, walked; from the back, so that mended segments do not
+    // shift the ones still to walk.
+    for k in (0..free.len()).rev() {
+        if free[k] {
+            continue;
+        }
+        let mid = mend(lines, &path[k], &path[k + 1], MEND_DEPTH)?;
+        path.splice(k + 1..k + 1, mid);
+    }
+    Some(path)
 }
+
+/// Midpoints that make the segment a -> b free: none if it is; else the projected
+/// midpoint (keeping the clearance floor) and what its two halves need, up to `depth`
+/// halvings; None if that does not make it free.
+fn mend(lines: &mut Lines, a: &[f64], b: &[f64], depth: usize) -> Option<Vec<Vec<f64>>> {
+    if lines.segment_free(a, b) {
+        return Some(Vec::new());
+    }
+    if depth == 0 {
+        return None;
+    }
+    let mut m: Vec<f64> = a.iter().zip(b).map(|(x, y)| 0.5 * (x + y)).collect();
+    let floor = lines.floor(a, b);
+    if !lines.project(&mut m) || lines.task.clearance_within(&m, floor, &mut lines.scratch) < floor
+    {
+        return None;
+    }
+    let mut out = mend(lines, a, &m, depth - 1)?;
+    let right = mend(lines, &m, b, depth - 1)?;
+    out.push(m);
+    out.extend(right);
+    Some(out)
+}
+
+/// How many times a shortcut's segment that is not free may be halved.
+const MEND_DEPTH: usize = 2;
 
 /// The waypoint relaxation (module docs); None if the result is not shorter. With
 /// `free_end` the last waypoint moves too, towards its neighbour within the step's end
@@ -362,7 +421,7 @@ fn relax(
                 joins[k] = Some(path[at[k] + 1..at[k + 1]].to_vec());
                 continue;
             }
-            if let Some(l) = lines.line(&w[k], &w[k + 1], f64::INFINITY) {
+            if let Some(l) = lines.line(&w[k], &w[k + 1], f64::INFINITY, true) {
                 joins[k] = Some(l);
                 continue;
             }
