@@ -53,10 +53,14 @@ pub struct ShortenOptions {
 /// would replace.
 const MIN_GAIN: f64 = 0.02;
 
-/// Largest joint move between the waypoints of the relaxation, rad.
+/// Largest joint move between the waypoints of the relaxation, rad: the knot spacing of the
+/// timing's spline ([`super::pipeline::KNOT_SPACING`]), so that the relaxation moves the
+/// states the spline is built through and no finer wobble is left to the spline.
 pub const WAYPOINT_SPACING: f64 = 0.25;
 
-/// Sweeps of the waypoint relaxation.
+/// Sweeps of the waypoint relaxation, at most: on the towel's fold (seed 1, ends fixed) the
+/// waypoints' length fell from 8.45 to 8.34 rad within 15 sweeps and not at all after
+/// them; 100 sweeps gave the same plans as 30 on seeds 1-5.
 pub const RELAX_SWEEPS: usize = 30;
 
 /// Clearance a shortened path keeps, m: every new state at least this far from contact, or

@@ -46,7 +46,9 @@
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
 
-use super::toppra::{check, JointBounds, Parametrisation, PathGrid, Scheme, ToppError, X_CAP};
+use super::toppra::{
+    check, check_speeds, JointBounds, Parametrisation, PathGrid, Scheme, ToppError, X_CAP,
+};
 
 /// Relative slack of the constant rows checked without the solver (the rounding of the
 /// inputs; the same order as TOPP-RA's).
@@ -211,11 +213,7 @@ pub fn parametrise_socp(
     sd_start: f64,
     sd_end: f64,
 ) -> Result<Parametrisation, ToppError> {
-    if !(sd_start >= 0.0 && sd_end >= 0.0 && sd_start.is_finite() && sd_end.is_finite()) {
-        return Err(ToppError::BadInput(
-            "start and end speeds must be finite and >= 0".into(),
-        ));
-    }
+    check_speeds(sd_start, sd_end)?;
     check(path, lim)?;
     let np = path.s.len();
     let n = np - 1; // intervals

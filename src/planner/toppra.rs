@@ -241,6 +241,16 @@ fn x_range(hs: &[Half]) -> Option<(f64, f64)> {
     (lo <= hi).then_some((lo, hi))
 }
 
+/// Checks the start and end speeds: finite and >= 0 (shared with [`super::convex_topp`]).
+pub(super) fn check_speeds(sd_start: f64, sd_end: f64) -> Result<(), ToppError> {
+    if !(sd_start >= 0.0 && sd_end >= 0.0 && sd_start.is_finite() && sd_end.is_finite()) {
+        return Err(ToppError::BadInput(
+            "start and end speeds must be finite and >= 0".into(),
+        ));
+    }
+    Ok(())
+}
+
 /// Checks the grid, its derivatives and the limits for form (shared with
 /// [`super::convex_topp`], which solves the same problem).
 pub(super) fn check(path: &PathGrid, lim: &JointBounds) -> Result<(), ToppError> {
@@ -363,11 +373,7 @@ pub fn parametrise(
     sd_start: f64,
     sd_end: f64,
 ) -> Result<Parametrisation, ToppError> {
-    if !(sd_start >= 0.0 && sd_end >= 0.0 && sd_start.is_finite() && sd_end.is_finite()) {
-        return Err(ToppError::BadInput(
-            "start and end speeds must be finite and >= 0".into(),
-        ));
-    }
+    check_speeds(sd_start, sd_end)?;
     let k = controllable_sets(path, lim, sd_end * sd_end)?;
     let n = path.s.len();
     let mut x = sd_start * sd_start;
