@@ -3,7 +3,7 @@
 //! straight from the robot's own files (the URDF's `<limit velocity>` through urdf-rs,
 //! MoveIt's joint_limits.yaml through serde-saphyr), not from fold-plan's model of them.
 //!
-//! Checked per plan: every point well formed (13 positions, velocities, accelerations;
+//! Checked per plan: every point well formed (a position, velocity and acceleration per joint;
 //! time_from_start with int32 secs and 0 <= nsecs < 1e9, strictly increasing), finite
 //! differences of the positions within the velocity and acceleration limits (3 % of
 //! numerical slack), the stated velocities and accelerations within the limits and the
@@ -26,19 +26,35 @@ struct Limits {
     acceleration: Vec<f64>,
 }
 
-/// The limits of `names` from robots/clopema.urdf and robots/clopema.joint_limits.yaml.
-fn limits(names: &[String]) -> Limits {
-    let urdf = urdf_rs::read_file(common::URDF).expect("the URDF parses");
+/// A robot's own files, relative to the repository, and its joint count.
+struct RobotFiles {
+    urdf: &'static str,
+    joint_limits: &'static str,
+    joints: usize,
+}
+
+const CLOPEMA: RobotFiles = RobotFiles {
+    urdf: "robots/clopema.urdf",
+    joint_limits: "robots/clopema.joint_limits.yaml",
+    joints: 13,
+};
+
+const DUAL_PANDA: RobotFiles = RobotFiles {
+    urdf: "robots/dual_panda/dual_panda.urdf",
+    joint_limits: "robots/dual_panda/dual_panda.joint_limits.yaml",
+    joints: 16,
+};
+
+/// The limits of `names` from the robot's URDF and joint_limits.yaml.
+fn limits(robot: &RobotFiles, names: &[String]) -> Limits {
+    let root = env!("CARGO_MANIFEST_DIR");
+    let urdf = urdf_rs::read_file(format!("{root}/{}", robot.urdf)).expect("the URDF parses");
     let velocity: BTreeMap<String, f64> = urdf
         .joints
         .iter()
         .map(|j| (j.name.clone(), j.limit.velocity))
         .collect();
-    let yaml = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/robots/clopema.joint_limits.yaml"
-    ))
-    .unwrap();
+    let yaml = std::fs::read_to_string(format!("{root}/{}", robot.joint_limits)).unwrap();
     #[derive(serde::Deserialize)]
     struct Entry {
         has_acceleration_limits: bool,
@@ -53,10 +69,10 @@ fn limits(names: &[String]) -> Limits {
         velocity: names.iter().map(|n| velocity[n]).collect(),
         acceleration: names
             .iter()
-            .map(|n| {
-                let e = &file.joint_limits[n];
-                assert!(e.has_acceleration_limits, "{n} has an acceleration limit");
-                e.max_acceleration.unwrap()
+            .map(|n| match &file.joint_limits[n] {
+                // The Panda's fingers: held still by the plan.
+                e if !e.has_acceleration_limits => f64::INFINITY,
+                e => e.max_acceleration.unwrap(),
             })
             .collect(),
     }
@@ -70,7 +86,7 @@ struct Point {
 }
 
 /// The points of a JointTrajectory file, checked for form.
-fn read_ros(path: &std::path::Path) -> (Vec<String>, Vec<Point>) {
+fn read_ros(path: &std::path::Path, joints: usize) -> (Vec<String>, Vec<Point>) {
     let v: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
     let names: Vec<String> = v["joint_names"]
@@ -79,10 +95,10 @@ fn read_ros(path: &std::path::Path) -> (Vec<String>, Vec<Point>) {
         .iter()
         .map(|n| n.as_str().unwrap().to_string())
         .collect();
-    assert_eq!(names.len(), 13);
+    assert_eq!(names.len(), joints);
     let list = |p: &serde_json::Value, key: &str| -> Vec<f64> {
         let a = p[key].as_array().unwrap_or_else(|| panic!("no {key}"));
-        assert_eq!(a.len(), 13, "{key}");
+        assert_eq!(a.len(), joints, "{key}");
         a.iter().map(|x| x.as_f64().unwrap()).collect()
     };
     let mut points = Vec::new();
@@ -162,7 +178,7 @@ fn quintic_acceleration(a: &Point, b: &Point, j: usize, tau: f64) -> f64 {
     d2 / (h * h)
 }
 
-fn plan_ros(args: &[&str]) -> (Vec<String>, Vec<Point>) {
+fn plan_ros(args: &[&str], joints: usize) -> (Vec<String>, Vec<Point>) {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("plan-ros.json");
     let (code, stdout, err) = common::run_fold_plan(
@@ -173,11 +189,11 @@ fn plan_ros(args: &[&str]) -> (Vec<String>, Vec<Point>) {
         .concat(),
     );
     assert_eq!(code, 0, "{args:?}: {stdout}\n{err}");
-    read_ros(&out)
+    read_ros(&out, joints)
 }
 
-fn check(label: &str, points: &[Point], names: &[String]) -> [f64; 6] {
-    let lim = limits(names);
+fn check(label: &str, points: &[Point], names: &[String], robot: &RobotFiles) -> [f64; 6] {
+    let lim = limits(robot, names);
     let r = ratios(points, &lim);
     let what = [
         "finite-difference velocity",
@@ -205,15 +221,18 @@ fn check(label: &str, points: &[Point], names: &[String]) -> [f64; 6] {
 fn the_main_job_is_within_the_limits_as_a_controller_reads_it() {
     for seed in 1..=5 {
         let s = seed.to_string();
-        let (names, points) = plan_ros(&[
-            "--robot",
-            "robots/clopema.urdf",
-            "--fold",
-            "x_f=0.4",
-            "--seed",
-            &s,
-        ]);
-        let r = check(&format!("seed {seed}"), &points, &names);
+        let (names, points) = plan_ros(
+            &[
+                "--robot",
+                "robots/clopema.urdf",
+                "--fold",
+                "x_f=0.4",
+                "--seed",
+                &s,
+            ],
+            CLOPEMA.joints,
+        );
+        let r = check(&format!("seed {seed}"), &points, &names, &CLOPEMA);
         eprintln!(
             "seed {seed}: {} points, ratios to the limits: fd v {:.3}, fd a {:.3}, stated v {:.3}, stated a {:.3}, controller quintic a {:.3}",
             points.len(), r[0], r[1], r[2], r[3], r[4]
@@ -227,23 +246,57 @@ fn the_main_job_is_within_the_limits_as_a_controller_reads_it() {
     }
 }
 
+/// The dual Panda's towel fold with MoveIt's Panda acceleration limits, found beside its
+/// URDF: within them as a controller reads the file (without the file its plan's
+/// finite-difference accelerations reached 279 rad/s^2).
+#[test]
+fn the_dual_panda_is_within_moveit_s_limits() {
+    let (names, points) = plan_ros(
+        &[
+            "--robot",
+            DUAL_PANDA.urdf,
+            "--problem",
+            "problems/panda-towel.toml",
+        ],
+        DUAL_PANDA.joints,
+    );
+    let r = check("dual Panda", &points, &names, &DUAL_PANDA);
+    eprintln!(
+        "dual Panda: {} points, ratios to the limits: fd v {:.3}, fd a {:.3}",
+        points.len(),
+        r[0],
+        r[1]
+    );
+    assert!(
+        r[1] > 0.8,
+        "accelerations reach only {:.2} of the limit",
+        r[1]
+    );
+}
+
 /// The denim strip (circular path) at the timing's grid, and the towel sampled at 100 Hz:
 /// within each step the points are 10 ms apart.
 #[test]
 fn the_denim_strip_and_a_controller_rate_are_within_the_limits() {
-    let (names, points) = plan_ros(&[&common::DENIM[..], &["--seed", "3"]].concat());
-    check("denim", &points, &names);
-    let (names, points) = plan_ros(&[
-        "--robot",
-        "robots/clopema.urdf",
-        "--fold",
-        "x_f=0.4",
-        "--seed",
-        "1",
-        "--rate",
-        "100",
-    ]);
-    check("towel at 100 Hz", &points, &names);
+    let (names, points) = plan_ros(
+        &[&common::DENIM[..], &["--seed", "3"]].concat(),
+        CLOPEMA.joints,
+    );
+    check("denim", &points, &names, &CLOPEMA);
+    let (names, points) = plan_ros(
+        &[
+            "--robot",
+            "robots/clopema.urdf",
+            "--fold",
+            "x_f=0.4",
+            "--seed",
+            "1",
+            "--rate",
+            "100",
+        ],
+        CLOPEMA.joints,
+    );
+    check("towel at 100 Hz", &points, &names, &CLOPEMA);
     let steps: Vec<f64> = points.windows(2).map(|w| w[1].t - w[0].t).collect();
     let at_rate = steps.iter().filter(|&&h| (h - 0.01).abs() < 1e-8).count();
     // Only a step's last interval is shorter (each step ends at its own time).
