@@ -39,8 +39,7 @@ pub const APPROACH_PADDING: f64 = 0.01;
 /// Partial shortcuts of the approach's corners
 /// ([`crate::planner::postprocess::partial_shortcut`]): on the towel at x_f = 0.4 seed 3's
 /// approach moved 5.74 rad without them, 5.67 with 50 and 4.77 with 300 (the straight line
-/// from home is 4.66 rad); seed 1's 5.18, 4.98 and 4.98. Most attempts end at the 2 % gain
-/// test, before any collision check.
+/// from home is 4.66 rad); seed 1's 5.18, 4.98 and 4.98.
 pub const APPROACH_SHORTCUTS: usize = 300;
 
 /// A partial shortcut of the approach is tried only if it is this fraction shorter than

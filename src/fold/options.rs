@@ -47,7 +47,8 @@ pub const VERIFY_RESOLUTION_FACTOR: f64 = 0.5;
 /// shortcuts, 8.6-10.1 with 40 attempts, 8.1-8.6 with 200 and 8.0-8.7 with 400 (seeds
 /// 1-5). With the waypoint relaxation after them, the whole plans' joint paths (seeds 1-5)
 /// had medians 13.86 rad with 200 attempts, 14.01 with 100, 14.05 with 50 and 14.30 with
-/// none; 200 attempts take about 95 ms of the main job's planning time, 50 about 28 ms.
+/// none; 200 attempts took 121 ms of the main job's planning time and 50 took 28 ms,
+/// and 200 take 93-95 ms since their segment walks were deferred to the end.
 pub const SHORTCUTS: usize = 200;
 
 /// Seed streams of the pipeline: the fold-end samples of batch b use

@@ -60,7 +60,8 @@ pub const WAYPOINT_SPACING: f64 = 0.25;
 
 /// Sweeps of the waypoint relaxation, at most: on the towel's fold (seed 1, ends fixed) the
 /// waypoints' length fell from 8.45 to 8.34 rad within 15 sweeps and not at all after
-/// them; 100 sweeps gave the same plans as 30 on seeds 1-5.
+/// them; 100 sweeps gave the joint paths of 30 on seeds 1-5 within 0.02 rad (an earlier
+/// build of the relaxation).
 pub const RELAX_SWEEPS: usize = 30;
 
 /// Clearance a shortened path keeps, m: every new state at least this far from contact, or
@@ -86,6 +87,9 @@ struct Lines<'a> {
     ps: ProjectScratch,
     lower: Vec<f64>,
     upper: Vec<f64>,
+    /// Buffers of [`Lines::project`]: a reduced state and a full one.
+    zr: Vec<f64>,
+    full: Vec<f64>,
     scratch: TaskScratch,
     popts: ProjectOptions,
     max_joint_step: f64,
@@ -108,6 +112,8 @@ impl<'a> Lines<'a> {
             ps,
             lower,
             upper,
+            zr: Vec::new(),
+            full: vec![0.0; task.coordinates().len()],
             scratch: task.scratch(),
             popts: ProjectOptions {
                 tolerance: 1e-10,
@@ -127,11 +133,12 @@ impl<'a> Lines<'a> {
         if let Some(p) = self.step.progress {
             self.c.hold(p, z[p]);
         }
-        let start = self.c.reduce(z);
-        let mut zr = start.clone();
-        if project(&self.c, &mut zr, &self.popts, &mut self.ps).converged() {
-            self.c.expand(&zr, z);
-            if self.task.range_violation(self.step, z).is_none() {
+        // z stays as given until a projection is accepted: the bounded one starts from it.
+        self.c.reduce_into(z, &mut self.zr);
+        if project(&self.c, &mut self.zr, &self.popts, &mut self.ps).converged() {
+            self.c.expand(&self.zr, &mut self.full);
+            if self.task.range_violation(self.step, &self.full).is_none() {
+                z.copy_from_slice(&self.full);
                 return true;
             }
         }
@@ -139,11 +146,11 @@ impl<'a> Lines<'a> {
             tolerance: self.popts.tolerance,
             ..BoundedOptions::default()
         };
-        zr.copy_from_slice(&start);
-        if !project_bounded(&self.c, &mut zr, &self.lower, &self.upper, &bopts).converged() {
+        self.c.reduce_into(z, &mut self.zr);
+        if !project_bounded(&self.c, &mut self.zr, &self.lower, &self.upper, &bopts).converged() {
             return false;
         }
-        self.c.expand(&zr, z);
+        self.c.expand(&self.zr, z);
         self.task.range_violation(self.step, z).is_none()
     }
 

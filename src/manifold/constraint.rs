@@ -295,6 +295,12 @@ impl<'a> Fixed<'a> {
         self.free.iter().map(|&i| x[i]).collect()
     }
 
+    /// [`Fixed::reduce`] into `out` (resized), for loops that reduce state after state.
+    pub fn reduce_into(&self, x: &[f64], out: &mut Vec<f64>) {
+        out.clear();
+        out.extend(self.free.iter().map(|&i| x[i]));
+    }
+
     /// Writes the free coordinates `xr` and the fixed values into the full state `x`.
     pub fn expand(&self, xr: &[f64], x: &mut [f64]) {
         x.copy_from_slice(&self.template);
