@@ -165,10 +165,16 @@ impl<'a> Lines<'a> {
     }
 
     /// The interior states of the projected line from `a` to `b`, if every one projects,
-    /// is in range and keeps the clearance of [`Lines::floor`], no joint jumps more than twice the joint step
-    /// between neighbours, and the line may still be shorter than `budget` in joint space
-    /// (its length so far plus the chord to `b`: a lower bound of its length); with
-    /// `walk_segments`, also free along its segments.
+    /// is in range and keeps the clearance of [`Lines::floor`], no joint jumps more than
+    /// twice the joint step between neighbours, and the line is shorter than `budget` in
+    /// joint space; with `walk_segments`, also free along its segments.
+    ///
+    /// The samples are projected from both ends towards the middle, alternately, and the
+    /// line is given up as soon as a neighbour jumps or the length so far at both ends plus
+    /// the chord between them (a lower bound of its length) reaches the budget: lines that
+    /// leave the branch of an end do so near that end, and are found after a few samples.
+    /// Every sample is projected from its own point of the chord, so the order does not
+    /// change the line, only how soon a bad one is given up.
     fn line(
         &mut self,
         a: &[f64],
@@ -180,29 +186,53 @@ impl<'a> Lines<'a> {
         let count = (max_abs_diff(&a[..nr], &b[..nr]) / self.max_joint_step).ceil() as usize;
         let count = count.max(1);
         let jump = 2.0 * self.max_joint_step;
-        let mut stretch: Vec<Vec<f64>> = Vec::with_capacity(count);
-        let mut length = 0.0;
-        for k in 1..count {
+        // Samples 1.. from a, and count - 1, count - 2, .. from b.
+        let mut front: Vec<Vec<f64>> = Vec::with_capacity(count);
+        let mut back: Vec<Vec<f64>> = Vec::new();
+        let (mut length_front, mut length_back) = (0.0, 0.0);
+        let (mut next_front, mut next_back) = (1, count - 1);
+        while next_front <= next_back {
+            let from_front = front.len() <= back.len();
+            let k = if from_front { next_front } else { next_back };
             let u = k as f64 / count as f64;
             let mut z: Vec<f64> = a.iter().zip(b).map(|(x, y)| x + u * (y - x)).collect();
-            let prev = stretch.last().map_or(a, |s| s.as_slice());
-            if !self.project(&mut z) || max_abs_diff(&prev[..nr], &z[..nr]) > jump {
+            if !self.project(&mut z) {
                 return None;
             }
-            length += dist(&prev[..nr], &z[..nr]);
-            if length + dist(&z[..nr], &b[..nr]) >= budget {
+            let (chain, length, end) = if from_front {
+                next_front += 1;
+                (&mut front, &mut length_front, a)
+            } else {
+                next_back -= 1;
+                (&mut back, &mut length_back, b)
+            };
+            let prev = chain.last().map_or(end, |s| s.as_slice());
+            if max_abs_diff(&prev[..nr], &z[..nr]) > jump {
                 return None;
             }
-            stretch.push(z);
+            *length += dist(&prev[..nr], &z[..nr]);
+            chain.push(z);
+            let (f, g) = (
+                front.last().map_or(a, |s| s.as_slice()),
+                back.last().map_or(b, |s| s.as_slice()),
+            );
+            if length_front + length_back + dist(&f[..nr], &g[..nr]) >= budget {
+                return None;
+            }
         }
-        let last = stretch.last().map_or(a, |s| s.as_slice());
+        let (f, g) = (
+            front.last().map_or(a, |s| s.as_slice()),
+            back.last().map_or(b, |s| s.as_slice()),
+        );
+        if max_abs_diff(&f[..nr], &g[..nr]) > jump {
+            return None;
+        }
+        let mut stretch = front;
+        stretch.extend(back.into_iter().rev());
         // Collisions last: the costliest check, on a stretch that is otherwise good; at
         // its states first, then (with `walk_segments`) along its segments at the
         // planner's check resolution (the continuation's guarantee: where the timing's
         // spline needs these states as knots, the path between them is free).
-        if max_abs_diff(&last[..nr], &b[..nr]) > jump {
-            return None;
-        }
         let floor = self.floor(a, b);
         if !stretch
             .iter()
