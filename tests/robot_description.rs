@@ -499,7 +499,10 @@ fn init_writes_a_problem_that_plans() {
         "--force",
     ]);
     assert_eq!(code, 2);
-    assert!(err.contains("names an input file"), "{err}");
+    assert!(
+        err.contains("never replaces an input") && err.contains("--srdf"),
+        "{err}"
+    );
 }
 
 /// A fold that cannot be planned says what stopped the attempts most often, not only the

@@ -13,7 +13,8 @@ use fold_plan::planner::PlannerKind;
 use fold_plan::robot::FkData;
 use fold_plan::task::{FoldTask, StepKind};
 
-use super::output::{plan_csv, plan_json, plan_ros, write_atomic, Format};
+use super::files::{write_output, Outputs};
+use super::output::{plan_csv, plan_json, plan_ros, Format};
 use super::problem::ProblemArgs;
 use super::CliError;
 
@@ -124,14 +125,11 @@ pub fn run(args: &FoldArgs) -> Result<(), CliError> {
             )));
         }
     }
-    if let Some(out) = &args.out {
-        if out.is_dir() {
-            return Err(CliError::BadInput(format!(
-                "--out {}: is a directory; expected a file path",
-                out.display()
-            )));
-        }
-    }
+    Outputs::new()
+        .inputs(args.problem.input_files())
+        .output("--out", args.out.as_deref())
+        .output("--svg", args.svg.as_deref())
+        .check()?;
     let _ = ctrlc::set_handler(|| CANCEL.store(true, Ordering::SeqCst));
     let task = Arc::new(args.problem.task()?);
     let (outcome, seed) = plan_with(&task, &args.planner, args.seed, args.time_limit, args.rate)?;
@@ -160,7 +158,7 @@ pub fn run(args: &FoldArgs) -> Result<(), CliError> {
                 serde_json::to_string_pretty(&plan_ros(&plan)?).expect("serialises") + "\n"
             }
         };
-        write_atomic(out, bytes.as_bytes())?;
+        write_output("--out", out, bytes.as_bytes())?;
     }
     if let Some(svg) = &args.svg {
         super::picture::draw(&task, &plan, svg)?;

@@ -4,6 +4,7 @@
 //! `--length` is always the **whole garment length** along the folding direction; the
 //! fold is in the middle, so the moving part is L = length / 2 (towel: `--length 0.59`).
 
+use super::files::{write_output, Outputs};
 use super::plot::{garment_polyline, heat_map, lines, path_points, Series};
 use super::CliError;
 use clap::{Args, Subcommand, ValueEnum};
@@ -209,6 +210,10 @@ pub fn run(args: &GarmentArgs) -> Result<(), CliError> {
             json,
         } => {
             let s = strip_of(strip)?;
+            Outputs::new()
+                .output("--csv", csv.as_deref())
+                .output("--svg", svg.as_deref())
+                .check()?;
             if *states < 2 {
                 return Err(CliError::BadInput(format!(
                     "--states must be at least 2, got {states}"
@@ -238,7 +243,7 @@ pub fn run(args: &GarmentArgs) -> Result<(), CliError> {
                 for (p, x, z, a) in &samples {
                     text.push_str(&format!("{p},{x},{z},{a}\n"));
                 }
-                std::fs::write(f, text).map_err(io_err(f))?;
+                write_output("--csv", f, text.as_bytes())?;
             }
             if let Some(f) = svg {
                 let name = format!("{model:?}").to_lowercase();
@@ -288,6 +293,10 @@ pub fn run(args: &GarmentArgs) -> Result<(), CliError> {
             svg,
         } => {
             let s = strip_of(strip)?;
+            Outputs::new()
+                .output("--csv", csv.as_deref())
+                .output("--svg", svg.as_deref())
+                .check()?;
             for (n, v) in [("--eta-lo", eta_lo), ("--eta-hi", eta_hi)] {
                 if !(v.is_finite() && *v > 0.0) {
                     return Err(CliError::BadInput(format!(
@@ -312,7 +321,7 @@ pub fn run(args: &GarmentArgs) -> Result<(), CliError> {
                 text.push_str(&format!("{},{},{},{}\n", r.design, r.eta_t, r.eta_m, d));
             }
             match csv {
-                Some(f) => std::fs::write(f, &text).map_err(io_err(f))?,
+                Some(f) => write_output("--csv", f, text.as_bytes())?,
                 None => print!("{text}"),
             }
             if let Some(f) = svg {

@@ -7,7 +7,7 @@ use std::sync::Arc;
 
 use fold_plan::sweep::{starter_problem, StarterOptions};
 
-use super::output::write_atomic;
+use super::files::{write_output, Outputs};
 use super::{load_robot, CliError, RobotFiles};
 
 #[derive(Debug, clap::Args)]
@@ -38,16 +38,10 @@ pub fn run(args: &InitArgs) -> Result<(), CliError> {
             args.seconds
         )));
     }
-    // Never write over an input.
-    let same = |a: &std::path::Path, b: &std::path::Path| matches!((a.canonicalize(), b.canonicalize()), (Ok(x), Ok(y)) if x == y);
-    let srdf_default = args.robot.with_extension("srdf");
-    let srdf = args.files.srdf.as_deref().unwrap_or(&srdf_default);
-    if same(&args.out, &args.robot) || same(&args.out, srdf) {
-        return Err(CliError::BadInput(format!(
-            "--out {} names an input file; choose another path",
-            args.out.display()
-        )));
-    }
+    Outputs::new()
+        .inputs(args.files.inputs(&args.robot))
+        .output("--out", Some(&args.out))
+        .check()?;
     if args.out.exists() && !args.force {
         return Err(CliError::BadInput(format!(
             "--out {} exists; pass --force to replace it",
@@ -82,7 +76,7 @@ pub fn run(args: &InitArgs) -> Result<(), CliError> {
         args.robot.display(),
         args.out.display()
     );
-    write_atomic(&args.out, format!("{header}{body}").as_bytes())?;
+    write_output("--out", &args.out, format!("{header}{body}").as_bytes())?;
     println!(
         "wrote {}: {} gripper(s), a {:.2} x {:.2} m garment; {} placements screened, {} planned",
         args.out.display(),

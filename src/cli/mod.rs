@@ -5,6 +5,7 @@
 pub mod bench;
 pub mod bench_fold;
 pub mod bench_ik;
+pub mod files;
 pub mod fold;
 pub mod garment;
 pub mod init;
@@ -80,6 +81,26 @@ pub struct RobotFiles {
     /// that file exists; without one, the URDF's velocity limits and no others).
     #[arg(long = "joint-limits", value_name = "FILE")]
     pub joint_limits: Option<PathBuf>,
+}
+
+impl RobotFiles {
+    /// The files a run with this URDF reads, by the flag that names them: the URDF, the
+    /// SRDF and the joint_limits.yaml (given, or the companions beside the URDF that
+    /// [`load_robot`] reads), for the check that no output replaces one of them.
+    pub fn inputs(&self, urdf: &Path) -> Vec<(String, PathBuf)> {
+        let mut out = vec![("--robot".to_string(), urdf.to_path_buf())];
+        let pick = |given: &Option<PathBuf>, flag: &str, ext: &str| match given {
+            Some(p) => (flag.to_string(), p.clone()),
+            None => (format!("{flag} (default)"), urdf.with_extension(ext)),
+        };
+        out.push(pick(&self.srdf, "--srdf", "srdf"));
+        out.push(pick(
+            &self.joint_limits,
+            "--joint-limits",
+            "joint_limits.yaml",
+        ));
+        out
+    }
 }
 
 /// Loads a URDF (meshes resolved through `files.package_path`) with its joint limits

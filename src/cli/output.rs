@@ -1,9 +1,5 @@
 //! Plan files: the versioned JSON plan, CSV, and the ROS trajectory_msgs/JointTrajectory
-//! layout; written atomically (a temporary file beside the target, then a rename), so a
-//! failure or an interruption never leaves a partial file.
-
-use std::io::Write;
-use std::path::Path;
+//! layout (written by [`super::files::write_output`]).
 
 use fold_plan::fold::{FoldPlanStats, Plan, VerifyReport};
 use fold_plan::task::FoldSpec;
@@ -139,32 +135,4 @@ pub fn plan_ros(plan: &Plan) -> Result<serde_json::Value, CliError> {
         }));
     }
     Ok(json!({"joint_names": plan.robot_joints, "points": points}))
-}
-
-/// Writes `contents` to `path` atomically.
-pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<(), CliError> {
-    let io = |e: std::io::Error| CliError::Io(format!("cannot write {}: {e}", path.display()));
-    let dir = path
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    let name = path
-        .file_name()
-        .ok_or_else(|| CliError::BadInput(format!("{} is not a file path", path.display())))?;
-    let tmp = dir.join(format!(
-        ".{}.tmp-{}",
-        name.to_string_lossy(),
-        std::process::id()
-    ));
-    let result = (|| {
-        let mut f = std::fs::File::create(&tmp)?;
-        f.write_all(contents)?;
-        f.sync_all()?;
-        std::fs::rename(&tmp, path)
-    })();
-    if let Err(e) = result {
-        let _ = std::fs::remove_file(&tmp);
-        return Err(io(e));
-    }
-    Ok(())
 }

@@ -11,7 +11,7 @@ use fold_plan::robot::FkData;
 use fold_plan::task::{FoldTask, StepKind};
 use plotters::prelude::*;
 
-use super::output::write_atomic;
+use super::files::write_output;
 use super::CliError;
 
 use super::plot::COLORS;
@@ -51,7 +51,7 @@ pub fn draw(task: &FoldTask, plan: &Plan, file: &Path) -> Result<(), CliError> {
         against_limits(task, plan, &acc, "acceleration", |s| &s.a, &a_max)?;
         root.present().map_err(perr)?;
     }
-    write_atomic(file, svg.as_bytes())
+    write_output("--svg", file, svg.as_bytes())
 }
 
 fn fk_all(task: &FoldTask, plan: &Plan) -> Vec<FkData> {

@@ -32,6 +32,17 @@ pub struct Series {
     pub points: Vec<(f64, f64)>,
 }
 
+/// Writes the SVG that `draw` renders into `file` ([`super::files::write_output`]).
+fn to_file(
+    file: &Path,
+    size: (u32, u32),
+    draw: impl FnOnce(DrawingArea<SVGBackend, plotters::coord::Shift>) -> Result<(), PlotError>,
+) -> Result<(), PlotError> {
+    let mut svg = String::new();
+    draw(SVGBackend::with_string(&mut svg, size).into_drawing_area())?;
+    super::files::write_output("--svg", file, svg.as_bytes()).map_err(err)
+}
+
 /// Generic x-y line plot with equal-ish bounds taken from the data.
 pub fn lines(
     file: &Path,
@@ -41,7 +52,19 @@ pub fn lines(
     series: &[Series],
     log: bool,
 ) -> Result<(), PlotError> {
-    let root = SVGBackend::new(file, (900, 600)).into_drawing_area();
+    to_file(file, (900, 600), |root| {
+        draw_lines(root, title, xlabel, ylabel, series, log)
+    })
+}
+
+fn draw_lines(
+    root: DrawingArea<SVGBackend, plotters::coord::Shift>,
+    title: &str,
+    xlabel: &str,
+    ylabel: &str,
+    series: &[Series],
+    log: bool,
+) -> Result<(), PlotError> {
     root.fill(&WHITE).map_err(err)?;
     let all: Vec<(f64, f64)> = series
         .iter()
@@ -133,6 +156,14 @@ pub fn garment_polyline(ph: &FoldPhases, phase: usize, index: usize) -> Vec<(f64
 /// circular), columns materials; red for d > 0, blue for d < 0, saturating at `dmax`
 /// metres.
 pub fn heat_map(file: &Path, rows: &[DisplacementRow], dmax: f64) -> Result<(), PlotError> {
+    to_file(file, (900, 700), |root| draw_heat_map(root, rows, dmax))
+}
+
+fn draw_heat_map(
+    root: DrawingArea<SVGBackend, plotters::coord::Shift>,
+    rows: &[DisplacementRow],
+    dmax: f64,
+) -> Result<(), PlotError> {
     let mut designs: Vec<(String, f64)> = Vec::new();
     let mut mats: Vec<f64> = Vec::new();
     for r in rows {
@@ -144,7 +175,6 @@ pub fn heat_map(file: &Path, rows: &[DisplacementRow], dmax: f64) -> Result<(), 
             mats.push(r.eta_m);
         }
     }
-    let root = SVGBackend::new(file, (900, 700)).into_drawing_area();
     root.fill(&WHITE).map_err(err)?;
     let (nd, nm) = (designs.len(), mats.len());
     let mut chart = ChartBuilder::on(&root)

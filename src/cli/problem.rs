@@ -35,6 +35,18 @@ pub struct ProblemArgs {
 }
 
 impl ProblemArgs {
+    /// The files this run reads, by flag ([`RobotFiles::inputs`] and the problem file).
+    pub fn input_files(&self) -> Vec<(String, PathBuf)> {
+        let mut out = match &self.robot {
+            Some(r) => self.files.inputs(r),
+            None => Vec::new(),
+        };
+        if let Some(p) = &self.problem {
+            out.push(("--problem".to_string(), p.clone()));
+        }
+        out
+    }
+
     /// The spec of the problem file (or the towel) with every override applied. The
     /// overrides are checked as they are parsed; the whole spec is checked once, when the
     /// task is built.

@@ -10,8 +10,8 @@ use fold_plan::sweep::{
 };
 use fold_plan::task::RelaxCase;
 
+use super::files::{write_output, Outputs};
 use super::fold::CANCEL;
-use super::output::write_atomic;
 use super::problem::ProblemArgs;
 use super::syntax::{parse_cases, parse_range, parse_shard};
 use super::CliError;
@@ -88,29 +88,6 @@ pub fn cell_planner(
     }
 }
 
-/// An output path must be a file path in an existing directory: checked before a long
-/// sweep starts, not after it.
-fn writable_target(opt: &str, path: &std::path::Path) -> Result<(), CliError> {
-    if path.is_dir() {
-        return Err(CliError::BadInput(format!(
-            "{opt} {}: is a directory; expected a file path",
-            path.display()
-        )));
-    }
-    let dir = path
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(std::path::Path::new("."));
-    if !dir.is_dir() {
-        return Err(CliError::BadInput(format!(
-            "{opt} {}: the directory {} does not exist",
-            path.display(),
-            dir.display()
-        )));
-    }
-    Ok(())
-}
-
 pub fn run(args: &SweepArgs) -> Result<(), CliError> {
     let bad_range = |opt: &str, e: String| CliError::BadInput(format!("--{opt} {e}"));
     let x_f = parse_range(&args.x_f).map_err(|e| bad_range("x-f", e))?;
@@ -151,11 +128,11 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
         let (i, n) = parse_shard(s).map_err(CliError::BadInput)?;
         cells = shard(cells, i, n);
     }
-    for (opt, path) in [("--out", &args.out), ("--svg", &args.svg)] {
-        if let Some(p) = path {
-            writable_target(opt, p)?;
-        }
-    }
+    Outputs::new()
+        .inputs(args.problem.input_files())
+        .output("--out", args.out.as_deref())
+        .output("--svg", args.svg.as_deref())
+        .check()?;
     let (robot, srdf, spec) = args.problem.load()?;
     let seed = args.seed.unwrap_or(spec.planner.seed);
     let setup = SweepSetup::new(robot, srdf, spec, second, &args.planner).map_err(super::bad)?;
@@ -193,7 +170,7 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
     let wall = clock.elapsed().as_secs_f64();
     let text = csv(&results, second, true);
     match &args.out {
-        Some(p) => write_atomic(p, text.as_bytes())?,
+        Some(p) => write_output("--out", p, text.as_bytes())?,
         None => print!("{text}"),
     }
     if let Some(svg) = &args.svg {

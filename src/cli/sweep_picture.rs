@@ -11,7 +11,7 @@ use fold_plan::sweep::{CellResult, SecondAxis, SweepSetup};
 use fold_plan::task::RelaxCase;
 use plotters::prelude::*;
 
-use super::output::write_atomic;
+use super::files::write_output;
 use super::CliError;
 
 fn perr<E: std::fmt::Display>(e: E) -> CliError {
@@ -52,7 +52,7 @@ pub fn draw(
         }
         root.present().map_err(perr)?;
     }
-    write_atomic(file, svg.as_bytes())
+    write_output("--svg", file, svg.as_bytes())
 }
 
 fn bands<DB: DrawingBackend>(
