@@ -18,7 +18,7 @@ pub struct BenchConstrainedArgs {
     #[arg(long, default_value_t = 50)]
     pub runs: usize,
     /// First seed.
-    #[arg(long, default_value_t = 0)]
+    #[arg(long, default_value_t = 0, allow_hyphen_values = true, value_parser = super::syntax::parse_seed)]
     pub seed: u64,
     /// Time limit per run in seconds.
     #[arg(long, default_value_t = 5.0)]

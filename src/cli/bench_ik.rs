@@ -38,7 +38,7 @@ pub struct BenchIkArgs {
     #[arg(long, default_value_t = 60.0)]
     pub time_limit: f64,
     /// Seed of both planners (default: the problem's).
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true, value_parser = super::syntax::parse_seed)]
     pub seed: Option<u64>,
     /// Also print every cell as CSV.
     #[arg(long)]

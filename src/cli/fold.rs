@@ -28,7 +28,7 @@ pub struct FoldArgs {
     #[arg(long, default_value = "atlas-connect")]
     pub planner: String,
     /// Random seed (default: the problem's planner seed).
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true, value_parser = super::syntax::parse_seed)]
     pub seed: Option<u64>,
     /// Planning time limit, s (default: the problem's).
     #[arg(long)]

@@ -6,6 +6,7 @@
 
 use super::files::{write_output, Outputs};
 use super::plot::{garment_polyline, heat_map, lines, path_points, Series};
+use super::syntax::eta_in_range;
 use super::CliError;
 use clap::{Args, Subcommand, ValueEnum};
 use fold_plan::garment::displacement::{displacement_table, log_grid};
@@ -175,6 +176,7 @@ fn print_json(v: serde_json::Value) -> Result<(), CliError> {
 pub fn run(args: &GarmentArgs) -> Result<(), CliError> {
     match &args.cmd {
         GarmentCmd::Hm { eta, strip, json } => {
+            eta_in_range("--eta", *eta).map_err(CliError::BadInput)?;
             let s = strip_of(strip)?;
             let h = hm(*eta, &s).map_err(lib_err)?;
             if *json {
@@ -227,6 +229,7 @@ pub fn run(args: &GarmentArgs) -> Result<(), CliError> {
                 Model::Physics => {
                     let e = eta
                         .ok_or_else(|| CliError::BadInput("--model physics needs --eta".into()))?;
+                    eta_in_range("--eta", e).map_err(CliError::BadInput)?;
                     Box::new(PhysicsPath::solve(&s, e, *x_f, (*states).max(4)).map_err(lib_err)?)
                 }
             };
@@ -298,6 +301,7 @@ pub fn run(args: &GarmentArgs) -> Result<(), CliError> {
                 .output("--svg", svg.as_deref())
                 .check()?;
             for (n, v) in [("--eta-lo", eta_lo), ("--eta-hi", eta_hi)] {
+                eta_in_range(n, *v).map_err(CliError::BadInput)?;
                 if !(v.is_finite() && *v > 0.0) {
                     return Err(CliError::BadInput(format!(
                         "{n} must be finite and > 0, got {v}"

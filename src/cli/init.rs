@@ -24,7 +24,7 @@ pub struct InitArgs {
     #[arg(long)]
     pub force: bool,
     /// Seed of the planning tries (and of the problem).
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = 1, allow_hyphen_values = true, value_parser = super::syntax::parse_seed)]
     pub seed: u64,
     /// Time limit of one planning try, s.
     #[arg(long, default_value_t = 10.0)]

@@ -59,7 +59,7 @@ pub struct SweepArgs {
     #[arg(long, default_value_t = 20.0)]
     pub time_limit: f64,
     /// Sweep seed (default: the problem's planner seed); every cell uses it.
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true, value_parser = super::syntax::parse_seed)]
     pub seed: Option<u64>,
     /// Write the CSV here (default: print it).
     #[arg(long, value_name = "FILE")]

@@ -4,6 +4,7 @@
 //! the text at fault and says what was expected. Degrees appear only here (`yaw`).
 
 use fold_plan::sweep::grid_values;
+use fold_plan::task::validate::{within, ETA_RANGE};
 use fold_plan::task::RelaxCase;
 
 /// The values of `--fold`: each one given, or `None`.
@@ -38,16 +39,25 @@ pub fn parse_fold(arg: &str) -> Result<FoldLineArg, String> {
         if !v.is_finite() {
             return Err(bad(format!("{key}={value} is not finite")));
         }
-        match key {
-            "x_f" => out.x_f = Some(v),
-            "offset" => out.offset = Some(v),
-            "yaw" => out.yaw = Some(v.to_radians()),
+        let slot = match key {
+            "x_f" => &mut out.x_f,
+            "offset" => &mut out.offset,
+            "yaw" => {
+                if !(-180.0..=180.0).contains(&v) {
+                    return Err(bad(format!("yaw={value}: expected degrees in [-180, 180]")));
+                }
+                &mut out.yaw
+            }
             _ => {
                 return Err(bad(format!(
                     "unknown key '{key}'; expected x_f (m), offset (m) or yaw (degrees)"
                 )))
             }
+        };
+        if slot.is_some() {
+            return Err(bad(format!("{key} is given twice; give each key once")));
         }
+        *slot = Some(if key == "yaw" { v.to_radians() } else { v });
     }
     Ok(out)
 }
@@ -79,11 +89,12 @@ pub fn parse_eta(text: &str) -> Result<f64, String> {
             "--eta: '{text}' is not a number; expected a positive weight-to-stiffness ratio in m^-3"
         )
     })?;
-    if !(v.is_finite() && v > 0.0) {
-        return Err(format!(
-            "--eta {text}: garment.eta must be a positive finite number (m^-3)"
-        ));
-    }
+    eta_in_range("--eta", v)
+}
+
+/// `v` as the value of the eta flag `flag`, if within [`ETA_RANGE`].
+pub fn eta_in_range(flag: &str, v: f64) -> Result<f64, String> {
+    within(flag, v, ETA_RANGE, "garment.eta (m^-3)")?;
     Ok(v)
 }
 
@@ -137,6 +148,13 @@ pub fn parse_shard(text: &str) -> Result<(usize, usize), String> {
         return Err(bad());
     }
     Ok((i, n))
+}
+
+/// A `--seed` value: a whole number from 0 to 2^64 - 1 (clap would read "-1" as a flag).
+pub fn parse_seed(text: &str) -> Result<u64, String> {
+    text.trim()
+        .parse()
+        .map_err(|_| format!("'{text}': expected a whole number from 0 to {}", u64::MAX))
 }
 
 #[cfg(test)]

@@ -16,7 +16,7 @@ pub struct TaskArgs {
     #[arg(long, default_value_t = 500)]
     pub tries: usize,
     /// Random seed of the sampling (default: the problem's planner seed).
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true, value_parser = super::syntax::parse_seed)]
     pub seed: Option<u64>,
     /// Print one JSON object instead of text.
     #[arg(long)]
@@ -46,6 +46,11 @@ fn steps_json(task: &FoldTask) -> Vec<serde_json::Value> {
 }
 
 pub fn run(args: &TaskArgs) -> Result<(), CliError> {
+    if args.tries == 0 {
+        return Err(CliError::BadInput(
+            "--tries 0: expected at least 1 sample per end".into(),
+        ));
+    }
     let task = args.problem.task()?;
     let seed = args.seed.unwrap_or(task.spec().planner.seed);
     let unreachable = task.unreachable().map(|u| u.to_string());

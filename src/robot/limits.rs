@@ -32,6 +32,23 @@
 use std::collections::BTreeMap;
 use std::path::Path;
 
+/// The smallest velocity, acceleration or jerk limit a robot file may give (rad or m per
+/// s, s^2, s^3): a 1 rad move then takes at most about 1000 s, and a plan's times stay
+/// far inside the int32 seconds of a ROS duration. A URDF velocity of 1e-300 used to be
+/// accepted and gave ROS secs of 2^63 - 1 (issue 14).
+pub const MIN_RATE_LIMIT: f64 = 1e-3;
+
+/// `v` for a message: scientific where plain digits would be many (Rust prints 1e-300 as
+/// 300 digits).
+pub(crate) fn show(v: f64) -> String {
+    let a = v.abs();
+    if a != 0.0 && a.is_finite() && !(1e-3..1e7).contains(&a) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
+}
+
 use serde::Deserialize;
 
 use super::error::RobotError;
@@ -128,15 +145,18 @@ impl JointLimitsFile {
             let Some(q) = joint.active else {
                 continue;
             };
-            let value = |key: &str, has: Option<bool>, v: Option<f64>| match (has, v) {
-                (Some(true), Some(x)) if x.is_finite() && x > 0.0 => Ok(Some(x)),
+            let value = |key: &str, has: Option<bool>, v: Option<f64>| {
+                match (has, v) {
+                (Some(true), Some(x)) if x.is_finite() && x >= MIN_RATE_LIMIT => Ok(Some(x)),
                 (Some(true), Some(x)) => Err(bad(format!(
-                    "joint '{name}': max_{key} = {x}: expected a positive finite number"
+                    "joint '{name}': max_{key} = {}: expected a finite number of at least {MIN_RATE_LIMIT}",
+                    show(x)
                 ))),
                 (Some(true), None) => Err(bad(format!(
                     "joint '{name}': has_{key}_limits is true but max_{key} is missing"
                 ))),
                 _ => Ok(None),
+            }
             };
             if let Some(v) = value("velocity", e.has_velocity_limits, e.max_velocity)? {
                 let urdf = joint.velocity;

@@ -61,7 +61,15 @@ impl Robot {
     ) -> Result<Robot, RobotError> {
         let urdf = urdf_rs::read_from_string(text).map_err(|e| RobotError::Parse {
             origin: origin.to_string(),
-            message: e.to_string(),
+            // Where the XML itself is broken (truncated, unclosed), roxmltree says where;
+            // urdf-rs's own message for a truncated file is "No elements found".
+            message: match roxmltree::Document::parse(text) {
+                Err(
+                    roxmltree::Error::UnexpectedEndOfStream | roxmltree::Error::UnclosedRootNode,
+                ) => "the file ends before its XML is complete (truncated?)".to_string(),
+                Err(x) => format!("the XML is not well formed: {x}"),
+                Ok(_) => e.to_string(),
+            },
         })?;
         build(&urdf, origin, &MeshContext { dir, packages })
     }
@@ -372,10 +380,11 @@ fn convert_joint(
                     lim.upper
                 )));
             }
-            if lim.velocity.is_nan() || lim.velocity <= 0.0 {
+            if !(lim.velocity.is_finite() && lim.velocity >= super::limits::MIN_RATE_LIMIT) {
                 return Err(bad(format!(
-                    "<limit velocity> must be positive (got {})",
-                    lim.velocity
+                    "<limit velocity> must be at least {} (got {})",
+                    super::limits::MIN_RATE_LIMIT,
+                    super::limits::show(lim.velocity)
                 )));
             }
             (lim.lower, lim.upper, lim.velocity)

@@ -16,6 +16,7 @@ mod queries;
 mod sample;
 mod spec;
 mod steps;
+pub mod validate;
 
 use std::sync::Arc;
 
@@ -35,6 +36,12 @@ use crate::garment::{CircularPath, FoldPath, LinearPath, PhysicsPath, Strip};
 /// The fold path of a spec, in the fold plane with the folding line at x = 0 (the physics
 /// path is solved here: GARMENT-MODEL.md 4.4).
 pub fn build_path(spec: &FoldSpec) -> Result<Arc<dyn FoldPath>, TaskError> {
+    // The values first: an eta the model cannot solve is named as garment.eta, not blamed
+    // on the BVP.
+    spec.validate().map_err(|what| TaskError::Invalid {
+        origin: spec.name.clone(),
+        what,
+    })?;
     let l = spec.moving_length();
     let err = |e: crate::garment::GarmentError| TaskError::Path(e.to_string());
     Ok(match spec.fold.path {

@@ -10,16 +10,41 @@ use serde::{Deserialize, Serialize};
 
 use super::TaskError;
 
+/// Fixed-length arrays of numbers read strictly: the TOML reader fills a fixed-size array
+/// from the first elements and drops the rest without a word (a 3-element table size was
+/// read as its first two).
+mod exact {
+    use serde::de::Error;
+    use serde::{Deserialize, Deserializer};
+
+    fn of<E: Error, const N: usize>(v: Vec<f64>) -> Result<[f64; N], E> {
+        <[f64; N]>::try_from(v.as_slice())
+            .map_err(|_| E::invalid_length(v.len(), &format!("an array of {N} numbers").as_str()))
+    }
+
+    pub fn array<'de, D: Deserializer<'de>, const N: usize>(d: D) -> Result<[f64; N], D::Error> {
+        of(Vec::<f64>::deserialize(d)?)
+    }
+
+    pub fn option<'de, D: Deserializer<'de>, const N: usize>(
+        d: D,
+    ) -> Result<Option<[f64; N]>, D::Error> {
+        Option::<Vec<f64>>::deserialize(d)?.map(of).transpose()
+    }
+}
+
 /// The folding table: a slab (top, thickness, optional legs) in the robot's root frame.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct TableSpec {
     /// (x, y) of the top centre in the robot's root frame, m.
+    #[serde(deserialize_with = "exact::array")]
     pub centre: [f64; 2],
     /// Height of the top in the robot's root frame, m (any sign: a pedestal robot's root
     /// may lie above the table).
     pub top_z: f64,
     /// Edge lengths along the table's own x and y, m.
+    #[serde(deserialize_with = "exact::array")]
     pub size: [f64; 2],
     /// Rotation of the table about the root's z, rad.
     #[serde(default)]
@@ -248,7 +273,11 @@ pub struct GripperSpec {
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub table_links: Vec<String>,
     /// This gripper's T_align (default: `tool.align_rpy`), rad.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        default,
+        skip_serializing_if = "Option::is_none",
+        deserialize_with = "exact::option"
+    )]
     pub align_rpy: Option<[f64; 3]>,
     /// Grasp mode: the fraction of the held edge's turn the tool follows, in [0, 1]
     /// (default 1: an edge grasp, the tool turns over with the cloth; a pinch grasp from
@@ -264,9 +293,10 @@ pub struct GripperSpec {
 #[serde(deny_unknown_fields)]
 pub struct TcpSpec {
     /// Translation in the link frame, m.
+    #[serde(deserialize_with = "exact::array")]
     pub xyz: [f64; 3],
     /// Fixed-axis roll, pitch, yaw, rad.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "exact::array")]
     pub rpy: [f64; 3],
 }
 
@@ -297,6 +327,7 @@ pub struct ToolSpec {
     /// T_align: fixed-axis roll, pitch, yaw of the tool frame in the path frame, rad.
     /// Default (0, pi/2, 0): tool z along the garment towards the folding line, tool x
     /// down into the table.
+    #[serde(deserialize_with = "exact::array")]
     pub align_rpy: [f64; 3],
     /// How far the finger tip slides under the garment past its edge, m.
     pub grasp_depth: f64,
@@ -433,217 +464,6 @@ impl FoldSpec {
     /// Length of the moving part L, m.
     pub fn moving_length(&self) -> f64 {
         self.fold.moving_length.unwrap_or(self.garment.length / 2.0)
-    }
-
-    /// Checks every value; the error says which key is wrong and what was expected.
-    pub fn validate(&self) -> Result<(), String> {
-        fn positive(key: &str, v: f64) -> Result<(), String> {
-            if v.is_finite() && v > 0.0 {
-                Ok(())
-            } else {
-                Err(format!("{key} = {v}: expected a positive finite number"))
-            }
-        }
-        fn non_negative(key: &str, v: f64) -> Result<(), String> {
-            if v.is_finite() && v >= 0.0 {
-                Ok(())
-            } else {
-                Err(format!("{key} = {v}: expected a finite number >= 0"))
-            }
-        }
-        fn finite(key: &str, v: f64) -> Result<(), String> {
-            if v.is_finite() {
-                Ok(())
-            } else {
-                Err(format!("{key} = {v}: expected a finite number"))
-            }
-        }
-        let t = &self.table;
-        finite("table.centre[0]", t.centre[0])?;
-        finite("table.centre[1]", t.centre[1])?;
-        finite("table.top_z", t.top_z)?;
-        positive("table.size[0]", t.size[0])?;
-        positive("table.size[1]", t.size[1])?;
-        match t.thickness {
-            Some(d) => positive("table.thickness", d)?,
-            None if t.top_z > 0.0 => {}
-            None => {
-                return Err(format!(
-                    "table.top_z = {}: a top at or below z = 0 needs table.thickness (the slab's depth, m)",
-                    t.top_z
-                ))
-            }
-        }
-        if let Some(l) = &t.legs {
-            positive("table.legs.width", l.width)?;
-            finite("table.legs.floor_z", l.floor_z)?;
-            non_negative("table.legs.inset", l.inset)?;
-            let bottom = t.top_z - t.slab_thickness();
-            if l.floor_z >= bottom {
-                return Err(format!(
-                    "table.legs.floor_z = {}: expected below the slab's underside at z = {bottom}",
-                    l.floor_z
-                ));
-            }
-            if 2.0 * l.inset + l.width > t.size[0].min(t.size[1]) / 2.0 {
-                return Err(format!(
-                    "table.legs: width {} and inset {} do not fit under a {} x {} m top",
-                    l.width, l.inset, t.size[0], t.size[1]
-                ));
-            }
-        }
-        finite("table.yaw", t.yaw)?;
-        let g = &self.garment;
-        positive("garment.length", g.length)?;
-        positive("garment.width", g.width)?;
-        positive("garment.eta", g.eta)?;
-        non_negative("garment.thickness", g.thickness)?;
-        if g.thickness > g.length / 20.0 {
-            return Err(format!(
-                "garment.thickness = {}: expected much smaller than garment.length = {} (at most 1/20 of it)",
-                g.thickness, g.length
-            ));
-        }
-        finite("garment.near_side", g.near_side)?;
-        positive("garment.max_tool_speed", g.max_tool_speed)?;
-        let f = &self.fold;
-        finite("fold.x_f", f.x_f)?;
-        finite("fold.offset", f.offset)?;
-        finite("fold.yaw", f.yaw)?;
-        if let Some(l) = f.moving_length {
-            positive("fold.moving_length", l)?;
-            if l > g.length {
-                return Err(format!(
-                    "fold.moving_length = {l}: must not exceed garment.length = {}",
-                    g.length
-                ));
-            }
-        }
-        if f.states < 2 {
-            return Err(format!("fold.states = {}: expected at least 2", f.states));
-        }
-        if self.grippers.is_empty() || self.grippers.len() > 2 {
-            return Err(format!(
-                "grippers: {} given; expected one or two [[grippers]] entries",
-                self.grippers.len()
-            ));
-        }
-        if self.grippers.len() == 2 {
-            let (a, b) = (&self.grippers[0], &self.grippers[1]);
-            if a.corner == b.corner {
-                return Err(format!(
-                    "grippers '{}' and '{}' both hold the {:?} corner; expected one near and one far",
-                    a.name, b.name, a.corner
-                ));
-            }
-            if a.name == b.name || (a.frame_source() == b.frame_source() && a.tcp == b.tcp) {
-                return Err(format!(
-                    "grippers '{}' and '{}' share a name or frame; each gripper needs its own",
-                    a.name, b.name
-                ));
-            }
-        }
-        for gr in &self.grippers {
-            let named = [&gr.frame, &gr.end_effector, &gr.group]
-                .iter()
-                .filter(|o| o.is_some())
-                .count();
-            if named != 1 {
-                return Err(format!(
-                    "gripper '{}': give exactly one of frame, end_effector or group (got {named})",
-                    gr.name
-                ));
-            }
-            if let Some(t) = &gr.tcp {
-                for (i, v) in t.xyz.iter().chain(t.rpy.iter()).enumerate() {
-                    finite(&format!("grippers.tcp[{i}] of '{}'", gr.name), *v)?;
-                }
-            }
-            if let Some(f) = gr.follow {
-                if !(f.is_finite() && (0.0..=1.0).contains(&f)) {
-                    return Err(format!(
-                        "gripper '{}': follow = {f}: expected a fraction in [0, 1]",
-                        gr.name
-                    ));
-                }
-            }
-            if let Some(a) = &gr.align_rpy {
-                for (i, v) in a.iter().enumerate() {
-                    finite(&format!("grippers.align_rpy[{i}] of '{}'", gr.name), *v)?;
-                }
-            }
-            if gr.name.is_empty()
-                || !gr
-                    .name
-                    .chars()
-                    .all(|c| c.is_ascii_alphanumeric() || c == '_')
-            {
-                return Err(format!(
-                    "grippers.name = '{}': expected letters, digits or '_'",
-                    gr.name
-                ));
-            }
-        }
-        let tool = &self.tool;
-        for (i, v) in tool.align_rpy.iter().enumerate() {
-            finite(&format!("tool.align_rpy[{i}]"), *v)?;
-        }
-        non_negative("tool.grasp_depth", tool.grasp_depth)?;
-        non_negative("tool.approach_gap", tool.approach_gap)?;
-        if tool.grasp_depth + tool.approach_gap <= 0.0 {
-            return Err(
-                "tool.grasp_depth + tool.approach_gap = 0: the grasp slide needs a length".into(),
-            );
-        }
-        non_negative("tool.table_contact_height", tool.table_contact_height)?;
-        non_negative("tool.release_distance", tool.release_distance)?;
-        let r = &self.relax;
-        let v = r.azimuth_half_range;
-        if !(v.is_finite() && (0.0..std::f64::consts::FRAC_PI_2).contains(&v)) {
-            return Err(format!(
-                "relax.azimuth_half_range = {v}: expected radians in [0, pi/2)"
-            ));
-        }
-        // An edge grasp turns the tool with the cloth, so the elevation only corrects it
-        // (below pi/2); a pinch grasp holds the tool while the held edge turns over by up
-        // to pi, and the elevation takes up what the tool does not follow.
-        let pinch = self
-            .grippers
-            .iter()
-            .any(|g| g.follow.is_some_and(|f| f < 1.0));
-        let (cap, cap_name) = if pinch {
-            (std::f64::consts::PI, "pi (a pinch grasp)")
-        } else {
-            (
-                std::f64::consts::FRAC_PI_2,
-                "pi/2 (an edge grasp; a pinch grasp, follow < 1, allows up to pi)",
-            )
-        };
-        let v = r.elevation_half_range;
-        if !(v.is_finite() && (0.0..cap).contains(&v)) {
-            return Err(format!(
-                "relax.elevation_half_range = {v}: expected radians in [0, {cap_name})"
-            ));
-        }
-        finite("relax.torso_fixed", r.torso_fixed)?;
-        if r.torso && r.torso_joint.is_none() {
-            return Err(
-                "relax.torso = true but relax.torso_joint is not given: name the robot's torso joint, or relax only azimuth and elevation".into(),
-            );
-        }
-        finite("relax.azimuth_fixed", r.azimuth_fixed)?;
-        if r.azimuth_fixed.abs() > r.azimuth_half_range + 1e-12 {
-            return Err(format!(
-                "relax.azimuth_fixed = {}: expected within relax.azimuth_half_range = {} of 0 (rad)",
-                r.azimuth_fixed, r.azimuth_half_range
-            ));
-        }
-        let p = &self.planner;
-        positive("planner.tolerance", p.tolerance)?;
-        positive("planner.max_joint_step", p.max_joint_step)?;
-        positive("planner.check_resolution", p.check_resolution)?;
-        positive("planner.time_limit", p.time_limit)?;
-        Ok(())
     }
 
     /// Turns on the relaxations of `case` and off the others (the fixed values stay).
