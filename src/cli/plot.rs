@@ -53,75 +53,66 @@ pub fn lines(
     log: bool,
 ) -> Result<(), PlotError> {
     to_file(file, (900, 600), |root| {
-        draw_lines(root, title, xlabel, ylabel, series, log)
-    })
-}
-
-fn draw_lines(
-    root: DrawingArea<SVGBackend, plotters::coord::Shift>,
-    title: &str,
-    xlabel: &str,
-    ylabel: &str,
-    series: &[Series],
-    log: bool,
-) -> Result<(), PlotError> {
-    root.fill(&WHITE).map_err(err)?;
-    let all: Vec<(f64, f64)> = series
-        .iter()
-        .flat_map(|s| s.points.iter().copied())
-        .collect();
-    let (mut x0, mut x1, mut y0, mut y1) = all
-        .iter()
-        .fold((f64::MAX, f64::MIN, f64::MAX, f64::MIN), |a, p| {
-            (a.0.min(p.0), a.1.max(p.0), a.2.min(p.1), a.3.max(p.1))
-        });
-    if log {
-        let f = |v: f64| v.log10();
-        (x0, x1, y0, y1) = (f(x0), f(x1), f(y0), f(y1));
-    }
-    let padx = 0.05 * (x1 - x0).max(1e-9);
-    let pady = 0.05 * (y1 - y0).max(1e-9);
-    let mut chart = ChartBuilder::on(&root)
-        .caption(title, ("sans-serif", 22))
-        .margin(15)
-        .x_label_area_size(40)
-        .y_label_area_size(60)
-        .build_cartesian_2d((x0 - padx)..(x1 + padx), (y0 - pady)..(y1 + pady))
-        .map_err(err)?;
-    let (xl, yl) = if log {
-        (format!("log10 {xlabel}"), format!("log10 {ylabel}"))
-    } else {
-        (xlabel.to_string(), ylabel.to_string())
-    };
-    chart
-        .configure_mesh()
-        .x_desc(xl)
-        .y_desc(yl)
-        .draw()
-        .map_err(err)?;
-    for (i, s) in series.iter().enumerate() {
-        let c = COLORS[i % COLORS.len()];
-        let pts: Vec<(f64, f64)> = if log {
-            s.points
-                .iter()
-                .map(|p| (p.0.log10(), p.1.log10()))
-                .collect()
+        root.fill(&WHITE).map_err(err)?;
+        let all: Vec<(f64, f64)> = series
+            .iter()
+            .flat_map(|s| s.points.iter().copied())
+            .collect();
+        let (mut x0, mut x1, mut y0, mut y1) = all
+            .iter()
+            .fold((f64::MAX, f64::MIN, f64::MAX, f64::MIN), |a, p| {
+                (a.0.min(p.0), a.1.max(p.0), a.2.min(p.1), a.3.max(p.1))
+            });
+        if log {
+            let f = |v: f64| v.log10();
+            (x0, x1, y0, y1) = (f(x0), f(x1), f(y0), f(y1));
+        }
+        let padx = 0.05 * (x1 - x0).max(1e-9);
+        let pady = 0.05 * (y1 - y0).max(1e-9);
+        let mut chart = ChartBuilder::on(&root)
+            .caption(title, ("sans-serif", 22))
+            .margin(15)
+            .x_label_area_size(40)
+            .y_label_area_size(60)
+            .build_cartesian_2d((x0 - padx)..(x1 + padx), (y0 - pady)..(y1 + pady))
+            .map_err(err)?;
+        let (xl, yl) = if log {
+            (format!("log10 {xlabel}"), format!("log10 {ylabel}"))
         } else {
-            s.points.clone()
+            (xlabel.to_string(), ylabel.to_string())
         };
         chart
-            .draw_series(LineSeries::new(pts, c.stroke_width(2)))
-            .map_err(err)?
-            .label(s.label.clone())
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
-    }
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.8))
-        .border_style(BLACK)
-        .draw()
-        .map_err(err)?;
-    root.present().map_err(err)
+            .configure_mesh()
+            .x_desc(xl)
+            .y_desc(yl)
+            .draw()
+            .map_err(err)?;
+        for (i, s) in series.iter().enumerate() {
+            let c = COLORS[i % COLORS.len()];
+            let pts: Vec<(f64, f64)> = if log {
+                s.points
+                    .iter()
+                    .map(|p| (p.0.log10(), p.1.log10()))
+                    .collect()
+            } else {
+                s.points.clone()
+            };
+            chart
+                .draw_series(LineSeries::new(pts, c.stroke_width(2)))
+                .map_err(err)?
+                .label(s.label.clone())
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2))
+                });
+        }
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()
+            .map_err(err)?;
+        root.present().map_err(err)
+    })
 }
 
 /// Gripper curve of a path as (x, z) polyline with `n` samples.
