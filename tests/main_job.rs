@@ -1,9 +1,8 @@
 //! The main job and `fold-plan verify` as a user runs them: a verified plan on the denim
 //! strip, reproducibility, failure paths, tampered plans.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::{Command, Stdio};
-use std::sync::OnceLock;
 use std::time::Duration;
 
 mod common;
@@ -16,32 +15,7 @@ fn run(args: &[&str]) -> (i32, String, String) {
     common::run_fold_plan(args)
 }
 
-fn tmp(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("fold-plan-test-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
-}
-
-use common::DENIM;
-
-/// One plan file of the denim strip (planned once per test binary).
-fn denim_plan() -> &'static (PathBuf, serde_json::Value) {
-    static PLAN: OnceLock<(PathBuf, serde_json::Value)> = OnceLock::new();
-    PLAN.get_or_init(|| {
-        let out = tmp("denim.json");
-        let (code, stdout, err) =
-            run(&[&DENIM[..], &["--seed", "3", "--out", out.to_str().unwrap()]].concat());
-        assert_eq!(code, 0, "{stdout}\n{err}");
-        assert!(stdout.contains("verify: valid"), "{stdout}");
-        let v: serde_json::Value =
-            serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
-        (out, v)
-    })
-}
-
-fn write_json(path: &Path, v: &serde_json::Value) {
-    std::fs::write(path, serde_json::to_string_pretty(v).unwrap()).unwrap();
-}
+use common::{denim_plan, tmp, write_json, DENIM};
 
 #[test]
 fn plan_file_has_the_documented_fields() {

@@ -107,3 +107,71 @@ pub fn interrupt(child: &mut std::process::Child, within: std::time::Duration) -
         std::thread::sleep(std::time::Duration::from_millis(20));
     }
 }
+
+/// A file called `name` in this test process's own temporary folder.
+pub fn tmp(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("fold-plan-test-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir.join(name)
+}
+
+/// One plan file of the denim strip ([`DENIM`], seed 3) and its JSON, planned once per
+/// test binary.
+pub fn denim_plan() -> &'static (std::path::PathBuf, serde_json::Value) {
+    static PLAN: std::sync::OnceLock<(std::path::PathBuf, serde_json::Value)> =
+        std::sync::OnceLock::new();
+    PLAN.get_or_init(|| {
+        let out = tmp("denim.json");
+        let (code, stdout, err) =
+            run_fold_plan(&[&DENIM[..], &["--seed", "3", "--out", out.to_str().unwrap()]].concat());
+        assert_eq!(code, 0, "{stdout}\n{err}");
+        assert!(stdout.contains("verify: valid"), "{stdout}");
+        let v: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+        (out, v)
+    })
+}
+
+/// Writes `v` as pretty JSON to `path`.
+pub fn write_json(path: &std::path::Path, v: &serde_json::Value) {
+    std::fs::write(path, serde_json::to_string_pretty(v).unwrap()).unwrap();
+}
+
+/// Runs fold-plan with `args` like [`run_fold_plan`], but kills it and panics if it has
+/// not exited within `within` (a hung command fails its test instead of stalling the
+/// suite). Its output is read as it comes, so a full pipe cannot stall it.
+pub fn run_fold_plan_within(args: &[&str], within: std::time::Duration) -> (i32, String, String) {
+    use std::io::Read;
+    let mut child = fold_plan()
+        .args(args)
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("fold-plan runs");
+    let reader = |mut r: Box<dyn Read + Send>| {
+        std::thread::spawn(move || {
+            let mut s = String::new();
+            let _ = r.read_to_string(&mut s);
+            s
+        })
+    };
+    let out = reader(Box::new(child.stdout.take().unwrap()));
+    let err = reader(Box::new(child.stderr.take().unwrap()));
+    let started = std::time::Instant::now();
+    let status = loop {
+        if let Some(s) = child.try_wait().expect("child status") {
+            break s;
+        }
+        if started.elapsed() > within {
+            let _ = child.kill();
+            let _ = child.wait();
+            panic!("fold-plan {args:?} did not exit within {within:?}");
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    };
+    (
+        status.code().unwrap_or(-1),
+        out.join().unwrap(),
+        err.join().unwrap(),
+    )
+}
