@@ -4,6 +4,8 @@
 //! model, at a resolution finer than the planner's. Segments are looked at at the points
 //! of the one motion rule ([`crate::planner::motion`]).
 
+use std::sync::atomic::{AtomicBool, Ordering};
+
 use serde::{Deserialize, Serialize};
 
 use super::continuation::pair_list;
@@ -33,6 +35,16 @@ pub struct VerifyOptions {
 /// limits) by the change of the derivative over the interval; 2 % covers that at the
 /// timing's grid and at controller rates of 50 Hz and up.
 pub const DYNAMICS_SLACK: f64 = 0.02;
+
+/// The finest segment resolution a caller should ask of verify, rad. The work of the
+/// segment checks grows as 1 / resolution: on CloPeMa's towel plan (seed 1, 523 states)
+/// verify took 0.09 s at the default 0.005 rad, 0.53-0.61 s at 1e-4 and 1.7 s at 3e-5;
+/// on the denim strip's (seed 3, 368 states) 0.04, 0.33-0.36 and 1.1 s; on the denim
+/// strip sampled at 5000 Hz (35 989 states) 1.3 s at 1e-4 (release build, 2026-12-17,
+/// the 2-core development machine). 1e-4 rad, 50 times finer than the default, keeps a
+/// plan's check within about a second; `fold-plan verify --resolution` refuses finer
+/// values (issue 14: 1e-12 ran past 60 s).
+pub const MIN_RESOLUTION: f64 = 1e-4;
 
 fn default_dynamics_slack() -> f64 {
     DYNAMICS_SLACK
@@ -128,6 +140,16 @@ impl Checker<'_> {
                 task.coordinates()
             );
             self.add(0, "coordinates", detail, 0.0);
+            return false;
+        }
+        // A consumer maps values to joints by these names: they must be the robot's.
+        let joints = task.robot().joint_names();
+        if self.plan.robot_joints != joints {
+            let detail = format!(
+                "the plan's robot joints {:?} are not the robot's {joints:?}",
+                self.plan.robot_joints
+            );
+            self.add(0, "robot joints", detail, 0.0);
             return false;
         }
         if self.plan.states.is_empty() {
@@ -296,6 +318,12 @@ impl Checker<'_> {
                     self.add(i, "velocity", detail, speed - limit);
                 }
             }
+        }
+        // A segment longer than the joint step is not a motion the robot may make, and
+        // it is already reported; walking it would cost span / resolution checks, which a
+        // hostile file can make unbounded (a 6 rad jump at 1e-4 rad: 60 000 points).
+        if jump > opts.max_joint_step + 1e-9 {
+            return;
         }
         let closed = task.step(b.step).closed && task.step(a.step).closed;
         let mut found: Option<(&str, String, f64)> = None;
@@ -468,10 +496,37 @@ impl Checker<'_> {
     }
 }
 
-/// Checks `plan` against `task`: the shape of the plan, the order of its steps, every
-/// state (locks, ranges, closure, collision, progress) and every segment (joint step,
-/// time and velocity, closure and collision at the points of the one motion rule).
+/// Checks `plan` against `task`: the shape of the plan (its coordinates the task's, its
+/// robot joints the robot's), the order of its steps, every state (locks, ranges,
+/// closure, collision, progress) and every segment (joint step, time and velocity, closure
+/// and collision at the points of the one motion rule; a segment over the joint step is
+/// reported and not walked).
 pub fn verify(task: &FoldTask, plan: &Plan, opts: &VerifyOptions) -> VerifyReport {
+    check(task, plan, opts, &|| false).0
+}
+
+/// [`verify()`] that stops when `cancel` is set (looked at before each step's states and
+/// before each segment, so within milliseconds), for a command a user can interrupt:
+/// `None` when it was stopped, since a partial report is no verdict.
+pub fn verify_cancellable(
+    task: &FoldTask,
+    plan: &Plan,
+    opts: &VerifyOptions,
+    cancel: Option<&AtomicBool>,
+) -> Option<VerifyReport> {
+    let (report, stopped) = check(task, plan, opts, &|| {
+        cancel.is_some_and(|c| c.load(Ordering::Relaxed))
+    });
+    (!stopped).then_some(report)
+}
+
+/// The check of [`verify()`]; true beside the report when `cancelled` stopped it.
+fn check(
+    task: &FoldTask,
+    plan: &Plan,
+    opts: &VerifyOptions,
+    cancelled: &dyn Fn() -> bool,
+) -> (VerifyReport, bool) {
     let mut c = Checker {
         task,
         plan,
@@ -496,6 +551,9 @@ pub fn verify(task: &FoldTask, plan: &Plan, opts: &VerifyOptions) -> VerifyRepor
         c.step_order();
         let mut prev_last: Option<usize> = None;
         for kind in STEPS {
+            if cancelled() {
+                return (c.report, true);
+            }
             let prev = prev_last.map(|i| plan.states[i].x.as_slice());
             if let Some(last) = c.step(kind, prev) {
                 prev_last = Some(last);
@@ -503,10 +561,13 @@ pub fn verify(task: &FoldTask, plan: &Plan, opts: &VerifyOptions) -> VerifyRepor
         }
         let v_max = task.robot().velocity_limits();
         for i in 0..plan.states.len().saturating_sub(1) {
+            if cancelled() {
+                return (c.report, true);
+            }
             c.segment(i, &v_max);
         }
         c.dynamics(&v_max);
     }
     c.report.valid = c.report.violations.is_empty();
-    c.report
+    (c.report, false)
 }
