@@ -15,6 +15,7 @@ use std::sync::atomic::Ordering;
 
 use fold_plan::fold::verify::{verify_cancellable, MIN_RESOLUTION};
 use fold_plan::fold::{FoldPlanOptions, Plan, PlanState, VerifyOptions};
+use fold_plan::task::validate::num;
 use fold_plan::task::{FoldSpec, PlannerSpec};
 use serde::Deserialize;
 
@@ -80,15 +81,6 @@ fn owned_limits(problem: Option<&Path>) -> Result<(Owned, Option<FoldSpec>), Cli
             (owned, None)
         }
     })
-}
-
-/// A number as the docs write it: 0.05, 1e-6.
-fn num(v: f64) -> String {
-    if v != 0.0 && (v.abs() <= 1e-3 || v.abs() >= 1e4) {
-        format!("{v:e}")
-    } else {
-        format!("{v}")
-    }
 }
 
 /// Refuses a plan whose embedded `problem.planner` is looser than the owned one (or not a
