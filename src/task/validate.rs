@@ -59,7 +59,8 @@ pub const MAX_TIME_LIMIT: f64 = 86_400.0;
 pub fn num(v: f64) -> String {
     let plain = format!("{v}");
     let a = v.abs();
-    if !v.is_finite() || a == 0.0 || ((1e-3..1e7).contains(&a) && plain.len() <= 12) {
+    // 1e-3 and below as the docs write them (1e-3, 1e-6), 0.005 as digits.
+    if !v.is_finite() || a == 0.0 || (a > 1e-3 && a < 1e7 && plain.len() <= 12) {
         plain
     } else {
         let s = format!("{v:.4e}");
