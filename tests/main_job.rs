@@ -219,7 +219,10 @@ fn unwritable_out_leaves_no_file() {
     let out = Path::new("/nonexistent-fold-plan-dir/plan.json");
     let (code, _, err) = run(&[&DENIM[..], &["--out", out.to_str().unwrap()]].concat());
     assert_eq!(code, 2, "{err}");
-    assert!(err.contains("does not exist"), "refused before planning: {err}");
+    assert!(
+        err.contains("does not exist"),
+        "refused before planning: {err}"
+    );
     assert!(!out.exists());
     // A directory given as --out is refused before planning.
     let (code, _, err) = run(&[
