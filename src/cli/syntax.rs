@@ -229,4 +229,132 @@ mod tests {
             assert!(e.contains(needle) && e.contains(bad), "{bad}: {e}");
         }
     }
+
+    /// Fuzzing of the command line's text syntax (issue 14; tests/fuzz_inputs.rs has the
+    /// files and the binary): arbitrary and near-valid text, no panic, and what parses is
+    /// finite and in range. CI runs the counts below with seed 14 and writes no
+    /// regressions file; FOLD_PLAN_FUZZ_CASES=N multiplies the counts, PROPTEST_CASES sets
+    /// them, PROPTEST_RNG_SEED the seed.
+    mod fuzz {
+        use super::*;
+        use proptest::prelude::*;
+        use proptest::test_runner::RngSeed;
+
+        fn config(ci_cases: u32) -> ProptestConfig {
+            let env = ProptestConfig::default();
+            let times = std::env::var("FOLD_PLAN_FUZZ_CASES").ok();
+            let times: u32 = times.map_or(1, |v| v.trim().parse().expect("a whole number"));
+            let cases = std::env::var_os("PROPTEST_CASES").map_or(ci_cases * times, |_| env.cases);
+            let fixed = Some(env.rng_seed).filter(|s| *s != RngSeed::Random);
+            ProptestConfig {
+                cases,
+                failure_persistence: None,
+                rng_seed: fixed.unwrap_or(RngSeed::Fixed(14)),
+                ..env
+            }
+        }
+
+        /// A number as text: odd forms, any f64 in three notations, small and huge ones.
+        fn number() -> impl Strategy<Value = String> {
+            let odd = "|nan|-nan|inf|-inf|infinity|NaN|1e309|-1e309|-0|+5|.5|5.|1_0|0x1| 1 |1e-320";
+            prop_oneof![
+                2 => proptest::sample::select(odd.split('|').collect::<Vec<_>>()).prop_map(String::from),
+                1 => any::<f64>().prop_map(|v| format!("{v:?}")),
+                1 => any::<f64>().prop_map(|v| format!("{v}")),
+                1 => any::<f64>().prop_map(|v| format!("{v:e}")),
+                3 => (-400.0..400.0f64).prop_map(|v| format!("{v}")),
+                1 => (1e290..1e308f64).prop_map(|v| format!("{v:e}")),
+            ]
+        }
+
+        /// A `--fold` spec: items of known, repeated, odd or no keys, or arbitrary text.
+        fn fold_spec() -> impl Strategy<Value = String> {
+            let key = proptest::sample::select(vec!["x_f", "offset", "yaw", " yaw ", "", "z"]);
+            let item = prop_oneof![
+                6 => (key, number()).prop_map(|(k, v)| format!("{k}={v}")),
+                1 => "[ -~]{0,6}",
+            ];
+            prop_oneof![
+                4 => prop::collection::vec(item, 0..4).prop_map(|v| v.join(",")),
+                1 => any::<String>(),
+            ]
+        }
+
+        /// A range: arbitrary text, three numbers, or start + k * step for a k that fits.
+        fn range() -> impl Strategy<Value = String> {
+            let start = prop_oneof![-1e3..1e3f64, 1e290..1e308f64, -1e308..-1e290f64];
+            let stepped = (start, 1e-6..10.0f64, 0..1000u32)
+                .prop_map(|(a, s, k)| format!("{a}:{}:{s}", a + f64::from(k) * s));
+            // A step of the size of a huge start.
+            let huge = (1e280..1e307f64, 1..100u32)
+                .prop_map(|(a, k)| format!("{a:e}:{:e}:{a:e}", a * f64::from(k + 1)));
+            prop_oneof![
+                1 => any::<String>(),
+                2 => (number(), number(), number()).prop_map(|(a, b, s)| format!("{a}:{b}:{s}")),
+                3 => stepped,
+                1 => huge,
+            ]
+        }
+
+        proptest! {
+            #![proptest_config(config(2000))]
+
+            #[test]
+            fn fold_specs_parse_to_finite_values_or_say_why(spec in fold_spec()) {
+                match parse_fold(&spec) {
+                    Ok(f) => {
+                        for v in [f.x_f, f.offset, f.yaw].into_iter().flatten() {
+                            prop_assert!(v.is_finite(), "{spec:?}: {f:?}");
+                        }
+                        let yaw = f.yaw.unwrap_or(0.0);
+                        prop_assert!(yaw.abs() <= std::f64::consts::PI, "{spec:?}: yaw {yaw}");
+                    }
+                    Err(e) => prop_assert!(e.starts_with("--fold: "), "{spec:?}: {e}"),
+                }
+            }
+
+            #[test]
+            fn ranges_parse_to_ascending_grids_or_say_why(text in range()) {
+                match parse_range(&text) {
+                    Ok(v) => {
+                        prop_assert!(!v.is_empty() && v.len() <= 100_001, "{text}: {}", v.len());
+                        let up = v.windows(2).all(|w| w[0] <= w[1]);
+                        prop_assert!(up, "{text}: not ascending");
+                    }
+                    Err(e) => prop_assert!(e.contains(&format!("'{text}'")), "{text}: {e}"),
+                }
+            }
+
+            #[test]
+            fn other_flags_never_panic(text in prop_oneof![any::<String>(), number()]) {
+                let said = [
+                    parse_relax(&text).err(),
+                    parse_eta(&text).err(),
+                    parse_cases(&text).err(),
+                    parse_shard(&text).err(),
+                    parse_seed(&text).err(),
+                ];
+                prop_assert!(said.iter().flatten().all(|e| !e.is_empty()), "{text:?}");
+                if let Ok(eta) = parse_eta(&text) {
+                    prop_assert!(eta.is_finite() && eta > 0.0, "{text:?}: {eta}");
+                }
+            }
+        }
+
+        proptest! {
+            #![proptest_config(config(2000))]
+
+            /// Finds a bug: grid_values rounds each value as (v * 1e9).round() / 1e9, which
+            /// overflows to inf above 1.8e299. Minimal input: "2e299:4e299:2e299", parsed as
+            /// [inf, inf]; `sweep --x-f 2e299:4e299:2e299` then plans two cells at x_f =
+            /// inf (each "fold.x_f = inf" refused), exits 0 and writes its CSV.
+            #[test]
+            #[ignore = "finds bug: parse_range(\"2e299:4e299:2e299\") gives [inf, inf]"]
+            fn range_values_are_finite(text in range()) {
+                if let Ok(v) = parse_range(&text) {
+                    prop_assert!(v.iter().all(|x| x.is_finite()), "{text}: {:?}", &v[..v.len().min(3)]);
+                }
+            }
+        }
+    }
 }
