@@ -778,19 +778,18 @@ proptest! {
     /// lower="-1e6" upper="1e6", `--fold x_f=0.4 --time-limit 2` (found by hand: the CI
     /// properties plan nothing on a good URDF).
     #[test]
-    #[ignore = "finds bug: the main job overruns its time limit at a URDF joint range of +-1e6"]
-    fn main_job_hangs_on_huge_joint_ranges(
+    fn huge_joint_ranges_are_refused_by_the_loader(
         k in any::<Index>(),
-        v in prop_oneof![Just(1e6), 1e4..1e300f64],
+        v in prop_oneof![Just(1e6), 1e3..1e300f64],
     ) {
+        // Accepted before: one RRT edge check of the approach walked the whole range, and
+        // the main job overran --time-limit 2 for minutes at +-1e6.
         let limits: Vec<usize> = URDF_TEXT.match_indices("<limit lower=").map(|m| m.0).collect();
         let a = limits[k.index(limits.len())];
         let b = a + URDF_TEXT[a..].find("velocity").unwrap();
         let (head, tail) = (&URDF_TEXT[..a], &URDF_TEXT[b..]);
         let text = format!("{head}<limit lower=\"{}\" upper=\"{v}\" {tail}", -v);
-        prop_assume!(Robot::from_urdf_str(&text, "fuzz.urdf").is_ok());
-        let cmd = format!("--quiet --fold x_f=0.4 --time-limit 2 {ROBOT_FILES}");
-        let what = format!("range +-{v} at byte {a}");
-        case(Some(("robot.urdf", text.as_bytes())), &cmd, "", false, &what)?;
+        let e = Robot::from_urdf_str(&text, "fuzz.urdf").err();
+        prop_assert!(e.is_some_and(|e| e.to_string().contains("within +-100")), "range +-{v} at byte {a}");
     }
 }

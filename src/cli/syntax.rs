@@ -114,7 +114,15 @@ pub fn parse_range(text: &str) -> Result<Vec<f64>, String> {
             .ok_or_else(|| format!("'{text}': {what} '{t}' is not a finite number"))
     };
     let (a, b, s) = (num(a, "start")?, num(b, "stop")?, num(s, "step")?);
-    grid_values(a, b, s).map_err(|e| format!("'{text}': {e}"))
+    let values = grid_values(a, b, s).map_err(|e| format!("'{text}': {e}"))?;
+    // The grid rounds through v * 1e9, which overflows near 1.8e299 (found by fuzzing:
+    // "2e299:4e299:2e299" gave [inf, inf]).
+    if values.iter().any(|v| !v.is_finite()) {
+        return Err(format!(
+            "'{text}': values this large are not positions or angles (the grid overflows)"
+        ));
+    }
+    Ok(values)
 }
 
 /// Parses `--cases`: a comma list of relaxation case numbers 0..=3, duplicates dropped.
@@ -349,7 +357,6 @@ mod tests {
             /// [inf, inf]; `sweep --x-f 2e299:4e299:2e299` then plans two cells at x_f =
             /// inf (each "fold.x_f = inf" refused), exits 0 and writes its CSV.
             #[test]
-            #[ignore = "finds bug: parse_range(\"2e299:4e299:2e299\") gives [inf, inf]"]
             fn range_values_are_finite(text in range()) {
                 if let Ok(v) = parse_range(&text) {
                     prop_assert!(v.iter().all(|x| x.is_finite()), "{text}: {:?}", &v[..v.len().min(3)]);

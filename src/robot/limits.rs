@@ -38,6 +38,9 @@ use std::path::Path;
 /// accepted and gave ROS secs of 2^63 - 1 (issue 14).
 pub const MIN_RATE_LIMIT: f64 = 1e-3;
 
+/// The largest joint position limit a URDF may give, rad or m (16 turns, a 200 m rail).
+pub const MAX_JOINT_POSITION: f64 = 100.0;
+
 /// `v` for a message: scientific where plain digits would be many (Rust prints 1e-300 as
 /// 300 digits).
 pub(crate) fn show(v: f64) -> String {

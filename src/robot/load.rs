@@ -368,6 +368,18 @@ fn convert_joint(
             },
         ),
         JointKind::Revolute | JointKind::Prismatic => {
+            // A range of more than +-100 (rad: 16 turns; m: a 200 m rail) is no real
+            // joint's, and a planner's straight edge across +-1e6 is millions of checks
+            // (found by fuzzing: the main job overran its time limit for minutes).
+            let huge = |v: f64| v.abs() > super::limits::MAX_JOINT_POSITION;
+            if huge(lim.lower) || huge(lim.upper) {
+                return Err(bad(format!(
+                    "<limit lower/upper> must be within +-{} (got lower = {}, upper = {})",
+                    super::limits::MAX_JOINT_POSITION,
+                    super::limits::show(lim.lower),
+                    super::limits::show(lim.upper)
+                )));
+            }
             if lim.lower.is_nan() || lim.upper.is_nan() || lim.lower >= lim.upper {
                 return Err(bad(format!(
                     "a {} joint needs a <limit> with lower < upper (got lower = {}, upper = {})",
