@@ -753,14 +753,14 @@ proptest! {
     // Each shrinking step of a hang takes RUN_LIMIT.
     #![proptest_config(Config { max_shrink_iters: 20, ..config(10) })]
 
-    /// Finds a bug: verify walks a segment in steps of its resolution (collision checks,
-    /// SegmentWalk::interior) however long it is; a free-space (approach) segment with the
-    /// torso at 1e3 rad takes 2 s, at 1e5 rad over a minute. Minimal input: the real plan
-    /// with states[18].x[0] (ext_axis) = 100000, or 18446744073709551616 as the fuzzer
-    /// found it (`cli_verify_refuses_mutated_plans`, before [`VERIFY_SANE`]).
+    /// Found a bug on the code before verify skipped walking a segment over the joint step
+    /// (372c263): verify walked a segment in steps of its resolution however long it was;
+    /// an approach segment with the torso at 1e3 rad took 2 s, at 1e5 rad over a minute.
+    /// Input: the real plan with states[k].x[0] (ext_axis) = 100000, or
+    /// 18446744073709551616 as the fuzzer found it (`cli_verify_refuses_mutated_plans`,
+    /// before [`VERIFY_SANE`]). Now refused or judged within the run limit.
     #[test]
-    #[ignore = "finds bug: verify hangs on a plan state with a huge torso value (1e5 rad)"]
-    fn verify_hangs_on_huge_joint_values(
+    fn verify_judges_huge_joint_values_promptly(
         k in any::<Index>(),
         v in prop_oneof![Just(1e5), Just(1.8446744073709552e19), 1e4..1e300f64],
     ) {
