@@ -3,7 +3,9 @@
 //! per-task exceptions, state and straight-segment checks, and clearance.
 //!
 //! A bounding-sphere pre-test in world coordinates rejects far pairs before any narrow
-//! phase query, so a collision-free state costs little more than one sphere test per pair.
+//! phase query, so a collision-free state costs little more than one sphere test per pair;
+//! where the spheres overlap, bounding capsules (and, against the environment, the
+//! separation along the object's axes) reject most of the rest ([`capsule`]).
 //!
 //! Owns: collision shapes, allowed pairs, environment objects, padding, the queries. Reads
 //! link poses from [`crate::robot`] and walks segments by the one motion rule
@@ -11,6 +13,7 @@
 //! planners or anything above them.
 
 mod allowed;
+mod capsule;
 mod error;
 mod model;
 mod query;

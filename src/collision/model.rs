@@ -4,6 +4,7 @@
 use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 use parry3d_f64::shape::SharedShape;
 
+use super::capsule::Capsule;
 use super::{AllowedPairs, CollisionError, PaddingError};
 use crate::robot::{Geometry, JointKind, Robot};
 
@@ -17,6 +18,8 @@ pub(crate) struct Body {
     pub shape: SharedShape,
     /// Radius of a sphere about the shape origin that contains the shape.
     pub radius: f64,
+    /// A capsule that contains the shape, in the shape frame.
+    pub capsule: Capsule,
 }
 
 /// A fixed obstacle of the environment, in the robot's root frame.
@@ -28,6 +31,10 @@ pub struct EnvObject {
     pub pose_root_shape: Isometry3<f64>,
     pub(crate) shape: SharedShape,
     pub(crate) radius: f64,
+    /// The shape's bounding box in its own frame (lower and upper corner).
+    pub(crate) local_box: (Vector3<f64>, Vector3<f64>),
+    /// The inverse of `pose_root_shape`.
+    pub(crate) pose_shape_root: Isometry3<f64>,
 }
 
 impl std::fmt::Debug for EnvObject {
@@ -67,10 +74,13 @@ impl EnvObject {
             });
         }
         let half = size / 2.0;
+        let shape = SharedShape::cuboid(half.x, half.y, half.z);
         Ok(EnvObject {
             name: name.to_string(),
             pose_root_shape: pose_root_centre,
-            shape: SharedShape::cuboid(half.x, half.y, half.z),
+            local_box: local_box(shape.as_ref()),
+            pose_shape_root: pose_root_centre.inverse(),
+            shape,
             radius: half.norm(),
         })
     }
@@ -201,6 +211,15 @@ impl std::fmt::Debug for CollisionModel {
     }
 }
 
+/// The bounding box of `shape` in its own frame, as nalgebra vectors.
+fn local_box(shape: &dyn parry3d_f64::shape::Shape) -> (Vector3<f64>, Vector3<f64>) {
+    let b = shape.compute_local_aabb();
+    (
+        Vector3::new(b.mins.x, b.mins.y, b.mins.z),
+        Vector3::new(b.maxs.x, b.maxs.y, b.maxs.z),
+    )
+}
+
 fn shape_of(
     geometry: &Geometry,
     link: &str,
@@ -299,6 +318,7 @@ impl CollisionModel {
                 bodies.push(Body {
                     link: l,
                     pose_link_shape: pose,
+                    capsule: Capsule::around(shape.as_ref()),
                     shape,
                     radius,
                 });
@@ -420,10 +440,12 @@ impl CollisionModel {
         for b in out.bodies.iter_mut() {
             b.shape = grow(&b.shape, &|| self.link_names[b.link].clone())?;
             b.radius += d;
+            b.capsule = Capsule::around(b.shape.as_ref());
         }
         for e in out.env.iter_mut() {
             e.shape = grow(&e.shape, &|| e.name.clone())?;
             e.radius += d;
+            e.local_box = local_box(e.shape.as_ref());
         }
         Ok(out)
     }

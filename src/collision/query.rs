@@ -1,9 +1,10 @@
 //! Queries: is a state free, which pairs collide, how far apart, and straight segments.
 
-use nalgebra::{Isometry3, Vector3};
+use nalgebra::{Isometry3, Point3, Vector3};
 use parry3d_f64::math::Pose;
 use parry3d_f64::query::{self, ClosestPoints};
 
+use super::capsule::{box_gap, capsule_gap};
 use super::model::{CollisionModel, Exceptions};
 use crate::planner::motion::{max_abs_diff, segment_parts};
 use crate::robot::{FkData, Robot, RobotError};
@@ -12,6 +13,8 @@ use crate::robot::{FkData, Robot, RobotError};
 #[derive(Debug, Clone)]
 pub struct CollisionScratch {
     world: Vec<Isometry3<f64>>,
+    /// The bodies' capsule segments in the world.
+    segments: Vec<(Point3<f64>, Point3<f64>)>,
 }
 
 /// The smallest distance between two bodies that count, and which.
@@ -61,6 +64,10 @@ pub enum SegmentCheck {
     },
 }
 
+/// A capsule gap above this (m) means the two bodies do not touch: far above the
+/// rounding of the gap's computation, far below any clearance that matters.
+const SEPARATED: f64 = 1e-9;
+
 fn to_pose(iso: &Isometry3<f64>) -> Pose {
     (*iso).into()
 }
@@ -70,15 +77,19 @@ impl CollisionModel {
     pub fn scratch(&self) -> CollisionScratch {
         CollisionScratch {
             world: vec![Isometry3::identity(); self.bodies.len()],
+            segments: vec![(Point3::origin(), Point3::origin()); self.bodies.len()],
         }
     }
 
     fn update(&self, fk: &FkData, s: &mut CollisionScratch) {
         if s.world.len() != self.bodies.len() {
             s.world.resize(self.bodies.len(), Isometry3::identity());
+            s.segments
+                .resize(self.bodies.len(), (Point3::origin(), Point3::origin()));
         }
-        for (w, b) in s.world.iter_mut().zip(&self.bodies) {
+        for ((w, seg), b) in s.world.iter_mut().zip(&mut s.segments).zip(&self.bodies) {
             *w = fk.poses[b.link] * b.pose_link_shape;
+            *seg = b.capsule.world(w);
         }
     }
 
@@ -86,11 +97,34 @@ impl CollisionModel {
         iso.translation.vector
     }
 
+    /// A lower bound of the distance between bodies `i` and `j`: their capsules' gap.
+    fn capsule_lower(&self, s: &CollisionScratch, i: usize, j: usize) -> f64 {
+        let (a, b) = (&self.bodies[i], &self.bodies[j]);
+        capsule_gap(
+            s.segments[i],
+            a.capsule.radius,
+            s.segments[j],
+            b.capsule.radius,
+        )
+    }
+
+    /// A lower bound of the distance between body `i` and environment object `o`: the
+    /// gap between the body's capsule and the object's bounding box along the box's axes.
+    fn env_lower(&self, s: &CollisionScratch, i: usize, o: usize) -> f64 {
+        let e = &self.env[o];
+        let (p, q) = s.segments[i];
+        let (p, q) = (e.pose_shape_root * p, e.pose_shape_root * q);
+        box_gap(&p, &q, &e.local_box) - self.bodies[i].capsule.radius
+    }
+
     fn self_hit(&self, s: &CollisionScratch, i: usize, j: usize) -> bool {
         let (a, b) = (&self.bodies[i], &self.bodies[j]);
         let (wa, wb) = (&s.world[i], &s.world[j]);
         let r = a.radius + b.radius;
         if (Self::centre(wa) - Self::centre(wb)).norm_squared() > r * r {
+            return false;
+        }
+        if self.capsule_lower(s, i, j) > SEPARATED {
             return false;
         }
         query::intersection_test(
@@ -108,6 +142,9 @@ impl CollisionModel {
         let wa = &s.world[i];
         let r = a.radius + e.radius;
         if (Self::centre(wa) - e.pose_root_shape.translation.vector).norm_squared() > r * r {
+            return false;
+        }
+        if self.env_lower(s, i, o) > SEPARATED {
             return false;
         }
         query::intersection_test(
@@ -266,7 +303,7 @@ impl CollisionModel {
             let lower = (Self::centre(&s.world[i]) - Self::centre(&s.world[j])).norm()
                 - a.radius
                 - b.radius;
-            if lower >= best {
+            if lower >= best || self.capsule_lower(s, i, j) >= best {
                 continue;
             }
             measure(
@@ -288,7 +325,7 @@ impl CollisionModel {
                     .norm()
                     - a.radius
                     - e.radius;
-                if lower >= best {
+                if lower >= best || self.env_lower(s, i, o) >= best {
                     continue;
                 }
                 measure(
