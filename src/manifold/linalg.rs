@@ -12,39 +12,34 @@ pub(crate) fn householder_qr(
     beta: &mut [f64],
     rdiag: &mut [f64],
 ) -> f64 {
+    let a = &mut a[..n * m];
+    let (beta, rdiag) = (&mut beta[..m], &mut rdiag[..m]);
     let mut min_pivot = f64::INFINITY;
     for j in 0..m {
-        let col = j * n;
-        let mut norm2 = 0.0;
-        for r in j..n {
-            norm2 += a[col + r] * a[col + r];
-        }
-        let norm = norm2.sqrt();
+        // Column j and the columns after it, as slices (no bounds checks in the loops;
+        // the sums keep their order, so the factors are bit for bit the same).
+        let (head, rest) = a.split_at_mut((j + 1) * n);
+        let v = &mut head[j * n + j..];
+        let norm = v.iter().map(|x| x * x).fold(0.0, |s, x| s + x).sqrt();
         if norm == 0.0 {
             beta[j] = 0.0;
             rdiag[j] = 0.0;
             min_pivot = 0.0;
             continue;
         }
-        let alpha = if a[col + j] > 0.0 { -norm } else { norm };
-        a[col + j] -= alpha;
-        let mut v2 = 0.0;
-        for r in j..n {
-            v2 += a[col + r] * a[col + r];
-        }
+        let alpha = if v[0] > 0.0 { -norm } else { norm };
+        v[0] -= alpha;
+        let v2 = v.iter().map(|x| x * x).fold(0.0, |s, x| s + x);
         let b = if v2 > 0.0 { 2.0 / v2 } else { 0.0 };
         beta[j] = b;
         rdiag[j] = alpha;
         min_pivot = min_pivot.min(alpha.abs());
-        for c in (j + 1)..m {
-            let cc = c * n;
-            let mut s = 0.0;
-            for r in j..n {
-                s += a[col + r] * a[cc + r];
-            }
-            s *= b;
-            for r in j..n {
-                a[cc + r] -= s * a[col + r];
+        let v = &*v;
+        for col in rest.chunks_exact_mut(n) {
+            let c = &mut col[j..];
+            let s = v.iter().zip(c.iter()).fold(0.0, |s, (x, y)| s + x * y) * b;
+            for (y, x) in c.iter_mut().zip(v) {
+                *y -= s * x;
             }
         }
     }
@@ -62,29 +57,24 @@ pub(crate) fn min_norm_solve(
     b: &[f64],
     z: &mut [f64],
 ) {
-    for i in 0..m {
-        let mut s = b[i];
-        for j in 0..i {
-            // R[j][i] stored at a[i * n + j]
-            s -= a[i * n + j] * z[j];
-        }
+    let (a, z) = (&a[..n * m], &mut z[..n]);
+    for (i, col) in a.chunks_exact(n).enumerate() {
+        // R[j][i] is stored at a[i * n + j].
+        let s = col[..i]
+            .iter()
+            .zip(&z[..i])
+            .fold(b[i], |s, (r, w)| s - r * w);
         z[i] = s / rdiag[i];
     }
-    for zi in z.iter_mut().take(n).skip(m) {
-        *zi = 0.0;
-    }
-    for j in (0..m).rev() {
+    z[m..].fill(0.0);
+    for (j, col) in a.chunks_exact(n).enumerate().rev() {
         if beta[j] == 0.0 {
             continue;
         }
-        let col = j * n;
-        let mut s = 0.0;
-        for r in j..n {
-            s += a[col + r] * z[r];
-        }
-        s *= beta[j];
-        for r in j..n {
-            z[r] -= s * a[col + r];
+        let (v, zj) = (&col[j..], &mut z[j..]);
+        let s = v.iter().zip(zj.iter()).fold(0.0, |s, (x, y)| s + x * y) * beta[j];
+        for (y, x) in zj.iter_mut().zip(v) {
+            *y -= s * x;
         }
     }
 }
