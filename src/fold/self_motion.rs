@@ -6,7 +6,7 @@
 use nalgebra::{DMatrix, DVector};
 
 use super::continuation::{FollowOptions, FollowScratch};
-use crate::manifold::{project, Constraint, ProjectOptions, WithLocks};
+use crate::manifold::{null_space_into, project, Constraint, ProjectOptions, WithLocks};
 use crate::planner::max_abs_diff;
 use crate::task::{FoldTask, Step, TaskScratch};
 
@@ -119,6 +119,31 @@ pub fn range_penalty(step: &Step, x: &[f64], mut grad: Option<(&mut [f64], f64)>
     pen
 }
 
+/// An orthonormal basis of the null space of `jc`: by a QR of its transpose, or where
+/// that finds `jc` close to losing rank (relative pivot below [`QR_RANK_THRESHOLD`]), by
+/// the eigenvectors of J^T J whose eigenvalues are below [`NULL_SPACE_THRESHOLD`] times the
+/// largest (which then include the directions of the lost rank).
+pub fn null_space(jc: &DMatrix<f64>) -> Vec<DVector<f64>> {
+    if jc.nrows() < jc.ncols() {
+        let (mut a, mut basis) = (Vec::new(), Vec::new());
+        if null_space_into(jc, &mut a, &mut basis) > QR_RANK_THRESHOLD {
+            return basis.into_iter().map(DVector::from_vec).collect();
+        }
+    }
+    let n = jc.ncols();
+    let eig = (jc.transpose() * jc).symmetric_eigen();
+    let scale = eig.eigenvalues.max().max(1e-300);
+    (0..n)
+        .filter(|&k| eig.eigenvalues[k] <= NULL_SPACE_THRESHOLD * scale)
+        .map(|k| eig.eigenvectors.column(k).into_owned())
+        .collect()
+}
+
+/// Smallest relative pivot of the QR of J^T at which [`null_space`] trusts the QR's basis
+/// (1e-5: the square root of [`NULL_SPACE_THRESHOLD`], the eigenvalues of J^T J being the
+/// squares of J's singular values).
+pub const QR_RANK_THRESHOLD: f64 = 1e-5;
+
 /// Moves y in the null space of the locked closure (progress held) by gradient ascent on
 /// [`objective`]: the clearance and range terms by their analytic gradients, the
 /// manipulability by central differences along the null-space basis. Re-projects after
@@ -148,12 +173,7 @@ pub fn improve(
     for (r, &(i, _)) in locks.iter().enumerate() {
         jc[(mt + r, i)] = 1.0;
     }
-    let eig = (jc.transpose() * &jc).symmetric_eigen();
-    let scale = eig.eigenvalues.max().max(1e-300);
-    let basis: Vec<DVector<f64>> = (0..n)
-        .filter(|&k| eig.eigenvalues[k] <= NULL_SPACE_THRESHOLD * scale)
-        .map(|k| eig.eigenvectors.column(k).into_owned())
-        .collect();
+    let basis = null_space(&jc);
     if basis.is_empty() {
         return;
     }

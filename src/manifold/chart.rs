@@ -85,6 +85,38 @@ pub fn tangent_basis(jac: &DMatrix<f64>) -> (DMatrix<f64>, f64) {
     (q.columns(m, n - m).into_owned(), pivot)
 }
 
+/// Orthonormal basis of the null space of J (m x n, m < n), without allocating once the
+/// buffers have their size: a Householder QR of J^T (n x m) and the last n - m columns of
+/// its Q, into `basis` (n - m vectors of n). Returns the smallest |R_ii| relative to the
+/// largest |J_ij| (0 for a zero J); below about 1e-10 J has lost rank and the basis
+/// misses directions of the null space (use an eigen decomposition of J^T J there).
+pub fn null_space_into(jac: &DMatrix<f64>, a: &mut Vec<f64>, basis: &mut Vec<Vec<f64>>) -> f64 {
+    let (m, n) = (jac.nrows(), jac.ncols());
+    assert!(m < n, "null_space_into: J must be wider than tall");
+    a.resize(n * m, 0.0);
+    let mut scale: f64 = 0.0;
+    for i in 0..m {
+        for r in 0..n {
+            let v = jac[(i, r)];
+            a[i * n + r] = v;
+            scale = scale.max(v.abs());
+        }
+    }
+    let mut beta = vec![0.0; m];
+    let mut rdiag = vec![0.0; m];
+    let pivot = super::linalg::householder_qr(n, m, a, &mut beta, &mut rdiag);
+    basis.resize_with(n - m, Vec::new);
+    for (k, z) in basis.iter_mut().enumerate() {
+        z.resize(n, 0.0);
+        super::linalg::q_column(n, m, a, &beta, m + k, z);
+    }
+    if scale > 0.0 {
+        pivot / scale
+    } else {
+        0.0
+    }
+}
+
 impl Chart {
     /// Creates a chart centred at `centre` (which must satisfy ||F|| <= `tolerance`).
     pub fn new(c: &dyn Constraint, centre: &[f64], tolerance: f64) -> Result<Chart, ChartError> {
@@ -286,6 +318,42 @@ mod tests {
     fn xyz(v: [f64; 3]) -> Vec<f64> {
         let r = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
         v.iter().map(|a| a / r).collect()
+    }
+
+    /// The QR null space against the projector I - J^T (J J^T)^-1 J: orthonormal, J
+    /// times it is zero, and it spans the same space (the projectors agree).
+    #[test]
+    fn null_space_matches_projector() {
+        let mut seed = 7u64;
+        let mut next = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((seed >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+        };
+        for (m, n) in [(12, 19), (15, 19), (2, 3), (1, 5)] {
+            let j = DMatrix::from_fn(m, n, |_, _| next());
+            let (mut a, mut basis) = (Vec::new(), Vec::new());
+            let pivot = null_space_into(&j, &mut a, &mut basis);
+            assert!(pivot > 1e-6);
+            assert_eq!(basis.len(), n - m);
+            let b = DMatrix::from_fn(n, n - m, |r, c| basis[c][r]);
+            assert!((b.transpose() * &b - DMatrix::identity(n - m, n - m)).amax() < 1e-12);
+            assert!((&j * &b).amax() < 1e-12);
+            // The null-space projector I - J^T (J J^T)^-1 J, by a Cholesky solve.
+            let jjt = (&j * j.transpose())
+                .cholesky()
+                .expect("J has full row rank");
+            let p2 = DMatrix::identity(n, n) - j.transpose() * jjt.solve(&j);
+            let p1 = &b * b.transpose();
+            assert!((p1 - p2).amax() < 1e-10, "projectors differ for {m} x {n}");
+        }
+        // A rank-deficient J: the relative pivot says so.
+        let mut j = DMatrix::from_fn(3, 6, |_, _| next());
+        let r0 = j.row(0).into_owned();
+        j.row_mut(2).copy_from(&(r0 * 2.0));
+        let (mut a, mut basis) = (Vec::new(), Vec::new());
+        assert!(null_space_into(&j, &mut a, &mut basis) < 1e-12);
     }
 
     #[test]

@@ -79,6 +79,24 @@ pub(crate) fn min_norm_solve(
     }
 }
 
+/// Column k (m <= k < n) of the Q of [`householder_qr`]'s factors, into `z`: an
+/// orthonormal basis of the null space of A^T as k runs over m..n.
+pub(crate) fn q_column(n: usize, m: usize, a: &[f64], beta: &[f64], k: usize, z: &mut [f64]) {
+    let (a, z) = (&a[..n * m], &mut z[..n]);
+    z.fill(0.0);
+    z[k] = 1.0;
+    for (j, col) in a.chunks_exact(n).enumerate().rev() {
+        if beta[j] == 0.0 {
+            continue;
+        }
+        let (v, zj) = (&col[j..], &mut z[j..]);
+        let s = v.iter().zip(zj.iter()).fold(0.0, |s, (x, y)| s + x * y) * beta[j];
+        for (y, x) in zj.iter_mut().zip(v) {
+            *y -= s * x;
+        }
+    }
+}
+
 /// Solves the square system A x = b in place by LU with partial pivoting.
 /// `a` is n x n row-major (destroyed), `b` becomes x. Returns false if singular.
 pub(crate) fn lu_solve(n: usize, a: &mut [f64], b: &mut [f64]) -> bool {

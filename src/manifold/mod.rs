@@ -23,7 +23,7 @@ pub mod project;
 
 pub use atlas::Atlas;
 pub use bounded::{project_bounded, project_centred, project_weighted, BoundedOptions, Scaled};
-pub use chart::{Chart, ChartScratch, Halfspace};
+pub use chart::{null_space_into, Chart, ChartScratch, Halfspace};
 pub use constraint::{
     fd_jacobian, fd_jacobian_into, residual_norm, Constraint, Fixed, Unconstrained, WithLocks,
     Workspace,
