@@ -12,9 +12,11 @@
 //!   scale;
 //! - relaxation of waypoints (the discrete geodesic of an elastic band): the path is
 //!   reduced to waypoints about [`WAYPOINT_SPACING`] apart, and each waypoint in turn is
-//!   moved to the projection of the midpoint of its neighbours (progress included, so it
+//!   moved towards the midpoint of its neighbours, [`RELAX_OVER`] times the way there
+//!   (over-relaxation) or else the plain way, and projected (progress included, so it
 //!   stays monotone) where that is in range, keeps its clearance and shortens the path,
-//!   over up to [`RELAX_SWEEPS`] sweeps; the last waypoint may slide within the step's end.
+//!   over up to [`RELAX_SWEEPS`] sweeps or until a sweep gains less than [`RELAX_GAIN`];
+//!   the last waypoint may slide within the step's end.
 //!   The waypoints are then joined by projected lines checked as the shortcuts are. This
 //!   removes the small-scale detours that no shortcut between two states of the path can
 //!   remove, because each waypoint leaves the path.
@@ -63,6 +65,16 @@ pub const WAYPOINT_SPACING: f64 = 0.25;
 /// them; 100 sweeps gave the joint paths of 30 on seeds 1-5 within 0.02 rad (an earlier
 /// build of the relaxation).
 pub const RELAX_SWEEPS: usize = 30;
+
+/// The relaxation stops after a sweep that shortened the waypoints' path by less than this
+/// fraction of its length (towel, seed 4: 1e-4 of 7.94 rad, at sweep 12 of 30, where the
+/// sweeps to 30 gain 0.006 rad more).
+pub const RELAX_GAIN: f64 = 1e-4;
+
+/// Over-relaxation of the waypoint moves: an interior waypoint moves this many times the
+/// way to its neighbours' midpoint (1 is plain Gauss-Seidel; below 2 the move stays
+/// between the neighbours' progress).
+pub const RELAX_OVER: f64 = 1.5;
 
 /// Clearance a shortened path keeps, m: every new state at least this far from contact, or
 /// as far as the states it joins where they are closer. Shortcuts and the relaxation pull
@@ -410,6 +422,7 @@ fn relax(
         .collect();
     let mut z = vec![0.0; path[0].len()];
     let movable = if free_end { n } else { n - 1 };
+    let mut last_length = joint_length(&w, nr);
     for _ in 0..sweeps {
         let mut any = false;
         for k in 1..movable {
@@ -420,34 +433,49 @@ fn relax(
             } else {
                 (&w[k - 1], &w[k])
             };
-            for ((zi, ai), bi) in z.iter_mut().zip(a).zip(b) {
-                *zi = 0.5 * (ai + bi);
-            }
-            if let (true, Some(p)) = (k == n - 1, lines.step.progress) {
-                z[p] = w[k][p];
-            }
-            if !lines.project(&mut z) {
-                continue;
-            }
-            let span = |x: &[f64]| {
-                dist(&w[k - 1][..nr], &x[..nr])
-                    + w.get(k + 1).map_or(0.0, |b| dist(&x[..nr], &b[..nr]))
+            // Over-relaxed first; where that does not shorten or keep clearance, plain.
+            let omegas: &[f64] = if k < n - 1 {
+                &[RELAX_OVER, 1.0]
+            } else {
+                &[1.0]
             };
-            if span(&z) >= span(&w[k]) - 1e-9 {
-                continue;
+            let mut found = None;
+            for &omega in omegas {
+                for (((zi, ai), bi), wi) in z.iter_mut().zip(a).zip(b).zip(&w[k]) {
+                    *zi = wi + omega * (0.5 * (ai + bi) - wi);
+                }
+                if let (true, Some(p)) = (k == n - 1, lines.step.progress) {
+                    z[p] = w[k][p];
+                }
+                if !lines.project(&mut z) {
+                    continue;
+                }
+                let span = |x: &[f64]| {
+                    dist(&w[k - 1][..nr], &x[..nr])
+                        + w.get(k + 1).map_or(0.0, |b| dist(&x[..nr], &b[..nr]))
+                };
+                if span(&z) >= span(&w[k]) - 1e-9 {
+                    continue;
+                }
+                let c = task.clearance_within(&z, SHORTEN_CLEARANCE, &mut lines.scratch);
+                if c < clear[k].min(SHORTEN_CLEARANCE) {
+                    continue;
+                }
+                found = Some(c);
+                break;
             }
-            let c = task.clearance_within(&z, SHORTEN_CLEARANCE, &mut lines.scratch);
-            if c < clear[k].min(SHORTEN_CLEARANCE) {
-                continue;
-            }
+            let Some(c) = found else { continue };
             w[k].copy_from_slice(&z);
             clear[k] = c;
             moved[k] = true;
             any = true;
         }
-        if !any {
+        // Stop where a sweep no longer shortens the waypoints' path by RELAX_GAIN of it.
+        let length = joint_length(&w, nr);
+        if !any || length > last_length * (1.0 - RELAX_GAIN) {
             break;
         }
+        last_length = length;
     }
     // Join the waypoints; a pair that cannot be joined goes back, and its neighbours'
     // joins are made again.
