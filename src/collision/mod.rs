@@ -5,7 +5,7 @@
 //! A bounding-sphere pre-test in world coordinates rejects far pairs before any narrow
 //! phase query, so a collision-free state costs little more than one sphere test per pair;
 //! where the spheres overlap, bounding capsules (and, against the environment, the
-//! separation along the object's axes) reject most of the rest ([`capsule`]).
+//! separation along the object's axes) reject most of the rest (the `capsule` module).
 //!
 //! Owns: collision shapes, allowed pairs, environment objects, padding, the queries. Reads
 //! link poses from [`crate::robot`] and walks segments by the one motion rule

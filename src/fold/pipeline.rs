@@ -215,18 +215,32 @@ fn plan_from_end(
     flatten.extend(fold);
     let fold = flatten;
     let grasp_end = fold[0].clone();
-    let mut grasp = follow_coordinate(
-        task,
-        task.step(StepKind::Grasp),
-        &grasp_end,
-        task.grasp_index(),
-        0.0,
-        &[],
-        &opts.follow,
-    )
-    .map_err(follow_failure(FollowPart::Grasp(Direction::Backward)))?;
-    grasp.reverse();
-    release_and_assemble(task, grasp, fold, opts)
+    // The grasp (followed back to d_f = 0) and the approach to it on one thread; the
+    // release and the fold's shortening on the other.
+    let abandon = AtomicBool::new(false);
+    let (front, back) = rayon::join(
+        || {
+            let grasp = follow_coordinate(
+                task,
+                task.step(StepKind::Grasp),
+                &grasp_end,
+                task.grasp_index(),
+                0.0,
+                &[],
+                &opts.follow,
+            )
+            .map_err(follow_failure(FollowPart::Grasp(Direction::Backward)));
+            let mut grasp = abandoning(grasp, &abandon)?;
+            grasp.reverse();
+            let approach = abandoning(approach_to(task, &grasp[0], opts), &abandon)?;
+            Ok((grasp, approach))
+        },
+        || {
+            let release = abandoning(release_from(task, &fold, opts), &abandon)?;
+            Ok(shorten_fold(task, fold.clone(), release, opts, &abandon))
+        },
+    );
+    finish(task, first_failure(front, back)?, opts)
 }
 
 fn plan_from(
@@ -266,32 +280,140 @@ fn plan_from(
             })?,
         },
     };
-    release_and_assemble(task, grasp, fold, opts)
+    let abandon = AtomicBool::new(false);
+    let (front, back) = rayon::join(
+        || {
+            let approach = abandoning(approach_to(task, &grasp[0], opts), &abandon)?;
+            Ok((grasp, approach))
+        },
+        || {
+            let release = abandoning(release_from(task, &fold, opts), &abandon)?;
+            Ok(shorten_fold(task, fold.clone(), release, opts, &abandon))
+        },
+    );
+    finish(task, first_failure(front, back)?, opts)
 }
 
-/// The release followed from the end of `fold`, then the whole plan assembled.
-fn release_and_assemble(
-    task: &Arc<FoldTask>,
-    grasp: Vec<Vec<f64>>,
+/// `r`, with `abandon` set if it is a failure (the other thread of the attempt then stops
+/// what it can).
+fn abandoning<T>(r: Result<T, AttemptFailure>, abandon: &AtomicBool) -> Result<T, AttemptFailure> {
+    if r.is_err() {
+        abandon.store(true, Ordering::Relaxed);
+    }
+    r
+}
+
+/// The grasp and approach (`front`) and the fold and release (`back`) of an attempt, or
+/// the failure the sequential pipeline would have met first: the grasp's, the release's,
+/// then the approach's.
+fn first_failure(
+    front: Result<(States, States), AttemptFailure>,
+    back: Result<FoldParts, AttemptFailure>,
+) -> Result<Parts, AttemptFailure> {
+    match (front, back) {
+        (Err(e @ AttemptFailure::Follow { .. }), _) => Err(e),
+        (_, Err(e)) | (Err(e), _) => Err(e),
+        (Ok((grasp, approach)), Ok(fold)) => Ok(Parts {
+            approach,
+            grasp,
+            fold,
+        }),
+    }
+}
+
+/// A step's states.
+type States = Vec<Vec<f64>>;
+
+/// The fold as planned with its release, and the shortened fold with the release
+/// followed from its end (None where the shortening changed nothing usable).
+#[derive(Debug, Clone)]
+struct FoldParts {
     fold: Vec<Vec<f64>>,
+    release: Vec<Vec<f64>>,
+    shortened: Option<(States, States)>,
+}
+
+/// Every part of an attempt's plan, before timing.
+struct Parts {
+    approach: Vec<Vec<f64>>,
+    grasp: Vec<Vec<f64>>,
+    fold: FoldParts,
+}
+
+/// The release followed from the end of `fold`.
+fn release_from(
+    task: &FoldTask,
+    fold: &[Vec<f64>],
     opts: &FoldPlanOptions,
-) -> Result<(Plan, VerifyReport), AttemptFailure> {
+) -> Result<Vec<Vec<f64>>, AttemptFailure> {
     let release_start = fold.last().cloned().expect("follow returns the start");
-    let release = follow(
+    follow(
         task,
         task.step(StepKind::Release),
         &release_start,
         &opts.follow,
     )
-    .map_err(follow_failure(FollowPart::Release))?;
-    assemble(task, grasp, fold, release, opts)
+    .map_err(follow_failure(FollowPart::Release))
+}
+
+/// The free-space approach from the task's home configuration to `grasp_start`.
+fn approach_to(
+    task: &Arc<FoldTask>,
+    grasp_start: &[f64],
+    opts: &FoldPlanOptions,
+) -> Result<Vec<Vec<f64>>, AttemptFailure> {
+    let nr = task.robot().dof();
+    let mut home = grasp_start.to_vec();
+    home[..nr].copy_from_slice(task.home());
+    free_motion(task, &home, grasp_start, &opts.approach)
+        .map_err(|e| AttemptFailure::Approach(Box::new(e)))
+}
+
+/// The fold shortened on its manifold ([`shorten_step`]) and the release followed again
+/// from where the shortened fold ends; `abandon` stops the shortening early (its result
+/// is then not used).
+fn shorten_fold(
+    task: &FoldTask,
+    fold: Vec<Vec<f64>>,
+    release: Vec<Vec<f64>>,
+    opts: &FoldPlanOptions,
+    abandon: &AtomicBool,
+) -> FoldParts {
+    let mut parts = FoldParts {
+        fold,
+        release,
+        shortened: None,
+    };
+    if opts.shortcuts == 0 && opts.relax_sweeps == 0 {
+        return parts;
+    }
+    let o = ShortenOptions {
+        attempts: opts.shortcuts,
+        sweeps: opts.relax_sweeps,
+        free_end: true,
+        max_joint_step: opts.verify.max_joint_step,
+        seed: opts.seed,
+    };
+    let short = shorten_step(task, StepKind::Fold, parts.fold.clone(), &o, Some(abandon));
+    let end = short.last().expect("a step has states");
+    // Where the fold now ends elsewhere, the release is followed again from there.
+    let release = if Some(end) == parts.fold.last() {
+        Ok(parts.release.clone())
+    } else {
+        follow(task, task.step(StepKind::Release), end, &opts.follow)
+    };
+    if let Ok(release) = release {
+        parts.shortened = Some((short, release));
+    }
+    parts
 }
 
 /// The plan from its closed-chain parts, timed and verified: the approach from the task's
 /// home configuration to the first grasp state, the fold step shortened on its manifold
 /// ([`shorten_step`]), each step's states thinned to the knots of its smooth path
 /// (`thin_knots`), then [`timed_plan`]; if the shortened fold cannot be timed into a plan
-/// that verifies, the fold as planned. The report is verify's on the returned plan.
+/// that verifies, the fold as planned. The report is verify's on the returned plan. The
+/// approach and the shortening run on two threads.
 pub fn assemble(
     task: &Arc<FoldTask>,
     grasp: Vec<Vec<f64>>,
@@ -299,51 +421,50 @@ pub fn assemble(
     release: Vec<Vec<f64>>,
     opts: &FoldPlanOptions,
 ) -> Result<(Plan, VerifyReport), AttemptFailure> {
-    let nr = task.robot().dof();
-    let start = grasp[0].clone();
-    let mut home = start.clone();
-    home[..nr].copy_from_slice(task.home());
-    let approach = free_motion(task, &home, &start, &opts.approach)
-        .map_err(|e| AttemptFailure::Approach(Box::new(e)))?;
+    let abandon = AtomicBool::new(false);
+    let (front, back) = rayon::join(
+        || {
+            let approach = abandoning(approach_to(task, &grasp[0], opts), &abandon)?;
+            Ok((grasp, approach))
+        },
+        || Ok(shorten_fold(task, fold, release, opts, &abandon)),
+    );
+    finish(task, first_failure(front, back)?, opts)
+}
+
+/// Times and verifies the parts: the shortened fold if it can be timed into a plan that
+/// verifies, else the fold as planned.
+fn finish(
+    task: &Arc<FoldTask>,
+    parts: Parts,
+    opts: &FoldPlanOptions,
+) -> Result<(Plan, VerifyReport), AttemptFailure> {
     let step = |kind: StepKind, states: Vec<Vec<f64>>| StepStates {
         kind,
         knots: thin_knots(task, kind, &states),
         states,
     };
+    let Parts {
+        approach,
+        grasp,
+        fold,
+    } = parts;
     let steps = vec![
         step(StepKind::Approach, approach),
         step(StepKind::Grasp, grasp),
-        step(StepKind::Fold, fold.clone()),
-        step(StepKind::Release, release),
+        step(StepKind::Fold, fold.fold),
+        step(StepKind::Release, fold.release),
     ];
-    if opts.shortcuts > 0 || opts.relax_sweeps > 0 {
-        let o = ShortenOptions {
-            attempts: opts.shortcuts,
-            sweeps: opts.relax_sweeps,
-            free_end: true,
-            max_joint_step: opts.verify.max_joint_step,
-            seed: opts.seed,
-        };
-        let short = shorten_step(task, StepKind::Fold, fold.clone(), &o);
-        let end = short.last().expect("a step has states");
-        // Where the fold now ends elsewhere, the release is followed again from there.
-        let release = if Some(end) == fold.last() {
-            Ok(steps[3].states.clone())
-        } else {
-            follow(task, task.step(StepKind::Release), end, &opts.follow)
-        };
-        if let Ok(release) = release {
-            let mut shortened = steps.clone();
-            shortened[2] = step(StepKind::Fold, short);
-            shortened[3] = step(StepKind::Release, release);
-            // The shortened fold if it can be timed and verified, else the fold as planned.
-            if let Ok((mut plan, report, timing)) =
-                timed_plan(task, &shortened, &opts.timing, &opts.verify)
-            {
-                if report.valid {
-                    plan.timing = Some(timing);
-                    return Ok((plan, report));
-                }
+    if let Some((short, release)) = fold.shortened {
+        let mut shortened = steps.clone();
+        shortened[2] = step(StepKind::Fold, short);
+        shortened[3] = step(StepKind::Release, release);
+        if let Ok((mut plan, report, timing)) =
+            timed_plan(task, &shortened, &opts.timing, &opts.verify)
+        {
+            if report.valid {
+                plan.timing = Some(timing);
+                return Ok((plan, report));
             }
         }
     }

@@ -25,6 +25,8 @@
 //! to the timing, which verifies its samples and adds these states back as knots where a
 //! check fails.
 
+use std::sync::atomic::{AtomicBool, Ordering};
+
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
@@ -278,25 +280,32 @@ impl<'a> Lines<'a> {
 }
 
 /// The states of step `kind`, shortened by up to `opts.attempts` shortcuts and then
-/// `opts.sweeps` sweeps of the waypoint relaxation; the first and last state stay.
+/// `opts.sweeps` sweeps of the waypoint relaxation; the first and last state stay. When
+/// `cancel` is set (looked at before each shortcut and each sweep), the states as given.
 pub fn shorten_step(
     task: &FoldTask,
     kind: StepKind,
     states: Vec<Vec<f64>>,
     opts: &ShortenOptions,
+    cancel: Option<&AtomicBool>,
 ) -> Vec<Vec<f64>> {
     let step = task.step(kind);
     if !step.closed || states.len() < 3 {
         return states;
     }
+    let cancelled = || cancel.is_some_and(|c| c.load(Ordering::Relaxed));
     let mut lines = Lines::new(task, step, &states[0], opts.max_joint_step);
-    let Some(path) = shortcut(&mut lines, states.clone(), opts) else {
+    let Some(path) = shortcut(&mut lines, states.clone(), opts, &cancelled) else {
         return states;
     };
     if opts.sweeps == 0 {
         return path;
     }
-    relax(&mut lines, &path, opts.sweeps, opts.free_end).unwrap_or(path)
+    match relax(&mut lines, &path, opts.sweeps, opts.free_end, &cancelled) {
+        _ if cancelled() => states,
+        Some(relaxed) => relaxed,
+        None => path,
+    }
 }
 
 /// Random shortcuts (module docs); None if a segment of theirs that survived is not free
@@ -307,6 +316,7 @@ fn shortcut(
     lines: &mut Lines,
     states: Vec<Vec<f64>>,
     opts: &ShortenOptions,
+    cancelled: &dyn Fn() -> bool,
 ) -> Option<Vec<Vec<f64>>> {
     let nr = lines.nr;
     let mut rng = ChaCha8Rng::seed_from_u64(opts.seed);
@@ -315,6 +325,9 @@ fn shortcut(
     // path's are).
     let mut free = vec![true; path.len() - 1];
     for _ in 0..opts.attempts {
+        if cancelled() {
+            return None;
+        }
         let n = path.len();
         if n < 3 {
             break;
@@ -398,6 +411,7 @@ fn relax(
     path: &[Vec<f64>],
     sweeps: usize,
     free_end: bool,
+    cancelled: &dyn Fn() -> bool,
 ) -> Option<Vec<Vec<f64>>> {
     let nr = lines.nr;
     let task = lines.task;
@@ -424,6 +438,9 @@ fn relax(
     let movable = if free_end { n } else { n - 1 };
     let mut last_length = joint_length(&w, nr);
     for _ in 0..sweeps {
+        if cancelled() {
+            return None;
+        }
         let mut any = false;
         for k in 1..movable {
             // Interior: the midpoint of the neighbours. The end: halfway to its neighbour,
