@@ -1,7 +1,8 @@
 //! Bad input is exit 2 with a message naming the key or flag and the allowed range, found
 //! before any work (issue 14, root causes 4-6; the garment off the table, root cause 3, is
-//! in tests/task_input.rs). Each case here was accepted, hung, overflowed or was blamed on
-//! the wrong thing before the checks of src/task/validate.rs and the CLI's parsers.
+//! in tests/task_input.rs), and a time limit that holds inside an attempt. Each case here
+//! was accepted, hung, overflowed, overran or was blamed on the wrong thing before the
+//! checks of src/task/validate.rs, the CLI's parsers and the attempts' deadline.
 
 mod common;
 
@@ -178,4 +179,65 @@ fn weak_inputs_are_refused_with_the_key_and_range() {
         &["garment.length = 1e300"],
     );
     assert!(!err.contains("0000000000"), "{err}");
+}
+
+/// A robot whose every collision check is slow (CloPeMa with 5,000 small boxes on fixed
+/// links far from it) keeps `--time-limit`: the limit was looked at only between
+/// attempts, so one attempt ran on and a 5 s limit became 15.8 s, and a plan found after
+/// the limit was returned. Now every long loop of an attempt stops at the limit.
+#[test]
+fn the_time_limit_holds_inside_an_attempt() {
+    let dir = tempfile::tempdir().unwrap();
+    let links: String = (0..5000)
+        .map(|i| {
+            format!(
+                r#"<link name="junk_{i}"><collision><origin xyz="{} {} 0"/><geometry><box size="0.005 0.005 0.005"/></geometry></collision></link><joint name="junk_joint_{i}" type="fixed"><parent link="base_link"/><child link="junk_{i}"/></joint>"#,
+                3.0 + 0.01 * (i % 50) as f64,
+                3.0 + 0.01 * (i / 50) as f64
+            )
+        })
+        .collect();
+    let urdf = std::fs::read_to_string("robots/clopema.urdf").unwrap();
+    let urdf = urdf.replacen("</robot>", &format!("{links}</robot>"), 1);
+    let path = dir.path().join("boxes.urdf");
+    std::fs::write(&path, urdf).unwrap();
+    for ext in ["srdf", "joint_limits.yaml"] {
+        std::fs::copy(
+            format!("robots/clopema.{ext}"),
+            dir.path().join(format!("boxes.{ext}")),
+        )
+        .unwrap();
+    }
+    let limit = 1.0;
+    let (code, out, err) = common::run_fold_plan_within(
+        &[
+            "--robot",
+            path.to_str().unwrap(),
+            "--fold",
+            "x_f=0.4",
+            "--time-limit",
+            "1",
+        ],
+        Duration::from_secs(60),
+    );
+    // Its planning time, as the summary (a plan) or the failure (none) reports it.
+    let seconds = |text: &str, before: &str, after: &str| -> Option<f64> {
+        let rest = &text[text.find(before)? + before.len()..];
+        rest[..rest.find(after)?].trim().parse().ok()
+    };
+    let planning = match code {
+        0 => seconds(&out, "planning time:", " s"),
+        1 => seconds(&err, "(planner atlas-connect,", " s)"),
+        _ => panic!("exit {code}: {err}"),
+    }
+    .unwrap_or_else(|| panic!("no planning time in: {out}{err}"));
+    // One shortcut or relaxation sweep may finish after the limit (0.08 s here, where
+    // the run stopped at 2.24 s before the fix; an attempt takes ~15 s on this robot).
+    assert!(
+        planning <= limit + 0.5,
+        "planning took {planning} s against --time-limit {limit}: {err}"
+    );
+    if code == 1 {
+        assert!(err.contains("time limit"), "{err}");
+    }
 }

@@ -10,7 +10,9 @@ use std::sync::Arc;
 use crate::collision::PaddingError;
 use crate::manifold::{AtlasParams, Unconstrained};
 use crate::planner::postprocess::{partial_shortcut, subdivide, thin, Scan};
-use crate::planner::{Budget, Goal, PlanError, PlannerOptions, ProjectionRrt, Space, SpaceError};
+use crate::planner::{
+    Budget, Deadline, Goal, PlanError, PlannerOptions, ProjectionRrt, Space, SpaceError,
+};
 use crate::task::FoldTask;
 
 use super::validity::FreeInModel;
@@ -57,6 +59,8 @@ pub struct ApproachOptions {
     pub seed: u64,
     /// Iteration budget of the RRT-Connect.
     pub iterations: usize,
+    /// When to give up (the time limit of the search the approach is part of).
+    pub deadline: Deadline,
 }
 
 /// Why no free-space motion was found.
@@ -147,7 +151,7 @@ pub fn free_motion(
                 ..AtlasParams::default()
             },
             budget: Budget {
-                seconds: f64::INFINITY,
+                seconds: opts.deadline.remaining(),
                 iterations: opts.iterations,
                 ..Budget::default()
             },
@@ -158,8 +162,10 @@ pub fn free_motion(
         let found = planner
             .plan(&space, q_from, &Goal::State(q_to.to_vec()))
             .map_err(ApproachFailure::Planner)?;
+        // Past the deadline every segment is refused, so the post-processing ends at once
+        // (and the attempt with it).
         let corners = thin(&found.path, Scan::Farthest, |a, b| {
-            space.segment_valid(a, b, &mut scratch)
+            !opts.deadline.passed() && space.segment_valid(a, b, &mut scratch)
         });
         partial_shortcut(
             &space,
@@ -167,7 +173,7 @@ pub fn free_motion(
             APPROACH_SHORTCUTS,
             APPROACH_MIN_GAIN,
             opts.seed,
-            |a, b| space.segment_valid(a, b, &mut scratch),
+            |a, b| !opts.deadline.passed() && space.segment_valid(a, b, &mut scratch),
         )
     };
     let path = subdivide(&space, &path, opts.max_joint_step);

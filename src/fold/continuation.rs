@@ -12,7 +12,7 @@ use crate::manifold::{
     project_centred, project_weighted, BoundedOptions, Constraint, ProjectOptions, ProjectScratch,
     ProjectStop, WithLocks,
 };
-use crate::planner::{max_abs_diff, SegmentWalk};
+use crate::planner::{max_abs_diff, Deadline, SegmentWalk};
 use crate::task::{FoldTask, Step, TaskScratch};
 
 use super::self_motion::improve;
@@ -86,6 +86,8 @@ pub struct FollowOptions {
     /// Clearance the continuation tries to keep, m: below it the state is moved in the
     /// self-motion of the chain (progress held) to increase clearance and stay off limits.
     pub clearance_margin: f64,
+    /// When to give up (the time limit of the search this continuation is part of).
+    pub deadline: Deadline,
 }
 
 /// The continuation's scratch: its projections' and the task's.
@@ -147,6 +149,8 @@ pub enum StepRefusal {
         /// The colliding pairs, by name.
         pairs: Vec<(String, String)>,
     },
+    /// The search's time limit passed ([`FollowOptions::deadline`]).
+    TimeLimit,
 }
 
 /// "a <-> b, c <-> d".
@@ -185,6 +189,7 @@ impl fmt::Display for StepRefusal {
                 write!(f, "interpolation error {error:.2e} exceeds {limit:.1e}")
             }
             StepRefusal::Collision { pairs } => write!(f, "collision {}", pair_list(pairs)),
+            StepRefusal::TimeLimit => f.write_str("the time limit was reached"),
         }
     }
 }
@@ -300,6 +305,12 @@ pub fn follow_coordinate(
         walk: SegmentWalk::new(task.ambient_dim()),
     };
     while (end - x[i]) * dir > 1e-12 {
+        if opts.deadline.passed() {
+            return Err(FollowFailure {
+                progress: x[i],
+                reason: StepRefusal::TimeLimit,
+            });
+        }
         let next = if (end - x[i]) * dir <= h {
             end
         } else {

@@ -248,6 +248,8 @@ pub enum AttemptFailure {
     Approach(Box<ApproachFailure>),
     /// The states could not be timed (which step, why).
     Timing(String),
+    /// The search's time limit passed during the attempt.
+    TimeLimit,
     /// A finished plan that verify refused (its first violation).
     Verify {
         /// Direction of the attempt.
@@ -300,6 +302,7 @@ impl AttemptFailure {
                     Some((a, b)) => format!("collision {a} <-> {b}"),
                     None => "collision".into(),
                 },
+                StepRefusal::TimeLimit => "time limit".into(),
             }
         }
         match self {
@@ -307,6 +310,7 @@ impl AttemptFailure {
             AttemptFailure::FoldStep { continuation, .. } => refusal(&continuation.reason),
             AttemptFailure::Approach(_) => "no approach from home".into(),
             AttemptFailure::Timing(_) => "timing".into(),
+            AttemptFailure::TimeLimit => "time limit".into(),
             AttemptFailure::Verify { what, .. } => format!("verify: {what}"),
         }
     }
@@ -325,6 +329,7 @@ impl fmt::Display for AttemptFailure {
             }
             AttemptFailure::Approach(e) => write!(f, "approach: {e}"),
             AttemptFailure::Timing(w) => write!(f, "timing: {w}"),
+            AttemptFailure::TimeLimit => f.write_str("the time limit was reached"),
             AttemptFailure::Verify {
                 direction,
                 state,

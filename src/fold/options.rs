@@ -7,7 +7,7 @@ use super::continuation::{
 use super::shorten::RELAX_SWEEPS;
 use super::trajectory::{TimingOptions, SAMPLE_STEP, TIMING_REFINEMENTS};
 use super::verify::{VerifyOptions, DYNAMICS_SLACK};
-use crate::planner::{Budget, PlannerKind};
+use crate::planner::{Budget, Deadline, PlannerKind};
 use crate::task::FoldTask;
 
 /// Largest ||F|| (m, rad) allowed on the straight segment between two plan states: the
@@ -104,6 +104,9 @@ pub struct FoldPlanOptions {
     pub relax_sweeps: usize,
     /// What verify checks against.
     pub verify: VerifyOptions,
+    /// When an attempt gives up (set by [`FoldPlanOptions::until`]; `plan_fold` sets it
+    /// from [`FoldPlanOptions::time_limit`]).
+    pub deadline: Deadline,
 }
 
 impl FoldPlanOptions {
@@ -128,12 +131,14 @@ impl FoldPlanOptions {
                 initial_step: INITIAL_PROGRESS_STEP,
                 min_step: MIN_PROGRESS_STEP,
                 clearance_margin: CLEARANCE_MARGIN,
+                deadline: Deadline::NEVER,
             },
             approach: ApproachOptions {
                 check_resolution: p.check_resolution,
                 max_joint_step: p.max_joint_step,
                 seed: p.seed,
                 iterations: APPROACH_ITERATIONS,
+                deadline: Deadline::NEVER,
             },
             shortcuts: SHORTCUTS,
             relax_sweeps: RELAX_SWEEPS,
@@ -142,6 +147,7 @@ impl FoldPlanOptions {
                 tool_speed: task.spec().garment.max_tool_speed,
                 rate: None,
                 refinements: TIMING_REFINEMENTS,
+                deadline: Deadline::NEVER,
             },
             verify: VerifyOptions {
                 tolerance: p.tolerance,
@@ -150,7 +156,18 @@ impl FoldPlanOptions {
                 max_joint_step: p.max_joint_step,
                 dynamics_slack: DYNAMICS_SLACK,
             },
+            deadline: Deadline::NEVER,
         }
+    }
+
+    /// The options with every long loop of an attempt (continuations, approach, manifold
+    /// planner, shortening, timing) stopping at `deadline`.
+    pub fn until(mut self, deadline: Deadline) -> FoldPlanOptions {
+        self.deadline = deadline;
+        self.follow.deadline = deadline;
+        self.approach.deadline = deadline;
+        self.timing.deadline = deadline;
+        self
     }
 
     /// Sets the seed of the whole search (the samples, the manifold planner and the

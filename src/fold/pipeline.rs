@@ -23,7 +23,7 @@ use super::shorten::{shorten_step, ShortenOptions};
 use super::trajectory::{timed_plan, StepStates};
 use super::verify::VerifyReport;
 use crate::planner::postprocess::{thin_indices, Scan};
-use crate::planner::{max_abs_diff, Budget};
+use crate::planner::{max_abs_diff, Budget, Deadline};
 use crate::task::{Endpoint, FoldTask, StepKind};
 
 /// A verified plan, what the search did, and verify's report.
@@ -36,6 +36,7 @@ pub fn plan_fold(
     cancel: Option<&AtomicBool>,
 ) -> Result<Planned, FoldPlanFailure> {
     let clock = Instant::now();
+    let opts = &opts.clone().until(Deadline::after(clock, opts.time_limit));
     let mut stats = FoldPlanStats {
         planner: "continuation".into(),
         ..Default::default()
@@ -109,6 +110,9 @@ pub fn plan_fold(
             if let Some(done) = accept(attempt, Direction::Backward, &mut stats) {
                 return Ok(done);
             }
+        }
+        if out_of_time() {
+            break;
         }
         // Forward: from seeded grasp starts.
         let t = Instant::now();
@@ -266,7 +270,7 @@ fn plan_from(
                 kind,
                 &fold_start,
                 Budget {
-                    seconds: opts.manifold_seconds,
+                    seconds: opts.manifold_seconds.min(opts.deadline.remaining()),
                     iterations: opts.manifold_iterations,
                     ..Budget::default()
                 },
@@ -394,7 +398,9 @@ fn shorten_fold(
         max_joint_step: opts.verify.max_joint_step,
         seed: opts.seed,
     };
-    let short = shorten_step(task, StepKind::Fold, parts.fold.clone(), &o, Some(abandon));
+    let short = shorten_step(task, StepKind::Fold, parts.fold.clone(), &o, &|| {
+        abandon.load(Ordering::Relaxed) || opts.deadline.passed()
+    });
     let end = short.last().expect("a step has states");
     // Where the fold now ends elsewhere, the release is followed again from there.
     let release = if Some(end) == parts.fold.last() {
@@ -439,6 +445,9 @@ fn finish(
     parts: Parts,
     opts: &FoldPlanOptions,
 ) -> Result<(Plan, VerifyReport), AttemptFailure> {
+    if opts.deadline.passed() {
+        return Err(AttemptFailure::TimeLimit);
+    }
     let step = |kind: StepKind, states: Vec<Vec<f64>>| StepStates {
         kind,
         knots: thin_knots(task, kind, &states),

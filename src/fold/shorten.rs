@@ -25,8 +25,6 @@
 //! to the timing, which verifies its samples and adds these states back as knots where a
 //! check fails.
 
-use std::sync::atomic::{AtomicBool, Ordering};
-
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
@@ -280,29 +278,28 @@ impl<'a> Lines<'a> {
 }
 
 /// The states of step `kind`, shortened by up to `opts.attempts` shortcuts and then
-/// `opts.sweeps` sweeps of the waypoint relaxation; the first and last state stay. When
-/// `cancel` is set (looked at before each shortcut and each sweep), the states as given.
+/// `opts.sweeps` sweeps of the waypoint relaxation; the first and last state stay. Once
+/// `stop` says so (looked at before each shortcut and each sweep), the states as given.
 pub fn shorten_step(
     task: &FoldTask,
     kind: StepKind,
     states: Vec<Vec<f64>>,
     opts: &ShortenOptions,
-    cancel: Option<&AtomicBool>,
+    stop: &dyn Fn() -> bool,
 ) -> Vec<Vec<f64>> {
     let step = task.step(kind);
     if !step.closed || states.len() < 3 {
         return states;
     }
-    let cancelled = || cancel.is_some_and(|c| c.load(Ordering::Relaxed));
     let mut lines = Lines::new(task, step, &states[0], opts.max_joint_step);
-    let Some(path) = shortcut(&mut lines, states.clone(), opts, &cancelled) else {
+    let Some(path) = shortcut(&mut lines, states.clone(), opts, stop) else {
         return states;
     };
     if opts.sweeps == 0 {
         return path;
     }
-    match relax(&mut lines, &path, opts.sweeps, opts.free_end, &cancelled) {
-        _ if cancelled() => states,
+    match relax(&mut lines, &path, opts.sweeps, opts.free_end, stop) {
+        _ if stop() => states,
         Some(relaxed) => relaxed,
         None => path,
     }

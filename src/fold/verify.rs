@@ -514,9 +514,20 @@ pub fn verify_cancellable(
     opts: &VerifyOptions,
     cancel: Option<&AtomicBool>,
 ) -> Option<VerifyReport> {
-    let (report, stopped) = check(task, plan, opts, &|| {
+    verify_until(task, plan, opts, &|| {
         cancel.is_some_and(|c| c.load(Ordering::Relaxed))
-    });
+    })
+}
+
+/// [`verify()`] that stops once `stop` says so (looked at as by [`verify_cancellable`]):
+/// `None` when it was stopped.
+pub fn verify_until(
+    task: &FoldTask,
+    plan: &Plan,
+    opts: &VerifyOptions,
+    stop: &dyn Fn() -> bool,
+) -> Option<VerifyReport> {
+    let (report, stopped) = check(task, plan, opts, stop);
     (!stopped).then_some(report)
 }
 

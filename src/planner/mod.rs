@@ -39,6 +39,7 @@ use crate::manifold::{AtlasParams, ChartError, ParamsError};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 use std::sync::Arc;
+use std::time::{Duration, Instant};
 use thiserror::Error;
 
 /// A set of goal states: a predicate and a sampler of valid on-manifold goals.
@@ -57,6 +58,38 @@ pub enum Goal {
     State(Vec<f64>),
     /// A goal set (several goal roots are sampled).
     Set(Arc<dyn GoalSet>),
+}
+
+/// When long work must stop: a moment on the monotonic clock, or never. Loops look at
+/// it and give up once it has passed; it only ever stops work, never changes a result
+/// found before it.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Deadline(Option<Instant>);
+
+impl Deadline {
+    /// No deadline.
+    pub const NEVER: Deadline = Deadline(None);
+
+    /// `seconds` from `start` (never, if that is beyond the clock's range or not finite).
+    pub fn after(start: Instant, seconds: f64) -> Deadline {
+        Deadline(
+            Duration::try_from_secs_f64(seconds)
+                .ok()
+                .and_then(|d| start.checked_add(d)),
+        )
+    }
+
+    /// True once the deadline has passed.
+    pub fn passed(&self) -> bool {
+        self.0.is_some_and(|t| Instant::now() >= t)
+    }
+
+    /// Seconds left (0 once passed, infinite without a deadline).
+    pub fn remaining(&self) -> f64 {
+        self.0.map_or(f64::INFINITY, |t| {
+            t.saturating_duration_since(Instant::now()).as_secs_f64()
+        })
+    }
 }
 
 /// Limits of one planning run.

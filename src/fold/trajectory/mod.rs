@@ -12,7 +12,7 @@
 //! ([`crate::planner::toppra`]) times the grid. The states are the grid points, or, with a
 //! controller rate, the trajectory sampled at that rate.
 //!
-//! The plan is then checked by [`verify()`]. Where a state or a segment of the samples
+//! The plan is then checked by [`verify()`](crate::fold::verify::verify). Where a state or a segment of the samples
 //! fails a geometric check (collision, closure, range, joint step), the spline left the
 //! planned path there: the knot interval that owns it gets a knot more (one of the planned
 //! states between its knots, or a new state halfway, projected), and the step is built
@@ -22,13 +22,14 @@ use serde::{Deserialize, Serialize};
 
 use super::failure::AttemptFailure;
 use super::plan::{Plan, PlanState};
-use super::verify::{verify, VerifyOptions, VerifyReport};
+use super::verify::{verify_until, VerifyOptions, VerifyReport};
 use crate::manifold::{
     project, project_bounded, BoundedOptions, Fixed, ProjectOptions, ProjectScratch,
 };
 use crate::planner::geodesic::dist;
 use crate::planner::spline::{quintic, CubicSpline, MonotoneCubic};
 use crate::planner::toppra::{parametrise, JointBounds, Parametrisation, PathGrid, Scheme};
+use crate::planner::Deadline;
 use crate::robot::FkData;
 use crate::task::{FoldTask, StepKind};
 
@@ -65,6 +66,10 @@ pub struct TimingOptions {
     pub rate: Option<f64>,
     /// Knot refinements allowed.
     pub refinements: usize,
+    /// When to give up (the time limit of the search the timing is part of; not part of
+    /// a plan file).
+    #[serde(skip)]
+    pub deadline: Deadline,
 }
 
 /// One step as planned: its dense states, and which of them start as the spline's knots.
@@ -170,6 +175,9 @@ pub fn timed_plan(
             // exceed the limits, the grid is made denser there and the step built again.
             let mut tries = 0;
             let piece = loop {
+                if timing.deadline.passed() {
+                    return Err(AttemptFailure::TimeLimit);
+                }
                 let p = build_piece(
                     task,
                     st.kind,
@@ -231,7 +239,9 @@ pub fn timed_plan(
         }
         let (plan, owners) = sample(task, &pieces, timing, nr, &mut sc);
         let tv = std::time::Instant::now();
-        let report = verify(task, &plan, vopts);
+        let Some(report) = verify_until(task, &plan, vopts, &|| timing.deadline.passed()) else {
+            return Err(AttemptFailure::TimeLimit);
+        };
         verify_seconds += tv.elapsed().as_secs_f64();
         let report_timing = || TimingReport {
             method: "TOPP-RA on a natural cubic spline per step".into(),
