@@ -11,27 +11,42 @@ fn metre_strip() -> Strip {
     Strip::new(1.0, 1.0, 1e-3).unwrap()
 }
 
-/// d = 0 up to numerics when the path is executed on its own material (1 m strip), and
-/// the design's own prediction differs from the target x_f + L by exactly the sliding
-/// of its phase-3 contact (measured and reported).
+/// On its own material a design's d is its own error, not 0: its edge lands where it
+/// predicts (its phase-3 contact laid down), which is off the target x_f + L by exactly
+/// the sliding of that contact. The figures agree with an independent hard-contact model
+/// of the same equations (issue 15: +7.5, +3.6, +1.7 mm at eta = 1e3, 1e4, 1e5).
 #[test]
-fn garment_displacement_zero_for_matching_material() {
+fn garment_displacement_on_the_design_material_is_its_own_error() {
     let s = metre_strip();
-    for eta in [1e3, 1e4, 1e5, 1e6] {
+    for (eta, independent) in [(1e3, 7.5e-3), (1e4, 3.6e-3), (1e5, 1.7e-3), (1e6, f64::NAN)] {
         let path = PhysicsPath::solve(&s, eta, 0.0, DESIGN_STATES).unwrap();
         let pred = predicted_landing(&path);
-        let ex = execute(&path, path.junctions(), pred, &s, eta, 0.0).unwrap();
-        assert!(ex.d.abs() < 5e-4, "eta {eta}: d = {} m", ex.d);
-        assert!(!ex.snapped);
-        let slip = path.phases().rolling_slip();
-        let off_target = (pred - s.moving_length()).abs();
+        let target = s.moving_length();
+        let ex = execute(&path, path.junctions(), target, &s, eta, 0.0).unwrap();
+        assert!(!ex.snapped, "eta {eta}: {ex:?}");
         assert!(
-            (off_target - slip).abs() < 1e-9,
-            "eta {eta}: prediction off target {off_target}, slip {slip}"
-        );
-        eprintln!(
-            "eta {eta}: d = {:.2e} m, phase-3 contact slip = {:.2} mm",
+            (ex.d - (pred - target)).abs() < 5e-4,
+            "eta {eta}: d = {} m, the design's own landing {} m off",
             ex.d,
+            pred - target
+        );
+        let slip = path.phases().rolling_slip();
+        assert!(
+            ((pred - target).abs() - slip).abs() < 1e-9,
+            "eta {eta}: prediction off target {}, slip {slip}",
+            pred - target
+        );
+        if independent.is_finite() {
+            assert!(
+                (ex.d - independent).abs() < 5e-4,
+                "eta {eta}: d = {} mm, independent {} mm",
+                ex.d * 1e3,
+                independent * 1e3
+            );
+        }
+        eprintln!(
+            "eta {eta}: d = {:.2} mm, phase-3 contact slip = {:.2} mm",
+            ex.d * 1e3,
             slip * 1e3
         );
     }
@@ -59,9 +74,8 @@ fn check_asymmetry(s: &Strip, grid: &[f64], fraction: f64) {
     let mut d = vec![vec![None; n]; n];
     for (i, &et) in grid.iter().enumerate() {
         let path = PhysicsPath::solve(s, et, 0.0, DESIGN_STATES).unwrap();
-        let pred = predicted_landing(&path);
         for (j, &em) in grid.iter().enumerate() {
-            d[i][j] = execute(&path, path.junctions(), pred, s, em, 0.0)
+            d[i][j] = execute(&path, path.junctions(), s.moving_length(), s, em, 0.0)
                 .ok()
                 .map(|e| e.d);
             assert!(d[i][j].is_none_or(|v: f64| v.is_finite()));
@@ -94,7 +108,7 @@ fn garment_displacement_simple_paths() {
     let s = metre_strip();
     for design in [Design::Linear, Design::Circular] {
         let e = displacement_detail(design, 1e4, &s).unwrap();
-        assert!(e.d.is_finite() && e.x_pred == 0.5, "{design:?}: {e:?}");
+        assert!(e.d.is_finite() && e.x_target == 0.5, "{design:?}: {e:?}");
     }
 }
 

@@ -319,10 +319,14 @@ pub fn run(args: &GarmentArgs) -> Result<(), CliError> {
                 &s,
             )
             .map_err(lib_err)?;
-            let mut text = String::from("design,eta_t,eta_m,d\n");
+            let mut text = String::from("design,eta_t,eta_m,d,snapped,limit_p\n");
             for r in &rows {
                 let d = r.d.map(|v| v.to_string()).unwrap_or_default();
-                text.push_str(&format!("{},{},{},{}\n", r.design, r.eta_t, r.eta_m, d));
+                let lp = r.limit_point.map(|v| v.to_string()).unwrap_or_default();
+                text.push_str(&format!(
+                    "{},{},{},{},{},{}\n",
+                    r.design, r.eta_t, r.eta_m, d, r.snapped, lp
+                ));
             }
             match csv {
                 Some(f) => write_output("--csv", f, text.as_bytes())?,
@@ -363,15 +367,27 @@ pub fn run(args: &GarmentArgs) -> Result<(), CliError> {
                 }
             };
             if *json {
-                print_json(
-                    json!({"eta_t": choice.eta_t, "worst_displacement": choice.worst_displacement}),
-                )
+                print_json(json!({
+                    "eta_t": choice.eta_t,
+                    "worst_displacement": choice.worst_displacement,
+                    "worst_material": choice.worst_material,
+                    "snapped": choice.snapped,
+                }))
             } else {
                 println!(
-                    "use the physics path for eta_t = {:.4e} m^-3; predicted worst |d| = {:.2} mm",
+                    "use the physics path for eta_t = {:.4e} m^-3; predicted worst |d| = {:.2} mm (on eta_m = {:.3e})",
                     choice.eta_t,
-                    choice.worst_displacement * 1e3
+                    choice.worst_displacement * 1e3,
+                    choice.worst_material
                 );
+                if !choice.snapped.is_empty() {
+                    let list: Vec<String> =
+                        choice.snapped.iter().map(|e| format!("{e:.3e}")).collect();
+                    println!(
+                        "the fold snaps through (a limit point before the layers touch; d there is an estimate) on eta_m = {}",
+                        list.join(", ")
+                    );
+                }
                 Ok(())
             }
         }

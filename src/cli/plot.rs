@@ -171,7 +171,7 @@ fn draw_heat_map(
     let mut chart = ChartBuilder::on(&root)
         .caption(
             format!(
-                "|d| (colour, white = 0, black >= {:.0} mm, grey = failed); rows: designs",
+                "|d| (red > 0, blue < 0, full at {:.0} mm, grey = failed, x = snapped); rows: designs",
                 dmax * 1e3
             ),
             ("sans-serif", 18),
@@ -232,6 +232,15 @@ fn draw_heat_map(
                 color.filled(),
             )))
             .map_err(err)?;
+        if r.snapped {
+            // A snapped cell: its d is an estimate (the strip passed a limit point).
+            chart
+                .draw_series(
+                    [[(j, i), (j + 1, i + 1)], [(j, i + 1), (j + 1, i)]]
+                        .map(|l| PathElement::new(l.to_vec(), BLACK.stroke_width(1))),
+                )
+                .map_err(err)?;
+        }
     }
     root.present().map_err(err)
 }

@@ -47,12 +47,20 @@ impl Band {
     /// Solve A x = b in place (b becomes x); A is destroyed. Returns `false` when a
     /// pivot is zero relative to the largest entry (singular to working precision).
     pub fn solve(&mut self, b: &mut [f64]) -> bool {
+        self.solve_many(&mut [b]).is_some()
+    }
+
+    /// Solve A x = b for every right-hand side in `rhs` in place with one factorisation
+    /// (A is destroyed). Returns the sign of det A (+1 or -1), or `None` when a pivot is
+    /// zero relative to the largest entry (singular to working precision).
+    pub fn solve_many(&mut self, rhs: &mut [&mut [f64]]) -> Option<f64> {
         let n = self.n;
         let scale = self.a.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         if !(scale.is_finite()) || scale == 0.0 {
-            return false;
+            return None;
         }
         let tiny = 1e-14 * scale;
+        let mut sign = 1.0;
         for k in 0..n {
             let rmax = (k + self.kl).min(n - 1);
             let cmax = (k + self.kl + self.ku).min(n - 1);
@@ -66,16 +74,22 @@ impl Band {
                 }
             }
             if best <= tiny {
-                return false;
+                return None;
             }
             if p != k {
                 for j in k..=cmax {
                     let (ia, ib) = (self.idx(k, j), self.idx(p, j));
                     self.a.swap(ia, ib);
                 }
-                b.swap(k, p);
+                for b in rhs.iter_mut() {
+                    b.swap(k, p);
+                }
+                sign = -sign;
             }
             let piv = self.a[self.idx(k, k)];
+            if piv < 0.0 {
+                sign = -sign;
+            }
             for i in k + 1..=rmax {
                 let ik = self.idx(i, k);
                 let f = self.a[ik] / piv;
@@ -87,18 +101,24 @@ impl Band {
                     let (ij, kj) = (self.idx(i, j), self.idx(k, j));
                     self.a[ij] -= f * self.a[kj];
                 }
-                b[i] -= f * b[k];
+                for b in rhs.iter_mut() {
+                    b[i] -= f * b[k];
+                }
             }
         }
-        for i in (0..n).rev() {
-            let cmax = (i + self.kl + self.ku).min(n - 1);
-            let mut s = b[i];
-            for j in i + 1..=cmax {
-                s -= self.a[self.idx(i, j)] * b[j];
+        for b in rhs.iter_mut() {
+            for i in (0..n).rev() {
+                let cmax = (i + self.kl + self.ku).min(n - 1);
+                let mut s = b[i];
+                for j in i + 1..=cmax {
+                    s -= self.a[self.idx(i, j)] * b[j];
+                }
+                b[i] = s / self.a[self.idx(i, i)];
             }
-            b[i] = s / self.a[self.idx(i, i)];
         }
-        b.iter().all(|v| v.is_finite())
+        rhs.iter()
+            .all(|b| b.iter().all(|v| v.is_finite()))
+            .then_some(sign)
     }
 }
 
@@ -140,5 +160,52 @@ mod tests {
                 xd[i]
             );
         }
+    }
+
+    /// Two right-hand sides and the sign of the determinant against nalgebra's dense LU,
+    /// over matrices of both signs.
+    #[test]
+    fn solves_many_and_signs_the_determinant() {
+        let n = 21;
+        let (kl, ku) = (2, 3);
+        let mut seed: u64 = 11;
+        let mut rnd = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((seed >> 11) as f64 / (1u64 << 53) as f64) - 0.5
+        };
+        let mut signs = (0, 0);
+        for _ in 0..40 {
+            let mut band = Band::zeros(n, kl, ku);
+            let mut dense = nalgebra::DMatrix::<f64>::zeros(n, n);
+            for i in 0..n {
+                for j in i.saturating_sub(kl)..=(i + ku).min(n - 1) {
+                    let v = rnd();
+                    band.set(i, j, v);
+                    dense[(i, j)] = v;
+                }
+            }
+            let b1: Vec<f64> = (0..n).map(|_| rnd()).collect();
+            let b2: Vec<f64> = (0..n).map(|_| rnd()).collect();
+            let (mut x1, mut x2) = (b1.clone(), b2.clone());
+            let sign = band.solve_many(&mut [&mut x1, &mut x2]).expect("regular");
+            let lu = dense.clone().lu();
+            let det = lu.determinant();
+            assert_eq!(sign, det.signum(), "det {det}");
+            if sign > 0.0 {
+                signs.0 += 1;
+            } else {
+                signs.1 += 1;
+            }
+            for (x, b) in [(&x1, b1), (&x2, b2)] {
+                let xd = lu.solve(&nalgebra::DVector::from_vec(b)).unwrap();
+                for i in 0..n {
+                    assert!((x[i] - xd[i]).abs() < 1e-8 * (1.0 + xd[i].abs()));
+                }
+            }
+        }
+        // Both signs occurred, so the test can tell them apart.
+        assert!(signs.0 > 5 && signs.1 > 5, "{signs:?}");
     }
 }

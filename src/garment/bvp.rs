@@ -165,7 +165,7 @@ impl Problem {
     }
 
     /// Residual and banded Jacobian at `nodes`.
-    fn assemble(&self, nodes: &[[f64; 7]], with_jac: bool) -> (Vec<f64>, Option<Band>) {
+    pub(crate) fn assemble(&self, nodes: &[[f64; 7]], with_jac: bool) -> (Vec<f64>, Option<Band>) {
         let nseg = nodes.len();
         let n = 7 * nseg;
         let mut r = vec![0.0; n];

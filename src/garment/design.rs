@@ -5,7 +5,7 @@
 //! pliable end of the range (`eta_t = eta_hi`); the worst case is the largest |d| of
 //! that design over `MATERIALS` log-spaced materials spanning the range (ends included).
 
-use super::displacement::{displacement, log_grid, Design};
+use super::displacement::{displacement_detail, log_grid, Design};
 use super::error::GarmentError;
 use super::folded::estimate_eta;
 use super::strip::{check_eta, Strip};
@@ -15,12 +15,18 @@ use serde::Serialize;
 pub const MATERIALS: usize = 5;
 
 /// The chosen design and its predicted worst-case displacement.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct DesignChoice {
     /// Design eta of the physics path to use, m^-3.
     pub eta_t: f64,
     /// Largest |d| over the range, metres.
     pub worst_displacement: f64,
+    /// The material of the largest |d|.
+    pub worst_material: f64,
+    /// The materials of the range on which the design's fold snaps through (passes a
+    /// limit point before the layers touch; their d is an estimate, see
+    /// [`mod@super::displacement`]).
+    pub snapped: Vec<f64>,
 }
 
 /// Design for a known range [eta_lo, eta_hi] (both finite, > 0, eta_lo <= eta_hi).
@@ -47,15 +53,23 @@ pub fn design_for_range(
         });
     }
     let n = if eta_hi == eta_lo { 1 } else { MATERIALS };
-    let mut worst = 0.0f64;
-    for eta_m in log_grid(eta_lo, eta_hi, n) {
-        let d = displacement(Design::Physics(eta_hi), eta_m, strip)?;
-        worst = worst.max(d.abs());
-    }
-    Ok(DesignChoice {
+    let mut choice = DesignChoice {
         eta_t: eta_hi,
-        worst_displacement: worst,
-    })
+        worst_displacement: 0.0,
+        worst_material: eta_hi,
+        snapped: Vec::new(),
+    };
+    for eta_m in log_grid(eta_lo, eta_hi, n) {
+        let e = displacement_detail(Design::Physics(eta_hi), eta_m, strip)?;
+        if e.d.abs() > choice.worst_displacement {
+            choice.worst_displacement = e.d.abs();
+            choice.worst_material = eta_m;
+        }
+        if e.snapped {
+            choice.snapped.push(eta_m);
+        }
+    }
+    Ok(choice)
 }
 
 /// Design from a free fold test: loop height `h_m` +- `dh` (metres) gives the eta range

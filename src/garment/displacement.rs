@@ -5,23 +5,31 @@
 //! becomes the boundary condition at the end of string 2; the garment leaves the table
 //! at an unknown touchdown x_t heading back with M = 0, and does not slide on the table,
 //! so the free length is `l = x_t - x_e` (the far end stays put). Unknowns V(0), T(0), l.
-//! The path is followed in p until the upper layer first touches the lower layer: the
-//! lowest point of the forward-heading part of the string (or the held edge itself)
-//! reaches z = 3h/2. The touch is located by bisection in p.
+//! The equilibria are followed along the path by arclength continuation
+//! ([`super::branch`]), not by stepping p, so that a limit point of the family (the
+//! strip snaps through: a quasi-static path cannot follow it) is found and located, not
+//! jumped by Newton.
 //!
-//! **Definition of d.** At first touch the contact is at x_c, arc length s_c from the
-//! touchdown. Laying the rest down without sliding puts the grasped edge at
-//! `x_land = x_c + (l - s_c)`. The design predicts `x_pred`: for a physics design the
-//! same quantity on its own contact-forming state (start of its phase 3); for the
-//! linear and circular paths the target `x_f + L`. Then `d = x_land - x_pred`
-//! (positive: the edge lands beyond the prediction, towards the far end). With
-//! eta_t = eta_m, d measures only the numerics (path interpolation, touch location);
-//! how far the design's own prediction is from `x_f + L` is the sliding of its phase-3
-//! contact ([`super::phases::FoldPhases::rolling_slip`]), reported separately.
+//! **One stopping rule** for every (eta_t, eta_m), the diagonal included: the fold stops
+//! when the gap between the lowest point of the forward-heading part of the string (or the
+//! held edge itself) and the lower layer (z = 3h/2) first falls to
+//! [`defaults::TOUCH_TOL_Z`], located by regula falsi on the arclength; or at a limit
+//! point reached before that ([`Execution::snapped`], [`Execution::limit_point`]).
+//!
+//! **One definition of d.** At the stop the lowest point is at x_c, arc length s_c from
+//! the touchdown. Laying the rest down without sliding puts the grasped edge at
+//! `x_land = x_c + (l - s_c)`; `d = x_land - (x_f + L)`, the edge's signed distance from
+//! its target (positive: beyond it, towards the far end), as in the published study. So
+//! d on the diagonal is the design's own error: its phase-3 contact is not exactly rolling
+//! ([`super::phases::FoldPhases::rolling_slip`]), +7.5, +3.6 and +1.7 mm at eta = 1e3,
+//! 1e4 and 1e5 on a 1 m strip. After a snap the quasi-static model does not say where the
+//! strip lands; the d given there is laid down from the lowest point of the limit-point
+//! state, an estimate, and such cells are marked.
 
 // Index loops over small fixed-size state arrays read like the equations.
 #![allow(clippy::needless_range_loop)]
 
+use super::branch::Branch;
 use super::bvp::{Cond, Problem, StringShape, P};
 use super::continuation::{solve_at, trace, Family, Step};
 use super::elastica::{MOM, TENSION, THETA, X, Z};
@@ -80,7 +88,7 @@ impl Design {
 /// Outcome of one executed fold.
 #[derive(Debug, Clone, Serialize)]
 pub struct Execution {
-    /// Signed displacement d = x_land - x_pred, metres.
+    /// Signed displacement d = x_land - x_target, metres.
     pub d: f64,
     /// Progress at first touch.
     pub p_touch: f64,
@@ -92,8 +100,8 @@ pub struct Execution {
     pub free_length: f64,
     /// Where the edge lands (x_c + l - s_c).
     pub x_land: f64,
-    /// Where the design predicts it lands.
-    pub x_pred: f64,
+    /// Where the edge should land: x_f + L.
+    pub x_target: f64,
     /// True when the held edge itself touched first.
     pub edge_touched: bool,
     /// True when the executed family ended at a limit point (snap-through) before the
@@ -102,6 +110,15 @@ pub struct Execution {
     pub snapped: bool,
     /// Gap between the lowest forward point and the lower layer at the recorded state.
     pub gap: f64,
+    /// Progress p of the limit point where the executed family turned back (the snap),
+    /// located to |t_p| <= 1e-6 of the unit tangent.
+    pub limit_point: Option<f64>,
+    /// Where the natural-parameter march stalled (its step below
+    /// [`defaults::MIN_DP`]) when the strip snapped.
+    pub stalled_at: Option<f64>,
+    /// The shooting nodes of the limit-point state (for a branch diagram or a check).
+    #[serde(skip)]
+    pub limit_nodes: Option<Vec<[f64; 7]>>,
 }
 
 /// Lowest point of the forward-heading part of a string (cos theta > 0), or its end:
@@ -167,7 +184,7 @@ fn exec_problem(eta: f64, h: f64, x_e: f64, len_max: f64, pose: (f64, f64, f64))
 }
 
 /// Execute `path` on material `eta_m` (strip folded in the middle at the path's x_f);
-/// `x_pred` is where the design predicts the edge lands.
+/// `x_target` is where the edge should land (x_f + L; the module doc defines d).
 ///
 /// `breaks` are progress values the march must step on exactly (the corners of the
 /// path: phase junctions of a physics path, the apex of the linear path): a physics
@@ -176,7 +193,7 @@ fn exec_problem(eta: f64, h: f64, x_e: f64, len_max: f64, pose: (f64, f64, f64))
 pub fn execute(
     path: &dyn FoldPath,
     breaks: &[f64],
-    x_pred: f64,
+    x_target: f64,
     strip: &Strip,
     eta_m: f64,
     x_f: f64,
@@ -302,7 +319,9 @@ pub fn execute(
     }
     let mut cur = started?;
 
-    // 4. March along the path until the first touch.
+    // 4. March along the path until the first touch (the one stopping rule of the
+    // module doc); where the march stalls, the arclength continuation looks for the limit
+    // point it stalled at.
     let build_p = |p: f64| {
         let q = path.pose(p);
         exec_problem(eta_m, h, x_e, len_max, (q.x, q.z, q.angle))
@@ -312,9 +331,10 @@ pub fn execute(
         let (z, sc, xc) = lowest_forward(&sh);
         (z - 1.5 * h, sc, xc, sh.length())
     };
+    let g = |s: &Step| touch(s).0 - defaults::TOUCH_TOL_Z;
     let mut prev: Option<Step> = None;
     let mut dp = 0.02;
-    let (mut g_cur, ..) = touch(&cur);
+    let mut g_cur = g(&cur);
     if g_cur <= 0.0 {
         return Err(GarmentError::NoTouch { eta_m });
     }
@@ -340,11 +360,17 @@ pub fn execute(
                 Err(e) => {
                     halvings += 1;
                     if dp < defaults::MIN_DP && halvings > 3 {
-                        // Limit point of the quasi-static family: the garment snaps
-                        // through; the touch is taken at the lowest point of the last
-                        // equilibrium.
-                        let mut r = record(&cur, x_pred, &touch);
+                        // The march cannot go on: the strip snaps through. The touch is
+                        // taken at the lowest point of the limit-point state if the
+                        // arclength continuation finds one, else of the last state.
+                        let travel = path_travel(path);
+                        let lp = find_limit_point(&build_p, cur.clone(), travel, spacing, &g);
+                        let at = lp.as_ref().unwrap_or(&cur);
+                        let mut r = record(at, x_target, &touch);
                         r.snapped = true;
+                        r.limit_point = lp.as_ref().map(|s| s.c);
+                        r.stalled_at = Some(cur.c);
+                        r.limit_nodes = lp.map(|s| s.nodes);
                         return Ok(r);
                     }
                     if halvings > 14 {
@@ -356,12 +382,9 @@ pub fn execute(
         };
         let moved =
             ((next.grip[X] - cur.grip[X]).powi(2) + (next.grip[Z] - cur.grip[Z]).powi(2)).sqrt();
-        let (g_next, ..) = touch(&next);
-        if g_next.abs() <= defaults::TOUCH_TOL_Z && breaks.contains(&next.c) {
-            return Ok(record(&next, x_pred, &touch));
-        }
+        let g_next = g(&next);
         if g_next <= 0.0 {
-            // Bisection (regula falsi, Illinois) on p in [cur.c, next.c].
+            // Regula falsi (Illinois) on p in [cur.c, next.c] for gap = TOUCH_TOL_Z.
             let (mut pa, mut ga_, mut sa) = (cur.c, g_cur, cur.clone());
             let (mut pb, mut gb) = (next.c, g_next);
             let mut best = next.clone();
@@ -380,7 +403,7 @@ pub fn execute(
                     build_p(pm),
                     sa.nodes.clone(),
                 )?;
-                let (gm, ..) = touch(&sm);
+                let gm = g(&sm);
                 if gm.abs() < 1e-12 {
                     best = sm;
                     break;
@@ -396,9 +419,8 @@ pub fn execute(
                     best = sm;
                     ga_ *= 0.5;
                 }
-                best = if gm <= 0.0 { best } else { best.clone() };
             }
-            return Ok(record(&best, x_pred, &touch));
+            return Ok(record(&best, x_target, &touch));
         }
         let f = if moved > 0.0 {
             (spacing / moved).clamp(0.5, 2.0)
@@ -411,21 +433,69 @@ pub fn execute(
     }
 }
 
-fn record(best: &Step, x_pred: f64, touch: &dyn Fn(&Step) -> (f64, f64, f64, f64)) -> Execution {
+/// Gripper travel along `path` over p in [0, 1] (100 chords), metres.
+fn path_travel(path: &dyn FoldPath) -> f64 {
+    (1..=100)
+        .map(|k| {
+            let (a, b) = (
+                path.pose((k - 1) as f64 / 100.0),
+                path.pose(k as f64 / 100.0),
+            );
+            ((b.x - a.x).powi(2) + (b.z - a.z).powi(2)).sqrt()
+        })
+        .sum()
+}
+
+/// The limit point ahead of `from` (where a natural-parameter march stalled): the family
+/// followed by arclength continuation ([`Branch`]) in steps of a tenth of `spacing` until
+/// its tangent turns back in p, then located. None if the layers touch first (`g` <= 0),
+/// the continuation fails, or no turn is met within 40 steps.
+fn find_limit_point(
+    build: &dyn Fn(f64) -> Problem,
+    from: Step,
+    travel: f64,
+    spacing: f64,
+    g: &dyn Fn(&Step) -> f64,
+) -> Option<Step> {
+    let branch = Branch {
+        build,
+        c_scale: travel,
+        tol: 1e-10,
+    };
+    let mut pt = branch.point(from, None)?;
+    let ds = 0.1 * spacing;
+    for _ in 0..40 {
+        let next = branch.step(&pt, ds)?;
+        if next.t_c <= 0.0 {
+            let lp = branch.locate_limit(&pt, ds, &next);
+            return (g(&lp.step) > 0.0).then_some(lp.step);
+        }
+        if g(&next.step) <= 0.0 {
+            return None;
+        }
+        pt = next;
+    }
+    None
+}
+
+fn record(best: &Step, x_target: f64, touch: &dyn Fn(&Step) -> (f64, f64, f64, f64)) -> Execution {
     let (gap, sc, xc, l) = touch(best);
     let edge = (l - sc).abs() < 1e-12;
     let x_land = xc + (l - sc);
     Execution {
-        d: x_land - x_pred,
+        d: x_land - x_target,
         p_touch: best.c,
         x_contact: xc,
         s_contact: sc,
         free_length: l,
         x_land,
-        x_pred,
+        x_target,
         edge_touched: edge,
         snapped: false,
         gap,
+        limit_point: None,
+        stalled_at: None,
+        limit_nodes: None,
     }
 }
 
@@ -444,7 +514,8 @@ fn extrap(a: &Step, b: &Step, c: f64) -> Vec<[f64; 7]> {
         .collect()
 }
 
-/// Predicted landing of the edge of a physics design: contact-forming state of its phase 3.
+/// Where a physics design itself lands the edge: laid down from the contact-forming
+/// state of its phase 3 (x_f + L plus its own error).
 pub fn predicted_landing(path: &PhysicsPath) -> f64 {
     let ph = path.phases();
     let first = &ph.phases[2][0];
@@ -468,14 +539,7 @@ pub fn displacement_detail(
     match design {
         Design::Physics(eta_t) => {
             let path = PhysicsPath::solve(strip, eta_t, 0.0, defaults::DESIGN_STATES)?;
-            execute(
-                &path,
-                path.junctions(),
-                predicted_landing(&path),
-                strip,
-                eta_m,
-                0.0,
-            )
+            execute(&path, path.junctions(), big_l, strip, eta_m, 0.0)
         }
         Design::Linear => execute(
             &LinearPath::new(0.0, big_l)?,
@@ -507,6 +571,11 @@ pub struct DisplacementRow {
     pub eta_m: f64,
     /// Signed displacement, metres; `None` when the execution failed (error text kept).
     pub d: Option<f64>,
+    /// True when the march stalled before the layers touched: the strip snaps through
+    /// (d is then an estimate, module doc).
+    pub snapped: bool,
+    /// Progress of the limit point located there (None if none was found).
+    pub limit_point: Option<f64>,
     /// Why d is missing.
     pub error: Option<String>,
 }
@@ -534,15 +603,17 @@ pub fn displacement_table(
     let run = |design: Design,
                path: &dyn FoldPath,
                breaks: &[f64],
-               x_pred: f64,
+               x_target: f64,
                rows: &mut Vec<DisplacementRow>| {
         for &eta_m in etas_m {
-            let r = execute(path, breaks, x_pred, strip, eta_m, 0.0);
+            let r = execute(path, breaks, x_target, strip, eta_m, 0.0);
             rows.push(DisplacementRow {
                 design: design.name(),
                 eta_t: design.eta_t(),
                 eta_m,
                 d: r.as_ref().ok().map(|e| e.d),
+                snapped: r.as_ref().is_ok_and(|e| e.snapped),
+                limit_point: r.as_ref().ok().and_then(|e| e.limit_point),
                 error: r.err().map(|e| e.to_string()),
             });
         }
@@ -553,7 +624,7 @@ pub fn displacement_table(
             Design::Physics(eta_t),
             &path,
             path.junctions(),
-            predicted_landing(&path),
+            big_l,
             &mut rows,
         );
     }
@@ -572,4 +643,51 @@ pub fn displacement_table(
         &mut rows,
     );
     Ok(rows)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::garment::bvp::NewtonOptions;
+
+    /// The snap of a design 1 % stiffer than its material (eta_m = 5e4, 1 m strip) is a
+    /// genuine limit point: the arclength continuation turns back within 1e-3 of where the
+    /// natural-parameter march stalled (p = 0.5840, its step below 1e-7), and Newton from
+    /// the located state finds no state close by beyond it. The gap there is 2 cm.
+    #[test]
+    fn a_snap_is_a_located_limit_point() {
+        let strip = Strip::new(1.0, 1.0, 1e-3).unwrap();
+        let (eta_m, eta_t) = (5e4, 0.99 * 5e4);
+        let path = PhysicsPath::solve(&strip, eta_t, 0.0, defaults::DESIGN_STATES).unwrap();
+        let ex = execute(&path, path.junctions(), 0.5, &strip, eta_m, 0.0).unwrap();
+        let p_lp = ex.limit_point.expect("the strip snaps");
+        assert!(ex.snapped && ex.gap > 0.01, "{ex:?}");
+        assert!((0.55..0.614).contains(&p_lp), "limit point at {p_lp}");
+        let nodes = ex.limit_nodes.clone().unwrap();
+        let big_l = path.length_moving();
+        let at = |p: f64| {
+            let q = path.pose(p);
+            exec_problem(eta_m, 1e-3, -big_l, 1.6 * big_l, (q.x, q.z, q.angle))
+        };
+        let dist = |a: &[[f64; 7]], b: &[[f64; 7]]| {
+            a.iter()
+                .zip(b)
+                .flat_map(|(x, y)| x.iter().zip(y).map(|(u, v)| (u - v).abs()))
+                .fold(0.0f64, f64::max)
+        };
+        let opts = NewtonOptions::default();
+        // The natural-parameter march stalled just before it ...
+        let stall = ex.stalled_at.expect("the march stalled");
+        assert!(
+            stall <= p_lp && p_lp - stall < 1e-3,
+            "stalled at {stall}, limit point at {p_lp}"
+        );
+        // ... and Newton from the limit-point state finds no state close by beyond it.
+        for dp in [1e-4, 3e-4, 1e-3, 3e-3] {
+            if let Ok(after) = at(p_lp + dp).solve(nodes.clone(), &opts) {
+                let far = dist(&after.nodes, &nodes);
+                assert!(far > 0.1, "a state {far} from the limit point at p + {dp}");
+            }
+        }
+    }
 }

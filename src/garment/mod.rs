@@ -7,6 +7,7 @@
 //! does).
 
 pub mod band;
+pub mod branch;
 pub mod bvp;
 pub mod elastica;
 pub mod error;
