@@ -101,3 +101,40 @@ fn garment_cli_bad_input_exit_codes() {
     let (code, _, _) = run(&["garment", "path", "--model", "physics", "--length", "0.59"]);
     assert_eq!(code, 2);
 }
+
+/// `garment branch`: a snapping pair names its limit point and writes the branch past it;
+/// a material outside the model's range is bad input naming the flag.
+#[test]
+fn garment_cli_branch() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("branch.csv");
+    let svg = dir.path().join("branch.svg");
+    let (code, out, err) = run(&[
+        "garment",
+        "branch",
+        "--eta-t",
+        "4.95e4",
+        "--eta-m",
+        "5e4",
+        "--csv",
+        csv.to_str().unwrap(),
+        "--svg",
+        svg.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("limit point at p = 0.58"), "{out}");
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(lines.next(), Some("p,touchdown,gap,beyond"));
+    let beyond: Vec<f64> = lines
+        .filter(|l| l.ends_with(",true"))
+        .map(|l| l.split(',').next().unwrap().parse().unwrap())
+        .collect();
+    assert!(beyond.len() > 10, "{text}");
+    // Past the limit point p goes back.
+    assert!(beyond.last().unwrap() < &beyond[0], "{beyond:?}");
+    assert!(std::fs::read_to_string(&svg).unwrap().contains("<svg"));
+    let (code, _, err) = run(&["garment", "branch", "--eta-t", "5e4", "--eta-m", "1e12"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("--eta-m"), "{err}");
+}

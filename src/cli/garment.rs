@@ -9,7 +9,8 @@ use super::plot::{garment_polyline, heat_map, lines, path_points, Series};
 use super::syntax::eta_in_range;
 use super::CliError;
 use clap::{Args, Subcommand, ValueEnum};
-use fold_plan::garment::displacement::{displacement_table, log_grid};
+use fold_plan::garment::branch_diagram::{branch_diagram, BranchSample};
+use fold_plan::garment::displacement::{displacement_table, log_grid, Design};
 use fold_plan::garment::{
     design_for_hm, design_for_range, estimate_eta, hm, CircularPath, FoldPath, FoldPhases,
     FoldedState, GarmentError, LinearPath, PhysicsPath, Strip,
@@ -141,6 +142,24 @@ pub enum GarmentCmd {
         /// Print one JSON object {"eta_t","worst_displacement"}.
         #[arg(long)]
         json: bool,
+    },
+    /// Branch diagram of one executed fold: where the strip leaves the table and its gap to
+    /// the lower layer against path progress, with the limit point where it snaps through
+    Branch {
+        /// Design eta of the physics path, m^-3.
+        #[arg(long)]
+        eta_t: f64,
+        /// Material folded with it, m^-3.
+        #[arg(long)]
+        eta_m: f64,
+        #[command(flatten)]
+        strip: StripArgs,
+        /// Write p,touchdown,gap,beyond as CSV (beyond: past the stall, by arclength).
+        #[arg(long)]
+        csv: Option<PathBuf>,
+        /// Draw the touchdown and the gap against p as SVG, the limit point marked.
+        #[arg(long)]
+        svg: Option<PathBuf>,
     },
     /// Draw the documentation figures (paths, folded shapes, h_m(eta), phase shapes).
     Figures {
@@ -391,8 +410,125 @@ pub fn run(args: &GarmentArgs) -> Result<(), CliError> {
                 Ok(())
             }
         }
+        GarmentCmd::Branch {
+            eta_t,
+            eta_m,
+            strip,
+            csv,
+            svg,
+        } => branch_cmd(*eta_t, *eta_m, strip, csv.as_deref(), svg.as_deref()),
         GarmentCmd::Figures { out_dir } => figures(out_dir),
     }
+}
+
+/// `fold-plan garment branch`.
+fn branch_cmd(
+    eta_t: f64,
+    eta_m: f64,
+    strip: &StripArgs,
+    csv: Option<&Path>,
+    svg: Option<&Path>,
+) -> Result<(), CliError> {
+    let s = strip_of(strip)?;
+    Outputs::new()
+        .output("--csv", csv)
+        .output("--svg", svg)
+        .check()?;
+    for (n, v) in [("--eta-t", eta_t), ("--eta-m", eta_m)] {
+        eta_in_range(n, v).map_err(CliError::BadInput)?;
+    }
+    let d = branch_diagram(Design::Physics(eta_t), eta_m, &s).map_err(lib_err)?;
+    let e = &d.execution;
+    let march = d.samples.iter().filter(|x| !x.beyond).count();
+    println!(
+        "design eta_t = {eta_t:.4e} m^-3 on material eta_m = {eta_m:.4e} m^-3 ({march} march states)"
+    );
+    match e.limit_point {
+        Some(p) => {
+            let back = d
+                .samples
+                .iter()
+                .filter(|x| x.beyond)
+                .map(|x| x.p)
+                .fold(f64::INFINITY, f64::min);
+            println!(
+                "the strip snaps through: limit point at p = {p:.4} (the march stalled at p = {:.4}), gap {:.1} mm above the lower layer; past it the branch turns back to p = {back:.4}",
+                e.stalled_at.unwrap_or(p),
+                e.gap * 1e3
+            );
+            println!(
+                "d = {:+.1} mm, an estimate (laid down from the lowest point of the limit-point state)",
+                e.d * 1e3
+            );
+        }
+        None if e.snapped => println!(
+            "the march stalled at p = {:.4} and no limit point was located; d = {:+.1} mm, an estimate",
+            e.p_touch,
+            e.d * 1e3
+        ),
+        None => println!(
+            "the layers touch at p = {:.4}; d = {:+.1} mm",
+            e.p_touch,
+            e.d * 1e3
+        ),
+    }
+    if let Some(f) = csv {
+        let mut text = String::from("p,touchdown,gap,beyond\n");
+        for x in &d.samples {
+            text.push_str(&format!("{},{},{},{}\n", x.p, x.touchdown, x.gap, x.beyond));
+        }
+        write_output("--csv", f, text.as_bytes())?;
+    }
+    if let Some(f) = svg {
+        // The last 0.03 of progress before the touch or the limit point, where it happens.
+        let from = e.limit_point.unwrap_or(e.p_touch) - 0.03;
+        let shown: Vec<&BranchSample> = d.samples.iter().filter(|x| x.p >= from).collect();
+        let pts = |beyond: bool, y: &dyn Fn(&BranchSample) -> f64| -> Vec<(f64, f64)> {
+            shown
+                .iter()
+                .filter(|x| x.beyond == beyond)
+                .map(|x| (x.p, y(x) * 1e3))
+                .collect()
+        };
+        let mut series = vec![
+            Series {
+                label: "touchdown x, mm (march)".into(),
+                points: pts(false, &|x| x.touchdown),
+            },
+            Series {
+                label: "gap to the lower layer, mm (march)".into(),
+                points: pts(false, &|x| x.gap),
+            },
+        ];
+        if let Some(p) = e.limit_point {
+            series.push(Series {
+                label: "touchdown x, mm (past the limit point)".into(),
+                points: pts(true, &|x| x.touchdown),
+            });
+            series.push(Series {
+                label: "gap, mm (past the limit point)".into(),
+                points: pts(true, &|x| x.gap),
+            });
+            let (lo, hi) = shown
+                .iter()
+                .flat_map(|x| [x.touchdown * 1e3, x.gap * 1e3])
+                .fold((f64::MAX, f64::MIN), |a, v| (a.0.min(v), a.1.max(v)));
+            series.push(Series {
+                label: format!("limit point, p = {p:.4}"),
+                points: vec![(p, lo), (p, hi)],
+            });
+        }
+        lines(
+            f,
+            &format!("eta_t = {eta_t:.3e} on eta_m = {eta_m:.3e}: the last 0.03 of p"),
+            "path progress p",
+            "mm",
+            &series,
+            false,
+        )
+        .map_err(plot_err(f))?;
+    }
+    Ok(())
 }
 
 fn plot_err(f: &Path) -> impl Fn(String) -> CliError + '_ {

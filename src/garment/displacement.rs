@@ -161,7 +161,13 @@ pub(crate) fn lowest_forward(sh: &StringShape) -> (f64, f64, f64) {
 }
 
 /// The executed-fold BVP for gripper pose (x, z, angle).
-fn exec_problem(eta: f64, h: f64, x_e: f64, len_max: f64, pose: (f64, f64, f64)) -> Problem {
+pub(crate) fn exec_problem(
+    eta: f64,
+    h: f64,
+    x_e: f64,
+    len_max: f64,
+    pose: (f64, f64, f64),
+) -> Problem {
     let mut c = Cond::fix(X, x_e);
     c.coef[P] = -1.0; // x(0) - l = x_e: no sliding on the table
     Problem {
@@ -197,6 +203,20 @@ pub fn execute(
     strip: &Strip,
     eta_m: f64,
     x_f: f64,
+) -> Result<Execution, GarmentError> {
+    execute_observed(path, breaks, x_target, strip, eta_m, x_f, &mut |_| {})
+}
+
+/// [`execute`], with `observe` called on every state the march accepts (the first on the
+/// path included, the touch or limit point excluded).
+pub fn execute_observed(
+    path: &dyn FoldPath,
+    breaks: &[f64],
+    x_target: f64,
+    strip: &Strip,
+    eta_m: f64,
+    x_f: f64,
+    observe: &mut dyn FnMut(&Step),
 ) -> Result<Execution, GarmentError> {
     strip.validate()?;
     check_eta(eta_m)?;
@@ -339,6 +359,7 @@ pub fn execute(
         return Err(GarmentError::NoTouch { eta_m });
     }
     let mut marched = 0usize;
+    observe(&cur);
     loop {
         marched += 1;
         if cur.c >= 1.0 || marched > 20_000 {
@@ -428,13 +449,14 @@ pub fn execute(
             2.0
         };
         dp = (dp * f).min(0.05);
+        observe(&next);
         prev = Some(std::mem::replace(&mut cur, next));
         g_cur = g_next;
     }
 }
 
 /// Gripper travel along `path` over p in [0, 1] (100 chords), metres.
-fn path_travel(path: &dyn FoldPath) -> f64 {
+pub(crate) fn path_travel(path: &dyn FoldPath) -> f64 {
     (1..=100)
         .map(|k| {
             let (a, b) = (
@@ -535,29 +557,33 @@ pub fn displacement_detail(
     eta_m: f64,
     strip: &Strip,
 ) -> Result<Execution, GarmentError> {
+    let (path, breaks) = design_path(design, strip)?;
+    execute(
+        path.as_ref(),
+        &breaks,
+        strip.moving_length(),
+        strip,
+        eta_m,
+        0.0,
+    )
+}
+
+/// The gripper path of `design` for `strip` folded in the middle at x_f = 0, with the
+/// corners a march steps on.
+pub fn design_path(
+    design: Design,
+    strip: &Strip,
+) -> Result<(Box<dyn FoldPath>, Vec<f64>), GarmentError> {
     let big_l = strip.moving_length();
-    match design {
+    Ok(match design {
         Design::Physics(eta_t) => {
             let path = PhysicsPath::solve(strip, eta_t, 0.0, defaults::DESIGN_STATES)?;
-            execute(&path, path.junctions(), big_l, strip, eta_m, 0.0)
+            let breaks = path.junctions().to_vec();
+            (Box::new(path), breaks)
         }
-        Design::Linear => execute(
-            &LinearPath::new(0.0, big_l)?,
-            &[0.5],
-            big_l,
-            strip,
-            eta_m,
-            0.0,
-        ),
-        Design::Circular => execute(
-            &CircularPath::new(0.0, big_l)?,
-            &[],
-            big_l,
-            strip,
-            eta_m,
-            0.0,
-        ),
-    }
+        Design::Linear => (Box::new(LinearPath::new(0.0, big_l)?), vec![0.5]),
+        Design::Circular => (Box::new(CircularPath::new(0.0, big_l)?), vec![]),
+    })
 }
 
 /// One row of the displacement table.

@@ -8,6 +8,7 @@
 
 pub mod band;
 pub mod branch;
+pub mod branch_diagram;
 pub mod bvp;
 pub mod elastica;
 pub mod error;

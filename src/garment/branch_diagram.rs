@@ -1,0 +1,151 @@
+//! The branch diagram of one executed fold (issue 15): the equilibria of material eta_m
+//! along the path of a design, as the touchdown position and the gap to the lower layer
+//! against path progress p, with the limit point where the strip snaps through.
+//!
+//! The states of the natural-parameter march ([`super::displacement::execute_observed`])
+//! up to its touch or stall; after a stall, the family followed on from the last march
+//! state by arclength continuation ([`super::branch`]) past the limit point, where p
+//! turns back (the part of the branch a quasi-static fold cannot follow: the strip
+//! snaps from the limit point to another equilibrium).
+
+use super::branch::Branch;
+use super::continuation::Step;
+use super::displacement::{
+    defaults, design_path, exec_problem, execute_observed, lowest_forward, path_travel, Design,
+    Execution,
+};
+use super::elastica::X;
+use super::error::GarmentError;
+use super::strip::Strip;
+use serde::Serialize;
+
+/// Arclength steps past the stall, at most.
+pub const BEYOND_STEPS: usize = 300;
+
+/// Arclength step past the stall, as a fraction of the march's gripper spacing.
+pub const BEYOND_STEP: f64 = 0.1;
+
+/// One equilibrium of the diagram.
+#[derive(Debug, Clone, Serialize)]
+pub struct BranchSample {
+    /// Path progress.
+    pub p: f64,
+    /// Where the strip leaves the table, metres.
+    pub touchdown: f64,
+    /// Gap between the lowest forward-heading point and the lower layer, metres.
+    pub gap: f64,
+    /// True for states of the arclength continuation past the stall.
+    pub beyond: bool,
+}
+
+/// The diagram of one (design, material) pair.
+#[derive(Debug, Clone, Serialize)]
+pub struct BranchDiagram {
+    /// The execution (d, the touch or the limit point).
+    pub execution: Execution,
+    /// The equilibria in the order they were found.
+    pub samples: Vec<BranchSample>,
+}
+
+fn sample(s: &Step, h: f64, beyond: bool) -> BranchSample {
+    let sh = s.problem.shapes(&s.nodes).remove(0);
+    BranchSample {
+        p: s.c,
+        touchdown: s.nodes[0][X],
+        gap: lowest_forward(&sh).0 - 1.5 * h,
+        beyond,
+    }
+}
+
+/// The branch diagram of folding material `eta_m` with `design` (the strip folded in the
+/// middle at x_f = 0, as in [`super::displacement::displacement_detail`]).
+pub fn branch_diagram(
+    design: Design,
+    eta_m: f64,
+    strip: &Strip,
+) -> Result<BranchDiagram, GarmentError> {
+    let (path, breaks) = design_path(design, strip)?;
+    let h = strip.thickness;
+    let mut samples = Vec::new();
+    let mut last: Option<Step> = None;
+    let execution = execute_observed(
+        path.as_ref(),
+        &breaks,
+        strip.moving_length(),
+        strip,
+        eta_m,
+        0.0,
+        &mut |s| {
+            samples.push(sample(s, h, false));
+            last = Some(s.clone());
+        },
+    )?;
+    if let (true, Some(from)) = (execution.snapped, last) {
+        let big_l = path.length_moving();
+        let build = |p: f64| {
+            let q = path.pose(p);
+            exec_problem(eta_m, h, -big_l, 1.6 * big_l, (q.x, q.z, q.angle))
+        };
+        let branch = Branch {
+            build: &build,
+            c_scale: path_travel(path.as_ref()),
+            tol: 1e-10,
+        };
+        let ds = BEYOND_STEP * defaults::SPACING_PER_L * big_l;
+        if let Some(mut pt) = branch.point(from, None) {
+            let mut p_max = pt.step.c;
+            for _ in 0..BEYOND_STEPS {
+                let Some(next) = branch.step(&pt, ds) else {
+                    break;
+                };
+                let at = sample(&next.step, h, true);
+                let (p, gap) = (at.p, at.gap);
+                samples.push(at);
+                p_max = p_max.max(p);
+                // Far enough back to show the turn, or down on the lower layer.
+                if p < p_max - 0.02 || gap <= defaults::TOUCH_TOL_Z {
+                    break;
+                }
+                pt = next;
+            }
+        }
+    }
+    Ok(BranchDiagram { execution, samples })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A snapping pair: the march's p grows, the continuation past the stall turns back
+    /// at the located limit point; a matching pair: no limit point, the gap falls to the
+    /// touch.
+    #[test]
+    fn the_branch_turns_back_at_the_limit_point() {
+        let strip = Strip::new(1.0, 1.0, 1e-3).unwrap();
+        let d = branch_diagram(Design::Physics(0.99 * 5e4), 5e4, &strip).unwrap();
+        let p_lp = d.execution.limit_point.expect("a limit point");
+        let march: Vec<&BranchSample> = d.samples.iter().filter(|s| !s.beyond).collect();
+        let beyond: Vec<&BranchSample> = d.samples.iter().filter(|s| s.beyond).collect();
+        assert!(march.windows(2).all(|w| w[1].p > w[0].p));
+        assert!(march.last().unwrap().p <= p_lp);
+        let p_max = beyond.iter().map(|s| s.p).fold(f64::MIN, f64::max);
+        assert!(
+            (p_max - p_lp).abs() < 1e-3,
+            "turn at {p_max}, limit point {p_lp}"
+        );
+        assert!(
+            beyond.last().unwrap().p < p_lp - 0.005,
+            "{:?}",
+            beyond.last()
+        );
+        // The strip snaps before it touches: the gap at the turn is open.
+        assert!(d.execution.gap > 0.01, "{:?}", d.execution);
+
+        let d = branch_diagram(Design::Physics(5e4), 5e4, &strip).unwrap();
+        assert!(d.execution.limit_point.is_none() && !d.execution.snapped);
+        assert!(d.samples.iter().all(|s| !s.beyond));
+        assert!(d.samples.last().unwrap().gap > defaults::TOUCH_TOL_Z);
+        assert!(d.execution.gap <= defaults::TOUCH_TOL_Z + 1e-9);
+    }
+}
