@@ -77,10 +77,10 @@ impl Band {
                 return None;
             }
             if p != k {
-                for j in k..=cmax {
-                    let (ia, ib) = (self.idx(k, j), self.idx(p, j));
-                    self.a.swap(ia, ib);
-                }
+                // Rows k and p (> k), entries k..=cmax: contiguous in each row.
+                let (ka, pa) = (self.idx(k, k), self.idx(p, k));
+                let (top, bottom) = self.a.split_at_mut(pa);
+                top[ka..=ka + (cmax - k)].swap_with_slice(&mut bottom[..=cmax - k]);
                 for b in rhs.iter_mut() {
                     b.swap(k, p);
                 }
@@ -90,6 +90,8 @@ impl Band {
             if piv < 0.0 {
                 sign = -sign;
             }
+            // Row k's entries k+1..=cmax, contiguous in the row-major band.
+            let (k1, len) = (self.idx(k, k) + 1, cmax - k);
             for i in k + 1..=rmax {
                 let ik = self.idx(i, k);
                 let f = self.a[ik] / piv;
@@ -97,9 +99,11 @@ impl Band {
                     continue;
                 }
                 self.a[ik] = 0.0;
-                for j in k + 1..=cmax {
-                    let (ij, kj) = (self.idx(i, j), self.idx(k, j));
-                    self.a[ij] -= f * self.a[kj];
+                // Rows i > k lie after row k: split there to update row i from row k.
+                let (top, bottom) = self.a.split_at_mut(ik + 1);
+                let pivot_row = &top[k1..k1 + len];
+                for (x, &y) in bottom[..len].iter_mut().zip(pivot_row) {
+                    *x -= f * y;
                 }
                 for b in rhs.iter_mut() {
                     b[i] -= f * b[k];
@@ -109,11 +113,14 @@ impl Band {
         for b in rhs.iter_mut() {
             for i in (0..n).rev() {
                 let cmax = (i + self.kl + self.ku).min(n - 1);
+                let ii = self.idx(i, i);
+                // Row i's entries i+1..=cmax, contiguous, against b's; summed in order.
+                let row = &self.a[ii + 1..ii + 1 + (cmax - i)];
                 let mut s = b[i];
-                for j in i + 1..=cmax {
-                    s -= self.a[self.idx(i, j)] * b[j];
+                for (&a, &x) in row.iter().zip(&b[i + 1..=cmax]) {
+                    s -= a * x;
                 }
-                b[i] = s / self.a[self.idx(i, i)];
+                b[i] = s / self.a[ii];
             }
         }
         rhs.iter()
