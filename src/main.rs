@@ -40,6 +40,7 @@ enum Command {
     /// The fold task: dimensions, steps with ranges and locks, start and goal sampling.
     Task(cli::task::TaskArgs),
     /// Workspace sweep: which folding-line positions can be planned, per relaxation case.
+    #[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
     Sweep(cli::sweep::SweepArgs),
     /// Check a plan file independently (closure, ranges, locks, progress, collisions).
     Verify(cli::verify::VerifyArgs),

@@ -13,16 +13,24 @@ use fold_plan::task::RelaxCase;
 use super::files::{write_output, Outputs};
 use super::fold::CANCEL;
 use super::problem::ProblemArgs;
-use super::syntax::{parse_cases, parse_range, parse_shard};
+use super::syntax::{parse_cases, parse_range, parse_shard, shard_from_env};
 use super::CliError;
 
 #[derive(Debug, Clone, clap::Args)]
 pub struct SweepArgs {
+    /// `merge`: join the CSVs of a sharded sweep.
+    #[command(subcommand)]
+    pub sub: Option<Box<SweepSub>>,
     #[command(flatten)]
     pub problem: ProblemArgs,
     /// Folding-line positions, m: start:stop:step (inclusive), e.g. -1.0:1.0:0.02.
-    #[arg(long = "x-f", value_name = "RANGE", allow_hyphen_values = true)]
-    pub x_f: String,
+    #[arg(
+        long = "x-f",
+        value_name = "RANGE",
+        allow_hyphen_values = true,
+        required = true
+    )]
+    pub x_f: Option<String>,
     /// Relaxation cases (FOLD-TASK.md 3): 0 none, 1 elevation + azimuth, 2 elevation +
     /// torso with the azimuth fixed (the first of 0, +-15, +-30 deg that plans), 3 all.
     #[arg(long, default_value = "0,1,2,3")]
@@ -46,7 +54,8 @@ pub struct SweepArgs {
     /// Threads (default: all cores).
     #[arg(long)]
     pub jobs: Option<usize>,
-    /// Run only shard i of n (1-based), e.g. 2/8: a deterministic slice of the grid.
+    /// Run only shard i of n (1-based), e.g. 2/8: a deterministic slice of the grid; `auto`
+    /// takes i and n from a Slurm job array or a Kubernetes Indexed Job (docs/cluster.md).
     #[arg(long, value_name = "I/N")]
     pub shard: Option<String>,
     /// Sample batches per cell (the atlas planner's budget of work; deterministic). Case 2
@@ -72,6 +81,14 @@ pub struct SweepArgs {
     pub quiet: bool,
 }
 
+/// `fold-plan sweep` subcommands.
+#[derive(Debug, Clone, clap::Subcommand)]
+pub enum SweepSub {
+    /// Join the CSVs of a sharded sweep into the whole sweep's CSV, checking that they
+    /// are shards of one grid (the same --x-f, --cases and second axis) and cover it.
+    Merge(super::sweep_merge::MergeArgs),
+}
+
 /// A sweep cell's planner by name.
 pub fn cell_planner(
     name: &str,
@@ -89,8 +106,14 @@ pub fn cell_planner(
 }
 
 pub fn run(args: &SweepArgs) -> Result<(), CliError> {
+    if let Some(sub) = &args.sub {
+        let SweepSub::Merge(m) = sub.as_ref();
+        return super::sweep_merge::run(m);
+    }
     let bad_range = |opt: &str, e: String| CliError::BadInput(format!("--{opt} {e}"));
-    let x_f = parse_range(&args.x_f).map_err(|e| bad_range("x-f", e))?;
+    // Required by clap unless `merge` is given.
+    let x_f_text = args.x_f.as_deref().unwrap_or_default();
+    let x_f = parse_range(x_f_text).map_err(|e| bad_range("x-f", e))?;
     let cases = parse_cases(&args.cases).map_err(CliError::BadInput)?;
     let (second, second_values) = match (&args.yaw, &args.near_side) {
         (Some(y), _) => {
@@ -125,7 +148,11 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
     let mut cells = grid(&x_f, second_values.as_deref(), &cases);
     let whole = cells.len();
     if let Some(s) = &args.shard {
-        let (i, n) = parse_shard(s).map_err(CliError::BadInput)?;
+        let (i, n) = if s.trim() == "auto" {
+            shard_from_env(&|k| std::env::var(k).ok()).map_err(CliError::BadInput)?
+        } else {
+            parse_shard(s).map_err(CliError::BadInput)?
+        };
         cells = shard(cells, i, n);
     }
     Outputs::new()

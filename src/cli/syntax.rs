@@ -158,6 +158,58 @@ pub fn parse_shard(text: &str) -> Result<(usize, usize), String> {
     Ok((i, n))
 }
 
+/// `--shard auto`: the shard from a cluster scheduler's environment, read through `var`
+/// (`std::env::var` in the binary). A Slurm job array gives `SLURM_ARRAY_TASK_ID`,
+/// `SLURM_ARRAY_TASK_MIN`, `SLURM_ARRAY_TASK_COUNT` (and `SLURM_ARRAY_TASK_STEP` when the
+/// array has a step): shard (id - min) / step + 1 of count. A Kubernetes Indexed Job gives
+/// `JOB_COMPLETION_INDEX` (0-based); its count, which Kubernetes does not export, is
+/// `FOLD_PLAN_SHARDS` (set it to the Job's `completions`). Every missing or bad value is
+/// named.
+pub fn shard_from_env(var: &dyn Fn(&str) -> Option<String>) -> Result<(usize, usize), String> {
+    let int = |name: &str| -> Result<usize, String> {
+        let v = var(name).ok_or_else(|| format!("--shard auto: {name} is not set"))?;
+        v.trim()
+            .parse()
+            .map_err(|_| format!("--shard auto: {name} = '{v}': expected a whole number >= 0"))
+    };
+    let (i, n) = if var("SLURM_ARRAY_TASK_ID").is_some() {
+        let (id, min, count) = (
+            int("SLURM_ARRAY_TASK_ID")?,
+            int("SLURM_ARRAY_TASK_MIN")?,
+            int("SLURM_ARRAY_TASK_COUNT")?,
+        );
+        let step = match var("SLURM_ARRAY_TASK_STEP") {
+            Some(_) => int("SLURM_ARRAY_TASK_STEP")?,
+            None => 1,
+        };
+        if step == 0 || id < min || (id - min) % step != 0 {
+            return Err(format!(
+                "--shard auto: SLURM_ARRAY_TASK_ID = {id} is not on the array min {min} + k * step {step}"
+            ));
+        }
+        ((id - min) / step + 1, count)
+    } else if var("JOB_COMPLETION_INDEX").is_some() {
+        let index = int("JOB_COMPLETION_INDEX")?;
+        let count = int("FOLD_PLAN_SHARDS").map_err(|e| {
+            format!("{e} (a Kubernetes Indexed Job: set it to the Job's completions)")
+        })?;
+        (index + 1, count)
+    } else {
+        return Err(
+            "--shard auto: no shard in the environment: expected a Slurm job array \
+            (SLURM_ARRAY_TASK_ID, SLURM_ARRAY_TASK_MIN, SLURM_ARRAY_TASK_COUNT) or a Kubernetes \
+            Indexed Job (JOB_COMPLETION_INDEX with FOLD_PLAN_SHARDS)"
+                .into(),
+        );
+    };
+    if n == 0 || i > n {
+        return Err(format!(
+            "--shard auto: shard {i} of {n} from the environment: expected 1 <= i <= n"
+        ));
+    }
+    Ok((i, n))
+}
+
 /// A `--seed` value: a whole number from 0 to 2^64 - 1 (clap would read "-1" as a flag).
 pub fn parse_seed(text: &str) -> Result<u64, String> {
     text.trim()
@@ -189,6 +241,67 @@ mod tests {
         ] {
             let e = parse_fold(arg).unwrap_err();
             assert!(e.contains("--fold") && e.contains(needle), "{arg}: {e}");
+        }
+    }
+
+    #[test]
+    fn shards_come_from_slurm_and_kubernetes_or_are_refused() {
+        let env = |pairs: &'static [(&'static str, &'static str)]| {
+            move |k: &str| {
+                pairs
+                    .iter()
+                    .find(|(n, _)| *n == k)
+                    .map(|(_, v)| v.to_string())
+            }
+        };
+        let slurm = env(&[
+            ("SLURM_ARRAY_TASK_ID", "7"),
+            ("SLURM_ARRAY_TASK_MIN", "5"),
+            ("SLURM_ARRAY_TASK_COUNT", "4"),
+        ]);
+        assert_eq!(shard_from_env(&slurm), Ok((3, 4)));
+        let stepped = env(&[
+            ("SLURM_ARRAY_TASK_ID", "8"),
+            ("SLURM_ARRAY_TASK_MIN", "0"),
+            ("SLURM_ARRAY_TASK_COUNT", "4"),
+            ("SLURM_ARRAY_TASK_STEP", "4"),
+        ]);
+        assert_eq!(shard_from_env(&stepped), Ok((3, 4)));
+        let k8s = env(&[("JOB_COMPLETION_INDEX", "0"), ("FOLD_PLAN_SHARDS", "2")]);
+        assert_eq!(shard_from_env(&k8s), Ok((1, 2)));
+        for (vars, needle) in [
+            (env(&[]), "no shard in the environment"),
+            (
+                env(&[("SLURM_ARRAY_TASK_ID", "2")]),
+                "SLURM_ARRAY_TASK_MIN is not set",
+            ),
+            (
+                env(&[
+                    ("SLURM_ARRAY_TASK_ID", "x"),
+                    ("SLURM_ARRAY_TASK_MIN", "1"),
+                    ("SLURM_ARRAY_TASK_COUNT", "2"),
+                ]),
+                "SLURM_ARRAY_TASK_ID = 'x'",
+            ),
+            (
+                env(&[
+                    ("SLURM_ARRAY_TASK_ID", "9"),
+                    ("SLURM_ARRAY_TASK_MIN", "1"),
+                    ("SLURM_ARRAY_TASK_COUNT", "4"),
+                ]),
+                "shard 9 of 4",
+            ),
+            (
+                env(&[("JOB_COMPLETION_INDEX", "1")]),
+                "FOLD_PLAN_SHARDS is not set",
+            ),
+            (
+                env(&[("JOB_COMPLETION_INDEX", "2"), ("FOLD_PLAN_SHARDS", "2")]),
+                "shard 3 of 2",
+            ),
+        ] {
+            let e = shard_from_env(&vars).unwrap_err();
+            assert!(e.contains(needle), "{e}");
         }
     }
 
