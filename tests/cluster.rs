@@ -11,17 +11,6 @@ use std::process::Command;
 const X_F: &str = "0.2:0.5:0.1";
 const CASES: &str = "0,3";
 
-/// The rows of a sweep CSV without the seconds column (the one machine-dependent field).
-fn without_seconds(csv: &str) -> Vec<String> {
-    csv.lines()
-        .map(|l| {
-            let (head, tail) = l.rsplit_once(',').unwrap();
-            let (head, _) = head.rsplit_once(',').unwrap();
-            format!("{head},{tail}")
-        })
-        .collect()
-}
-
 fn repo(p: &str) -> String {
     Path::new(env!("CARGO_MANIFEST_DIR"))
         .join(p)
@@ -101,7 +90,10 @@ fn the_slurm_array_script_shards_merge_to_the_whole_sweep() {
         .collect();
     let (code, merged, err) = merge(&files);
     assert_eq!(code, 0, "{err}");
-    assert_eq!(without_seconds(&merged), without_seconds(&whole()));
+    assert_eq!(
+        common::without_seconds(&merged),
+        common::without_seconds(&whole())
+    );
     assert!(err.contains("8 cells from 3 shards"), "{err}");
 
     // A missing shard, a shard given twice and a grid the shards are not of are refused.
@@ -173,7 +165,10 @@ fn the_kubernetes_indexed_job_shards_merge_to_the_whole_sweep() {
         .collect();
     let (code, merged, err) = merge(&files);
     assert_eq!(code, 0, "{err}");
-    assert_eq!(without_seconds(&merged), without_seconds(&whole()));
+    assert_eq!(
+        common::without_seconds(&merged),
+        common::without_seconds(&whole())
+    );
 }
 
 /// `--shard auto` without a scheduler's variables, or with bad ones, is bad input.

@@ -182,18 +182,6 @@ fn sweep(args: &[&str]) -> (i32, String, String) {
     common::run_fold_plan(&[&base[..], args].concat())
 }
 
-/// The CSV without the seconds column (the only machine-dependent field).
-fn without_seconds(csv: &str) -> Vec<String> {
-    csv.lines()
-        .map(|l| {
-            // x_f,case,planner,feasible,"reason",seconds,states
-            let (head, tail) = l.rsplit_once(',').unwrap();
-            let (head, _) = head.rsplit_once(',').unwrap();
-            format!("{head},{tail}")
-        })
-        .collect()
-}
-
 #[test]
 fn sweep_csv_is_reproducible_and_shards_concatenate_to_it() {
     // The towel on a table 8 m long, so that at x_f = 3 m it lies on the table and the
@@ -212,7 +200,7 @@ fn sweep_csv_is_reproducible_and_shards_concatenate_to_it() {
     ];
     let (code, first, err) = sweep(&args);
     assert_eq!(code, 0, "{err}");
-    let rows = without_seconds(&first);
+    let rows = common::without_seconds(&first);
     assert_eq!(rows.len(), 1 + 4, "{first}");
     // Case 3 plans the default fold; x_f = 3 is out of reach, with the reason.
     assert!(rows[2].starts_with("0.4,3,atlas,true,"), "{first}");
@@ -221,13 +209,13 @@ fn sweep_csv_is_reproducible_and_shards_concatenate_to_it() {
         "{first}"
     );
     let (_, again, _) = sweep(&args);
-    assert_eq!(rows, without_seconds(&again));
+    assert_eq!(rows, common::without_seconds(&again));
     let mut joined = vec![rows[0].clone()];
     for i in 1..=3 {
         let s = format!("{i}/3");
         let (code, part, err) = sweep(&[&args[..], &["--shard", &s]].concat());
         assert_eq!(code, 0, "{err}");
-        joined.extend(without_seconds(&part).into_iter().skip(1));
+        joined.extend(common::without_seconds(&part).into_iter().skip(1));
     }
     let mut a = rows[1..].to_vec();
     let mut b = joined[1..].to_vec();

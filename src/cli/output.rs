@@ -1,15 +1,12 @@
 //! Plan files: the versioned JSON plan, CSV, and the ROS trajectory_msgs/JointTrajectory
 //! layout (written by [`super::files::write_output`]).
 
-use fold_plan::fold::{FoldPlanStats, Plan, VerifyReport};
-use fold_plan::task::FoldSpec;
+use fold_plan::fold::Plan;
 use serde_json::json;
 
 use super::CliError;
 
-/// Schema name and version of the JSON plan file.
-pub const PLAN_SCHEMA: &str = "fold-plan/plan";
-pub const PLAN_VERSION: u32 = 2;
+pub use fold_plan::fold::plan_file::{plan_json, PLAN_SCHEMA, PLAN_VERSION};
 
 /// Output formats of a plan.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -17,44 +14,6 @@ pub enum Format {
     Json,
     Csv,
     Ros,
-}
-
-/// The JSON plan document.
-pub fn plan_json(
-    plan: &Plan,
-    spec: &FoldSpec,
-    seed: u64,
-    stats: &FoldPlanStats,
-    planner: &str,
-    verify: &VerifyReport,
-) -> serde_json::Value {
-    json!({
-        "schema": PLAN_SCHEMA,
-        "version": PLAN_VERSION,
-        "tool_version": env!("CARGO_PKG_VERSION"),
-        "seed": seed,
-        "problem": spec,
-        "coordinates": plan.coordinates,
-        "robot_joints": plan.robot_joints,
-        "states": plan.states,
-        "timing": plan.timing,
-        "planner": {
-            "name": planner,
-            "method": stats.planner,
-            "planning_seconds": stats.planning_seconds,
-            "sampling_seconds": stats.sampling_seconds,
-            "verify_seconds": stats.verify_seconds,
-            "timing_seconds": stats.timing_seconds,
-            "start_samples": stats.start_samples,
-            "start_valid": stats.start_valid,
-            "end_samples": stats.end_samples,
-            "end_valid": stats.end_valid,
-            "starts_tried": stats.starts_tried,
-            "dropped": stats.dropped,
-            "states": plan.states.len(),
-        },
-        "verify": verify,
-    })
 }
 
 /// CSV: `step,t,<coordinates...>,<joint>.v...,<joint>.a...`, one row per state:

@@ -23,34 +23,12 @@ pub struct SweepArgs {
     pub sub: Option<Box<SweepSub>>,
     #[command(flatten)]
     pub problem: ProblemArgs,
-    /// Folding-line positions, m: start:stop:step (inclusive), e.g. -1.0:1.0:0.02.
-    #[arg(
-        long = "x-f",
-        value_name = "RANGE",
-        allow_hyphen_values = true,
-        required = true
-    )]
-    pub x_f: Option<String>,
-    /// Relaxation cases (FOLD-TASK.md 3): 0 none, 1 elevation + azimuth, 2 elevation +
-    /// torso with the azimuth fixed (the first of 0, +-15, +-30 deg that plans), 3 all.
-    #[arg(long, default_value = "0,1,2,3")]
-    pub cases: String,
+    #[command(flatten)]
+    pub grid: GridArgs,
     /// Planner: atlas (continuation and AtlasRRT-Connect, as the main job) or ik (the
     /// IK-based baseline).
     #[arg(long, default_value = "atlas")]
     pub planner: String,
-    /// 2D sweep: the fold line's yaw, degrees, start:stop:step (the CSV's yaw_rad column
-    /// is in radians).
-    #[arg(
-        long,
-        value_name = "RANGE",
-        allow_hyphen_values = true,
-        conflicts_with = "near_side"
-    )]
-    pub yaw: Option<String>,
-    /// 2D sweep: the garment's near side from the torso axis, m, start:stop:step.
-    #[arg(long, value_name = "RANGE", allow_hyphen_values = true)]
-    pub near_side: Option<String>,
     /// Threads (default: all cores).
     #[arg(long)]
     pub jobs: Option<usize>,
@@ -79,6 +57,81 @@ pub struct SweepArgs {
     /// No progress bar and no summary.
     #[arg(long)]
     pub quiet: bool,
+}
+
+/// The grid of a sweep (and of `sweep merge`, which is given the sweep's).
+#[derive(Debug, Clone, clap::Args)]
+pub struct GridArgs {
+    /// Folding-line positions, m: start:stop:step (inclusive), e.g. -1.0:1.0:0.02.
+    #[arg(
+        long = "x-f",
+        value_name = "RANGE",
+        allow_hyphen_values = true,
+        required = true
+    )]
+    pub x_f: Option<String>,
+    /// Relaxation cases (FOLD-TASK.md 3): 0 none, 1 elevation + azimuth, 2 elevation +
+    /// torso with the azimuth fixed (the first of 0, +-15, +-30 deg that plans), 3 all.
+    #[arg(long, default_value = "0,1,2,3")]
+    pub cases: String,
+    /// 2D sweep: the fold line's yaw, degrees, start:stop:step (the CSV's yaw_rad column
+    /// is in radians).
+    #[arg(
+        long,
+        value_name = "RANGE",
+        allow_hyphen_values = true,
+        conflicts_with = "near_side"
+    )]
+    pub yaw: Option<String>,
+    /// 2D sweep: the garment's near side from the torso axis, m, start:stop:step.
+    #[arg(long, value_name = "RANGE", allow_hyphen_values = true)]
+    pub near_side: Option<String>,
+}
+
+/// A grid's axes, parsed.
+pub struct Axes {
+    /// Folding-line positions, m.
+    pub x_f: Vec<f64>,
+    /// Relaxation cases.
+    pub cases: Vec<RelaxCase>,
+    /// The second axis of a 2D sweep.
+    pub second: Option<SecondAxis>,
+    /// Its values (yaw in radians).
+    pub second_values: Option<Vec<f64>>,
+}
+
+impl GridArgs {
+    /// `--x-f` as given (clap requires it unless `merge` is given).
+    pub fn x_f_text(&self) -> &str {
+        self.x_f.as_deref().unwrap_or_default()
+    }
+
+    /// The axes, each flag checked (exit 2 naming it).
+    pub fn axes(&self) -> Result<Axes, CliError> {
+        let bad_range = |opt: &str, e: String| CliError::BadInput(format!("--{opt} {e}"));
+        let x_f = parse_range(self.x_f_text()).map_err(|e| bad_range("x-f", e))?;
+        let cases = parse_cases(&self.cases).map_err(CliError::BadInput)?;
+        let (second, second_values) = match (&self.yaw, &self.near_side) {
+            (Some(y), _) => {
+                let v = parse_range(y).map_err(|e| bad_range("yaw", e))?;
+                (
+                    Some(SecondAxis::Yaw),
+                    Some(v.iter().map(|d| d.to_radians()).collect::<Vec<_>>()),
+                )
+            }
+            (None, Some(n)) => (
+                Some(SecondAxis::NearSide),
+                Some(parse_range(n).map_err(|e| bad_range("near-side", e))?),
+            ),
+            (None, None) => (None, None),
+        };
+        Ok(Axes {
+            x_f,
+            cases,
+            second,
+            second_values,
+        })
+    }
 }
 
 /// `fold-plan sweep` subcommands.
@@ -110,25 +163,12 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
         let SweepSub::Merge(m) = sub.as_ref();
         return super::sweep_merge::run(m);
     }
-    let bad_range = |opt: &str, e: String| CliError::BadInput(format!("--{opt} {e}"));
-    // Required by clap unless `merge` is given.
-    let x_f_text = args.x_f.as_deref().unwrap_or_default();
-    let x_f = parse_range(x_f_text).map_err(|e| bad_range("x-f", e))?;
-    let cases = parse_cases(&args.cases).map_err(CliError::BadInput)?;
-    let (second, second_values) = match (&args.yaw, &args.near_side) {
-        (Some(y), _) => {
-            let v = parse_range(y).map_err(|e| bad_range("yaw", e))?;
-            (
-                Some(SecondAxis::Yaw),
-                Some(v.iter().map(|d| d.to_radians()).collect::<Vec<_>>()),
-            )
-        }
-        (None, Some(n)) => (
-            Some(SecondAxis::NearSide),
-            Some(parse_range(n).map_err(|e| bad_range("near-side", e))?),
-        ),
-        (None, None) => (None, None),
-    };
+    let Axes {
+        x_f,
+        cases,
+        second,
+        second_values,
+    } = args.grid.axes()?;
     // Checked before any work.
     let _ = cell_planner(&args.planner, 1, 1.0, 0)?;
     if args.batches == 0 {

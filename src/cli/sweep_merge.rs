@@ -6,11 +6,11 @@
 use std::collections::HashMap;
 use std::path::PathBuf;
 
-use fold_plan::sweep::{csv, grid, CellFailure, CellResult, SecondAxis, SweepSetup};
+use fold_plan::sweep::{csv, grid, CellFailure, CellResult, SweepSetup};
 
 use super::files::{write_output, Outputs};
 use super::problem::ProblemArgs;
-use super::syntax::{parse_cases, parse_range};
+use super::sweep::{Axes, GridArgs};
 use super::CliError;
 
 #[derive(Debug, Clone, clap::Args)]
@@ -18,23 +18,9 @@ pub struct MergeArgs {
     /// The shards' CSV files (any order).
     #[arg(required = true, value_name = "CSV")]
     pub files: Vec<PathBuf>,
-    /// The sweep's folding-line positions, m, as given to it: start:stop:step.
-    #[arg(long = "x-f", value_name = "RANGE", allow_hyphen_values = true)]
-    pub x_f: String,
-    /// The sweep's relaxation cases.
-    #[arg(long, default_value = "0,1,2,3")]
-    pub cases: String,
-    /// The sweep's second axis, if it had one: the fold line's yaw, degrees.
-    #[arg(
-        long,
-        value_name = "RANGE",
-        allow_hyphen_values = true,
-        conflicts_with = "near_side"
-    )]
-    pub yaw: Option<String>,
-    /// The sweep's second axis, if it had one: the garment's near side, m.
-    #[arg(long, value_name = "RANGE", allow_hyphen_values = true)]
-    pub near_side: Option<String>,
+    /// The sweep's grid, as given to it.
+    #[command(flatten)]
+    pub grid: GridArgs,
     /// The robot and problem, needed only for --svg (as given to the sweep).
     #[command(flatten)]
     pub problem: ProblemArgs,
@@ -67,25 +53,12 @@ fn fields(line: &str) -> Vec<&str> {
 
 pub fn run(args: &MergeArgs) -> Result<(), CliError> {
     let bad = CliError::BadInput;
-    let x_f = parse_range(&args.x_f).map_err(|e| bad(format!("--x-f {e}")))?;
-    let cases = parse_cases(&args.cases).map_err(bad)?;
-    let (second, second_values) = match (&args.yaw, &args.near_side) {
-        (Some(y), _) => (
-            Some(SecondAxis::Yaw),
-            Some(
-                parse_range(y)
-                    .map_err(|e| bad(format!("--yaw {e}")))?
-                    .iter()
-                    .map(|d| d.to_radians())
-                    .collect::<Vec<_>>(),
-            ),
-        ),
-        (None, Some(n)) => (
-            Some(SecondAxis::NearSide),
-            Some(parse_range(n).map_err(|e| bad(format!("--near-side {e}")))?),
-        ),
-        (None, None) => (None, None),
-    };
+    let Axes {
+        x_f,
+        cases,
+        second,
+        second_values,
+    } = args.grid.axes()?;
     if args.svg.is_some() && args.problem.robot.is_none() {
         return Err(bad("--svg needs the sweep's --robot (and --problem)".into()));
     }
@@ -153,8 +126,8 @@ pub fn run(args: &MergeArgs) -> Result<(), CliError> {
                     v[0],
                     v[1],
                     s.map_or(String::new(), |s| format!(", second axis {s}")),
-                    args.x_f,
-                    args.cases
+                    args.grid.x_f_text(),
+                    args.grid.cases
                 )));
             };
             match &planner {

@@ -16,6 +16,7 @@ pub mod fold_step;
 pub mod options;
 pub mod pipeline;
 pub mod plan;
+pub mod plan_file;
 pub mod self_motion;
 pub mod shorten;
 pub mod trajectory;

@@ -219,29 +219,49 @@ fn plan_from_end(
     flatten.extend(fold);
     let fold = flatten;
     let grasp_end = fold[0].clone();
-    // The grasp (followed back to d_f = 0) and the approach to it on one thread; the
-    // release and the fold's shortening on the other.
-    let abandon = AtomicBool::new(false);
+    // The grasp, followed back to d_f = 0.
+    let grasp = || {
+        let mut grasp = follow_coordinate(
+            task,
+            task.step(StepKind::Grasp),
+            &grasp_end,
+            task.grasp_index(),
+            0.0,
+            &[],
+            &opts.follow,
+        )
+        .map_err(follow_failure(FollowPart::Grasp(Direction::Backward)))?;
+        grasp.reverse();
+        Ok(grasp)
+    };
+    complete(task, fold, None, opts, grasp)
+}
+
+/// The rest of an attempt once its fold is known, on two threads: the grasp states
+/// (`grasp`, d_f = 0 first) and the approach to them on one; the release (`release`, or
+/// followed from the fold's end) and the fold's shortening on the other. A failure on
+/// one side stops the other's shortening; the failure reported is the one the
+/// sequential order meets first ([`first_failure`]). Then [`finish`].
+fn complete(
+    task: &Arc<FoldTask>,
+    fold: States,
+    release: Option<States>,
+    opts: &FoldPlanOptions,
+    grasp: impl FnOnce() -> Result<States, AttemptFailure> + Send,
+) -> Result<(Plan, VerifyReport), AttemptFailure> {
+    let abandon = &AtomicBool::new(false);
     let (front, back) = rayon::join(
         || {
-            let grasp = follow_coordinate(
-                task,
-                task.step(StepKind::Grasp),
-                &grasp_end,
-                task.grasp_index(),
-                0.0,
-                &[],
-                &opts.follow,
-            )
-            .map_err(follow_failure(FollowPart::Grasp(Direction::Backward)));
-            let mut grasp = abandoning(grasp, &abandon)?;
-            grasp.reverse();
-            let approach = abandoning(approach_to(task, &grasp[0], opts), &abandon)?;
+            let grasp = abandoning(grasp(), abandon)?;
+            let approach = abandoning(approach_to(task, &grasp[0], opts), abandon)?;
             Ok((grasp, approach))
         },
-        || {
-            let release = abandoning(release_from(task, &fold, opts), &abandon)?;
-            Ok(shorten_fold(task, fold.clone(), release, opts, &abandon))
+        move || {
+            let release = match release {
+                Some(r) => r,
+                None => abandoning(release_from(task, &fold, opts), abandon)?,
+            };
+            Ok(shorten_fold(task, fold, release, opts, abandon))
         },
     );
     finish(task, first_failure(front, back)?, opts)
@@ -284,18 +304,7 @@ fn plan_from(
             })?,
         },
     };
-    let abandon = AtomicBool::new(false);
-    let (front, back) = rayon::join(
-        || {
-            let approach = abandoning(approach_to(task, &grasp[0], opts), &abandon)?;
-            Ok((grasp, approach))
-        },
-        || {
-            let release = abandoning(release_from(task, &fold, opts), &abandon)?;
-            Ok(shorten_fold(task, fold.clone(), release, opts, &abandon))
-        },
-    );
-    finish(task, first_failure(front, back)?, opts)
+    complete(task, fold, None, opts, || Ok(grasp))
 }
 
 /// `r`, with `abandon` set if it is a failure (the other thread of the attempt then stops
@@ -427,15 +436,7 @@ pub fn assemble(
     release: Vec<Vec<f64>>,
     opts: &FoldPlanOptions,
 ) -> Result<(Plan, VerifyReport), AttemptFailure> {
-    let abandon = AtomicBool::new(false);
-    let (front, back) = rayon::join(
-        || {
-            let approach = abandoning(approach_to(task, &grasp[0], opts), &abandon)?;
-            Ok((grasp, approach))
-        },
-        || Ok(shorten_fold(task, fold, release, opts, &abandon)),
-    );
-    finish(task, first_failure(front, back)?, opts)
+    complete(task, fold, Some(release), opts, || Ok(grasp))
 }
 
 /// Times and verifies the parts: the shortened fold if it can be timed into a plan that

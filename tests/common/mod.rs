@@ -175,3 +175,15 @@ pub fn run_fold_plan_within(args: &[&str], within: std::time::Duration) -> (i32,
         err.join().unwrap(),
     )
 }
+
+/// The rows of a sweep CSV without its seconds column (x_f,case,planner,feasible,"reason",
+/// seconds,states[,second]): the one machine-dependent field.
+pub fn without_seconds(csv: &str) -> Vec<String> {
+    csv.lines()
+        .map(|l| {
+            let (head, tail) = l.rsplit_once(',').unwrap();
+            let (head, _) = head.rsplit_once(',').unwrap();
+            format!("{head},{tail}")
+        })
+        .collect()
+}
