@@ -6,7 +6,7 @@ use serde_json::json;
 
 use super::CliError;
 
-pub use fold_plan::fold::plan_file::{plan_json, PLAN_SCHEMA, PLAN_VERSION};
+pub use fold_plan::fold::plan_file::plan_json;
 
 /// Output formats of a plan.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
