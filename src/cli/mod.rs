@@ -25,7 +25,7 @@ use std::fmt;
 use std::path::{Path, PathBuf};
 
 use fold_plan::collision::{AllowedPairs, CollisionModel, EnvObject};
-use fold_plan::robot::{JointLimitsFile, PackagePaths, Robot, Srdf};
+use fold_plan::robot::{Robot, RobotFileSet, Srdf};
 
 /// Why a command failed; decides the exit code.
 #[derive(Debug)]
@@ -117,31 +117,13 @@ pub fn load_robot(urdf: &Path, files: &RobotFiles) -> Result<(Robot, Srdf), CliE
             )));
         }
     }
-    let packages = PackagePaths::new(files.package_path.clone());
-    let mut robot = Robot::from_urdf_file_with(urdf, &packages).map_err(bad)?;
-    let limits = match &files.joint_limits {
-        Some(p) => Some(p.clone()),
-        None => {
-            let companion = urdf.with_extension("joint_limits.yaml");
-            companion.is_file().then_some(companion)
-        }
+    let f = RobotFileSet {
+        urdf: urdf.to_path_buf(),
+        srdf: files.srdf.clone(),
+        joint_limits: files.joint_limits.clone(),
+        package_paths: files.package_path.clone(),
     };
-    if let Some(p) = limits {
-        let l = JointLimitsFile::load(&robot, &p).map_err(bad)?;
-        robot = robot.with_joint_limits(&l);
-    }
-    let srdf = match &files.srdf {
-        Some(p) => Srdf::from_file(p, &robot).map_err(bad)?,
-        None => {
-            let companion = urdf.with_extension("srdf");
-            if companion.is_file() {
-                Srdf::from_file(&companion, &robot).map_err(bad)?
-            } else {
-                Srdf::empty(&format!("(no SRDF for {})", urdf.display()))
-            }
-        }
-    };
-    Ok((robot, srdf))
+    f.load().map_err(bad)
 }
 
 /// Builds the collision model of `robot` with the given environment.

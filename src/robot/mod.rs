@@ -10,6 +10,7 @@
 //! The bottom layer: it imports no other module of the crate.
 
 mod error;
+mod files;
 pub mod ik;
 mod kinematics;
 pub mod limits;
@@ -20,6 +21,7 @@ pub mod so3;
 pub mod srdf;
 
 pub use error::RobotError;
+pub use files::{RobotFileSet, RobotFilesError};
 pub use kinematics::FkData;
 pub use limits::JointLimitsFile;
 pub use mesh::{ConvexMesh, PackagePaths};

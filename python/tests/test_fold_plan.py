@@ -1,0 +1,102 @@
+"""The Python package against independent figures: the analytic linear and circular
+paths, h_m and its inverse, the plan's own verify and a tampered copy, determinism."""
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import fold_plan
+
+ROOT = Path(__file__).resolve().parents[2]
+ROBOT = ROOT / "robots" / "clopema.urdf"
+
+
+@pytest.fixture(scope="module")
+def plan():
+    return fold_plan.plan_fold(robot=ROBOT, x_f=0.4, seed=1)
+
+
+def test_a_plan_has_arrays_per_state_and_verifies(plan):
+    n = plan.summary["states"]
+    assert plan.joint_positions.shape == (n, 13)
+    assert plan.positions.shape[0] == n and plan.positions.shape[1] > 13
+    assert plan.velocities.shape == (n, 13) and plan.accelerations.shape == (n, 13)
+    assert set(plan.steps) == {"approach", "grasp", "fold", "release"}
+    # Time grows within a step; a step starts where (and when) the last one stopped.
+    dt = np.diff(plan.times)
+    same_step = np.array([a == b for a, b in zip(plan.steps[:-1], plan.steps[1:])])
+    assert np.all(dt[same_step] > 0) and np.all(dt >= 0)
+    # The stated velocities agree with finite differences of the positions.
+    fd = np.diff(plan.joint_positions, axis=0)[same_step] / dt[same_step][:, None]
+    mid = 0.5 * (plan.velocities[1:] + plan.velocities[:-1])[same_step]
+    assert np.max(np.abs(fd - mid)) < 0.05 * max(1.0, np.max(np.abs(mid)))
+    assert plan.summary["valid"] is True
+    result = fold_plan.verify(plan, robot=ROBOT)
+    assert result.valid and result.violations == []
+    assert "problems/towel.toml" in result.report["limits_source"]
+
+
+def test_the_same_seed_gives_the_same_plan(plan):
+    again = fold_plan.plan_fold(robot=ROBOT, x_f=0.4, seed=1)
+    assert np.array_equal(again.joint_positions, plan.joint_positions)
+
+
+def test_a_tampered_plan_is_refused(plan):
+    doc = json.loads(plan.to_json())
+    doc["robot_joints"][0], doc["robot_joints"][1] = doc["robot_joints"][1], doc["robot_joints"][0]
+    with pytest.raises(fold_plan.FoldPlanError, match="robot_joints"):
+        fold_plan.verify(doc, robot=ROBOT)
+    doc = json.loads(plan.to_json())
+    doc["problem"]["planner"]["tolerance"] = 1.0
+    with pytest.raises(fold_plan.FoldPlanError, match="looser"):
+        fold_plan.verify(doc, robot=ROBOT)
+    # A state moved off the manifold: verify finds it.
+    doc = json.loads(plan.to_json())
+    k = len(doc["states"]) // 2
+    doc["states"][k]["x"][3] += 0.2
+    assert not fold_plan.verify(doc, robot=ROBOT).valid
+
+
+def test_the_linear_and_circular_paths_are_the_analytic_ones():
+    L, xf = 0.5, 0.1
+    lin = fold_plan.fold_path("linear", length=2 * L, states=5, x_f=xf)
+    assert lin.shape == (5, 3)
+    expected = [(xf - L, 0.0), (xf - L / 2, L / 2), (xf, L), (xf + L / 2, L / 2), (xf + L, 0.0)]
+    assert np.allclose(lin[:, :2], expected, atol=1e-12)
+    circ = fold_plan.fold_path("circular", length=2 * L, states=41, x_f=xf)
+    r = np.hypot(circ[:, 0] - xf, circ[:, 1])
+    assert np.allclose(r, L, atol=1e-12)
+    assert np.allclose(circ[[0, -1], 0], [xf - L, xf + L], atol=1e-12)
+
+
+def test_the_physics_path_starts_at_the_edge_and_lays_it_on_the_far_end():
+    p = fold_plan.fold_path("physics", eta=5.8e4, length=0.59, states=60)
+    assert p.shape == (60, 3) and np.all(np.isfinite(p))
+    L = 0.59 / 2
+    assert abs(p[0, 0] + L) < 1e-3 and abs(p[0, 1]) < 2e-3
+    assert abs(p[-1, 0] - L) < 1e-2
+    assert p[:, 1].max() > 0.1
+
+
+def test_hm_and_the_free_fold_test_invert_each_other():
+    for eta in (1e3, 5.8e4, 1e6):
+        h = fold_plan.hm(eta)
+        assert 0 < h < 0.5
+        assert abs(fold_plan.estimate_eta(h) / eta - 1) < 1e-6
+    # h_m falls like eta^(-1/3) for long strips.
+    assert abs(np.log(fold_plan.hm(1e5) / fold_plan.hm(1e4)) / np.log(10) + 1 / 3) < 0.02
+
+
+def test_bad_input_raises_with_the_cli_sentence():
+    with pytest.raises(fold_plan.FoldPlanError, match="eta"):
+        fold_plan.hm(-1.0)
+    with pytest.raises(fold_plan.FoldPlanError, match="spiral"):
+        fold_plan.fold_path("spiral")
+    with pytest.raises(fold_plan.FoldPlanError, match="not on the table"):
+        fold_plan.plan_fold(robot=ROBOT, x_f=3.0)
+    with pytest.raises(fold_plan.FoldPlanError, match="nowhere.urdf"):
+        fold_plan.plan_fold(robot=ROOT / "nowhere.urdf")
+    with pytest.raises(fold_plan.FoldPlanError, match="path does not use eta"):
+        fold_plan.plan_fold(robot=ROBOT, path="linear", eta=1e4)
