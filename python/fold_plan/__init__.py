@@ -14,7 +14,7 @@ True
 
 import json
 from os import PathLike, fspath
-from typing import List, Optional, Sequence, Union
+from typing import List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
@@ -29,6 +29,7 @@ __all__ = [
     "plan_fold",
     "verify",
     "fold_path",
+    "sweep",
     "hm",
     "estimate_eta",
 ]
@@ -230,6 +231,48 @@ def fold_path(
         x_f=x_f,
     )
     return np.array(rows, dtype=float).reshape(-1, 3)
+
+
+def sweep(
+    robot: Path,
+    x_f: Tuple[float, float, float],
+    cases: Sequence[int] = (0, 1, 2, 3),
+    problem: Optional[Path] = None,
+    jobs: Optional[int] = None,
+    batches: int = 5,
+    time_limit: float = 20.0,
+    seed: Optional[int] = None,
+    shard: Optional[Tuple[int, int]] = None,
+    srdf: Optional[Path] = None,
+    joint_limits: Optional[Path] = None,
+    package_paths: Sequence[Path] = (),
+) -> List[dict]:
+    """A workspace sweep, as ``fold-plan sweep`` runs it: one dict per cell (``x_f``,
+    ``case``, ``planner``, ``feasible``, ``reason``, ``seconds``, ``states``), in grid order.
+
+    Args:
+        x_f: the folding-line positions, (start, stop, step) in m, inclusive.
+        cases: relaxation cases (0 none, 1 elevation + azimuth, 2 elevation + torso with
+            the azimuth fixed, 3 all).
+        batches: sample batches per cell (the budget: the same rows on any machine apart
+            from ``seconds``); ``time_limit`` is only a safety cap per cell.
+        shard: (i, n) runs the i-th of n deterministic slices of the grid.
+    """
+    text = _native.sweep(
+        fspath(robot),
+        tuple(float(v) for v in x_f),
+        cases=[int(c) for c in cases],
+        problem=_opt(problem),
+        jobs=jobs,
+        batches=batches,
+        time_limit=time_limit,
+        seed=seed,
+        shard=shard,
+        srdf=_opt(srdf),
+        joint_limits=_opt(joint_limits),
+        package_paths=[fspath(p) for p in package_paths],
+    )
+    return json.loads(text)
 
 
 def hm(eta: float, length: float = 1.0, thickness: float = 1e-3, width: float = 1.0) -> float:

@@ -34,6 +34,20 @@ def fold_path(
     width: float = ...,
     x_f: float = ...,
 ) -> List[Tuple[float, float, float]]: ...
+def sweep(
+    robot: str,
+    x_f: Tuple[float, float, float],
+    cases: Sequence[int] = ...,
+    problem: Optional[str] = ...,
+    jobs: Optional[int] = ...,
+    batches: int = ...,
+    time_limit: float = ...,
+    seed: Optional[int] = ...,
+    shard: Optional[Tuple[int, int]] = ...,
+    srdf: Optional[str] = ...,
+    joint_limits: Optional[str] = ...,
+    package_paths: Sequence[str] = ...,
+) -> str: ...
 def hm(eta: float, length: float = ..., thickness: float = ..., width: float = ...) -> float: ...
 def estimate_eta(
     h_m: float, length: float = ..., thickness: float = ..., width: float = ...

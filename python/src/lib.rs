@@ -10,7 +10,10 @@ use fold_plan::fold::plan_file::{check_plan_file, plan_json, CheckAgainst, PlanF
 use fold_plan::fold::{plan_fold as plan, FoldPlanOptions};
 use fold_plan::garment::{CircularPath, FoldPath, LinearPath, PhysicsPath, Strip};
 use fold_plan::robot::RobotFileSet;
-use fold_plan::task::{build_path, FoldSpec, FoldTask, PathKind};
+use fold_plan::sweep::{
+    grid, grid_values, pipeline_planner, run_sweep, shard as shard_of, SweepSetup,
+};
+use fold_plan::task::{build_path, FoldSpec, FoldTask, PathKind, RelaxCase};
 use pyo3::exceptions::PyException;
 use pyo3::prelude::*;
 
@@ -221,6 +224,84 @@ fn fold_path(
         .collect())
 }
 
+/// A workspace sweep over folding-line positions (`start`, `stop`, `step`, m, inclusive)
+/// and relaxation cases, as `fold-plan sweep` runs it (its budget of sample batches per
+/// cell, so the same rows on any machine apart from the seconds); one row per cell, JSON.
+#[pyfunction]
+#[pyo3(signature = (robot, x_f, cases=vec![0, 1, 2, 3], problem=None, jobs=None, batches=5,
+    time_limit=20.0, seed=None, shard=None, srdf=None, joint_limits=None,
+    package_paths=Vec::new()))]
+#[allow(clippy::too_many_arguments)]
+fn sweep(
+    py: Python<'_>,
+    robot: PathBuf,
+    x_f: (f64, f64, f64),
+    cases: Vec<u8>,
+    problem: Option<PathBuf>,
+    jobs: Option<usize>,
+    batches: u64,
+    time_limit: f64,
+    seed: Option<u64>,
+    shard: Option<(usize, usize)>,
+    srdf: Option<PathBuf>,
+    joint_limits: Option<PathBuf>,
+    package_paths: Vec<PathBuf>,
+) -> PyResult<String> {
+    let values = grid_values(x_f.0, x_f.1, x_f.2).map_err(|e| bad(format!("x_f: {e}")))?;
+    let cases = cases
+        .iter()
+        .map(|&c| {
+            RelaxCase::from_number(c).ok_or_else(|| bad(format!("case {c}: expected 0, 1, 2 or 3")))
+        })
+        .collect::<PyResult<Vec<_>>>()?;
+    if batches == 0 {
+        return Err(bad("batches must be at least 1"));
+    }
+    if !(time_limit.is_finite() && time_limit > 0.0) {
+        return Err(bad(format!(
+            "time_limit = {time_limit}: expected a positive number of seconds"
+        )));
+    }
+    let jobs = match jobs {
+        Some(0) => return Err(bad("jobs must be at least 1")),
+        Some(j) => j,
+        None => std::thread::available_parallelism().map_or(1, |n| n.get()),
+    };
+    let mut cells = grid(&values, None, &cases);
+    if let Some((i, n)) = shard {
+        if i == 0 || n == 0 || i > n {
+            return Err(bad(format!("shard ({i}, {n}): expected 1 <= i <= n")));
+        }
+        cells = shard_of(cells, i, n);
+    }
+    let spec = spec_of(problem, None, None, None)?;
+    let seed = seed.unwrap_or(spec.planner.seed);
+    let (robot, srdf) = robot_files(robot, srdf, joint_limits, package_paths)
+        .load()
+        .map_err(bad)?;
+    let setup = SweepSetup::new(Arc::new(robot), srdf, spec, None, "atlas").map_err(bad)?;
+    let planner = pipeline_planner(batches, time_limit, seed, None);
+    let results = py
+        .detach(|| run_sweep(&setup, &cells, jobs, &planner, &|_| {}, None))
+        .map_err(|e| bad(format!("jobs = {jobs}: cannot start the threads: {e}")))?
+        .ok_or_else(|| bad("the sweep stopped"))?;
+    let rows: Vec<serde_json::Value> = results
+        .iter()
+        .map(|r| {
+            serde_json::json!({
+                "x_f": r.cell.x_f,
+                "case": r.cell.case.number(),
+                "planner": r.planner,
+                "feasible": r.feasible,
+                "reason": r.reason(),
+                "seconds": r.seconds,
+                "states": r.states,
+            })
+        })
+        .collect();
+    Ok(serde_json::Value::from(rows).to_string())
+}
+
 /// The loop height h_m (metres) of the folded state of material `eta`.
 #[pyfunction]
 #[pyo3(signature = (eta, length=1.0, thickness=1e-3, width=1.0))]
@@ -244,6 +325,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(plan_fold, m)?)?;
     m.add_function(wrap_pyfunction!(verify, m)?)?;
     m.add_function(wrap_pyfunction!(fold_path, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep, m)?)?;
     m.add_function(wrap_pyfunction!(hm, m)?)?;
     m.add_function(wrap_pyfunction!(estimate_eta, m)?)?;
     Ok(())

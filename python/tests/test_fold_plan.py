@@ -1,7 +1,11 @@
 """The Python package against independent figures: the analytic linear and circular
 paths, h_m and its inverse, the plan's own verify and a tampered copy, determinism."""
 
+import csv
+import io
 import json
+import os
+import subprocess
 from pathlib import Path
 
 import numpy as np
@@ -100,3 +104,29 @@ def test_bad_input_raises_with_the_cli_sentence():
         fold_plan.plan_fold(robot=ROOT / "nowhere.urdf")
     with pytest.raises(fold_plan.FoldPlanError, match="path does not use eta"):
         fold_plan.plan_fold(robot=ROBOT, path="linear", eta=1e4)
+
+
+def test_a_sweep_gives_the_rows_of_the_command():
+    rows = fold_plan.sweep(robot=ROBOT, x_f=(0.2, 0.5, 0.1), cases=(0, 3), jobs=2)
+    assert [(r["x_f"], r["case"]) for r in rows] == [
+        (x, c) for x in (0.2, 0.3, 0.4, 0.5) for c in (0, 3)
+    ]
+    # The command's CSV on the same grid (FOLD_PLAN_EXE names the binary; CI sets it):
+    # the same cells feasible, the same reasons.
+    exe = os.environ.get("FOLD_PLAN_EXE")
+    if exe:
+        out = subprocess.run(
+            [exe, "sweep", "--robot", str(ROBOT), "--x-f", "0.2:0.5:0.1", "--cases", "0,3", "--quiet"],
+            check=True, capture_output=True, text=True,
+        ).stdout
+        cli = list(csv.DictReader(io.StringIO(out)))
+        assert [r["feasible"] == "true" for r in cli] == [r["feasible"] for r in rows]
+        assert [r["reason"] for r in cli] == [r["reason"] for r in rows]
+    # The towel at 0.4 m plans with every relaxation, and not without any.
+    by = {(r["x_f"], r["case"]): r for r in rows}
+    assert by[(0.4, 3)]["feasible"] and not by[(0.4, 0)]["feasible"]
+    half = fold_plan.sweep(robot=ROBOT, x_f=(0.2, 0.5, 0.1), cases=(0, 3), shard=(1, 2))
+    key = lambda r: (r["x_f"], r["case"], r["feasible"], r["reason"], r["states"])
+    assert len(half) == 4 and {key(r) for r in half} <= {key(r) for r in rows}
+    with pytest.raises(fold_plan.FoldPlanError, match="case 7"):
+        fold_plan.sweep(robot=ROBOT, x_f=(0.2, 0.5, 0.1), cases=(7,))
