@@ -11,7 +11,7 @@
 use super::branch::Branch;
 use super::continuation::Step;
 use super::displacement::{
-    defaults, design_path, exec_problem, execute_observed, lowest_forward, path_travel, Design,
+    defaults, design_path, exec_family, execute_observed, lowest_forward, path_travel, Design,
     Execution,
 };
 use super::elastica::X;
@@ -82,10 +82,7 @@ pub fn branch_diagram(
     )?;
     if let (true, Some(from)) = (execution.snapped, last) {
         let big_l = path.length_moving();
-        let build = |p: f64| {
-            let q = path.pose(p);
-            exec_problem(eta_m, h, -big_l, 1.6 * big_l, (q.x, q.z, q.angle))
-        };
+        let build = exec_family(path.as_ref(), eta_m, h, 0.0);
         let branch = Branch {
             build: &build,
             c_scale: path_travel(path.as_ref()),

@@ -52,6 +52,8 @@ pub mod defaults {
     pub const TOUCH_TOL_P: f64 = 1e-9;
     /// Gap (metres) between the upper and lower layer that counts as touching.
     pub const TOUCH_TOL_Z: f64 = 1e-4;
+    /// Longest free string of an execution, as a multiple of L (its mesh length).
+    pub const LEN_MAX_PER_L: f64 = 1.6;
     /// Smallest progress step before the march is declared stuck (limit point).
     pub const MIN_DP: f64 = 1e-7;
 }
@@ -189,6 +191,23 @@ pub(crate) fn exec_problem(
     }
 }
 
+/// The executed-fold problem of material `eta_m` at progress p of `path` (the strip
+/// folded at `x_f`, its free string at most [`defaults::LEN_MAX_PER_L`] L long): the
+/// family the march follows.
+pub(crate) fn exec_family<'a>(
+    path: &'a dyn FoldPath,
+    eta_m: f64,
+    h: f64,
+    x_f: f64,
+) -> impl Fn(f64) -> Problem + 'a {
+    let big_l = path.length_moving();
+    move |p: f64| {
+        let q = path.pose(p);
+        let len_max = defaults::LEN_MAX_PER_L * big_l;
+        exec_problem(eta_m, h, x_f - big_l, len_max, (q.x, q.z, q.angle))
+    }
+}
+
 /// Execute `path` on material `eta_m` (strip folded in the middle at the path's x_f);
 /// `x_target` is where the edge should land (x_f + L; the module doc defines d).
 ///
@@ -223,7 +242,7 @@ pub fn execute_observed(
     let h = strip.thickness;
     let big_l = path.length_moving();
     let x_e = x_f - big_l;
-    let len_max = 1.6 * big_l;
+    let len_max = defaults::LEN_MAX_PER_L * big_l;
     let spacing = defaults::SPACING_PER_L * big_l;
     let phase = "displacement (executed fold)";
 
@@ -342,10 +361,7 @@ pub fn execute_observed(
     // 4. March along the path until the first touch (the one stopping rule of the
     // module doc); where the march stalls, the arclength continuation looks for the limit
     // point it stalled at.
-    let build_p = |p: f64| {
-        let q = path.pose(p);
-        exec_problem(eta_m, h, x_e, len_max, (q.x, q.z, q.angle))
-    };
+    let build_p = exec_family(path, eta_m, h, x_f);
     let touch = |s: &Step| -> (f64, f64, f64, f64) {
         let sh = s.problem.shapes(&s.nodes).remove(0);
         let (z, sc, xc) = lowest_forward(&sh);
@@ -690,11 +706,7 @@ mod tests {
         assert!(ex.snapped && ex.gap > 0.01, "{ex:?}");
         assert!((0.55..0.614).contains(&p_lp), "limit point at {p_lp}");
         let nodes = ex.limit_nodes.clone().unwrap();
-        let big_l = path.length_moving();
-        let at = |p: f64| {
-            let q = path.pose(p);
-            exec_problem(eta_m, 1e-3, -big_l, 1.6 * big_l, (q.x, q.z, q.angle))
-        };
+        let at = exec_family(&path, eta_m, 1e-3, 0.0);
         let dist = |a: &[[f64; 7]], b: &[[f64; 7]]| {
             a.iter()
                 .zip(b)
