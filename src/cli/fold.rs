@@ -46,6 +46,11 @@ pub struct FoldArgs {
     /// Draw the fold (side view, top view, joint trajectories) into this SVG file.
     #[arg(long, value_name = "FILE")]
     pub svg: Option<PathBuf>,
+    /// Write a 3D viewer of the plan into this HTML file: one self-contained page (no
+    /// network access) with the robot's collision geometry, the table, the garment and
+    /// both gripper paths, a time slider and play/pause; orbit and zoom with the mouse.
+    #[arg(long, value_name = "FILE")]
+    pub html: Option<PathBuf>,
     /// Print nothing but errors.
     #[arg(long)]
     pub quiet: bool,
@@ -129,6 +134,7 @@ pub fn run(args: &FoldArgs) -> Result<(), CliError> {
         .inputs(args.problem.input_files())
         .output("--out", args.out.as_deref())
         .output("--svg", args.svg.as_deref())
+        .output("--html", args.html.as_deref())
         .check()?;
     let _ = ctrlc::set_handler(|| CANCEL.store(true, Ordering::SeqCst));
     let task = Arc::new(args.problem.task()?);
@@ -162,6 +168,17 @@ pub fn run(args: &FoldArgs) -> Result<(), CliError> {
     }
     if let Some(svg) = &args.svg {
         super::picture::draw(&task, &plan, svg)?;
+    }
+    if let Some(html) = &args.html {
+        let summary = format!(
+            "{} states over {:.2} s; planner {}, seed {seed}; verify: {}, minimum clearance {:.3} m",
+            plan.states.len(),
+            plan.duration(),
+            args.planner,
+            if report.valid { "valid" } else { "INVALID" },
+            report.min_clearance
+        );
+        super::viewer::write(&task, &plan, &summary, html)?;
     }
     if !args.quiet {
         print_summary(

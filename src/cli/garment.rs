@@ -5,7 +5,7 @@
 //! fold is in the middle, so the moving part is L = length / 2 (towel: `--length 0.59`).
 
 use super::files::{write_output, Outputs};
-use super::plot::{garment_polyline, heat_map, lines, path_points, Series};
+use super::plot::{heat_map, lines, path_points, Series};
 use super::syntax::eta_in_range;
 use super::CliError;
 use clap::{Args, Subcommand, ValueEnum};
@@ -628,13 +628,13 @@ fn figures(dir: &Path) -> Result<(), CliError> {
             }
             series.push(Series {
                 label: format!("{name} {tag}"),
-                points: garment_polyline(&ph, k, i),
+                points: ph.garment_polyline(k, i),
             });
         }
         if n > 2 {
             series.push(Series {
                 label: format!("{name} middle"),
-                points: garment_polyline(&ph, k, n / 2),
+                points: ph.garment_polyline(k, n / 2),
             });
         }
     }

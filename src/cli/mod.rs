@@ -20,6 +20,7 @@ pub mod sweep_picture;
 pub mod syntax;
 pub mod task;
 pub mod verify;
+pub mod viewer;
 
 use std::fmt;
 use std::path::{Path, PathBuf};

@@ -1,7 +1,7 @@
 //! SVG pictures of the garment model (plotters, SVG backend only).
 
 use fold_plan::garment::displacement::DisplacementRow;
-use fold_plan::garment::{FoldPath, FoldPhases, PathPose};
+use fold_plan::garment::{FoldPath, PathPose};
 use plotters::prelude::*;
 use std::path::Path;
 
@@ -123,24 +123,6 @@ pub fn path_points(path: &dyn FoldPath, n: usize) -> Vec<(f64, f64)> {
             (q.x, q.z)
         })
         .collect()
-}
-
-/// The whole garment (flat parts and free strings) of a phase state as a polyline,
-/// from the far end along the lower layer, round the fold, to the gripper.
-pub fn garment_polyline(ph: &FoldPhases, phase: usize, index: usize) -> Vec<(f64, f64)> {
-    let st = &ph.phases[phase][index];
-    let h = ph.strip.thickness;
-    let x_far = ph.x_f + ph.strip.moving_length();
-    let strings = st.strings();
-    let mut pts = vec![(x_far, 0.5 * h)];
-    for (k, s) in strings.iter().enumerate() {
-        if k == 1 && phase == 3 {
-            // Upper flat part between string 1's landing and string 2's departure.
-            pts.push((s.q[0][4], s.q[0][5]));
-        }
-        pts.extend(s.q.iter().map(|q| (q[4], q[5])));
-    }
-    pts
 }
 
 /// Heat map of the displacement table: rows are designs (physics by eta_t, then linear,

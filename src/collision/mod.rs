@@ -7,7 +7,8 @@
 //! where the spheres overlap, bounding capsules (and, against the environment, the
 //! separation along the object's axes) reject most of the rest (the `capsule` module).
 //!
-//! Owns: collision shapes, allowed pairs, environment objects, padding, the queries. Reads
+//! Owns: collision shapes, allowed pairs, environment objects, padding, the queries, the
+//! shapes as triangle meshes for drawing. Reads
 //! link poses from [`crate::robot`] and walks segments by the one motion rule
 //! ([`crate::planner::motion`], a leaf); it must never import the task, the garment, the
 //! planners or anything above them.
@@ -17,8 +18,10 @@ mod capsule;
 mod error;
 mod model;
 mod query;
+mod render;
 
 pub use allowed::AllowedPairs;
 pub use error::{CollisionError, PaddingError};
 pub use model::{CollisionModel, EnvObject, Exceptions};
 pub use query::{Clearance, CollisionScratch, SegmentCheck, Witness};
+pub use render::TriangleMesh;

@@ -17,6 +17,7 @@ pub mod options;
 pub mod pipeline;
 pub mod plan;
 pub mod plan_file;
+pub mod scene;
 pub mod self_motion;
 pub mod shorten;
 pub mod trajectory;

@@ -55,6 +55,13 @@ pub trait FoldPath: Send + Sync {
     /// Which model made the path, with its material parameter (so that a task can check
     /// that its path is the one its problem asks for).
     fn model(&self) -> PathModel;
+    /// The whole garment in the fold plane at progress p, as a polyline from the far end of
+    /// the fixed part along the lower layer, round the fold, to the held edge, where the
+    /// model knows the garment's shape (the physics path: the solved equilibrium nearest to
+    /// the path at p); `None` where it only knows the edge's path (linear, circular).
+    fn garment_shape(&self, _p: f64) -> Option<Vec<(f64, f64)>> {
+        None
+    }
 }
 
 /// The model of a [`FoldPath`].
@@ -425,6 +432,21 @@ impl FoldPath for PhysicsPath {
     }
     fn model(&self) -> PathModel {
         PathModel::Physics { eta: self.eta }
+    }
+    fn garment_shape(&self, p: f64) -> Option<Vec<(f64, f64)>> {
+        // The solved state whose gripper is nearest to the path at p (the path
+        // interpolates those states, so at a node this is the node's own equilibrium).
+        let at = self.pose(p);
+        let mut best: Option<(f64, usize, usize)> = None;
+        for (k, ph) in self.phases.phases.iter().enumerate() {
+            for (i, s) in ph.iter().enumerate() {
+                let d = (s.gripper[4] - at.x).powi(2) + (s.gripper[5] - at.z).powi(2);
+                if best.is_none_or(|(b, ..)| d < b) {
+                    best = Some((d, k, i));
+                }
+            }
+        }
+        best.map(|(_, k, i)| self.phases.garment_polyline(k, i))
     }
 }
 

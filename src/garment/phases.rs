@@ -473,6 +473,25 @@ impl FoldPhases {
         })
     }
 
+    /// The whole garment (flat parts and free strings) of state `index` of phase `phase`
+    /// (0-based) as a polyline in the fold plane, from the far end along the lower layer,
+    /// round the fold, to the gripper.
+    pub fn garment_polyline(&self, phase: usize, index: usize) -> Vec<(f64, f64)> {
+        let st = &self.phases[phase][index];
+        let h = self.strip.thickness;
+        let x_far = self.x_f + self.strip.moving_length();
+        let strings = st.strings();
+        let mut pts = vec![(x_far, 0.5 * h)];
+        for (k, s) in strings.iter().enumerate() {
+            if k == 1 && phase == 3 {
+                // Upper flat part between string 1's landing and string 2's departure.
+                pts.push((s.q[0][4], s.q[0][5]));
+            }
+            pts.extend(s.q.iter().map(|q| (q[4], q[5])));
+        }
+        pts
+    }
+
     /// Gripper states in time order, the duplicated junction states dropped.
     pub fn gripper_states(&self) -> Vec<(Phase, State)> {
         let mut out: Vec<(Phase, State)> = Vec::new();

@@ -1,0 +1,311 @@
+// The plan viewer of `fold-plan --html`: reads the scene that fold-plan wrote into the
+// page (<script type="application/json" id="fold-plan-scene">) and plays it with three.js.
+// Built into ../assets/viewer.bundle.js by `npm run build` (esbuild); the bundle is what
+// the binary inlines, so the page needs no network.
+//
+// Scene (all SI, the robot's root frame, z up):
+//   links[k]            name of a link that carries collision geometry
+//   bodies[]            { link: k, positions: [x, y, z, ...] in the link frame, indices }
+//   env[]               { name, positions in the root frame, indices }
+//   times[i]            time of state i, s
+//   steps[]             { name, from, to }: state index range of each step (to exclusive)
+//   poses[i]            [x, y, z, qx, qy, qz, qw] per link k, concatenated
+//   grippers[]          { name, path: [x, y, z] per state }
+//   garment             { fold_frame: [x, y, z, qx, qy, qz, qw], width, points (samples
+//                         per polyline), fixed_points (the first ones: the part that
+//                         stays on the table), shape ("equilibrium" or "chord"),
+//                         frames[i]: [x0, z0, x1, z1, ...] in the fold plane }
+//   title, summary      text for the header
+import {
+  AmbientLight,
+  Box3,
+  BufferAttribute,
+  BufferGeometry,
+  Color,
+  DirectionalLight,
+  DoubleSide,
+  Group,
+  HemisphereLight,
+  Line,
+  LineBasicMaterial,
+  Matrix4,
+  Mesh,
+  MeshStandardMaterial,
+  PerspectiveCamera,
+  Quaternion,
+  Scene,
+  Sphere,
+  SphereGeometry,
+  Vector3,
+  WebGLRenderer,
+} from "three";
+import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
+
+const GRIPPER_COLOURS = [0xd62728, 0x2ca02c, 0x9467bd, 0xff7f0e];
+/// Drawing offset of the garment above the table top, m.
+const LIFT = 0.002;
+
+function geometryOf(item) {
+  const g = new BufferGeometry();
+  g.setAttribute("position", new BufferAttribute(new Float32Array(item.positions), 3));
+  g.setIndex(item.indices);
+  g.computeVertexNormals();
+  return g;
+}
+
+/// The state interval [i, i + 1] holding time t and the fraction into it.
+function locate(times, t) {
+  const n = times.length;
+  if (n === 1 || t <= times[0]) return [0, 0];
+  if (t >= times[n - 1]) return [n - 2, 1];
+  let lo = 0;
+  let hi = n - 1;
+  while (hi - lo > 1) {
+    const mid = (lo + hi) >> 1;
+    if (times[mid] <= t) lo = mid;
+    else hi = mid;
+  }
+  const span = times[hi] - times[lo];
+  return [lo, span > 0 ? (t - times[lo]) / span : 0];
+}
+
+function start(scene) {
+  const canvasHost = document.getElementById("view");
+  const renderer = new WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+  renderer.setPixelRatio(window.devicePixelRatio);
+  canvasHost.appendChild(renderer.domElement);
+
+  const world = new Scene();
+  world.background = new Color(0xf4f4f0);
+  world.add(new HemisphereLight(0xffffff, 0x886644, 1.6));
+  world.add(new AmbientLight(0xffffff, 0.4));
+  const sun = new DirectionalLight(0xffffff, 1.8);
+  sun.position.set(2, -1.5, 4);
+  world.add(sun);
+
+  // Robot links.
+  const robotMaterial = new MeshStandardMaterial({
+    color: 0x9aa7b8,
+    metalness: 0.1,
+    roughness: 0.7,
+    flatShading: true,
+  });
+  const linkGroups = scene.links.map(() => {
+    const g = new Group();
+    g.matrixAutoUpdate = false;
+    world.add(g);
+    return g;
+  });
+  for (const b of scene.bodies) {
+    linkGroups[b.link].add(new Mesh(geometryOf(b), robotMaterial));
+  }
+  // Environment (the table and any fixed objects).
+  const envMaterial = new MeshStandardMaterial({ color: 0xc8a878, roughness: 0.9 });
+  for (const e of scene.env) {
+    world.add(new Mesh(geometryOf(e), envMaterial));
+  }
+
+  // Gripper paths: the whole path faint, the part travelled so far bright, a marker at
+  // the tool centre point.
+  const grippers = scene.grippers.map((gr, k) => {
+    const colour = GRIPPER_COLOURS[k % GRIPPER_COLOURS.length];
+    const pts = new Float32Array(gr.path.flat());
+    const geo = new BufferGeometry();
+    geo.setAttribute("position", new BufferAttribute(pts, 3));
+    const full = new Line(
+      geo,
+      new LineBasicMaterial({ color: colour, transparent: true, opacity: 0.3 }),
+    );
+    const done = new Line(geo.clone(), new LineBasicMaterial({ color: colour }));
+    const marker = new Mesh(
+      new SphereGeometry(0.012, 16, 12),
+      new MeshStandardMaterial({ color: colour }),
+    );
+    world.add(full, done, marker);
+    return { done, marker, path: gr.path };
+  });
+
+  // The garment: one ribbon along the fold-plane polyline, across its width.
+  const gm = scene.garment;
+  const foldFrame = new Matrix4().compose(
+    new Vector3(gm.fold_frame[0], gm.fold_frame[1], gm.fold_frame[2]),
+    new Quaternion(gm.fold_frame[3], gm.fold_frame[4], gm.fold_frame[5], gm.fold_frame[6]),
+    new Vector3(1, 1, 1),
+  );
+  const np = gm.points;
+  const ribbonPos = new Float32Array(np * 2 * 3);
+  const ribbonCol = new Float32Array(np * 2 * 3);
+  const fixedColour = new Color(0x3c3ca0);
+  const heldColour = new Color(0x5aa0e6);
+  const ribbonIdx = [];
+  for (let i = 0; i < np; i++) {
+    const c = i < gm.fixed_points ? fixedColour : heldColour;
+    for (let s = 0; s < 2; s++) {
+      ribbonCol.set([c.r, c.g, c.b], (2 * i + s) * 3);
+    }
+    if (i + 1 < np) {
+      const a = 2 * i;
+      ribbonIdx.push(a, a + 1, a + 2, a + 1, a + 3, a + 2);
+    }
+  }
+  const ribbonGeo = new BufferGeometry();
+  ribbonGeo.setAttribute("position", new BufferAttribute(ribbonPos, 3));
+  ribbonGeo.setAttribute("color", new BufferAttribute(ribbonCol, 3));
+  ribbonGeo.setIndex(ribbonIdx);
+  const ribbon = new Mesh(
+    ribbonGeo,
+    new MeshStandardMaterial({ vertexColors: true, side: DoubleSide, roughness: 0.95 }),
+  );
+  ribbon.matrixAutoUpdate = false;
+  ribbon.matrix.copy(foldFrame);
+  world.add(ribbon);
+
+  // Camera: framing the robot (at its first state) and the table, from the front
+  // right, above the table; the orbit turns about the garment's folding line.
+  const camera = new PerspectiveCamera(40, 1, 0.01, 100);
+  camera.up.set(0, 0, 1);
+  const controls = new OrbitControls(camera, renderer.domElement);
+  controls.enableDamping = true;
+  function frameAll() {
+    const box = new Box3().setFromObject(world);
+    const sphere = box.getBoundingSphere(new Sphere());
+    const target = new Vector3().setFromMatrixPosition(foldFrame).lerp(sphere.center, 0.5);
+    const dist = (0.8 * sphere.radius) / Math.sin((camera.fov * Math.PI) / 360);
+    const dir = new Vector3(1.0, -0.9, 0.75).normalize();
+    camera.position.copy(target).addScaledVector(dir, dist);
+    camera.near = dist / 100;
+    camera.far = dist * 10;
+    camera.updateProjectionMatrix();
+    controls.target.copy(target);
+    controls.update();
+  }
+
+  // Playback.
+  const times = scene.times;
+  const duration = times[times.length - 1];
+  const slider = document.getElementById("time");
+  const play = document.getElementById("play");
+  const label = document.getElementById("clock");
+  const stepName = (i) => {
+    const s = scene.steps.find((x) => i >= x.from && i < x.to);
+    return s ? s.name : "";
+  };
+  const pa = new Vector3();
+  const pb = new Vector3();
+  const qa = new Quaternion();
+  const qb = new Quaternion();
+  const one = new Vector3(1, 1, 1);
+  let now = 0;
+
+  function show(t) {
+    now = Math.min(Math.max(t, 0), duration);
+    const [i, f] = locate(times, now);
+    const j = Math.min(i + 1, times.length - 1);
+    const A = scene.poses[i];
+    const B = scene.poses[j];
+    linkGroups.forEach((g, k) => {
+      const o = 7 * k;
+      pa.set(A[o], A[o + 1], A[o + 2]);
+      pb.set(B[o], B[o + 1], B[o + 2]);
+      qa.set(A[o + 3], A[o + 4], A[o + 5], A[o + 6]);
+      qb.set(B[o + 3], B[o + 4], B[o + 5], B[o + 6]);
+      pa.lerp(pb, f);
+      qa.slerp(qb, f);
+      g.matrix.compose(pa, qa, one);
+    });
+    for (const gr of grippers) {
+      gr.done.geometry.setDrawRange(0, i + 2);
+      const a = gr.path[i];
+      const b = gr.path[j];
+      gr.marker.position.set(
+        a[0] + f * (b[0] - a[0]),
+        a[1] + f * (b[1] - a[1]),
+        a[2] + f * (b[2] - a[2]),
+      );
+    }
+    const GA = gm.frames[i];
+    const GB = gm.frames[j];
+    const w = gm.width / 2;
+    for (let k = 0; k < np; k++) {
+      const x = GA[2 * k] + f * (GB[2 * k] - GA[2 * k]);
+      const z = GA[2 * k + 1] + f * (GB[2 * k + 1] - GA[2 * k + 1]);
+      // Drawn LIFT above its true height, so that the layer on the table is not lost in
+      // the table top's depth.
+      ribbonPos.set([x, -w, z + LIFT, x, w, z + LIFT], 2 * k * 3);
+    }
+    ribbonGeo.attributes.position.needsUpdate = true;
+    ribbonGeo.computeVertexNormals();
+    ribbonGeo.computeBoundingSphere();
+    slider.value = String(Math.round((1000 * now) / (duration || 1)));
+    label.textContent = `t = ${now.toFixed(2)} s of ${duration.toFixed(2)} s · ${stepName(
+      f < 0.5 ? i : j,
+    )}`;
+  }
+
+  let playing = false;
+  let last = null;
+  play.addEventListener("click", () => {
+    playing = !playing;
+    if (playing && now >= duration) now = 0;
+    play.textContent = playing ? "pause" : "play";
+    last = null;
+  });
+  slider.addEventListener("input", () => {
+    show((Number(slider.value) / 1000) * duration);
+  });
+
+  function resize() {
+    const w = canvasHost.clientWidth;
+    const h = canvasHost.clientHeight;
+    renderer.setSize(w, h, false);
+    renderer.domElement.style.width = `${w}px`;
+    renderer.domElement.style.height = `${h}px`;
+    camera.aspect = w / Math.max(h, 1);
+    camera.updateProjectionMatrix();
+  }
+  window.addEventListener("resize", resize);
+  resize();
+
+  show(0);
+  world.updateMatrixWorld(true);
+  frameAll();
+  const hash = /t=([0-9.]+)/.exec(window.location.hash);
+  if (hash) show(Number(hash[1]));
+  let frames = 0;
+  function frame(ms) {
+    if (playing) {
+      if (last !== null) {
+        const t = now + (ms - last) / 1000;
+        if (t >= duration) {
+          playing = false;
+          play.textContent = "play";
+        }
+        show(t);
+      }
+      last = ms;
+    }
+    controls.update();
+    renderer.render(world, camera);
+    frames += 1;
+    if (frames === 2) document.body.dataset.ready = "true";
+    requestAnimationFrame(frame);
+  }
+  requestAnimationFrame(frame);
+  window.foldPlanViewer = { show, duration, get time() { return now; } };
+}
+
+function main() {
+  const el = document.getElementById("fold-plan-scene");
+  const scene = JSON.parse(el.textContent);
+  document.getElementById("title").textContent = scene.title;
+  document.getElementById("summary").textContent = scene.summary;
+  try {
+    start(scene);
+  } catch (e) {
+    document.getElementById("summary").textContent = `the viewer failed: ${e}`;
+    document.body.dataset.error = String(e);
+    throw e;
+  }
+}
+
+main();
