@@ -246,12 +246,20 @@ def sweep(
     srdf: Optional[Path] = None,
     joint_limits: Optional[Path] = None,
     package_paths: Sequence[Path] = (),
+    yaw: Optional[Tuple[float, float, float]] = None,
+    near_side: Optional[Tuple[float, float, float]] = None,
 ) -> List[dict]:
     """A workspace sweep, as ``fold-plan sweep`` runs it: one dict per cell (``x_f``,
-    ``case``, ``planner``, ``feasible``, ``reason``, ``seconds``, ``states``), in grid order.
+    ``case``, ``planner``, ``feasible``, ``reason``, ``seconds``, ``states``, and in a 2D
+    sweep ``yaw_rad`` or ``near_side``), in grid order (x_f, then the second axis, then
+    the case).
 
     Args:
         x_f: the folding-line positions, (start, stop, step) in m, inclusive.
+        yaw: a 2D sweep over the folding line's yaw, (start, stop, step) in radians (the
+            command's ``--yaw`` takes degrees).
+        near_side: a 2D sweep over the garment's near side from the torso axis, (start,
+            stop, step) in m. Give at most one of ``yaw`` and ``near_side``.
         cases: relaxation cases (0 none, 1 elevation + azimuth, 2 elevation + torso with
             the azimuth fixed, 3 all).
         batches: sample batches per cell (the budget: the same rows on any machine apart
@@ -271,6 +279,8 @@ def sweep(
         srdf=_opt(srdf),
         joint_limits=_opt(joint_limits),
         package_paths=[fspath(p) for p in package_paths],
+        yaw=None if yaw is None else tuple(float(v) for v in yaw),
+        near_side=None if near_side is None else tuple(float(v) for v in near_side),
     )
     return json.loads(text)
 

@@ -47,6 +47,8 @@ def sweep(
     srdf: Optional[str] = ...,
     joint_limits: Optional[str] = ...,
     package_paths: Sequence[str] = ...,
+    yaw: Optional[Tuple[float, float, float]] = ...,
+    near_side: Optional[Tuple[float, float, float]] = ...,
 ) -> str: ...
 def hm(eta: float, length: float = ..., thickness: float = ..., width: float = ...) -> float: ...
 def estimate_eta(

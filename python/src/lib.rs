@@ -11,7 +11,7 @@ use fold_plan::fold::{plan_fold as plan, FoldPlanOptions};
 use fold_plan::garment::{CircularPath, FoldPath, LinearPath, PhysicsPath, Strip};
 use fold_plan::robot::RobotFileSet;
 use fold_plan::sweep::{
-    grid, grid_values, pipeline_planner, run_sweep, shard as shard_of, SweepSetup,
+    grid, grid_values, pipeline_planner, run_sweep, shard as shard_of, SecondAxis, SweepSetup,
 };
 use fold_plan::task::{build_path, FoldSpec, FoldTask, PathKind, RelaxCase};
 use pyo3::exceptions::PyException;
@@ -230,7 +230,7 @@ fn fold_path(
 #[pyfunction]
 #[pyo3(signature = (robot, x_f, cases=vec![0, 1, 2, 3], problem=None, jobs=None, batches=5,
     time_limit=20.0, seed=None, shard=None, srdf=None, joint_limits=None,
-    package_paths=Vec::new()))]
+    package_paths=Vec::new(), yaw=None, near_side=None))]
 #[allow(clippy::too_many_arguments)]
 fn sweep(
     py: Python<'_>,
@@ -246,8 +246,26 @@ fn sweep(
     srdf: Option<PathBuf>,
     joint_limits: Option<PathBuf>,
     package_paths: Vec<PathBuf>,
+    yaw: Option<(f64, f64, f64)>,
+    near_side: Option<(f64, f64, f64)>,
 ) -> PyResult<String> {
     let values = grid_values(x_f.0, x_f.1, x_f.2).map_err(|e| bad(format!("x_f: {e}")))?;
+    let (second, second_values) = match (yaw, near_side) {
+        (Some(_), Some(_)) => {
+            return Err(bad(
+                "yaw and near_side: a 2D sweep has one second axis, give one of them",
+            ))
+        }
+        (Some(r), None) => (
+            Some(SecondAxis::Yaw),
+            Some(grid_values(r.0, r.1, r.2).map_err(|e| bad(format!("yaw: {e}")))?),
+        ),
+        (None, Some(r)) => (
+            Some(SecondAxis::NearSide),
+            Some(grid_values(r.0, r.1, r.2).map_err(|e| bad(format!("near_side: {e}")))?),
+        ),
+        (None, None) => (None, None),
+    };
     let cases = cases
         .iter()
         .map(|&c| {
@@ -267,7 +285,7 @@ fn sweep(
         Some(j) => j,
         None => std::thread::available_parallelism().map_or(1, |n| n.get()),
     };
-    let mut cells = grid(&values, None, &cases);
+    let mut cells = grid(&values, second_values.as_deref(), &cases);
     if let Some((i, n)) = shard {
         if i == 0 || n == 0 || i > n {
             return Err(bad(format!("shard ({i}, {n}): expected 1 <= i <= n")));
@@ -279,7 +297,7 @@ fn sweep(
     let (robot, srdf) = robot_files(robot, srdf, joint_limits, package_paths)
         .load()
         .map_err(bad)?;
-    let setup = SweepSetup::new(Arc::new(robot), srdf, spec, None, "atlas").map_err(bad)?;
+    let setup = SweepSetup::new(Arc::new(robot), srdf, spec, second, "atlas").map_err(bad)?;
     let planner = pipeline_planner(batches, time_limit, seed, None);
     let results = py
         .detach(|| run_sweep(&setup, &cells, jobs, &planner, &|_| {}, None))
@@ -288,7 +306,7 @@ fn sweep(
     let rows: Vec<serde_json::Value> = results
         .iter()
         .map(|r| {
-            serde_json::json!({
+            let mut row = serde_json::json!({
                 "x_f": r.cell.x_f,
                 "case": r.cell.case.number(),
                 "planner": r.planner,
@@ -296,7 +314,11 @@ fn sweep(
                 "reason": r.reason(),
                 "seconds": r.seconds,
                 "states": r.states,
-            })
+            });
+            if let (Some(axis), Some(v)) = (second, r.cell.second) {
+                row[axis.name()] = serde_json::json!(v);
+            }
+            row
         })
         .collect();
     Ok(serde_json::Value::from(rows).to_string())

@@ -4,6 +4,7 @@ paths, h_m and its inverse, the plan's own verify and a tampered copy, determini
 import csv
 import io
 import json
+import math
 import os
 import subprocess
 from pathlib import Path
@@ -130,3 +131,29 @@ def test_a_sweep_gives_the_rows_of_the_command():
     assert len(half) == 4 and {key(r) for r in half} <= {key(r) for r in rows}
     with pytest.raises(fold_plan.FoldPlanError, match="case 7"):
         fold_plan.sweep(robot=ROBOT, x_f=(0.2, 0.5, 0.1), cases=(7,))
+
+
+def test_a_2d_sweep_gives_the_rows_of_the_command():
+    # The folding line's yaw at 0 and 15 degrees (radians here, degrees at the command).
+    step = math.radians(15)
+    rows = fold_plan.sweep(robot=ROBOT, x_f=(0.3, 0.4, 0.1), yaw=(0.0, step, step), cases=(3,))
+    # Grid values are rounded to 1e-9 (as the command's), so that 0.1 steps give 0.3.
+    assert [(r["x_f"], r["case"]) for r in rows] == [(x, 3) for x in (0.3, 0.4) for _ in "ab"]
+    assert [r["yaw_rad"] for r in rows] == pytest.approx([0.0, step] * 2, abs=1e-9)
+    near = fold_plan.sweep(robot=ROBOT, x_f=(0.4, 0.4, 0.1), near_side=(0.2, 0.3, 0.1), cases=(3,))
+    assert [(r["x_f"], r["near_side"]) for r in near] == [(0.4, 0.2), (0.4, 0.3)]
+    exe = os.environ.get("FOLD_PLAN_EXE")
+    if exe:
+        out = subprocess.run(
+            [exe, "sweep", "--robot", str(ROBOT), "--x-f", "0.3:0.4:0.1", "--yaw", "0:15:15",
+             "--cases", "3", "--quiet"],
+            check=True, capture_output=True, text=True,
+        ).stdout
+        cli = list(csv.DictReader(io.StringIO(out)))
+        # (The command rounds its degrees, this its radians, to 1e-9.)
+        assert [float(r["yaw_rad"]) for r in cli] == pytest.approx([r["yaw_rad"] for r in rows], abs=1e-9)
+        assert [r["feasible"] == "true" for r in cli] == [r["feasible"] for r in rows]
+        assert [r["reason"] for r in cli] == [r["reason"] for r in rows]
+        assert [int(r["states"] or 0) for r in cli] == [r["states"] or 0 for r in rows]
+    with pytest.raises(fold_plan.FoldPlanError, match="one second axis"):
+        fold_plan.sweep(robot=ROBOT, x_f=(0.4, 0.4, 0.1), yaw=(0, 0, 1), near_side=(0.2, 0.2, 1))
