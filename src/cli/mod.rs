@@ -17,10 +17,12 @@ pub mod robot;
 pub mod sweep;
 pub mod sweep_merge;
 pub mod sweep_picture;
+pub mod sweep_volume;
 pub mod syntax;
 pub mod task;
 pub mod verify;
 pub mod viewer;
+pub mod volume_picture;
 
 use std::fmt;
 use std::path::{Path, PathBuf};

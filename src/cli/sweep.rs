@@ -18,7 +18,7 @@ use super::CliError;
 
 #[derive(Debug, Clone, clap::Args)]
 pub struct SweepArgs {
-    /// `merge`: join the CSVs of a sharded sweep.
+    /// `merge`: join the CSVs of a sharded sweep; `volume`: the feasible set's volume.
     #[command(subcommand)]
     pub sub: Option<Box<SweepSub>>,
     #[command(flatten)]
@@ -139,7 +139,10 @@ impl GridArgs {
 pub enum SweepSub {
     /// Join the CSVs of a sharded sweep into the whole sweep's CSV, checking that they
     /// are shards of one grid (the same --x-f, --cases and second axis) and cover it.
-    Merge(super::sweep_merge::MergeArgs),
+    Merge(Box<super::sweep_merge::MergeArgs>),
+    /// The volume of the feasible set over (x_f, near side, yaw) per case, by adaptive
+    /// refinement: lower and upper bounds, queries spent, ratios and nesting of the cases.
+    Volume(Box<super::sweep_volume::VolumeArgs>),
 }
 
 /// A sweep cell's planner by name.
@@ -160,8 +163,10 @@ pub fn cell_planner(
 
 pub fn run(args: &SweepArgs) -> Result<(), CliError> {
     if let Some(sub) = &args.sub {
-        let SweepSub::Merge(m) = sub.as_ref();
-        return super::sweep_merge::run(m);
+        return match sub.as_ref() {
+            SweepSub::Merge(m) => super::sweep_merge::run(m),
+            SweepSub::Volume(v) => super::sweep_volume::run(v),
+        };
     }
     let Axes {
         x_f,

@@ -145,6 +145,7 @@ impl CellResult {
 }
 
 /// What one sweep needs besides its cells.
+#[derive(Clone)]
 pub struct SweepSetup {
     /// The robot.
     pub robot: Arc<Robot>,
@@ -179,6 +180,14 @@ impl SweepSetup {
             planner: planner.to_string(),
             path,
         })
+    }
+
+    /// The same setup with the fold line's yaw set to `yaw` (rad), for a sweep over a
+    /// third axis: the fold path lies in the fold plane and does not depend on it.
+    pub fn with_yaw(&self, yaw: f64) -> SweepSetup {
+        let mut s = self.clone();
+        s.spec.fold.yaw = yaw;
+        s
     }
 }
 

@@ -9,7 +9,8 @@
 //! dropped; a panic inside a planner is caught and recorded the same way.
 //!
 //! Owns: grids and shards, cells and their budgets, the parallel run, the records (CSV,
-//! feasible ranges). It drives a planner given as a closure (the fold pipeline or the IK
+//! feasible ranges), and the volume of the feasible set over (x_f, near side, yaw) by
+//! adaptive refinement ([`volume`]). It drives a planner given as a closure (the fold pipeline or the IK
 //! baseline) and knows nothing of plotting or the CLI.
 
 mod cell;
@@ -18,6 +19,8 @@ mod planners;
 mod record;
 mod run;
 mod starter;
+pub mod volume;
+mod volume_run;
 
 pub use cell::{cell_task, run_cell, Attempt, CellFailure, CellResult, Share, SweepSetup};
 pub use grid::{
@@ -28,3 +31,4 @@ pub use planners::{baseline_planner, pipeline_planner, CellPlanner, SWEEP_MANIFO
 pub use record::{csv, feasible_ranges};
 pub use run::run_sweep;
 pub use starter::{starter_problem, Starter, StarterError, StarterOptions};
+pub use volume_run::{shard_points, VolumeSetup};
