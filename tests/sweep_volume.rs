@@ -99,6 +99,7 @@ fn points_agree_between_runs_and_the_bounds_nest() {
     // The adaptive run at the same resolution from first cells of 0.2 m x 0.2 m x 30 deg:
     // each of its points as in the full grid, and no more points than the full grid.
     let adaptive = tmp("volume-adaptive.csv");
+    let page = tmp("volume-adaptive.html");
     let (out_a, _) = volume(&[
         "--cases",
         "3",
@@ -108,11 +109,35 @@ fn points_agree_between_runs_and_the_bounds_nest() {
         "1",
         "--out",
         adaptive.to_str().unwrap(),
+        "--html",
+        page.to_str().unwrap(),
     ]);
+    // The 3D page: self-contained, its boundary cells those of the summary and its points
+    // those of the CSV.
+    let html = std::fs::read_to_string(&page).unwrap();
+    assert!(!html.contains(" src=") && !html.contains("<link"));
+    let open = "<script type=\"application/json\" id=\"fold-plan-scene\">";
+    let start = html.find(open).unwrap() + open.len();
+    let end = start + html[start..].find("</script>").unwrap();
+    let scene: serde_json::Value = serde_json::from_str(&html[start..end]).unwrap();
+    assert_eq!(scene["kind"], "volume");
+    let case = &scene["cases"][0];
+    let boundary: usize = out_a
+        .lines()
+        .find(|l| l.starts_with("| 3 |"))
+        .unwrap()
+        .split('|')
+        .nth(6)
+        .unwrap()
+        .trim()
+        .parse()
+        .unwrap();
+    assert_eq!(case["boundary"].as_array().unwrap().len(), 6 * boundary);
     let some = points(&adaptive);
     for (k, v) in &some {
         assert_eq!(all.get(k), Some(v), "point {k:?}");
     }
+    assert_eq!(case["points"].as_array().unwrap().len(), 4 * some.len());
     let (lo_f, up_f, q_f) = bounds(&out_full);
     let (lo_a, up_a, q_a) = bounds(&out_a);
     assert_eq!(q_f, 12);

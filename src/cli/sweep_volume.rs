@@ -74,6 +74,10 @@ pub struct VolumeArgs {
     /// Draw slices of the feasible set per case into this SVG.
     #[arg(long, value_name = "FILE")]
     pub svg: Option<PathBuf>,
+    /// Write the feasible set in 3D (inside and boundary cells per case, the planned
+    /// points) into this self-contained HTML page.
+    #[arg(long, value_name = "FILE")]
+    pub html: Option<PathBuf>,
     /// No progress bar.
     #[arg(long)]
     pub quiet: bool,
@@ -267,8 +271,10 @@ pub fn run(args: &VolumeArgs) -> Result<(), CliError> {
         .inputs(inputs)
         .output("--out", args.out.as_deref())
         .output("--svg", args.svg.as_deref())
+        .output("--html", args.html.as_deref())
         .check()?;
     let (robot, srdf, spec) = args.problem.load()?;
+    let name = spec.name.clone();
     let seed = args.seed.unwrap_or(spec.planner.seed);
     let base = SweepSetup::new(robot, srdf, spec, None, &args.planner).map_err(super::bad)?;
     let setup = VolumeSetup::new(&base, bx, cases.clone());
@@ -352,13 +358,20 @@ pub fn run(args: &VolumeArgs) -> Result<(), CliError> {
         write_rows(out, &rows)?;
     }
     let volumes = setup.volumes(&known).expect("no point is needed");
-    print!("{}", summary(&bx, &volumes, &known, &rows, &cases));
+    let text = summary(&bx, &volumes, &known, &rows, &cases);
+    print!("{text}");
     println!(
         "{planned} points planned in {round} rounds on {jobs} threads in {wall:.1} s ({resumed} resumed)"
     );
     if let Some(svg) = &args.svg {
         super::volume_picture::draw(&bx, &volumes, &known, svg)?;
         println!("picture written to {}", svg.display());
+    }
+    if let Some(html) = &args.html {
+        let title = format!("fold-plan sweep volume: '{name}' on {}", setup.robot_name());
+        let first = text.lines().next().unwrap_or_default();
+        super::volume_picture::html(&bx, &volumes, &known, &title, first, html)?;
+        println!("3D view written to {}", html.display());
     }
     if let Some(p) = &args.out {
         println!("points written to {}", p.display());
@@ -414,19 +427,23 @@ fn summary(
         );
     }
     if let Some(all) = volumes.iter().find(|v| v.case == RelaxCase::All) {
-        let _ = writeln!(s, "what the relaxations buy: each case's volume as a fraction of case 3's (from lower/upper to upper/lower)");
+        let _ = writeln!(s, "what the relaxations buy: each case's volume as a fraction of case 3's, upper bound to upper bound (and the range the bounds allow, lower/upper .. upper/lower)");
         for v in volumes.iter().filter(|v| v.case != RelaxCase::All) {
-            let lo = if all.upper > 0.0 {
-                v.lower / all.upper
-            } else {
-                0.0
+            let ratio = |a: f64, b: f64| {
+                if b > 0.0 {
+                    format!("{:.3}", a / b)
+                } else {
+                    "-".into()
+                }
             };
-            let hi = if all.lower > 0.0 {
-                v.upper / all.lower
-            } else {
-                f64::INFINITY
-            };
-            let _ = writeln!(s, "  case {}: {lo:.3} .. {hi:.3}", v.case);
+            let _ = writeln!(
+                s,
+                "  case {}: {} ({} .. {})",
+                v.case,
+                ratio(v.upper, all.upper),
+                ratio(v.lower, all.upper),
+                ratio(v.upper, all.lower)
+            );
         }
     }
     let errors = rows
@@ -440,7 +457,7 @@ fn summary(
     if bad.is_empty() {
         let _ = writeln!(s, "nesting: every point that plans in a case plans in the cases that contain it (0 in 1, 2, 3; 1 and 2 in 3)");
     } else {
-        let _ = writeln!(s, "nesting: {} points plan in a case and not in a case containing it (the planner's budget, not the model; the reasons of the first):", bad.len());
+        let _ = writeln!(s, "nesting: {} points plan in a case and not in a case containing it (the model nests the cases, so each is a planning failure of the larger case within its budget; its reason for the first):", bad.len());
         for (p, small, large) in bad.iter().take(5) {
             let [x, n, y] = bx.coordinates(*p);
             let why = rows

@@ -13,11 +13,11 @@ use super::files::write_output;
 use super::CliError;
 
 const TEMPLATE: &str = include_str!("../../assets/viewer.html");
-const BUNDLE: &str = include_str!("../../assets/viewer.bundle.js");
-const THREE_LICENSE: &str = include_str!("../../assets/LICENSE-three.js.txt");
+pub(crate) const BUNDLE: &str = include_str!("../../assets/viewer.bundle.js");
+pub(crate) const THREE_LICENSE: &str = include_str!("../../assets/LICENSE-three.js.txt");
 
 /// Text as HTML character data.
-fn escape(text: &str) -> String {
+pub(crate) fn escape(text: &str) -> String {
     text.replace('&', "&amp;")
         .replace('<', "&lt;")
         .replace('>', "&gt;")
@@ -26,7 +26,7 @@ fn escape(text: &str) -> String {
 
 /// Fills the template's `{{NAME}}` slots in one pass, so that no filled-in text is read
 /// again as a slot.
-fn fill(template: &str, slots: &[(&str, &str)]) -> String {
+pub(crate) fn fill(template: &str, slots: &[(&str, &str)]) -> String {
     let mut out =
         String::with_capacity(template.len() + slots.iter().map(|s| s.1.len()).sum::<usize>());
     let mut rest = template;
@@ -50,15 +50,19 @@ fn fill(template: &str, slots: &[(&str, &str)]) -> String {
     out
 }
 
+/// `value` as JSON for a script element: "</" would end the element early; "<\/" is the
+/// same JSON string.
+pub(crate) fn script_json(value: &impl serde::Serialize) -> String {
+    serde_json::to_string(value)
+        .expect("the scene serialises")
+        .replace("</", "<\\/")
+}
+
 /// The viewer page of `plan`.
 pub fn page(task: &FoldTask, plan: &Plan, title: &str, summary: &str) -> Result<String, CliError> {
     let scene = scene(task, plan, title.to_string(), summary.to_string())
         .map_err(|e| CliError::Io(format!("--html: the plan does not fit the robot: {e}")))?;
-    // JSON inside a script element: "</" would end the element early; "<\/" is the same
-    // JSON string.
-    let json = serde_json::to_string(&scene)
-        .expect("the scene serialises")
-        .replace("</", "<\\/");
+    let json = script_json(&scene);
     Ok(fill(
         TEMPLATE,
         &[

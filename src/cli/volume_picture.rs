@@ -115,3 +115,126 @@ pub fn draw(
     }
     write_output("--svg", file, svg.as_bytes())
 }
+
+const VOLUME_TEMPLATE: &str = include_str!("../../assets/volume.html");
+
+#[derive(serde::Serialize)]
+struct PageAxis {
+    name: &'static str,
+    start: f64,
+    step: f64,
+    steps: usize,
+}
+
+#[derive(serde::Serialize)]
+struct PageCase {
+    label: String,
+    inside: Vec<usize>,
+    boundary: Vec<usize>,
+    points: Vec<usize>,
+}
+
+#[derive(serde::Serialize)]
+struct PageScene {
+    kind: &'static str,
+    title: String,
+    summary: String,
+    axes: Vec<PageAxis>,
+    cases: Vec<PageCase>,
+}
+
+/// Writes the feasible set of `volumes` as a 3D page (the plan viewer's bundle in its
+/// volume mode): per case the inside and boundary leaves as boxes in the cube of the box,
+/// and the planned points.
+pub fn html(
+    bx: &VolumeBox,
+    volumes: &[CaseVolume],
+    known: &Known,
+    title: &str,
+    summary: &str,
+    file: &Path,
+) -> Result<(), CliError> {
+    let [ax, an, ay] = bx.axes;
+    let deg = 180.0 / std::f64::consts::PI;
+    let axes = vec![
+        PageAxis {
+            name: "x_f (m)",
+            start: ax.start,
+            step: ax.step,
+            steps: ax.steps,
+        },
+        PageAxis {
+            name: "near side (m)",
+            start: an.start,
+            step: an.step,
+            steps: an.steps,
+        },
+        PageAxis {
+            name: "yaw (deg)",
+            start: ay.start * deg,
+            step: ay.step * deg,
+            steps: ay.steps,
+        },
+    ];
+    let flat = |kind: LeafKind, v: &CaseVolume| -> Vec<usize> {
+        v.leaves
+            .iter()
+            .filter(|l| l.kind == kind)
+            .flat_map(|l| l.cell.lo.into_iter().chain(l.cell.hi))
+            .collect()
+    };
+    let cases = volumes
+        .iter()
+        .map(|v| {
+            let mut pts: Vec<(&fold_plan::sweep::volume::Point, bool)> = known
+                .iter()
+                .filter(|((c, _), _)| *c == v.case)
+                .map(|((_, p), &ok)| (p, ok))
+                .collect();
+            pts.sort();
+            PageCase {
+                label: format!(
+                    "case {}: {:.4}..{:.4} m^2 rad ({:.1}..{:.1} % of the box)",
+                    v.case,
+                    v.lower,
+                    v.upper,
+                    100.0 * v.lower / bx.volume().max(f64::MIN_POSITIVE),
+                    100.0 * v.upper / bx.volume().max(f64::MIN_POSITIVE)
+                ),
+                inside: flat(LeafKind::Inside, v),
+                boundary: flat(LeafKind::Boundary, v),
+                points: pts
+                    .into_iter()
+                    .flat_map(|(p, ok)| [p[0], p[1], p[2], usize::from(ok)])
+                    .collect(),
+            }
+        })
+        .collect();
+    let scene = PageScene {
+        kind: "volume",
+        title: title.to_string(),
+        summary: summary.to_string(),
+        axes,
+        cases,
+    };
+    let axes_text = format!(
+        "axes: x_f {}..{} m across, near side {}..{} m deep, yaw {:.1}..{:.1} deg up",
+        ax.value(0),
+        ax.value(ax.steps),
+        an.value(0),
+        an.value(an.steps),
+        ay.value(0) * deg,
+        ay.value(ay.steps) * deg
+    );
+    let page = super::viewer::fill(
+        VOLUME_TEMPLATE,
+        &[
+            ("TITLE", &super::viewer::escape(title)),
+            ("AXES", &super::viewer::escape(&axes_text)),
+            ("SCENE", &super::viewer::script_json(&scene)),
+            ("BUNDLE", super::viewer::BUNDLE),
+            ("LICENSE", super::viewer::THREE_LICENSE),
+        ],
+    );
+    write_output("--html", file, page.as_bytes())
+}

@@ -34,6 +34,11 @@ impl VolumeSetup {
         VolumeSetup { bx, cases, setups }
     }
 
+    /// The robot's name.
+    pub fn robot_name(&self) -> &str {
+        self.setups[0].robot.name()
+    }
+
     /// The planner name of the run's rows.
     pub fn planner(&self) -> &str {
         &self.setups[0].planner

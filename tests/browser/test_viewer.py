@@ -134,3 +134,40 @@ def test_the_viewer_renders_and_the_slider_moves_the_robot(page_file):
         browser.close()
     outside = [u for u in requests if not u.startswith("file:")]
     assert not outside, f"the page asked for {outside}"
+
+
+@pytest.fixture(scope="module")
+def volume_page(tmp_path_factory):
+    out = tmp_path_factory.mktemp("volume") / "volume.html"
+    subprocess.run(
+        [EXE, "sweep", "volume", "--robot", str(ROOT / "robots/clopema.urdf"),
+         "--x-f", "0.3:0.5", "--near-side", "0.8:0.9", "--yaw", "0:15",
+         "--tolerance", "0.1,0.1,15", "--levels", "1", "--cases", "0,3",
+         "--jobs", "2", "--html", str(out), "--quiet"],
+        check=True, cwd=ROOT, stdout=subprocess.DEVNULL,
+    )
+    return out
+
+
+def test_the_volume_page_renders_and_the_case_menu_changes_it(volume_page):
+    requests = []
+    with playwright_api.sync_playwright() as p:
+        browser = p.chromium.launch(executable_path=BROWSER, args=FLAGS)
+        ctx = browser.new_context(viewport={"width": 1000, "height": 700}, offline=True)
+        page = ctx.new_page()
+        errors = []
+        page.on("pageerror", lambda e: errors.append(str(e)))
+        page.on("request", lambda r: requests.append(r.url))
+        page.goto(volume_page.as_uri())
+        page.wait_for_selector("body[data-ready=true]", timeout=60_000)
+        assert not errors, errors
+        # Case 3 is shown first: its cells (green or orange) are in the picture.
+        three = shot(page, "volume-case-3")
+        assert share(three, lambda r, g, b: (g > r + 30 and g > b + 30) or (r > b + 80)) > 0.01
+        page.select_option("#case", "0")
+        page.wait_for_timeout(300)
+        zero = shot(page, "volume-case-0")
+        diff = ImageChops.difference(three, zero)
+        assert share(diff, lambda r, g, b: max(r, g, b) > 30) > 0.005
+        browser.close()
+    assert not [u for u in requests if not u.startswith("file:")]

@@ -1,5 +1,6 @@
 // The plan viewer of `fold-plan --html`: reads the scene that fold-plan wrote into the
 // page (<script type="application/json" id="fold-plan-scene">) and plays it with three.js.
+// The same bundle draws a volume's feasible set (`sweep volume --html`, startVolume).
 // Built into ../assets/viewer.bundle.js by `npm run build` (esbuild); the bundle is what
 // the binary inlines, so the page needs no network.
 //
@@ -19,19 +20,24 @@
 import {
   AmbientLight,
   Box3,
+  BoxGeometry,
   BufferAttribute,
   BufferGeometry,
   Color,
   DirectionalLight,
   DoubleSide,
+  EdgesGeometry,
   Group,
   HemisphereLight,
   Line,
   LineBasicMaterial,
+  LineSegments,
   Matrix4,
   Mesh,
   MeshStandardMaterial,
   PerspectiveCamera,
+  Points,
+  PointsMaterial,
   Quaternion,
   Scene,
   Sphere,
@@ -294,13 +300,123 @@ function start(scene) {
   window.foldPlanViewer = { show, duration, get time() { return now; } };
 }
 
+// The feasible set of `sweep volume --html`: the box of (x_f, near side, yaw) drawn as a
+// cube (each axis scaled to one unit), per case the inside leaves as solid green boxes
+// and the boundary leaves (where the set's surface lies, to the finest cell) as orange
+// translucent ones, the planned points as dots; a menu picks the case.
+//
+// Scene: kind "volume", axes[3] { name, start, step, steps } (display units), cases[]
+// { label, inside: [lo0, lo1, lo2, hi0, hi1, hi2, ...], boundary: (same),
+//   points: [i, j, k, plans (0/1), ...] }, title, summary.
+function startVolume(scene) {
+  const host = document.getElementById("view");
+  const renderer = new WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+  renderer.setPixelRatio(window.devicePixelRatio);
+  host.appendChild(renderer.domElement);
+  const world = new Scene();
+  world.background = new Color(0xf4f4f0);
+  world.add(new HemisphereLight(0xffffff, 0x888888, 1.5));
+  const sun = new DirectionalLight(0xffffff, 1.5);
+  sun.position.set(2, -1.5, 3);
+  world.add(sun);
+  const span = scene.axes.map((a) => Math.max(a.steps, 1));
+  // Lattice index -> cube coordinate (0..1 per axis; yaw up).
+  const at = (i, a) => (a.steps > 0 ? i / a.steps : 0.5);
+  const frame = new LineSegments(
+    new EdgesGeometry(new BoxGeometry(1, 1, 1)),
+    new LineBasicMaterial({ color: 0x444444 }),
+  );
+  frame.position.set(0.5, 0.5, 0.5);
+  world.add(frame);
+  const groups = scene.cases.map((c) => {
+    const g = new Group();
+    const add = (flat, material) => {
+      for (let n = 0; n + 5 < flat.length; n += 6) {
+        const lo = [0, 1, 2].map((a) => at(flat[n + a], scene.axes[a]));
+        const hi = [0, 1, 2].map((a) =>
+          scene.axes[a].steps > 0 ? at(flat[n + 3 + a], scene.axes[a]) : 0.5 + 0.5 / span[a],
+        );
+        const size = [0, 1, 2].map((a) => Math.max(hi[a] - lo[a], 0.5 / span[a]));
+        const box = new Mesh(new BoxGeometry(size[0], size[1], size[2]), material);
+        box.position.set(lo[0] + size[0] / 2, lo[1] + size[1] / 2, lo[2] + size[2] / 2);
+        g.add(box);
+      }
+    };
+    add(c.inside, new MeshStandardMaterial({ color: 0x5aaa5a, roughness: 0.8 }));
+    add(
+      c.boundary,
+      new MeshStandardMaterial({ color: 0xf0a03c, transparent: true, opacity: 0.45, depthWrite: false }),
+    );
+    const n = c.points.length / 4;
+    const pos = new Float32Array(3 * n);
+    const col = new Float32Array(3 * n);
+    const yes = new Color(0x146414);
+    const no = new Color(0xa02828);
+    for (let k = 0; k < n; k++) {
+      const q = c.points.slice(4 * k, 4 * k + 4);
+      pos.set([0, 1, 2].map((a) => at(q[a], scene.axes[a])), 3 * k);
+      const cc = q[3] ? yes : no;
+      col.set([cc.r, cc.g, cc.b], 3 * k);
+    }
+    const geo = new BufferGeometry();
+    geo.setAttribute("position", new BufferAttribute(pos, 3));
+    geo.setAttribute("color", new BufferAttribute(col, 3));
+    g.add(new Points(geo, new PointsMaterial({ size: 5, sizeAttenuation: false, vertexColors: true })));
+    g.visible = false;
+    world.add(g);
+    return g;
+  });
+  const pick = document.getElementById("case");
+  scene.cases.forEach((c, k) => {
+    const o = document.createElement("option");
+    o.value = String(k);
+    o.textContent = c.label;
+    pick.appendChild(o);
+  });
+  const showCase = (k) => groups.forEach((g, j) => (g.visible = j === k));
+  pick.addEventListener("change", () => showCase(Number(pick.value)));
+  const last = scene.cases.length - 1;
+  pick.value = String(last);
+  showCase(last);
+
+  const camera = new PerspectiveCamera(40, 1, 0.01, 100);
+  camera.up.set(0, 0, 1);
+  camera.position.set(2.2, -1.6, 1.6);
+  const controls = new OrbitControls(camera, renderer.domElement);
+  controls.target.set(0.5, 0.5, 0.5);
+  controls.enableDamping = true;
+  controls.update();
+  function resize() {
+    const w = host.clientWidth;
+    const h = host.clientHeight;
+    renderer.setSize(w, h, false);
+    renderer.domElement.style.width = `${w}px`;
+    renderer.domElement.style.height = `${h}px`;
+    camera.aspect = w / Math.max(h, 1);
+    camera.updateProjectionMatrix();
+  }
+  window.addEventListener("resize", resize);
+  resize();
+  let frames = 0;
+  function tick() {
+    controls.update();
+    renderer.render(world, camera);
+    frames += 1;
+    if (frames === 2) document.body.dataset.ready = "true";
+    requestAnimationFrame(tick);
+  }
+  requestAnimationFrame(tick);
+  window.foldPlanViewer = { showCase, cases: scene.cases.length };
+}
+
 function main() {
   const el = document.getElementById("fold-plan-scene");
   const scene = JSON.parse(el.textContent);
   document.getElementById("title").textContent = scene.title;
   document.getElementById("summary").textContent = scene.summary;
   try {
-    start(scene);
+    if (scene.kind === "volume") startVolume(scene);
+    else start(scene);
   } catch (e) {
     document.getElementById("summary").textContent = `the viewer failed: ${e}`;
     document.body.dataset.error = String(e);
