@@ -137,7 +137,11 @@ pub fn run(args: &FoldArgs) -> Result<(), CliError> {
         .output("--html", args.html.as_deref())
         .check()?;
     let _ = ctrlc::set_handler(|| CANCEL.store(true, Ordering::SeqCst));
-    let task = Arc::new(args.problem.task()?);
+    let (robot, srdf, spec) = args.problem.load()?;
+    if !spec.later_folds.is_empty() {
+        return super::sequence::run(args, robot, &srdf, &spec);
+    }
+    let task = Arc::new(super::problem::build_task(robot, &srdf, spec)?);
     let (outcome, seed) = plan_with(&task, &args.planner, args.seed, args.time_limit, args.rate)?;
     let (plan, stats, report) = match outcome {
         Ok(r) => r,

@@ -14,6 +14,7 @@ pub mod picture;
 pub mod plot;
 pub mod problem;
 pub mod robot;
+pub mod sequence;
 pub mod sweep;
 pub mod sweep_merge;
 pub mod sweep_picture;

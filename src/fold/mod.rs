@@ -19,6 +19,7 @@ pub mod plan;
 pub mod plan_file;
 pub mod scene;
 pub mod self_motion;
+pub mod sequence;
 pub mod shorten;
 pub mod trajectory;
 pub mod validity;

@@ -281,6 +281,12 @@ pub fn check_plan_file(
             file.schema, file.version
         )));
     }
+    if !file.problem.later_folds.is_empty() {
+        return Err(bad(format!(
+            "plan file {name} holds a fold sequence of {} folds; verify checks one fold so far: the main job verified each fold on its own task, and the file's \"sequence\" section gives each fold's problem and states",
+            1 + file.problem.later_folds.len()
+        )));
+    }
     let (owned, given) = owned_limits(problem);
     refuse_looser(name, &file.problem.planner, &owned).map_err(bad)?;
     let spec = match given {

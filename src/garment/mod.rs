@@ -1,6 +1,7 @@
 //! Garment model: linear, circular and physics-based fold paths (GARMENT-MODEL.md): the
 //! elastica BVP, the folded state and h_m <-> eta, the four folding phases, the fold paths,
-//! the displacement analysis and material designs.
+//! the displacement analysis and material designs, and the state of a garment folded
+//! several times (sequence).
 //!
 //! Owns the garment's mechanics and nothing else: it imports no other module of the crate
 //! (robots, tasks and planners use it, never the reverse) and draws no pictures (the CLI
@@ -29,3 +30,5 @@ pub mod displacement;
 pub use displacement::{displacement, displacement_detail, displacement_table, Design, Execution};
 pub mod design;
 pub use design::{design_for_hm, design_for_range, DesignChoice};
+pub mod sequence;
+pub use sequence::{FoldLoop, GarmentFold, GarmentStack, LayerModel, MovingPart};

@@ -358,11 +358,21 @@ impl FoldTask {
             robot
                 .forward_kinematics(&home, &mut fk)
                 .map_err(|e| bad_robot(e.to_string()))?;
-            let pairs = collision.colliding_pairs(
-                &fk,
-                &crate::collision::Exceptions::none(),
-                &mut collision.scratch(),
-            );
+            // The rule of every state (queries.rs, exceptions_fk): a finger may touch the
+            // table while its tool centre point is at the table top. A fold of a sequence
+            // starts where the fold before it released the garment, fingers on the table.
+            let mut ex = crate::collision::Exceptions::none();
+            let fold_from_world = geometry.pose_world_fold.inverse();
+            for (_, frame, fingers, _) in &grippers {
+                let p = nalgebra::Point3::from(fk.pose(*frame).translation.vector);
+                let h = (fold_from_world * p).z;
+                if h < spec.tool.table_contact_height && h > -FINGER_BELOW_TOP {
+                    for &f in fingers {
+                        ex.ignore.push((f, table_index));
+                    }
+                }
+            }
+            let pairs = collision.colliding_pairs(&fk, &ex, &mut collision.scratch());
             if !pairs.is_empty() {
                 return Err(bad_robot(format!(
                     "the home configuration collides ({}); every plan starts there, so it must be free: name another SRDF group_state with robot.home",

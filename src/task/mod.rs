@@ -26,8 +26,8 @@ pub use fold_task::{home_configuration, FoldTask, FINGER_BELOW_TOP};
 pub use queries::TaskScratch;
 pub use sample::{Endpoint, SampleFailure, SampleReport, Unreachable};
 pub use spec::{
-    Corner, FoldLineSpec, FoldSpec, GarmentSpec, GripperSpec, LegsSpec, PathKind, PlannerSpec,
-    RelaxCase, RelaxSpec, RobotSpec, TableSpec, TcpSpec, ToolSpec, TOWEL_TOML,
+    Corner, FoldLineSpec, FoldSpec, GarmentSpec, GripperSpec, LaterFoldSpec, LegsSpec, PathKind,
+    PlannerSpec, RelaxCase, RelaxSpec, RobotSpec, TableSpec, TcpSpec, ToolSpec, TOWEL_TOML,
 };
 pub use steps::{Lock, Step, StepKind};
 

@@ -151,6 +151,45 @@ pub struct GarmentSpec {
     /// (default 0.2, `DEFAULT_MAX_TOOL_SPEED` in this module says why).
     #[serde(default = "default_max_tool_speed")]
     pub max_tool_speed: f64,
+    /// How the layers of a folded stack bend in a later fold of a sequence: "sliding"
+    /// (default: thickness n h, eta unchanged) or "bonded" (eta / n^2); see
+    /// `garment::sequence`.
+    #[serde(default = "default_layers", skip_serializing_if = "is_sliding")]
+    pub layers: crate::garment::LayerModel,
+}
+
+fn default_layers() -> crate::garment::LayerModel {
+    crate::garment::LayerModel::Sliding
+}
+
+fn is_sliding(m: &crate::garment::LayerModel) -> bool {
+    *m == crate::garment::LayerModel::Sliding
+}
+
+/// A fold after the first of a sequence (`[[fold]]` tables after the first): its folding
+/// line through (x_f, y_f) in the robot's base frame, the folding direction at `yaw` from
+/// base x (the part of the folded garment behind the line, against that direction, is
+/// turned over). The line must be parallel to an edge of the footprint.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LaterFoldSpec {
+    /// A point of the folding line, base x, m.
+    pub x_f: f64,
+    /// ... base y, m.
+    pub y_f: f64,
+    /// The folding direction about the table normal, rad.
+    pub yaw: f64,
+    /// The fold path model (default: the first fold's).
+    #[serde(default)]
+    pub path: Option<PathKind>,
+    /// Solved states of the physics path (default: the first fold's).
+    #[serde(default)]
+    pub states: Option<usize>,
+    /// The corner each gripper holds in this fold, in the order of `[[grippers]]`
+    /// (default: the first fold's). "near" is the fold frame's +y side: a fold turned by
+    /// 90 degrees may need the corners swapped so that the arms do not cross.
+    #[serde(default)]
+    pub corners: Option<Vec<Corner>>,
 }
 
 fn default_thickness() -> f64 {
@@ -411,8 +450,12 @@ pub struct FoldSpec {
     pub table: TableSpec,
     /// The garment.
     pub garment: GarmentSpec,
-    /// The folding line and the fold path.
+    /// The folding line and the fold path (of the first fold, in a sequence).
     pub fold: FoldLineSpec,
+    /// The later folds of a sequence (the `[[fold]]` tables after the first); empty for
+    /// a single fold.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub later_folds: Vec<LaterFoldSpec>,
     /// One or two grippers.
     pub grippers: Vec<GripperSpec>,
     /// The tool convention and the grasp slide.
@@ -443,11 +486,44 @@ impl FoldSpec {
     }
 
     /// Parses and checks TOML text; `origin` names it in errors.
+    ///
+    /// A sequence of folds is `[[fold]]` tables: the first is the first fold (a `[fold]`
+    /// table's keys), the others [`LaterFoldSpec`]s.
     pub fn from_toml_str(text: &str, origin: &str) -> Result<FoldSpec, TaskError> {
-        let spec: FoldSpec = toml::from_str(text).map_err(|e| TaskError::Parse {
+        let parse_error = |e: toml::de::Error| TaskError::Parse {
             origin: origin.to_string(),
             message: e.to_string().trim_end().to_string(),
-        })?;
+        };
+        let mut table: toml::Table = toml::from_str(text).map_err(parse_error)?;
+        let spec: FoldSpec = if table.contains_key("later_folds") {
+            return Err(TaskError::Parse {
+                origin: origin.to_string(),
+                message: "unknown key 'later_folds': a sequence is written as [[fold]] tables"
+                    .into(),
+            });
+        } else if let Some(toml::Value::Array(folds)) = table.get("fold") {
+            let folds = folds.clone();
+            let Some(first) = folds.first() else {
+                return Err(TaskError::Parse {
+                    origin: origin.to_string(),
+                    message: "fold = []: expected at least one [[fold]] table".into(),
+                });
+            };
+            table.insert("fold".into(), first.clone());
+            table.insert(
+                "later_folds".into(),
+                toml::Value::Array(folds[1..].to_vec()),
+            );
+            table.try_into().map_err(|e: toml::de::Error| TaskError::Parse {
+                origin: origin.to_string(),
+                message: format!(
+                    "{} (in a sequence of [[fold]] tables: the first has the keys of [fold], the others x_f, y_f, yaw, path, states)",
+                    e.to_string().trim_end()
+                ),
+            })?
+        } else {
+            toml::from_str(text).map_err(parse_error)?
+        };
         spec.validate().map_err(|what| TaskError::Invalid {
             origin: origin.to_string(),
             what,

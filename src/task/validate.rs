@@ -197,6 +197,19 @@ impl FoldSpec {
                 f.states
             ));
         }
+        for (k, l) in self.later_folds.iter().enumerate() {
+            let n = k + 2;
+            within(&format!("fold {n}: x_f"), l.x_f, far, "m")?;
+            within(&format!("fold {n}: y_f"), l.y_f, far, "m")?;
+            finite(&format!("fold {n}: yaw"), l.yaw)?;
+            if let Some(s) = l.states {
+                if !(2..=MAX_FOLD_STATES).contains(&s) {
+                    return Err(format!(
+                        "fold {n}: states = {s}: expected 2 to {MAX_FOLD_STATES}"
+                    ));
+                }
+            }
+        }
         if self.grippers.is_empty() || self.grippers.len() > 2 {
             return Err(format!(
                 "grippers: {} given; expected one or two [[grippers]] entries",

@@ -1,0 +1,289 @@
+//! A fold sequence as one plan: the garment state tracked through the folds
+//! ([`crate::garment::GarmentStack`]), each fold planned as a whole fold on the stack the
+//! folds before it left, from the configuration the fold before it ended in, and the
+//! plans joined on one time line.
+//!
+//! Fold k + 1's problem is the first fold's problem with the garment replaced by the
+//! moving part of the stack as a strip: the moving part and as much again of the part that
+//! stays (the physics path folds a strip in its middle), its width along the line, n h
+//! thick for n layers, eta by the problem's layer model; the fold frame on the folding line
+//! at the middle of the footprint's extent along it; the robot's home the last
+//! configuration of fold k. Each fold's plan passes the independent verify of its own task
+//! (dynamics included), and the joints are checked at the joins: each fold ends and the
+//! next starts at the same configuration, at rest.
+
+use std::ops::Range;
+use std::sync::atomic::AtomicBool;
+use std::sync::Arc;
+
+use nalgebra::Point3;
+
+use super::failure::FoldPlanStats;
+use super::options::FoldPlanOptions;
+use super::pipeline::plan_fold;
+use super::plan::Plan;
+use super::verify::VerifyReport;
+use crate::garment::{GarmentFold, GarmentStack, MovingPart};
+use crate::robot::{Robot, Srdf};
+use crate::task::{build_path, FoldSpec, FoldTask};
+
+/// One fold of a planned sequence.
+#[derive(Debug, Clone)]
+pub struct SequenceFold {
+    /// The fold's own problem (the stack's moving part as its garment).
+    pub spec: FoldSpec,
+    /// The moving part it folded, with the stack's heights at its grasped corners.
+    pub moving: MovingPart,
+    /// Its states in the joined plan.
+    pub states: Range<usize>,
+    /// Its planner's statistics.
+    pub stats: FoldPlanStats,
+    /// Its verify report, on its own task.
+    pub report: VerifyReport,
+}
+
+/// A planned sequence.
+#[derive(Debug, Clone)]
+pub struct SequencePlan {
+    /// All folds' states on one time line.
+    pub plan: Plan,
+    /// The folds, in order.
+    pub folds: Vec<SequenceFold>,
+    /// The garment after the last fold.
+    pub stack: GarmentStack,
+}
+
+/// Why a sequence has no plan: the fold (1-based) and the reason.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("fold {fold} of {count}: {reason}")]
+pub struct SequenceFailure {
+    /// The fold that failed, 1-based.
+    pub fold: usize,
+    /// The sequence's folds.
+    pub count: usize,
+    /// Why.
+    pub reason: String,
+    /// Whether the reason is the input's (bad input) rather than planning's.
+    pub bad_input: bool,
+}
+
+/// Largest joint difference at a join, rad (the joined states are copies).
+const JOIN_TOLERANCE: f64 = 1e-9;
+
+/// The problem of fold `k` (0-based, k >= 1) of `first`'s sequence on `stack`, whose fold
+/// frame is `pose0` (the first fold's), starting from `home`.
+fn later_spec(
+    first: &FoldSpec,
+    k: usize,
+    stack: &mut GarmentStack,
+    pose0: &nalgebra::Isometry3<f64>,
+    robot: &Robot,
+    home: &[f64],
+) -> Result<(FoldSpec, MovingPart), String> {
+    let l = &first.later_folds[k - 1];
+    let local = pose0.inverse() * Point3::new(l.x_f, l.y_f, pose0.translation.vector.z);
+    let yaw = l.yaw - first.fold.yaw;
+    let fold = GarmentFold::from_line([local.x, local.y], yaw).ok_or_else(|| {
+        format!(
+            "yaw {:.2} deg is not parallel to an edge of the footprint (the first fold's yaw {:.2} deg plus a multiple of 90 deg): folds along other lines would make the footprint a polygon",
+            l.yaw.to_degrees(),
+            first.fold.yaw.to_degrees()
+        )
+    })?;
+    let moving = stack.fold(fold).map_err(|e| e.to_string())?.clone();
+    let o = 1 - fold.axis;
+    let [olo, ohi] = stack.footprint()[o];
+    let mut p = [0.0; 2];
+    p[fold.axis] = fold.at;
+    p[o] = 0.5 * (olo + ohi);
+    let origin = pose0 * Point3::new(p[0], p[1], 0.0);
+    let mut spec = first.clone();
+    spec.name = format!("{} (fold {})", first.name, k + 1);
+    spec.later_folds.clear();
+    spec.garment.length = 2.0 * moving.length;
+    spec.garment.width = moving.width;
+    spec.garment.thickness = moving.strip.thickness;
+    spec.garment.eta = moving.eta;
+    spec.garment.near_side = -origin.y - moving.width / 2.0;
+    spec.fold.x_f = origin.x;
+    spec.fold.offset = 0.0;
+    spec.fold.yaw = l.yaw;
+    spec.fold.moving_length = None;
+    if let Some(path) = l.path {
+        spec.fold.path = path;
+    }
+    if let Some(states) = l.states {
+        spec.fold.states = states;
+    }
+    if let Some(corners) = &l.corners {
+        if corners.len() != spec.grippers.len() {
+            return Err(format!(
+                "corners: {} given for {} grippers; expected one per [[grippers]] entry",
+                corners.len(),
+                spec.grippers.len()
+            ));
+        }
+        for (g, c) in spec.grippers.iter_mut().zip(corners) {
+            g.corner = *c;
+        }
+    }
+    spec.robot.home_joints = robot
+        .joint_names()
+        .iter()
+        .zip(home)
+        .map(|(n, v)| (n.to_string(), *v))
+        .collect();
+    Ok((spec, moving))
+}
+
+/// Plans the fold sequence of `spec` (its first fold and `spec.later_folds`) on `robot`;
+/// `opts` makes each fold's options from its task (seed, limits).
+pub fn plan_sequence(
+    robot: Arc<Robot>,
+    srdf: &Srdf,
+    spec: &FoldSpec,
+    opts: &dyn Fn(&FoldTask) -> FoldPlanOptions,
+    cancel: Option<&AtomicBool>,
+) -> Result<SequencePlan, SequenceFailure> {
+    let count = 1 + spec.later_folds.len();
+    let fail = |fold: usize, reason: String, bad_input: bool| SequenceFailure {
+        fold,
+        count,
+        reason,
+        bad_input,
+    };
+    let g = &spec.garment;
+    let l = spec.moving_length();
+    let mut stack = GarmentStack::flat(
+        -l,
+        -g.width / 2.0,
+        g.length,
+        g.width,
+        g.thickness,
+        g.eta,
+        g.layers,
+    );
+    let mut joined: Option<Plan> = None;
+    let mut folds: Vec<SequenceFold> = Vec::new();
+    // The first fold's frame is the garment's; with it, every later fold's line is checked
+    // on the stack before anything is planned (a bad fold 3 is bad input, not found after
+    // planning folds 1 and 2).
+    let mut first = spec.clone();
+    first.later_folds.clear();
+    let path0 = build_path(&first).map_err(|e| fail(1, e.to_string(), true))?;
+    let task0 = FoldTask::new(robot.clone(), srdf, first, path0)
+        .map_err(|e| fail(1, e.to_string(), true))?;
+    let pose0 = Some(task0.geometry().pose_world_fold);
+    {
+        let mut dry = stack.clone();
+        dry.fold(GarmentFold {
+            axis: 0,
+            at: 0.0,
+            direction: 1.0,
+        })
+        .map_err(|e| fail(1, e.to_string(), true))?;
+        for k in 1..count {
+            later_spec(
+                spec,
+                k,
+                &mut dry,
+                pose0.as_ref().expect("set"),
+                &robot,
+                task0.home(),
+            )
+            .map_err(|r| fail(k + 1, r, true))?;
+        }
+    }
+    let mut task0 = Some(task0);
+    for k in 0..count {
+        let (fold_spec, moving) = if k == 0 {
+            let moving = stack
+                .fold(GarmentFold {
+                    axis: 0,
+                    at: 0.0,
+                    direction: 1.0,
+                })
+                .map_err(|e| fail(1, e.to_string(), true))?
+                .clone();
+            let mut s = spec.clone();
+            s.later_folds.clear();
+            (s, moving)
+        } else {
+            let last = joined
+                .as_ref()
+                .and_then(|p| p.states.last())
+                .expect("a fold was planned");
+            later_spec(
+                spec,
+                k,
+                &mut stack,
+                pose0.as_ref().expect("set at fold 1"),
+                &robot,
+                &last.x[..robot.dof()],
+            )
+            .map_err(|r| fail(k + 1, r, true))?
+        };
+        let task = match task0.take() {
+            Some(t) => t,
+            None => {
+                let path = build_path(&fold_spec).map_err(|e| fail(k + 1, e.to_string(), true))?;
+                FoldTask::new(robot.clone(), srdf, fold_spec.clone(), path)
+                    .map_err(|e| fail(k + 1, e.to_string(), true))?
+            }
+        };
+        let task = Arc::new(task);
+        let (plan, stats, report) = plan_fold(&task, &opts(&task), cancel)
+            .map_err(|f| fail(k + 1, f.reason.to_string(), false))?;
+        let from;
+        match joined.as_mut() {
+            None => {
+                from = 0;
+                joined = Some(plan);
+            }
+            Some(j) => {
+                let end = j.states.last().expect("not empty").clone();
+                let start = plan
+                    .states
+                    .first()
+                    .ok_or_else(|| fail(k + 1, "an empty plan".into(), false))?;
+                let n = robot.dof();
+                let gap = end.x[..n]
+                    .iter()
+                    .zip(&start.x[..n])
+                    .map(|(a, b)| (a - b).abs())
+                    .fold(0.0, f64::max);
+                let moving_at_join = end.v.iter().chain(&start.v).any(|v| v.abs() > 1e-9);
+                if gap > JOIN_TOLERANCE || moving_at_join {
+                    return Err(fail(
+                        k + 1,
+                        format!("its plan does not start where fold {k} ended at rest (joint gap {gap:.2e} rad)"),
+                        false,
+                    ));
+                }
+                from = j.states.len();
+                let t0 = end.t;
+                j.states
+                    .extend(plan.states.into_iter().skip(1).map(|mut s| {
+                        s.t += t0;
+                        s
+                    }));
+                if let (Some(a), Some(b)) = (j.timing.as_mut(), plan.timing) {
+                    a.steps.extend(b.steps);
+                }
+            }
+        }
+        let to = joined.as_ref().map_or(0, |j| j.states.len());
+        folds.push(SequenceFold {
+            spec: fold_spec,
+            moving,
+            states: from..to,
+            stats,
+            report,
+        });
+    }
+    Ok(SequencePlan {
+        plan: joined.expect("at least one fold"),
+        folds,
+        stack,
+    })
+}
