@@ -25,6 +25,23 @@ pub struct SweepArgs {
     pub problem: ProblemArgs,
     #[command(flatten)]
     pub grid: GridArgs,
+    #[command(flatten)]
+    pub cells: CellArgs,
+    /// Write the CSV here (default: print it).
+    #[arg(long, value_name = "FILE")]
+    pub out: Option<PathBuf>,
+    /// Draw the feasible ranges (or, in a 2D sweep, the feasibility maps) into this SVG.
+    #[arg(long, value_name = "FILE")]
+    pub svg: Option<PathBuf>,
+    /// No progress bar and no summary.
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+/// How each cell is planned, on how many threads, and which shard (a sweep's and a
+/// volume run's, whose points are cells).
+#[derive(Debug, Clone, clap::Args)]
+pub struct CellArgs {
     /// Planner: atlas (continuation and AtlasRRT-Connect, as the main job) or ik (the
     /// IK-based baseline).
     #[arg(long, default_value = "atlas")]
@@ -32,11 +49,12 @@ pub struct SweepArgs {
     /// Threads (default: all cores).
     #[arg(long)]
     pub jobs: Option<usize>,
-    /// Run only shard i of n (1-based), e.g. 2/8: a deterministic slice of the grid; `auto`
+    /// Run only shard i of n (1-based), e.g. 2/8: a deterministic slice of the grid (in
+    /// `sweep volume`, of the next round's points, after which the run stops); `auto`
     /// takes i and n from a Slurm job array or a Kubernetes Indexed Job (docs/cluster.md).
     #[arg(long, value_name = "I/N")]
     pub shard: Option<String>,
-    /// Sample batches per cell (the atlas planner's budget of work; deterministic). Case 2
+    /// Sample batches per cell (a volume run's point is a cell) (the atlas planner's budget of work; deterministic). Case 2
     /// shares them out over its fixed azimuths (at least one batch each).
     #[arg(long, default_value_t = 5)]
     pub batches: u64,
@@ -48,15 +66,45 @@ pub struct SweepArgs {
     /// Sweep seed (default: the problem's planner seed); every cell uses it.
     #[arg(long, allow_hyphen_values = true, value_parser = super::syntax::parse_seed)]
     pub seed: Option<u64>,
-    /// Write the CSV here (default: print it).
-    #[arg(long, value_name = "FILE")]
-    pub out: Option<PathBuf>,
-    /// Draw the feasible ranges (or, in a 2D sweep, the feasibility maps) into this SVG.
-    #[arg(long, value_name = "FILE")]
-    pub svg: Option<PathBuf>,
-    /// No progress bar and no summary.
-    #[arg(long)]
-    pub quiet: bool,
+}
+
+impl CellArgs {
+    /// Checks the planner's name, the budget and the time limit (exit 2 naming the flag),
+    /// and gives the number of threads.
+    pub fn check(&self) -> Result<usize, CliError> {
+        let _ = cell_planner(&self.planner, 1, 1.0, 0)?;
+        if self.batches == 0 {
+            return Err(CliError::BadInput("--batches must be at least 1".into()));
+        }
+        if !(self.time_limit.is_finite() && self.time_limit > 0.0) {
+            return Err(CliError::BadInput(format!(
+                "--time-limit {}: expected a positive number of seconds",
+                self.time_limit
+            )));
+        }
+        match self.jobs {
+            Some(0) => Err(CliError::BadInput("--jobs must be at least 1".into())),
+            Some(j) => Ok(j),
+            None => Ok(std::thread::available_parallelism().map_or(1, |n| n.get())),
+        }
+    }
+
+    /// The shard (i, n) of --shard: given, or from the scheduler's environment (`auto`).
+    pub fn shard(&self) -> Result<Option<(usize, usize)>, CliError> {
+        match &self.shard {
+            None => Ok(None),
+            Some(s) if s.trim() == "auto" => Ok(Some(
+                shard_from_env(&|k| std::env::var(k).ok()).map_err(CliError::BadInput)?,
+            )),
+            Some(s) => Ok(Some(parse_shard(s).map_err(CliError::BadInput)?)),
+        }
+    }
+
+    /// The cell planner with `seed`, or the problem's seed when --seed is not given.
+    pub fn planner(&self, problem_seed: u64) -> Result<CellPlanner, CliError> {
+        let seed = self.seed.unwrap_or(problem_seed);
+        cell_planner(&self.planner, self.batches, self.time_limit, seed)
+    }
 }
 
 /// The grid of a sweep (and of `sweep merge`, which is given the sweep's).
@@ -175,29 +223,10 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
         second_values,
     } = args.grid.axes()?;
     // Checked before any work.
-    let _ = cell_planner(&args.planner, 1, 1.0, 0)?;
-    if args.batches == 0 {
-        return Err(CliError::BadInput("--batches must be at least 1".into()));
-    }
-    if !(args.time_limit.is_finite() && args.time_limit > 0.0) {
-        return Err(CliError::BadInput(format!(
-            "--time-limit {}: expected a positive number of seconds",
-            args.time_limit
-        )));
-    }
-    let jobs = match args.jobs {
-        Some(0) => return Err(CliError::BadInput("--jobs must be at least 1".into())),
-        Some(j) => j,
-        None => std::thread::available_parallelism().map_or(1, |n| n.get()),
-    };
+    let jobs = args.cells.check()?;
     let mut cells = grid(&x_f, second_values.as_deref(), &cases);
     let whole = cells.len();
-    if let Some(s) = &args.shard {
-        let (i, n) = if s.trim() == "auto" {
-            shard_from_env(&|k| std::env::var(k).ok()).map_err(CliError::BadInput)?
-        } else {
-            parse_shard(s).map_err(CliError::BadInput)?
-        };
+    if let Some((i, n)) = args.cells.shard()? {
         cells = shard(cells, i, n);
     }
     Outputs::new()
@@ -206,8 +235,9 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
         .output("--svg", args.svg.as_deref())
         .check()?;
     let (robot, srdf, spec) = args.problem.load()?;
-    let seed = args.seed.unwrap_or(spec.planner.seed);
-    let setup = SweepSetup::new(robot, srdf, spec, second, &args.planner).map_err(super::bad)?;
+    let planner = args.cells.planner(spec.planner.seed)?;
+    let setup =
+        SweepSetup::new(robot, srdf, spec, second, &args.cells.planner).map_err(super::bad)?;
     let _ = ctrlc::set_handler(|| CANCEL.store(true, Ordering::SeqCst));
     let bar = if args.quiet {
         indicatif::ProgressBar::hidden()
@@ -230,7 +260,6 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
         bar.inc(1);
     };
     let clock = std::time::Instant::now();
-    let planner = cell_planner(&args.planner, args.batches, args.time_limit, seed)?;
     let results = run_sweep(&setup, &cells, jobs, &planner, &progress, Some(&CANCEL))
         .map_err(|e| CliError::BadInput(format!("--jobs {jobs}: cannot start the threads: {e}")))?;
     bar.finish_and_clear();
@@ -254,7 +283,7 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
             results.len(),
             results.iter().filter(|r| r.feasible).count()
         );
-        if args.shard.is_some() {
+        if args.cells.shard.is_some() {
             eprintln!("(one shard: a range spans only this shard's consecutive cells; concatenate the shards for the sweep's ranges)");
         }
         eprint!(

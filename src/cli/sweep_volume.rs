@@ -15,8 +15,7 @@ use serde::{Deserialize, Serialize};
 use super::files::{write_output, Outputs};
 use super::fold::CANCEL;
 use super::problem::ProblemArgs;
-use super::sweep::cell_planner;
-use super::syntax::{parse_cases, parse_shard, shard_from_env};
+use super::syntax::parse_cases;
 use super::CliError;
 
 #[derive(Debug, Clone, clap::Args)]
@@ -42,26 +41,8 @@ pub struct VolumeArgs {
     /// Relaxation cases (as `sweep --cases`).
     #[arg(long, default_value = "0,1,2,3")]
     pub cases: String,
-    /// Planner: atlas or ik (as `sweep --planner`).
-    #[arg(long, default_value = "atlas")]
-    pub planner: String,
-    /// Threads (default: all cores).
-    #[arg(long)]
-    pub jobs: Option<usize>,
-    /// Plan only shard i of n of the next round's points, write them and stop (`auto`:
-    /// from Slurm or Kubernetes, as `sweep --shard`); merge the shards' CSVs by giving them
-    /// all to --resume, and run again until the run reports the volume.
-    #[arg(long, value_name = "I/N")]
-    pub shard: Option<String>,
-    /// Sample batches per point (as `sweep --batches`).
-    #[arg(long, default_value_t = 5)]
-    pub batches: u64,
-    /// Safety wall-clock limit per point, s (as `sweep --time-limit`).
-    #[arg(long, default_value_t = 20.0)]
-    pub time_limit: f64,
-    /// Seed of every point (default: the problem's planner seed).
-    #[arg(long, allow_hyphen_values = true, value_parser = super::syntax::parse_seed)]
-    pub seed: Option<u64>,
+    #[command(flatten)]
+    pub cells: super::sweep::CellArgs,
     /// Points already planned: a volume CSV of an earlier run (or shards of one) on the
     /// same problem, planner and seed (repeatable). Points off this run's lattice are
     /// ignored; a finer run resumes from a coarser one's CSV.
@@ -230,28 +211,8 @@ fn write_rows(file: &Path, rows: &Rows) -> Result<(), CliError> {
 pub fn run(args: &VolumeArgs) -> Result<(), CliError> {
     let bx = volume_box(args)?;
     let cases = parse_cases(&args.cases).map_err(CliError::BadInput)?;
-    let _ = cell_planner(&args.planner, 1, 1.0, 0)?;
-    if args.batches == 0 {
-        return Err(CliError::BadInput("--batches must be at least 1".into()));
-    }
-    if !(args.time_limit.is_finite() && args.time_limit > 0.0) {
-        return Err(CliError::BadInput(format!(
-            "--time-limit {}: expected a positive number of seconds",
-            args.time_limit
-        )));
-    }
-    let jobs = match args.jobs {
-        Some(0) => return Err(CliError::BadInput("--jobs must be at least 1".into())),
-        Some(j) => j,
-        None => std::thread::available_parallelism().map_or(1, |n| n.get()),
-    };
-    let shard = match &args.shard {
-        None => None,
-        Some(s) if s.trim() == "auto" => {
-            Some(shard_from_env(&|k| std::env::var(k).ok()).map_err(CliError::BadInput)?)
-        }
-        Some(s) => Some(parse_shard(s).map_err(CliError::BadInput)?),
-    };
+    let jobs = args.cells.check()?;
+    let shard = args.cells.shard()?;
     // The resumed files are inputs, but --out may name one: it is read first and written
     // back with every row it had.
     let mut inputs = args.problem.input_files();
@@ -275,8 +236,8 @@ pub fn run(args: &VolumeArgs) -> Result<(), CliError> {
         .check()?;
     let (robot, srdf, spec) = args.problem.load()?;
     let name = spec.name.clone();
-    let seed = args.seed.unwrap_or(spec.planner.seed);
-    let base = SweepSetup::new(robot, srdf, spec, None, &args.planner).map_err(super::bad)?;
+    let planner = args.cells.planner(spec.planner.seed)?;
+    let base = SweepSetup::new(robot, srdf, spec, None, &args.cells.planner).map_err(super::bad)?;
     let setup = VolumeSetup::new(&base, bx, cases.clone());
     let mut rows = Rows::new();
     let off = read_resume(&args.resume, &bx, setup.planner(), &mut rows)?;
@@ -285,7 +246,6 @@ pub fn run(args: &VolumeArgs) -> Result<(), CliError> {
     }
     let resumed = rows.len();
     let mut known: Known = rows.iter().map(|(k, r)| (*k, r.feasible)).collect();
-    let planner = cell_planner(&args.planner, args.batches, args.time_limit, seed)?;
     let _ = ctrlc::set_handler(|| CANCEL.store(true, Ordering::SeqCst));
     let clock = std::time::Instant::now();
     let mut planned = 0usize;

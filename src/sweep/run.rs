@@ -24,24 +24,42 @@ where
     P: Fn(&Arc<FoldTask>, Share) -> Attempt + Sync,
     F: Fn(&CellResult) + Sync,
 {
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(jobs.max(1))
-        .build()?;
-    let results: Vec<Option<CellResult>> = pool.install(|| {
-        cells
-            .par_iter()
-            .map(|cell| {
-                if cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
-                    return None;
-                }
-                let r = run_cell(setup, cell, plan);
-                progress(&r);
-                Some(r)
-            })
-            .collect()
-    });
+    let results = on_threads(cells, jobs, cancel, |cell| {
+        let r = run_cell(setup, cell, plan);
+        progress(&r);
+        r
+    })?;
     if cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
         return Ok(None);
     }
     Ok(results.into_iter().collect())
+}
+
+/// `work` on every item on `jobs` threads, the results in the items' order; once
+/// `cancel` is set, the items not yet started are skipped (`None`).
+pub(crate) fn on_threads<T, R, W>(
+    items: &[T],
+    jobs: usize,
+    cancel: Option<&AtomicBool>,
+    work: W,
+) -> Result<Vec<Option<R>>, rayon::ThreadPoolBuildError>
+where
+    T: Sync,
+    R: Send,
+    W: Fn(&T) -> R + Sync,
+{
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(jobs.max(1))
+        .build()?;
+    Ok(pool.install(|| {
+        items
+            .par_iter()
+            .map(|item| {
+                if cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
+                    return None;
+                }
+                Some(work(item))
+            })
+            .collect()
+    }))
 }

@@ -5,8 +5,6 @@
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 
-use rayon::prelude::*;
-
 use super::cell::{run_cell, Attempt, CellResult, Share, SweepSetup};
 use super::grid::{Cell, SecondAxis};
 use super::volume::{refine, CaseVolume, Known, Point, Refinement, VolumeBox};
@@ -100,26 +98,16 @@ impl VolumeSetup {
         P: Fn(&Arc<FoldTask>, Share) -> Attempt + Sync,
         F: Fn(&CellResult) + Sync,
     {
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(jobs.max(1))
-            .build()?;
-        Ok(pool.install(|| {
-            points
-                .par_iter()
-                .map(|&(case, p)| {
-                    if cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
-                        return None;
-                    }
-                    let r = self.plan_point(case, p, plan);
-                    // A point planned after the stop may have been cut short: not kept.
-                    if cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
-                        return None;
-                    }
-                    progress(&r);
-                    Some(r)
-                })
-                .collect()
-        }))
+        let results = super::run::on_threads(points, jobs, cancel, |&(case, p)| {
+            let r = self.plan_point(case, p, plan);
+            // A point planned after the stop may have been cut short: not kept.
+            if cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
+                return None;
+            }
+            progress(&r);
+            Some(r)
+        })?;
+        Ok(results.into_iter().map(Option::flatten).collect())
     }
 }
 

@@ -75,11 +75,43 @@ function locate(times, t) {
   return [lo, span > 0 ? (t - times[lo]) / span : 0];
 }
 
-function start(scene) {
-  const canvasHost = document.getElementById("view");
+/// A renderer whose canvas fills `host`.
+function stage(host) {
   const renderer = new WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
   renderer.setPixelRatio(window.devicePixelRatio);
-  canvasHost.appendChild(renderer.domElement);
+  host.appendChild(renderer.domElement);
+  return renderer;
+}
+
+/// Keeps the canvas the size of `host` and draws every frame (`before(ms)` first); the
+/// body gets data-ready once two frames are drawn (what the browser test waits for).
+function animate(host, renderer, world, camera, controls, before) {
+  function resize() {
+    const w = host.clientWidth;
+    const h = host.clientHeight;
+    renderer.setSize(w, h, false);
+    renderer.domElement.style.width = `${w}px`;
+    renderer.domElement.style.height = `${h}px`;
+    camera.aspect = w / Math.max(h, 1);
+    camera.updateProjectionMatrix();
+  }
+  window.addEventListener("resize", resize);
+  resize();
+  let frames = 0;
+  function frame(ms) {
+    if (before) before(ms);
+    controls.update();
+    renderer.render(world, camera);
+    frames += 1;
+    if (frames === 2) document.body.dataset.ready = "true";
+    requestAnimationFrame(frame);
+  }
+  requestAnimationFrame(frame);
+}
+
+function start(scene) {
+  const canvasHost = document.getElementById("view");
+  const renderer = stage(canvasHost);
 
   const world = new Scene();
   world.background = new Color(0xf4f4f0);
@@ -260,43 +292,23 @@ function start(scene) {
     show((Number(slider.value) / 1000) * duration);
   });
 
-  function resize() {
-    const w = canvasHost.clientWidth;
-    const h = canvasHost.clientHeight;
-    renderer.setSize(w, h, false);
-    renderer.domElement.style.width = `${w}px`;
-    renderer.domElement.style.height = `${h}px`;
-    camera.aspect = w / Math.max(h, 1);
-    camera.updateProjectionMatrix();
-  }
-  window.addEventListener("resize", resize);
-  resize();
-
   show(0);
   world.updateMatrixWorld(true);
   frameAll();
   const hash = /t=([0-9.]+)/.exec(window.location.hash);
   if (hash) show(Number(hash[1]));
-  let frames = 0;
-  function frame(ms) {
-    if (playing) {
-      if (last !== null) {
-        const t = now + (ms - last) / 1000;
-        if (t >= duration) {
-          playing = false;
-          play.textContent = "play";
-        }
-        show(t);
+  animate(canvasHost, renderer, world, camera, controls, (ms) => {
+    if (!playing) return;
+    if (last !== null) {
+      const t = now + (ms - last) / 1000;
+      if (t >= duration) {
+        playing = false;
+        play.textContent = "play";
       }
-      last = ms;
+      show(t);
     }
-    controls.update();
-    renderer.render(world, camera);
-    frames += 1;
-    if (frames === 2) document.body.dataset.ready = "true";
-    requestAnimationFrame(frame);
-  }
-  requestAnimationFrame(frame);
+    last = ms;
+  });
   window.foldPlanViewer = { show, duration, get time() { return now; } };
 }
 
@@ -310,9 +322,7 @@ function start(scene) {
 //   points: [i, j, k, plans (0/1), ...] }, title, summary.
 function startVolume(scene) {
   const host = document.getElementById("view");
-  const renderer = new WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
-  renderer.setPixelRatio(window.devicePixelRatio);
-  host.appendChild(renderer.domElement);
+  const renderer = stage(host);
   const world = new Scene();
   world.background = new Color(0xf4f4f0);
   world.add(new HemisphereLight(0xffffff, 0x888888, 1.5));
@@ -386,26 +396,7 @@ function startVolume(scene) {
   controls.target.set(0.5, 0.5, 0.5);
   controls.enableDamping = true;
   controls.update();
-  function resize() {
-    const w = host.clientWidth;
-    const h = host.clientHeight;
-    renderer.setSize(w, h, false);
-    renderer.domElement.style.width = `${w}px`;
-    renderer.domElement.style.height = `${h}px`;
-    camera.aspect = w / Math.max(h, 1);
-    camera.updateProjectionMatrix();
-  }
-  window.addEventListener("resize", resize);
-  resize();
-  let frames = 0;
-  function tick() {
-    controls.update();
-    renderer.render(world, camera);
-    frames += 1;
-    if (frames === 2) document.body.dataset.ready = "true";
-    requestAnimationFrame(tick);
-  }
-  requestAnimationFrame(tick);
+  animate(host, renderer, world, camera, controls, null);
   window.foldPlanViewer = { showCase, cases: scene.cases.length };
 }
 
