@@ -1,8 +1,9 @@
 //! Fold sequences as a user runs them: problems/towel-quarters.toml plans as one plan on
 //! CloPeMa; each fold, cut out of the joined plan file with its own problem, passes
 //! `fold-plan verify` as a single fold; the plan is continuous and at rest at the join;
-//! the second fold's grasped corners stand on the first fold's loop; a sequence that does
-//! not plan names the fold; bad sequences are exit 2.
+//! the second fold's grasped corners stand on the first fold's loop; `fold-plan verify`
+//! checks the joined file fold by fold and finds a tampered fold; a sequence that does not
+//! plan names the fold; bad sequences are exit 2.
 
 mod common;
 
@@ -109,15 +110,55 @@ fn towel_quarters_plans_and_each_fold_verifies_on_its_own() {
     assert!((f(&p2["garment"]["length"]) - 0.295).abs() < 1e-9);
     assert!((f(&p2["garment"]["thickness"]) - 0.002).abs() < 1e-12);
     assert!((f(&p2["fold"]["x_f"]) - 0.5475).abs() < 1e-9);
-    // verify refuses the joined file with the reason (it checks one fold).
-    let (code, _, verr) = run_fold_plan(&[
+    // verify on the joined file: each fold on its own, against its problem recomputed from
+    // the sequence's problem (the file's copies in "sequence" are not read).
+    let (code, vout, verr) = run_fold_plan(&[
         "verify",
         out.to_str().unwrap(),
         "--robot",
         "robots/clopema.urdf",
     ]);
+    assert_eq!(code, 0, "{vout} {verr}");
+    assert!(vout.contains("valid (a fold sequence of 2 folds"), "{vout}");
+    let verify_with = |doc: &Value, name: &str| {
+        let file = tmp(name);
+        std::fs::write(&file, serde_json::to_string(doc).unwrap()).unwrap();
+        run_fold_plan(&[
+            "verify",
+            file.to_str().unwrap(),
+            "--robot",
+            "robots/clopema.urdf",
+        ])
+    };
+    // The file's own copy of fold 2's problem is not trusted: changing it changes nothing.
+    let mut copy = doc.clone();
+    copy["sequence"][1]["problem"]["garment"]["thickness"] = json!(0.05);
+    assert_eq!(verify_with(&copy, "quarters-copy.json").0, 0);
+    // A joint nudged mid fold 2, or fold 2's line moved in the problem: fold 2 is invalid.
+    let mid = (seq[1]["states"][0].as_u64().unwrap() + seq[1]["states"][1].as_u64().unwrap()) / 2;
+    let mut nudged = doc.clone();
+    let x = f(&nudged["states"][mid as usize]["x"][3]);
+    nudged["states"][mid as usize]["x"][3] = json!(x + 0.05);
+    let (code, vout, _) = verify_with(&nudged, "quarters-nudged.json");
+    assert_eq!(code, 1, "{vout}");
+    assert!(
+        vout.contains("fold 1: valid") && vout.contains("fold 2: INVALID"),
+        "{vout}"
+    );
+    let mut moved = doc.clone();
+    moved["problem"]["later_folds"][0]["x_f"] = json!(0.54);
+    let (code, vout, _) = verify_with(&moved, "quarters-moved.json");
+    assert_eq!(code, 1, "{vout}");
+    assert!(vout.contains("fold 2: INVALID"), "{vout}");
+    // States that do not say their fold are refused.
+    let mut unmarked = doc.clone();
+    unmarked["states"][3]
+        .as_object_mut()
+        .unwrap()
+        .remove("fold");
+    let (code, _, verr) = verify_with(&unmarked, "quarters-unmarked.json");
     assert_eq!(code, 2);
-    assert!(verr.contains("fold sequence of 2 folds"), "{verr}");
+    assert!(verr.contains("state 3: no \"fold\""), "{verr}");
 }
 
 fn quarters_with(second: &str) -> std::path::PathBuf {

@@ -9,7 +9,9 @@ use std::path::PathBuf;
 use std::sync::atomic::Ordering;
 
 use fold_plan::fold::plan_file::{check_plan_file, CheckAgainst, Owned, PlanFileError};
+use fold_plan::fold::sequence_file::{check_sequence_file, is_sequence_file};
 use fold_plan::fold::VerifyOptions;
+use fold_plan::robot::{Robot, Srdf};
 use fold_plan::task::validate::num;
 use fold_plan::task::FoldSpec;
 
@@ -55,6 +57,9 @@ pub fn run(args: &VerifyArgs) -> Result<(), CliError> {
     let (robot, srdf) = load_robot(&args.robot, &args.files)?;
     let robot_name = format!("robot {}", args.robot.display());
     let _ = ctrlc::set_handler(|| CANCEL.store(true, Ordering::SeqCst));
+    if is_sequence_file(&text) {
+        return run_sequence(args, &text, robot, &srdf, &robot_name, problem);
+    }
     let checked = check_plan_file(
         &text,
         &args.plan.display().to_string(),
@@ -105,6 +110,93 @@ pub fn run(args: &VerifyArgs) -> Result<(), CliError> {
             "{} violation(s)",
             report.violations.len()
         )))
+    }
+}
+
+fn file_error(e: PlanFileError) -> CliError {
+    match e {
+        PlanFileError::BadInput(w) => CliError::BadInput(w),
+        PlanFileError::Stopped => {
+            CliError::Interrupted("interrupted: verify stopped, no verdict".into())
+        }
+    }
+}
+
+/// verify on a fold sequence's plan file: each fold on its own, against its problem as
+/// the sequence's problem makes it; valid when every fold is.
+fn run_sequence(
+    args: &VerifyArgs,
+    text: &str,
+    robot: Robot,
+    srdf: &Srdf,
+    robot_name: &str,
+    problem: Option<(FoldSpec, String)>,
+) -> Result<(), CliError> {
+    let checked = check_sequence_file(
+        text,
+        &args.plan.display().to_string(),
+        std::sync::Arc::new(robot),
+        robot_name,
+        srdf,
+        CheckAgainst {
+            problem,
+            resolution: args.resolution,
+        },
+        &|| CANCEL.load(Ordering::Relaxed),
+    )
+    .map_err(file_error)?;
+    let count = checked.len();
+    let invalid: usize = checked.iter().map(|c| c.report.violations.len()).sum();
+    if args.json {
+        let folds: Vec<serde_json::Value> = checked
+            .iter()
+            .map(|c| {
+                let mut doc = serde_json::to_value(&c.report).expect("report serialises");
+                doc["limits_source"] = serde_json::json!(c.owned.source);
+                doc
+            })
+            .collect();
+        println!(
+            "{}",
+            serde_json::json!({"valid": checked.iter().all(|c| c.report.valid), "folds": folds})
+        );
+    } else {
+        let all = checked.iter().all(|c| c.report.valid);
+        println!(
+            "{}: {} (a fold sequence of {count} folds, each checked on its own)",
+            args.plan.display(),
+            if all { "valid" } else { "INVALID" }
+        );
+        for (k, c) in checked.iter().enumerate() {
+            let r = &c.report;
+            println!(
+                "fold {}: {} ({} states, {} segment checks; max ||F|| {:.1e} at states, {:.1e} along segments; max joint step {:.4} rad)",
+                k + 1,
+                if r.valid { "valid" } else { "INVALID" },
+                r.states,
+                r.segment_checks,
+                r.max_residual,
+                r.max_segment_residual,
+                r.max_joint_step
+            );
+            for v in &r.violations {
+                println!(
+                    "  state {}: {}: {} (by {:.3e})",
+                    v.state, v.what, v.detail, v.amount
+                );
+            }
+        }
+        if let Some(c) = checked.first() {
+            println!(
+                "{}",
+                limits_line(&c.options, &c.owned, args.resolution.is_some())
+            );
+        }
+    }
+    if invalid == 0 && checked.iter().all(|c| c.report.valid) {
+        Ok(())
+    } else {
+        Err(CliError::NoResult(format!("{invalid} violation(s)")))
     }
 }
 

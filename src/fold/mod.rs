@@ -20,6 +20,7 @@ pub mod plan_file;
 pub mod scene;
 pub mod self_motion;
 pub mod sequence;
+pub mod sequence_file;
 pub mod shorten;
 pub mod trajectory;
 pub mod validity;

@@ -283,7 +283,7 @@ pub fn check_plan_file(
     }
     if !file.problem.later_folds.is_empty() {
         return Err(bad(format!(
-            "plan file {name} holds a fold sequence of {} folds; verify checks one fold so far: the main job verified each fold on its own task, and the file's \"sequence\" section gives each fold's problem and states",
+            "plan file {name} holds a fold sequence of {} folds: check it with fold::sequence_file::check_sequence_file (fold-plan verify does), which checks each fold on its own",
             1 + file.problem.later_folds.len()
         )));
     }

@@ -287,3 +287,59 @@ pub fn plan_sequence(
         stack,
     })
 }
+
+/// The problems of a sequence's folds as [`plan_sequence`] makes them from `spec`: fold
+/// 1's is `spec`'s first fold; fold k's comes from the garment stack and `homes[k - 2]`,
+/// the robot configuration fold k starts from (where fold k - 1 ended). A checker
+/// recomputes them from the problem instead of trusting a file's copies.
+pub fn fold_specs(
+    robot: &Arc<Robot>,
+    srdf: &Srdf,
+    spec: &FoldSpec,
+    homes: &[Vec<f64>],
+) -> Result<Vec<FoldSpec>, SequenceFailure> {
+    let count = 1 + spec.later_folds.len();
+    let fail = |fold: usize, reason: String| SequenceFailure {
+        fold,
+        count,
+        reason,
+        bad_input: true,
+    };
+    if homes.len() + 1 != count {
+        return Err(fail(
+            1,
+            format!("{} start configurations for {count} folds", homes.len()),
+        ));
+    }
+    let g = &spec.garment;
+    let l = spec.moving_length();
+    let mut stack = GarmentStack::flat(
+        -l,
+        -g.width / 2.0,
+        g.length,
+        g.width,
+        g.thickness,
+        g.eta,
+        g.layers,
+    );
+    stack
+        .fold(GarmentFold {
+            axis: 0,
+            at: 0.0,
+            direction: 1.0,
+        })
+        .map_err(|e| fail(1, e.to_string()))?;
+    let mut first = spec.clone();
+    first.later_folds.clear();
+    let path0 = build_path(&first).map_err(|e| fail(1, e.to_string()))?;
+    let task0 = FoldTask::new(robot.clone(), srdf, first.clone(), path0)
+        .map_err(|e| fail(1, e.to_string()))?;
+    let pose0 = task0.geometry().pose_world_fold;
+    let mut out = vec![first];
+    for k in 1..count {
+        let (s, _) = later_spec(spec, k, &mut stack, &pose0, robot, &homes[k - 1])
+            .map_err(|r| fail(k + 1, r))?;
+        out.push(s);
+    }
+    Ok(out)
+}
