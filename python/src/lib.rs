@@ -59,6 +59,13 @@ fn spec_of(
         Some(p) => FoldSpec::from_file(p).map_err(bad)?,
         None => FoldSpec::towel(),
     };
+    if !spec.later_folds.is_empty() {
+        return Err(bad(format!(
+            "problem '{}' holds a fold sequence of {} [[fold]] tables; the package plans single folds so far (the command plans sequences: fold-plan --robot ... --problem ...)",
+            spec.name,
+            1 + spec.later_folds.len()
+        )));
+    }
     if let Some(v) = x_f {
         spec.fold.x_f = v;
     }

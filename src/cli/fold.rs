@@ -137,7 +137,7 @@ pub fn run(args: &FoldArgs) -> Result<(), CliError> {
         .output("--html", args.html.as_deref())
         .check()?;
     let _ = ctrlc::set_handler(|| CANCEL.store(true, Ordering::SeqCst));
-    let (robot, srdf, spec) = args.problem.load()?;
+    let (robot, srdf, spec) = args.problem.load_any()?;
     if !spec.later_folds.is_empty() {
         return super::sequence::run(args, robot, &srdf, &spec);
     }

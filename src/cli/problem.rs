@@ -90,8 +90,23 @@ impl ProblemArgs {
         Ok(spec)
     }
 
-    /// Robot, its SRDF and the spec.
+    /// Robot, its SRDF and the spec of a single fold: a problem with a fold sequence is
+    /// bad input here (only the main job plans sequences so far; it uses
+    /// [`ProblemArgs::load_any`]).
     pub fn load(&self) -> Result<(Arc<Robot>, Srdf, FoldSpec), CliError> {
+        let loaded = self.load_any()?;
+        if !loaded.2.later_folds.is_empty() {
+            return Err(CliError::BadInput(format!(
+                "problem '{}' holds a fold sequence of {} [[fold]] tables; this command takes a single fold (the main job plans sequences: fold-plan --robot ... --problem ...)",
+                loaded.2.name,
+                1 + loaded.2.later_folds.len()
+            )));
+        }
+        Ok(loaded)
+    }
+
+    /// Robot, its SRDF and the spec, a fold sequence included.
+    pub fn load_any(&self) -> Result<(Arc<Robot>, Srdf, FoldSpec), CliError> {
         let spec = self.spec()?;
         let urdf = self.robot.as_ref().ok_or_else(|| {
             CliError::BadInput(
