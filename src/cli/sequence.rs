@@ -59,8 +59,7 @@ pub fn run(
     let seed = args.seed.unwrap_or(spec.planner.seed);
     let planned = match plan_sequence(robot, srdf, spec, &opts, Some(&CANCEL)) {
         Ok(p) => p,
-        Err(f) if CANCEL.load(Ordering::SeqCst) => {
-            let _ = f;
+        Err(_) if CANCEL.load(Ordering::SeqCst) => {
             return Err(CliError::Interrupted(
                 "interrupted: planning stopped, nothing written".into(),
             ));
@@ -103,8 +102,7 @@ fn document(p: &SequencePlan, spec: &FoldSpec, seed: u64, planner: &str) -> serd
         &first.report,
     );
     if let Some(states) = doc["states"].as_array_mut() {
-        for f in p.folds.iter().enumerate() {
-            let (k, fold) = f;
+        for (k, fold) in p.folds.iter().enumerate() {
             // The join state belongs to the fold it ends.
             for s in states[fold.states.clone()].iter_mut() {
                 s["fold"] = json!(k + 1);

@@ -136,6 +136,40 @@ fn later_spec(
     Ok((spec, moving))
 }
 
+/// The garment after the first fold of `spec`'s sequence, that fold's moving part, its
+/// problem (the later folds dropped) and its task, whose fold frame is the garment's
+/// frame for every later fold.
+fn first_fold(
+    robot: &Arc<Robot>,
+    srdf: &Srdf,
+    spec: &FoldSpec,
+) -> Result<(GarmentStack, MovingPart, FoldTask), String> {
+    let g = &spec.garment;
+    let l = spec.moving_length();
+    let mut stack = GarmentStack::flat(
+        -l,
+        -g.width / 2.0,
+        g.length,
+        g.width,
+        g.thickness,
+        g.eta,
+        g.layers,
+    );
+    let moving = stack
+        .fold(GarmentFold {
+            axis: 0,
+            at: 0.0,
+            direction: 1.0,
+        })
+        .map_err(|e| e.to_string())?
+        .clone();
+    let mut first = spec.clone();
+    first.later_folds.clear();
+    let path = build_path(&first).map_err(|e| e.to_string())?;
+    let task = FoldTask::new(robot.clone(), srdf, first, path).map_err(|e| e.to_string())?;
+    Ok((stack, moving, task))
+}
+
 /// Plans the fold sequence of `spec` (its first fold and `spec.later_folds`) on `robot`;
 /// `opts` makes each fold's options from its task (seed, limits).
 pub fn plan_sequence(
@@ -152,85 +186,40 @@ pub fn plan_sequence(
         reason,
         bad_input,
     };
-    let g = &spec.garment;
-    let l = spec.moving_length();
-    let mut stack = GarmentStack::flat(
-        -l,
-        -g.width / 2.0,
-        g.length,
-        g.width,
-        g.thickness,
-        g.eta,
-        g.layers,
-    );
     let mut joined: Option<Plan> = None;
     let mut folds: Vec<SequenceFold> = Vec::new();
+    let (mut stack, moving0, task0) =
+        first_fold(&robot, srdf, spec).map_err(|r| fail(1, r, true))?;
     // The first fold's frame is the garment's; with it, every later fold's line is checked
     // on the stack before anything is planned (a bad fold 3 is bad input, not found after
     // planning folds 1 and 2).
-    let mut first = spec.clone();
-    first.later_folds.clear();
-    let path0 = build_path(&first).map_err(|e| fail(1, e.to_string(), true))?;
-    let task0 = FoldTask::new(robot.clone(), srdf, first, path0)
-        .map_err(|e| fail(1, e.to_string(), true))?;
-    let pose0 = Some(task0.geometry().pose_world_fold);
+    let pose0 = task0.geometry().pose_world_fold;
     {
         let mut dry = stack.clone();
-        dry.fold(GarmentFold {
-            axis: 0,
-            at: 0.0,
-            direction: 1.0,
-        })
-        .map_err(|e| fail(1, e.to_string(), true))?;
         for k in 1..count {
-            later_spec(
-                spec,
-                k,
-                &mut dry,
-                pose0.as_ref().expect("set"),
-                &robot,
-                task0.home(),
-            )
-            .map_err(|r| fail(k + 1, r, true))?;
+            later_spec(spec, k, &mut dry, &pose0, &robot, task0.home())
+                .map_err(|r| fail(k + 1, r, true))?;
         }
     }
     let mut task0 = Some(task0);
     for k in 0..count {
-        let (fold_spec, moving) = if k == 0 {
-            let moving = stack
-                .fold(GarmentFold {
-                    axis: 0,
-                    at: 0.0,
-                    direction: 1.0,
-                })
-                .map_err(|e| fail(1, e.to_string(), true))?
-                .clone();
-            let mut s = spec.clone();
-            s.later_folds.clear();
-            (s, moving)
-        } else {
-            let last = joined
-                .as_ref()
-                .and_then(|p| p.states.last())
-                .expect("a fold was planned");
-            later_spec(
-                spec,
-                k,
-                &mut stack,
-                pose0.as_ref().expect("set at fold 1"),
-                &robot,
-                &last.x[..robot.dof()],
-            )
-            .map_err(|r| fail(k + 1, r, true))?
-        };
-        let task = match task0.take() {
-            Some(t) => t,
+        let (task, moving) = match task0.take() {
+            Some(t) => (t, moving0.clone()),
             None => {
+                let last = joined
+                    .as_ref()
+                    .and_then(|p| p.states.last())
+                    .expect("a fold was planned");
+                let (fold_spec, moving) =
+                    later_spec(spec, k, &mut stack, &pose0, &robot, &last.x[..robot.dof()])
+                        .map_err(|r| fail(k + 1, r, true))?;
                 let path = build_path(&fold_spec).map_err(|e| fail(k + 1, e.to_string(), true))?;
-                FoldTask::new(robot.clone(), srdf, fold_spec.clone(), path)
-                    .map_err(|e| fail(k + 1, e.to_string(), true))?
+                let task = FoldTask::new(robot.clone(), srdf, fold_spec, path)
+                    .map_err(|e| fail(k + 1, e.to_string(), true))?;
+                (task, moving)
             }
         };
+        let fold_spec = task.spec().clone();
         let task = Arc::new(task);
         let (plan, stats, report) = plan_fold(&task, &opts(&task), cancel)
             .map_err(|f| fail(k + 1, f.reason.to_string(), false))?;
@@ -311,30 +300,9 @@ pub fn fold_specs(
             format!("{} start configurations for {count} folds", homes.len()),
         ));
     }
-    let g = &spec.garment;
-    let l = spec.moving_length();
-    let mut stack = GarmentStack::flat(
-        -l,
-        -g.width / 2.0,
-        g.length,
-        g.width,
-        g.thickness,
-        g.eta,
-        g.layers,
-    );
-    stack
-        .fold(GarmentFold {
-            axis: 0,
-            at: 0.0,
-            direction: 1.0,
-        })
-        .map_err(|e| fail(1, e.to_string()))?;
-    let mut first = spec.clone();
-    first.later_folds.clear();
-    let path0 = build_path(&first).map_err(|e| fail(1, e.to_string()))?;
-    let task0 = FoldTask::new(robot.clone(), srdf, first.clone(), path0)
-        .map_err(|e| fail(1, e.to_string()))?;
+    let (mut stack, _, task0) = first_fold(robot, srdf, spec).map_err(|r| fail(1, r))?;
     let pose0 = task0.geometry().pose_world_fold;
+    let first = task0.spec().clone();
     let mut out = vec![first];
     for k in 1..count {
         let (s, _) = later_spec(spec, k, &mut stack, &pose0, robot, &homes[k - 1])

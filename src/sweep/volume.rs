@@ -331,12 +331,16 @@ impl CaseVolume {
                 .fold(0.0, |a, b| a + b)
         };
         let corners: BTreeSet<Point> = leaves.iter().flat_map(|l| l.cell.corners()).collect();
+        let (lower, upper) = (
+            sum(&[LeafKind::Inside]),
+            sum(&[LeafKind::Inside, LeafKind::Boundary]),
+        );
         CaseVolume {
             case,
-            lower: sum(&[LeafKind::Inside]),
-            upper: sum(&[LeafKind::Inside, LeafKind::Boundary]),
+            lower,
+            upper,
             queries: corners.len(),
-            leaves: leaves.clone(),
+            leaves,
         }
     }
 
