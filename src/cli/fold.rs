@@ -163,7 +163,7 @@ pub fn run(args: &FoldArgs) -> Result<(), CliError> {
                 let doc = plan_json(&plan, task.spec(), seed, &stats, &args.planner, &report);
                 serde_json::to_string_pretty(&doc).expect("plan serialises") + "\n"
             }
-            Format::Csv => plan_csv(&plan),
+            Format::Csv => plan_csv(&plan, None),
             Format::Ros => {
                 serde_json::to_string_pretty(&plan_ros(&plan)?).expect("serialises") + "\n"
             }

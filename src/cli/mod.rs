@@ -15,6 +15,7 @@ pub mod plot;
 pub mod problem;
 pub mod robot;
 pub mod sequence;
+pub mod sequence_picture;
 pub mod sweep;
 pub mod sweep_merge;
 pub mod sweep_picture;

@@ -1,6 +1,8 @@
 //! Plan files: the versioned JSON plan, CSV, and the ROS trajectory_msgs/JointTrajectory
 //! layout (written by [`super::files::write_output`]).
 
+use std::ops::Range;
+
 use fold_plan::fold::Plan;
 use serde_json::json;
 
@@ -18,8 +20,17 @@ pub enum Format {
 
 /// CSV: `step,t,<coordinates...>,<joint>.v...,<joint>.a...`, one row per state:
 /// positions of every coordinate, then the robot joints' velocities and accelerations.
-pub fn plan_csv(plan: &Plan) -> String {
-    let mut out = String::from("step,t");
+/// A fold sequence's plan (`folds`: each fold's states) has a first column `fold_number`
+/// (1-based; `fold` is the fold-progress coordinate);
+/// the join state belongs to the fold it ends.
+pub fn plan_csv(plan: &Plan, folds: Option<&[Range<usize>]>) -> String {
+    let fold_of =
+        |i: usize| folds.and_then(|f| f.iter().position(|r| r.contains(&i)).map(|k| k + 1));
+    let mut out = String::from(if folds.is_some() {
+        "fold_number,step,t"
+    } else {
+        "step,t"
+    });
     for c in &plan.coordinates {
         out.push(',');
         out.push_str(c);
@@ -31,7 +42,10 @@ pub fn plan_csv(plan: &Plan) -> String {
     }
     out.push('\n');
     let n = plan.robot_joints.len();
-    for s in &plan.states {
+    for (i, s) in plan.states.iter().enumerate() {
+        if folds.is_some() {
+            out.push_str(&format!("{},", fold_of(i).unwrap_or(0)));
+        }
         out.push_str(s.step.name());
         out.push_str(&format!(",{}", s.t));
         for v in &s.x {

@@ -67,7 +67,7 @@ fn fk_all(task: &FoldTask, plan: &Plan) -> Vec<FkData> {
         .collect()
 }
 
-fn side_view<DB: DrawingBackend>(
+pub(super) fn side_view<DB: DrawingBackend>(
     task: &FoldTask,
     plan: &Plan,
     area: &DrawingArea<DB, plotters::coord::Shift>,
@@ -175,7 +175,7 @@ where
     Ok(())
 }
 
-fn top_view<DB: DrawingBackend>(
+pub(super) fn top_view<DB: DrawingBackend>(
     task: &FoldTask,
     plan: &Plan,
     area: &DrawingArea<DB, plotters::coord::Shift>,
@@ -301,7 +301,7 @@ where
     Ok(())
 }
 
-fn joints<DB: DrawingBackend>(
+pub(super) fn joints<DB: DrawingBackend>(
     task: &FoldTask,
     plan: &Plan,
     area: &DrawingArea<DB, plotters::coord::Shift>,
@@ -384,7 +384,7 @@ where
 
 /// Every joint's stated velocity or acceleration over time as a fraction of its limit, with
 /// the limits at +-1 (joints without a limit are left out).
-fn against_limits<DB: DrawingBackend>(
+pub(super) fn against_limits<DB: DrawingBackend>(
     task: &FoldTask,
     plan: &Plan,
     area: &DrawingArea<DB, plotters::coord::Shift>,

@@ -5,9 +5,9 @@ use std::path::PathBuf;
 use std::sync::Arc;
 
 use fold_plan::robot::{Robot, Srdf};
-use fold_plan::task::{build_path, FoldSpec, FoldTask, PathKind};
+use fold_plan::task::{build_path, FoldSpec, FoldTask, LaterFoldSpec, PathKind};
 
-use super::syntax::{parse_eta, parse_fold, parse_relax};
+use super::syntax::{parse_eta, parse_fold, parse_relax, FoldLineArg};
 use super::{bad, load_robot, CliError, RobotFiles};
 
 #[derive(Debug, Clone, clap::Args)]
@@ -21,8 +21,12 @@ pub struct ProblemArgs {
     #[arg(long, value_name = "FILE")]
     pub problem: Option<PathBuf>,
     /// Folding line: x_f=<m>[,offset=<m>][,yaw=<degrees>] (yaw is the one value in degrees).
+    /// Repeated, a fold sequence: the k-th --fold sets fold k (the problem's k-th [[fold]]
+    /// table, keys given override it) or adds it; a later fold is x_f=<m>,y_f=<m>[,yaw=<deg>],
+    /// its line through the point (x_f, y_f) of the base frame (yaw default: the fold
+    /// before's).
     #[arg(long, value_name = "SPEC", allow_hyphen_values = true)]
-    pub fold: Option<String>,
+    pub fold: Vec<String>,
     /// Fold path model: linear, circular or physics.
     #[arg(long, value_name = "MODEL")]
     pub path: Option<String>,
@@ -55,17 +59,14 @@ impl ProblemArgs {
             Some(p) => FoldSpec::from_file(p).map_err(bad)?,
             None => FoldSpec::towel(),
         };
-        if let Some(f) = &self.fold {
-            let f = parse_fold(f).map_err(CliError::BadInput)?;
-            if let Some(v) = f.x_f {
-                spec.fold.x_f = v;
-            }
-            if let Some(v) = f.offset {
-                spec.fold.offset = v;
-            }
-            if let Some(v) = f.yaw {
-                spec.fold.yaw = v;
-            }
+        for (k, text) in self.fold.iter().enumerate() {
+            let f = parse_fold(text).map_err(CliError::BadInput)?;
+            apply_fold(&mut spec, k, &f).map_err(|e| {
+                CliError::BadInput(format!(
+                    "--fold '{text}' (fold {} of the sequence): {e}",
+                    k + 1
+                ))
+            })?;
         }
         if let Some(p) = &self.path {
             spec.fold.path = p
@@ -122,6 +123,64 @@ impl ProblemArgs {
         let (robot, srdf, spec) = self.load()?;
         build_task(robot, &srdf, spec)
     }
+}
+
+/// Applies the `k`-th (0-based) `--fold` to `spec`: the first fold's line, or fold k + 1
+/// of the sequence, overridden where the problem has it, added after its last otherwise.
+fn apply_fold(spec: &mut FoldSpec, k: usize, f: &FoldLineArg) -> Result<(), String> {
+    if k == 0 {
+        if f.y_f.is_some() {
+            return Err("y_f is a later fold's key; the first fold's line is placed by x_f and offset (along the line)".into());
+        }
+        if let Some(v) = f.x_f {
+            spec.fold.x_f = v;
+        }
+        if let Some(v) = f.offset {
+            spec.fold.offset = v;
+        }
+        if let Some(v) = f.yaw {
+            spec.fold.yaw = v;
+        }
+        return Ok(());
+    }
+    if f.offset.is_some() {
+        return Err(
+            "offset is the first fold's key; a later fold's line is placed by the point x_f, y_f"
+                .into(),
+        );
+    }
+    let have = spec.later_folds.len();
+    if k - 1 < have {
+        let l = &mut spec.later_folds[k - 1];
+        l.x_f = f.x_f.unwrap_or(l.x_f);
+        l.y_f = f.y_f.unwrap_or(l.y_f);
+        l.yaw = f.yaw.unwrap_or(l.yaw);
+        return Ok(());
+    }
+    if k - 1 > have {
+        return Err(format!(
+            "the problem and the --fold before it give {} folds; folds are added in order",
+            have + 1
+        ));
+    }
+    let (Some(x_f), Some(y_f)) = (f.x_f, f.y_f) else {
+        return Err(format!(
+            "a new fold needs x_f and y_f (a point of its line in the base frame, m); the problem has {} fold(s)",
+            have + 1
+        ));
+    };
+    let yaw = f
+        .yaw
+        .unwrap_or_else(|| spec.later_folds.last().map_or(spec.fold.yaw, |l| l.yaw));
+    spec.later_folds.push(LaterFoldSpec {
+        x_f,
+        y_f,
+        yaw,
+        path: None,
+        states: None,
+        corners: None,
+    });
+    Ok(())
 }
 
 /// Builds the task of a spec (solving the physics path if asked for).

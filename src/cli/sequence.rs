@@ -5,7 +5,7 @@
 use std::sync::atomic::Ordering;
 use std::sync::Arc;
 
-use fold_plan::fold::sequence::{plan_sequence, SequencePlan};
+use fold_plan::fold::sequence::{plan_sequence, stacks, SequencePlan};
 use fold_plan::fold::FoldPlanOptions;
 use fold_plan::robot::{Robot, Srdf};
 use fold_plan::task::FoldSpec;
@@ -13,7 +13,7 @@ use serde_json::json;
 
 use super::files::write_output;
 use super::fold::{parse_method, FoldArgs, CANCEL};
-use super::output::Format;
+use super::output::{plan_csv, plan_ros, Format};
 use super::CliError;
 
 pub fn run(
@@ -31,17 +31,8 @@ pub fn run(
     if args.planner == "ik" {
         return refuse("--planner ik");
     }
-    if args.svg.is_some() {
-        return refuse("--svg");
-    }
     if args.html.is_some() {
         return refuse("--html");
-    }
-    if args.problem.fold.is_some() {
-        return refuse("--fold (the sequence's folds are its [[fold]] tables)");
-    }
-    if !matches!(args.format, Format::Json) {
-        return refuse("--format csv or ros");
     }
     let method = parse_method(&args.planner)?;
     let opts = |task: &fold_plan::task::FoldTask| {
@@ -75,9 +66,25 @@ pub fn run(
         }
     };
     if let Some(out) = &args.out {
-        let doc = document(&planned, spec, seed, &args.planner);
-        let text = serde_json::to_string_pretty(&doc).expect("serialises") + "\n";
+        let text = match args.format {
+            Format::Json => {
+                let doc = document(&planned, spec, seed, &args.planner);
+                serde_json::to_string_pretty(&doc).expect("serialises") + "\n"
+            }
+            Format::Csv => {
+                let folds: Vec<_> = planned.folds.iter().map(|f| f.states.clone()).collect();
+                plan_csv(&planned.plan, Some(&folds))
+            }
+            Format::Ros => {
+                serde_json::to_string_pretty(&plan_ros(&planned.plan)?).expect("serialises") + "\n"
+            }
+        };
         write_output("--out", out, text.as_bytes())?;
+    }
+    if let Some(svg) = &args.svg {
+        let stacks = stacks(spec)
+            .map_err(|f| CliError::BadInput(format!("problem '{}': {f}", spec.name)))?;
+        super::sequence_picture::draw(&planned, spec, &stacks, svg)?;
     }
     if !args.quiet {
         print!("{}", summary(&planned, spec));

@@ -234,7 +234,19 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
         .output("--out", args.out.as_deref())
         .output("--svg", args.svg.as_deref())
         .check()?;
-    let (robot, srdf, spec) = args.problem.load()?;
+    let (robot, srdf, spec) = args.problem.load_any()?;
+    if !spec.later_folds.is_empty() {
+        if args.cells.planner == "ik" {
+            return Err(CliError::BadInput(format!(
+                "--planner ik: problem '{}' holds a fold sequence of {} folds; the IK baseline plans single folds, a sequence sweep uses --planner atlas",
+                spec.name,
+                1 + spec.later_folds.len()
+            )));
+        }
+        // Every line checked before any cell is planned.
+        fold_plan::fold::sequence::stacks(&spec)
+            .map_err(|f| CliError::BadInput(format!("problem '{}': {f}", spec.name)))?;
+    }
     let planner = args.cells.planner(spec.planner.seed)?;
     let setup =
         SweepSetup::new(robot, srdf, spec, second, &args.cells.planner).map_err(super::bad)?;

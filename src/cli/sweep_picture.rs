@@ -42,13 +42,38 @@ pub fn draw(
     second: Option<&[f64]>,
     file: &Path,
 ) -> Result<(), CliError> {
+    // A fold sequence: below the sweep, the garment flat and after each fold at the
+    // problem's own folding line.
+    let stacks = if setup.spec.later_folds.is_empty() {
+        None
+    } else {
+        Some(
+            fold_plan::fold::sequence::stacks(&setup.spec)
+                .map_err(|f| CliError::BadInput(f.to_string()))?,
+        )
+    };
+    let extra = if stacks.is_some() { 330 } else { 0 };
     let mut svg = String::new();
     {
-        let root = SVGBackend::with_string(&mut svg, (1200, 800)).into_drawing_area();
+        let root = SVGBackend::with_string(&mut svg, (1200, 800 + extra)).into_drawing_area();
         root.fill(&WHITE).map_err(perr)?;
+        let (main, below) = root.split_vertically(800);
         match (second, setup.second) {
-            (Some(values), Some(axis)) => maps(results, x_f, values, axis, &root)?,
-            _ => bands(setup, results, x_f, &root)?,
+            (Some(values), Some(axis)) => maps(results, x_f, values, axis, &main)?,
+            _ => bands(setup, results, x_f, &main)?,
+        }
+        if let Some(stacks) = &stacks {
+            let titled = below
+                .titled(
+                    &format!(
+                        "the sequence of {} folds at the problem's x_f = {} m (each cell moves the garment and every line with it)",
+                        stacks.len() - 1,
+                        setup.spec.fold.x_f
+                    ),
+                    ("sans-serif", 16),
+                )
+                .map_err(perr)?;
+            super::sequence_picture::footprints(&setup.spec, stacks, &titled)?;
         }
         root.present().map_err(perr)?;
     }

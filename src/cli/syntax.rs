@@ -16,12 +16,16 @@ pub struct FoldLineArg {
     pub offset: Option<f64>,
     /// Fold-line yaw, rad (given in degrees).
     pub yaw: Option<f64>,
+    /// A point of a later fold's line, base y, m.
+    pub y_f: Option<f64>,
 }
 
-const FOLD_SYNTAX: &str = "x_f=<metres>[,offset=<metres>][,yaw=<degrees>]";
+const FOLD_SYNTAX: &str =
+    "x_f=<metres>[,offset=<metres>][,yaw=<degrees>] (a later fold: x_f=..,y_f=..[,yaw=..])";
 
-/// Parses `--fold x_f=0.4[,offset=..][,yaw=..]`: x_f and offset in metres, yaw in degrees
-/// (returned in radians). Unknown keys, non-numbers and non-finite values are errors.
+/// Parses `--fold x_f=0.4[,offset=..][,yaw=..][,y_f=..]`: x_f, offset and y_f in metres,
+/// yaw in degrees (returned in radians). Unknown keys, non-numbers and non-finite values
+/// are errors; which keys a fold may have is checked where the folds are put together.
 pub fn parse_fold(arg: &str) -> Result<FoldLineArg, String> {
     let bad = |what: String| format!("--fold: {what}");
     if arg.trim().is_empty() {
@@ -41,6 +45,7 @@ pub fn parse_fold(arg: &str) -> Result<FoldLineArg, String> {
         }
         let slot = match key {
             "x_f" => &mut out.x_f,
+            "y_f" => &mut out.y_f,
             "offset" => &mut out.offset,
             "yaw" => {
                 if !(-180.0..=180.0).contains(&v) {
@@ -50,7 +55,7 @@ pub fn parse_fold(arg: &str) -> Result<FoldLineArg, String> {
             }
             _ => {
                 return Err(bad(format!(
-                    "unknown key '{key}'; expected x_f (m), offset (m) or yaw (degrees)"
+                    "unknown key '{key}'; expected x_f (m), offset (m), yaw (degrees) or, for a later fold, y_f (m)"
                 )))
             }
         };

@@ -32,6 +32,8 @@ use crate::task::{build_path, FoldSpec, FoldTask};
 pub struct SequenceFold {
     /// The fold's own problem (the stack's moving part as its garment).
     pub spec: FoldSpec,
+    /// Its task (the problem on the robot, with its fold path).
+    pub task: Arc<FoldTask>,
     /// The moving part it folded, with the stack's heights at its grasped corners.
     pub moving: MovingPart,
     /// Its states in the joined plan.
@@ -70,6 +72,73 @@ pub struct SequenceFailure {
 /// Largest joint difference at a join, rad (the joined states are copies).
 const JOIN_TOLERANCE: f64 = 1e-9;
 
+/// The line of fold `k` (0-based, k >= 1) of `first`'s sequence in the garment's frame
+/// `pose0` (the first fold's), or why it is not parallel to an edge.
+fn later_line(
+    first: &FoldSpec,
+    k: usize,
+    pose0: &nalgebra::Isometry3<f64>,
+) -> Result<GarmentFold, String> {
+    let l = &first.later_folds[k - 1];
+    let local = pose0.inverse() * Point3::new(l.x_f, l.y_f, pose0.translation.vector.z);
+    let yaw = l.yaw - first.fold.yaw;
+    GarmentFold::from_line([local.x, local.y], yaw).ok_or_else(|| {
+        format!(
+            "yaw {:.2} deg is not parallel to an edge of the footprint (the first fold's yaw {:.2} deg plus a multiple of 90 deg): folds along other lines would make the footprint a polygon",
+            l.yaw.to_degrees(),
+            first.fold.yaw.to_degrees()
+        )
+    })
+}
+
+/// The flat garment of `spec` in the first fold's frame (the folding line at x = 0).
+fn flat_stack(spec: &FoldSpec) -> GarmentStack {
+    let g = &spec.garment;
+    GarmentStack::flat(
+        -spec.moving_length(),
+        -g.width / 2.0,
+        g.length,
+        g.width,
+        g.thickness,
+        g.eta,
+        g.layers,
+    )
+}
+
+/// The first fold of every sequence, in its own frame.
+const FIRST_LINE: GarmentFold = GarmentFold {
+    axis: 0,
+    at: 0.0,
+    direction: 1.0,
+};
+
+/// The garment of `spec`'s sequence flat and after each fold, in the first fold's frame
+/// ([`FoldSpec::fold_frame`]): `[flat, after fold 1, ..., after fold n]`. Only the folding
+/// lines are checked (parallel to an edge, not past the middle, on the footprint); nothing
+/// is planned. For pictures of a problem or a sweep.
+pub fn stacks(spec: &FoldSpec) -> Result<Vec<GarmentStack>, SequenceFailure> {
+    let count = 1 + spec.later_folds.len();
+    let fail = |fold: usize, reason: String| SequenceFailure {
+        fold,
+        count,
+        reason,
+        bad_input: true,
+    };
+    let pose0 = spec.fold_frame();
+    let mut stack = flat_stack(spec);
+    let mut out = vec![stack.clone()];
+    for k in 0..count {
+        let line = if k == 0 {
+            FIRST_LINE
+        } else {
+            later_line(spec, k, &pose0).map_err(|r| fail(k + 1, r))?
+        };
+        stack.fold(line).map_err(|e| fail(k + 1, e.to_string()))?;
+        out.push(stack.clone());
+    }
+    Ok(out)
+}
+
 /// The problem of fold `k` (0-based, k >= 1) of `first`'s sequence on `stack`, whose fold
 /// frame is `pose0` (the first fold's), starting from `home`.
 fn later_spec(
@@ -81,15 +150,7 @@ fn later_spec(
     home: &[f64],
 ) -> Result<(FoldSpec, MovingPart), String> {
     let l = &first.later_folds[k - 1];
-    let local = pose0.inverse() * Point3::new(l.x_f, l.y_f, pose0.translation.vector.z);
-    let yaw = l.yaw - first.fold.yaw;
-    let fold = GarmentFold::from_line([local.x, local.y], yaw).ok_or_else(|| {
-        format!(
-            "yaw {:.2} deg is not parallel to an edge of the footprint (the first fold's yaw {:.2} deg plus a multiple of 90 deg): folds along other lines would make the footprint a polygon",
-            l.yaw.to_degrees(),
-            first.fold.yaw.to_degrees()
-        )
-    })?;
+    let fold = later_line(first, k, pose0)?;
     let moving = stack.fold(fold).map_err(|e| e.to_string())?.clone();
     let o = 1 - fold.axis;
     let [olo, ohi] = stack.footprint()[o];
@@ -144,25 +205,8 @@ fn first_fold(
     srdf: &Srdf,
     spec: &FoldSpec,
 ) -> Result<(GarmentStack, MovingPart, FoldTask), String> {
-    let g = &spec.garment;
-    let l = spec.moving_length();
-    let mut stack = GarmentStack::flat(
-        -l,
-        -g.width / 2.0,
-        g.length,
-        g.width,
-        g.thickness,
-        g.eta,
-        g.layers,
-    );
-    let moving = stack
-        .fold(GarmentFold {
-            axis: 0,
-            at: 0.0,
-            direction: 1.0,
-        })
-        .map_err(|e| e.to_string())?
-        .clone();
+    let mut stack = flat_stack(spec);
+    let moving = stack.fold(FIRST_LINE).map_err(|e| e.to_string())?.clone();
     let mut first = spec.clone();
     first.later_folds.clear();
     let path = build_path(&first).map_err(|e| e.to_string())?;
@@ -264,6 +308,7 @@ pub fn plan_sequence(
         let to = joined.as_ref().map_or(0, |j| j.states.len());
         folds.push(SequenceFold {
             spec: fold_spec,
+            task: task.clone(),
             moving,
             states: from..to,
             stats,

@@ -302,6 +302,75 @@ impl GarmentStack {
         let edge = c - d * moving;
         let grasp_corners =
             [olo, ohi].map(|t| (at(edge, t), self.height_at(at(edge + d * 1e-7, t))));
+        // The loops of earlier folds on the moving side turn over with it: each lands on
+        // the staying layers at its mirror image, its top raised by them (a loop across the
+        // line is cut there, its moving part turned over).
+        let mirror = |x: f64| 2.0 * c - x;
+        let moving_side = |x: f64| (x - c) * d < -EPS;
+        let staying_under = |s: &Self, along: [f64; 2], across: [f64; 2]| -> u32 {
+            let (a0, a1) = (along[0].min(along[1]), along[0].max(along[1]));
+            let samples = 9;
+            (0..samples)
+                .flat_map(|i| {
+                    let u = a0 + (a1 - a0) * i as f64 / (samples - 1) as f64;
+                    (0..samples).map(move |j| {
+                        (
+                            u,
+                            across[0] + (across[1] - across[0]) * j as f64 / (samples - 1) as f64,
+                        )
+                    })
+                })
+                .map(|(u, v)| s.layers_at(at(u, v)))
+                .max()
+                .unwrap_or(0)
+        };
+        let mut loops = Vec::with_capacity(self.loops.len() + 1);
+        for l in std::mem::take(&mut self.loops) {
+            if l.axis == a {
+                if moving_side(l.at) {
+                    let m = mirror(l.at);
+                    let under = staying_under(self, [m, m], [l.from, l.to]);
+                    loops.push(FoldLoop {
+                        at: m,
+                        height: l.height + under as f64 * self.thickness,
+                        ..l
+                    });
+                } else {
+                    loops.push(l);
+                }
+                continue;
+            }
+            // Along the folding direction: the part on the moving side turns over.
+            let (f, t) = (l.from.min(l.to), l.from.max(l.to));
+            let (inside_lo, inside_hi) = if d > 0.0 {
+                (f, t.min(c))
+            } else {
+                (f.max(c), t)
+            };
+            if inside_hi - inside_lo > EPS {
+                let (m0, m1) = (mirror(inside_lo), mirror(inside_hi));
+                let under = staying_under(self, [m0, m1], [l.at, l.at]);
+                loops.push(FoldLoop {
+                    from: m0.min(m1),
+                    to: m0.max(m1),
+                    height: l.height + under as f64 * self.thickness,
+                    ..l.clone()
+                });
+            }
+            let (keep_lo, keep_hi) = if d > 0.0 {
+                (f.max(c), t)
+            } else {
+                (f, t.min(c))
+            };
+            if keep_hi - keep_lo > EPS {
+                loops.push(FoldLoop {
+                    from: keep_lo,
+                    to: keep_hi,
+                    ..l
+                });
+            }
+        }
+        self.loops = loops;
         // The grid gets the mirror images of the moving part's cuts; each staying cell
         // then gains the layers of its mirror image.
         for m in cuts
@@ -399,6 +468,7 @@ mod tests {
         // The first loop is the single towel's h_m.
         let single = super::super::hm(5.8e4, &Strip::new(0.59, 0.36, 1e-3).unwrap()).unwrap();
         assert!((g.loops[0].height - single).abs() < 1e-12);
+        let loop1 = g.loops[0].height;
         // Across the first fold (folding towards +y): the near half onto the far half.
         let m2 = g
             .fold(GarmentFold::from_line([0.1, 0.0], std::f64::consts::FRAC_PI_2).unwrap())
@@ -416,12 +486,53 @@ mod tests {
         let [(p0, h0), (p1, h1)] = m2.grasp_corners;
         assert_eq!(p0, [0.0, -0.18]);
         assert_eq!(p1, [0.295, -0.18]);
-        assert!((h0 - g.loops[0].height).abs() < 1e-12, "{h0}");
+        assert!((h0 - loop1).abs() < 1e-12, "{h0}");
         assert!((h1 - 2e-3).abs() < 1e-12, "{h1}");
         // The second loop: a two-layer strip of 0.36 m, stiffer per unit length than the
         // towel's own: a different h_m than the first.
         let double = super::super::hm(5.8e4, &Strip::new(0.36, 0.295, 2e-3).unwrap()).unwrap();
-        assert!((g.loops[1].height - double).abs() < 1e-12);
+        let second = g.loops.iter().find(|l| l.fold == 1).unwrap();
+        assert!((second.height - double).abs() < 1e-12);
+    }
+
+    #[test]
+    fn earlier_loops_turn_over_with_the_moving_part() {
+        let single = super::super::hm(5.8e4, &Strip::new(0.59, 0.36, 1e-3).unwrap()).unwrap();
+        // In half twice along x: the first loop (x = 0) is on the second fold's moving
+        // side; it lands at x = 0.295 on the two staying layers.
+        let mut g = towel(LayerModel::Sliding);
+        for at in [0.0, 0.1475] {
+            g.fold(GarmentFold::from_line([at, 0.0], 0.0).unwrap())
+                .unwrap();
+        }
+        assert_eq!(g.loops.len(), 2);
+        let first = &g.loops[0];
+        assert!((first.at - 0.295).abs() < 1e-12, "{first:?}");
+        assert!((first.height - (single + 2e-3)).abs() < 1e-12, "{first:?}");
+        assert!((g.loops[1].at - 0.1475).abs() < 1e-12);
+        // A third fold across (towards +y) grasps the edge y = -0.18, whose corners are on
+        // the two loops: each corner's stack height is its loop's top.
+        let loop2 = g.loops[1].height;
+        let m3 = g
+            .fold(GarmentFold::from_line([0.2, 0.0], std::f64::consts::FRAC_PI_2).unwrap())
+            .unwrap()
+            .clone();
+        assert_eq!(m3.layers, 4);
+        let heights: Vec<f64> = m3.grasp_corners.iter().map(|c| c.1).collect();
+        assert!((heights[0] - loop2).abs() < 1e-12, "{heights:?}");
+        assert!((heights[1] - (single + 2e-3)).abs() < 1e-12, "{heights:?}");
+        // The third fold cut both earlier loops at y = 0: their near halves turned over
+        // onto their far halves, raised by the layers there (4, except on the loops).
+        for fold in [0, 1] {
+            let parts: Vec<&FoldLoop> = g.loops.iter().filter(|l| l.fold == fold).collect();
+            assert_eq!(parts.len(), 2, "{parts:?}");
+            for p in &parts {
+                assert!(p.from >= -1e-12 && (p.to - 0.18).abs() < 1e-12, "{p:?}");
+            }
+            assert!(parts[0].height < parts[1].height || parts[1].height < parts[0].height);
+        }
+        assert_eq!(g.footprint(), [[0.1475, 0.295], [0.0, 0.18]]);
+        assert_eq!(g.max_layers(), 8);
     }
 
     #[test]
@@ -436,7 +547,8 @@ mod tests {
         }
         assert_eq!(b.moved[1].eta, 5.8e4 / 4.0);
         // A stiffer stack (smaller eta) makes a larger loop.
-        assert!(b.loops[1].height > s.loops[1].height);
+        let second = |g: &GarmentStack| g.loops.iter().find(|l| l.fold == 1).unwrap().height;
+        assert!(second(&b) > second(&s));
         // An off-centre fold: 0.1 m of a 0.4 m strip folded over; three regions.
         let mut g = GarmentStack::flat(0.0, 0.0, 0.4, 0.2, 1e-3, 5.8e4, LayerModel::Sliding);
         g.fold(GarmentFold {

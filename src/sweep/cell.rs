@@ -195,10 +195,13 @@ impl SweepSetup {
 /// up (e.g. a garment moved off the table).
 pub fn cell_task(setup: &SweepSetup, cell: &Cell, azimuth: f64) -> Result<FoldTask, TaskError> {
     let mut spec = setup.spec.clone();
+    let before = spec.fold_frame();
     spec.fold.x_f = cell.x_f;
     if let (Some(axis), Some(v)) = (setup.second, cell.second) {
         axis.apply(&mut spec, v);
     }
+    // A fold sequence moves as a whole: its later lines keep their places on the garment.
+    spec.carry_later_folds(&before);
     spec.set_case(cell.case);
     spec.relax.azimuth_fixed = azimuth;
     FoldTask::new(setup.robot.clone(), &setup.srdf, spec, setup.path.clone())

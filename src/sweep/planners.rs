@@ -6,6 +6,7 @@ use std::sync::Arc;
 
 use super::cell::{Attempt, Share};
 use crate::baseline::{IkBaseline, IkOptions};
+use crate::fold::sequence::plan_sequence;
 use crate::fold::{plan_fold, FoldPlanOptions};
 use crate::task::FoldTask;
 
@@ -33,6 +34,14 @@ pub fn pipeline_planner(
         // attempt's time limit, which plan_fold names when it stops the search.
         opts.manifold_iterations = SWEEP_MANIFOLD_ITERATIONS;
         opts.manifold_seconds = opts.time_limit;
+        if !task.spec().later_folds.is_empty() {
+            // A fold sequence: every fold with the budget of a single fold; feasible when
+            // every fold plans, the reason naming the fold that does not.
+            let each = |_: &FoldTask| opts.clone();
+            return plan_sequence(task.robot_arc(), task.srdf(), task.spec(), &each, cancel)
+                .map(|p| p.plan.states.len())
+                .map_err(|f| f.to_string());
+        }
         match plan_fold(task, &opts, cancel) {
             Ok((plan, ..)) => Ok(plan.states.len()),
             Err(f) => Err(f.reason.to_string()),

@@ -179,6 +179,9 @@ pub struct FoldTask {
     /// Robot joints that no gripper needs (on no gripper chain, or passive in the SRDF):
     /// held at their home value in every step, never sampled or moved.
     held: Vec<usize>,
+    /// The robot's semantic description the task was built with (a fold sequence builds
+    /// its later folds' tasks with it).
+    srdf: Srdf,
     /// Unique per task: a scratch made for another task is rebuilt, never misread.
     id: u64,
 }
@@ -208,15 +211,8 @@ impl FoldTask {
         })?;
         check_path(&spec, path.as_ref())?;
         let g = &spec.garment;
-        // Garment centre line: the near side lies `near_side` from the torso axis along -y.
-        let y_c = -(g.near_side + g.width / 2.0) + spec.fold.offset;
         let geometry = TaskGeometry {
-            pose_world_fold: TaskGeometry::fold_frame(
-                spec.fold.x_f,
-                y_c,
-                spec.table.top_z,
-                spec.fold.yaw,
-            ),
+            pose_world_fold: spec.fold_frame(),
             grasp_depth: spec.tool.grasp_depth,
             approach_gap: spec.tool.approach_gap,
         };
@@ -397,6 +393,7 @@ impl FoldTask {
             home,
             torso,
             held,
+            srdf: srdf.clone(),
             id: NEXT_TASK_ID.fetch_add(1, Ordering::Relaxed),
         };
         task.steps = task.build_steps();
@@ -490,6 +487,11 @@ impl FoldTask {
     /// home state).
     pub fn home(&self) -> &[f64] {
         &self.home
+    }
+
+    /// The robot's semantic description the task was built with.
+    pub fn srdf(&self) -> &Srdf {
+        &self.srdf
     }
 
     /// Configuration index of the torso joint the torso relaxation frees, if any.

@@ -542,6 +542,31 @@ impl FoldSpec {
         self.fold.moving_length.unwrap_or(self.garment.length / 2.0)
     }
 
+    /// The first fold's frame in the robot's base frame: the origin on the folding line at
+    /// the garment's centre line (shifted by `fold.offset`) on the table top, x along the
+    /// folding direction, z up (FOLD-TASK.md 2, T_table * T_fold).
+    pub fn fold_frame(&self) -> nalgebra::Isometry3<f64> {
+        let g = &self.garment;
+        // Garment centre line: the near side lies `near_side` from the torso axis along -y.
+        let y_c = -(g.near_side + g.width / 2.0) + self.fold.offset;
+        super::chain::TaskGeometry::fold_frame(self.fold.x_f, y_c, self.table.top_z, self.fold.yaw)
+    }
+
+    /// Carries the later folds of a sequence with the first: after the first fold's frame
+    /// moved from `before` (its line, the garment's near side or the yaw changed, as a
+    /// sweep cell changes them), each later folding line is moved by the same rigid motion
+    /// of the table plane, so that it keeps its place on the garment.
+    pub fn carry_later_folds(&mut self, before: &nalgebra::Isometry3<f64>) {
+        let motion = self.fold_frame() * before.inverse();
+        let turn = motion.rotation.euler_angles().2;
+        for l in &mut self.later_folds {
+            let p = motion * nalgebra::Point3::new(l.x_f, l.y_f, 0.0);
+            l.x_f = p.x;
+            l.y_f = p.y;
+            l.yaw += turn;
+        }
+    }
+
     /// Turns on the relaxations of `case` and off the others (the fixed values stay).
     pub fn set_case(&mut self, case: RelaxCase) {
         let (a, e, t) = case.relaxations();
