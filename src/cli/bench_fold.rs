@@ -31,7 +31,11 @@ pub fn run(args: &BenchFoldArgs) -> Result<(), CliError> {
         return Err(CliError::BadInput("--runs must be at least 1".into()));
     }
     let method = super::fold::parse_method(&args.planner)?;
-    let task = Arc::new(args.problem.task()?);
+    let (robot, srdf, spec) = args.problem.load_any()?;
+    if !spec.later_folds.is_empty() {
+        return sequence(args, method, robot, &srdf, &spec);
+    }
+    let task = Arc::new(super::problem::build_task(robot, &srdf, spec)?);
     let mut times = Vec::new();
     let mut failures = Vec::new();
     for seed in 1..=args.runs {
@@ -55,18 +59,12 @@ pub fn run(args: &BenchFoldArgs) -> Result<(), CliError> {
             }
         }
     }
-    let mut sorted = times.clone();
-    sorted.sort_by(|a, b| a.total_cmp(b));
-    let median = if sorted.len() % 2 == 1 {
-        sorted[sorted.len() / 2]
-    } else {
-        0.5 * (sorted[sorted.len() / 2 - 1] + sorted[sorted.len() / 2])
-    };
+    let (median, min, max) = spread(&times);
     let solved = args.runs as usize - failures.len();
     if args.json {
         println!(
             "{}",
-            json!({"runs": args.runs, "solved": solved, "median_s": median, "min_s": sorted[0], "max_s": sorted[sorted.len() - 1], "planner": args.planner, "failures": failures})
+            json!({"runs": args.runs, "solved": solved, "median_s": median, "min_s": min, "max_s": max, "planner": args.planner, "failures": failures})
         );
     } else {
         println!(
@@ -75,13 +73,114 @@ pub fn run(args: &BenchFoldArgs) -> Result<(), CliError> {
             task.spec().fold.x_f,
             args.runs,
             median,
-            sorted[0],
-            sorted[sorted.len() - 1],
+            min,
+            max,
             args.planner
         );
         for f in &failures {
             println!("  {f}");
         }
+    }
+    Ok(())
+}
+
+/// Median, min and max of `times` (not empty).
+fn spread(times: &[f64]) -> (f64, f64, f64) {
+    let mut sorted = times.to_vec();
+    sorted.sort_by(|a, b| a.total_cmp(b));
+    let n = sorted.len();
+    let median = if n % 2 == 1 {
+        sorted[n / 2]
+    } else {
+        0.5 * (sorted[n / 2 - 1] + sorted[n / 2])
+    };
+    (median, sorted[0], sorted[n - 1])
+}
+
+/// A fold sequence: each seed plans the whole sequence; the planning time of each fold
+/// (solved runs only) and of the sequence (a failed run counted at the time limit of every
+/// fold it did not finish, as for a single fold).
+fn sequence(
+    args: &BenchFoldArgs,
+    method: fold_plan::fold::FoldMethod,
+    robot: Arc<fold_plan::robot::Robot>,
+    srdf: &fold_plan::robot::Srdf,
+    spec: &fold_plan::task::FoldSpec,
+) -> Result<(), CliError> {
+    use fold_plan::fold::sequence::plan_sequence;
+    let count = 1 + spec.later_folds.len();
+    let mut per_fold: Vec<Vec<f64>> = vec![Vec::new(); count];
+    let mut totals = Vec::new();
+    let mut failures = Vec::new();
+    for seed in 1..=args.runs {
+        let opts = |task: &fold_plan::task::FoldTask| {
+            let mut o = FoldPlanOptions::from_task(task).with_seed(seed);
+            o.method = method;
+            if let Some(t) = args.time_limit {
+                o.time_limit = t;
+            }
+            o
+        };
+        let limit = args.time_limit.unwrap_or(spec.planner.time_limit);
+        match plan_sequence(robot.clone(), srdf, spec, &opts, None) {
+            Ok(p) => {
+                if !p.folds.iter().all(|f| f.report.valid) {
+                    failures.push(format!("seed {seed}: a fold failed verify"));
+                }
+                for (k, f) in p.folds.iter().enumerate() {
+                    per_fold[k].push(f.stats.planning_seconds);
+                }
+                totals.push(p.folds.iter().map(|f| f.stats.planning_seconds).sum());
+            }
+            Err(f) if f.bad_input => {
+                return Err(CliError::BadInput(format!("problem '{}': {f}", spec.name)))
+            }
+            Err(f) => {
+                failures.push(format!("seed {seed}: {f}"));
+                totals.push(limit * (count + 1 - f.fold) as f64);
+            }
+        }
+    }
+    let solved = args.runs as usize - failures.len();
+    let (median, min, max) = spread(&totals);
+    let folds: Vec<serde_json::Value> = per_fold
+        .iter()
+        .enumerate()
+        .map(|(k, t)| {
+            if t.is_empty() {
+                json!({"fold": k + 1, "runs": 0})
+            } else {
+                let (m, lo, hi) = spread(t);
+                json!({"fold": k + 1, "runs": t.len(), "median_s": m, "min_s": lo, "max_s": hi})
+            }
+        })
+        .collect();
+    if args.json {
+        println!(
+            "{}",
+            json!({"runs": args.runs, "solved": solved, "median_s": median, "min_s": min, "max_s": max, "planner": args.planner, "folds": folds, "failures": failures})
+        );
+        return Ok(());
+    }
+    println!(
+        "fold sequence '{}' ({count} folds): solved {solved} of {} (failures counted at the time limit of each fold not planned); whole sequence median {median:.3} s, min {min:.3} s, max {max:.3} s ({})",
+        spec.name, args.runs, args.planner
+    );
+    for f in &folds {
+        match f.get("median_s") {
+            Some(m) => println!(
+                "  fold {}: median {:.3} s, min {:.3} s, max {:.3} s over {} solved runs",
+                f["fold"],
+                m.as_f64().unwrap_or(0.0),
+                f["min_s"].as_f64().unwrap_or(0.0),
+                f["max_s"].as_f64().unwrap_or(0.0),
+                f["runs"]
+            ),
+            None => println!("  fold {}: no solved run", f["fold"]),
+        }
+    }
+    for f in &failures {
+        println!("  {f}");
     }
     Ok(())
 }

@@ -31,9 +31,6 @@ pub fn run(
     if args.planner == "ik" {
         return refuse("--planner ik");
     }
-    if args.html.is_some() {
-        return refuse("--html");
-    }
     let method = parse_method(&args.planner)?;
     let opts = |task: &fold_plan::task::FoldTask| {
         let mut o = FoldPlanOptions::from_task(task);
@@ -85,6 +82,21 @@ pub fn run(
         let stacks = stacks(spec)
             .map_err(|f| CliError::BadInput(format!("problem '{}': {f}", spec.name)))?;
         super::sequence_picture::draw(&planned, spec, &stacks, svg)?;
+    }
+    if let Some(html) = &args.html {
+        let line = format!(
+            "{} folds, {} states over {:.2} s; planner {}, seed {seed}; verify: {} fold by fold",
+            planned.folds.len(),
+            planned.plan.states.len(),
+            planned.plan.duration(),
+            args.planner,
+            if planned.folds.iter().all(|f| f.report.valid) {
+                "valid"
+            } else {
+                "INVALID"
+            }
+        );
+        super::viewer::write_sequence(&planned, &line, html)?;
     }
     if !args.quiet {
         print!("{}", summary(&planned, spec));

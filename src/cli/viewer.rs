@@ -5,7 +5,8 @@
 
 use std::path::Path;
 
-use fold_plan::fold::scene::scene;
+use fold_plan::fold::scene::{scene, sequence_scene, Scene};
+use fold_plan::fold::sequence::SequencePlan;
 use fold_plan::fold::Plan;
 use fold_plan::task::FoldTask;
 
@@ -62,8 +63,13 @@ pub(crate) fn script_json(value: &impl serde::Serialize) -> String {
 pub fn page(task: &FoldTask, plan: &Plan, title: &str, summary: &str) -> Result<String, CliError> {
     let scene = scene(task, plan, title.to_string(), summary.to_string())
         .map_err(|e| CliError::Io(format!("--html: the plan does not fit the robot: {e}")))?;
-    let json = script_json(&scene);
-    Ok(fill(
+    Ok(scene_page(&scene, title))
+}
+
+/// The page of a scene.
+fn scene_page(scene: &Scene, title: &str) -> String {
+    let json = script_json(scene);
+    fill(
         TEMPLATE,
         &[
             ("TITLE", &escape(title)),
@@ -71,7 +77,27 @@ pub fn page(task: &FoldTask, plan: &Plan, title: &str, summary: &str) -> Result<
             ("BUNDLE", BUNDLE),
             ("LICENSE", THREE_LICENSE),
         ],
-    ))
+    )
+}
+
+/// Writes the viewer page of a fold sequence's joined plan to `file`: each state's garment
+/// is its fold's strip in its fold's frame.
+pub fn write_sequence(p: &SequencePlan, summary: &str, file: &Path) -> Result<(), CliError> {
+    let first = &p.folds[0].task;
+    let title = format!(
+        "fold-plan: the fold sequence '{}' ({} folds) on {}",
+        first.spec().name.trim_end_matches(" (fold 1)"),
+        p.folds.len(),
+        first.robot().name()
+    );
+    let folds: Vec<(&FoldTask, std::ops::Range<usize>)> = p
+        .folds
+        .iter()
+        .map(|f| (f.task.as_ref(), f.states.clone()))
+        .collect();
+    let scene = sequence_scene(&folds, &p.plan, title.clone(), summary.to_string())
+        .map_err(|e| CliError::Io(format!("--html: the plan does not fit the robot: {e}")))?;
+    write_output("--html", file, scene_page(&scene, &title).as_bytes())
 }
 
 /// Writes the viewer page of `plan` to `file`.

@@ -64,6 +64,20 @@ pub struct GarmentTrack {
     pub shape: &'static str,
     /// Per state: x0, z0, x1, z1, ... in the fold plane (origin on the folding line), m.
     pub frames: Vec<Vec<f32>>,
+    /// A fold sequence's later folds: from state `from` on, the polylines lie in that
+    /// fold's frame and the strip has its width (empty for a single fold).
+    pub later: Vec<GarmentSegment>,
+}
+
+/// Where a later fold of a sequence takes over the garment track.
+#[derive(Debug, Clone, Serialize)]
+pub struct GarmentSegment {
+    /// Its first state.
+    pub from: usize,
+    /// Its fold frame in the root frame: x, y, z, qx, qy, qz, qw.
+    pub fold_frame: [f64; 7],
+    /// Its strip's width, m.
+    pub width: f64,
 }
 
 /// A plan as a scene.
@@ -168,6 +182,25 @@ pub fn scene(
     title: String,
     summary: String,
 ) -> Result<Scene, RobotError> {
+    sequence_scene(&[(task, 0..plan.states.len())], plan, title, summary)
+}
+
+fn frame_of(task: &FoldTask) -> [f64; 7] {
+    let w = task.geometry().pose_world_fold;
+    let (t, r) = (w.translation.vector, w.rotation.quaternion().coords);
+    [t.x, t.y, t.z, r.x, r.y, r.z, r.w]
+}
+
+/// The scene of a fold sequence's joined `plan`: `folds` gives each fold's task and its
+/// states (in order, covering the plan); the robot and table are the first task's, each
+/// state's garment is its fold's strip in its fold's frame.
+pub fn sequence_scene(
+    folds: &[(&FoldTask, std::ops::Range<usize>)],
+    plan: &Plan,
+    title: String,
+    summary: String,
+) -> Result<Scene, RobotError> {
+    let task = folds[0].0;
     let robot = task.robot();
     let model = task.collision();
     let bodies_raw = model.body_meshes();
@@ -231,15 +264,19 @@ pub fn scene(
     let mut fk = FkData::new(robot);
     let mut poses = Vec::with_capacity(plan.states.len());
     let mut paths: Vec<Vec<[f32; 3]>> = vec![Vec::new(); frames.len()];
-    let spec = task.spec();
-    let (length, l) = (spec.garment.length, spec.moving_length());
-    let fixed = length - l;
     let nf = GARMENT_POINTS / 2;
     let mut garment_frames = Vec::with_capacity(plan.states.len());
     let mut shape_kind = "chord";
-    let path = task.path();
     let ip = task.fold_index();
-    for s in &plan.states {
+    for (i, s) in plan.states.iter().enumerate() {
+        let this = folds
+            .iter()
+            .find(|(_, r)| r.contains(&i))
+            .or(folds.last())
+            .map_or(task, |f| f.0);
+        let spec = this.spec();
+        let fixed = spec.garment.length - spec.moving_length();
+        let path = this.path();
         let q = s.x.get(..nr).ok_or(RobotError::JointCount {
             expected: nr,
             got: s.x.len(),
@@ -278,8 +315,6 @@ pub fn scene(
         }
         garment_frames.push(row);
     }
-    let w = task.geometry().pose_world_fold;
-    let (t, r) = (w.translation.vector, w.rotation.quaternion().coords);
     let grippers = frames
         .iter()
         .zip(paths)
@@ -299,12 +334,20 @@ pub fn scene(
         poses,
         grippers,
         garment: GarmentTrack {
-            fold_frame: [t.x, t.y, t.z, r.x, r.y, r.z, r.w],
-            width: spec.garment.width,
+            fold_frame: frame_of(task),
+            width: task.spec().garment.width,
             points: GARMENT_POINTS,
             fixed_points: nf,
             shape: shape_kind,
             frames: garment_frames,
+            later: folds[1..]
+                .iter()
+                .map(|(t, r)| GarmentSegment {
+                    from: r.start,
+                    fold_frame: frame_of(t),
+                    width: t.spec().garment.width,
+                })
+                .collect(),
         },
     })
 }

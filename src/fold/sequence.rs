@@ -91,6 +91,28 @@ fn later_line(
     })
 }
 
+/// A garment error of a fold on `stack` (values in the garment's frame `pose0`) with the
+/// footprint in the robot's base frame, where the problem gives its lines.
+fn in_base_frame(
+    stack: &GarmentStack,
+    pose0: &nalgebra::Isometry3<f64>,
+    e: &crate::garment::GarmentError,
+) -> String {
+    let [x, y] = stack.footprint();
+    let corners = [(x[0], y[0]), (x[1], y[0]), (x[0], y[1]), (x[1], y[1])]
+        .map(|(a, b)| pose0 * Point3::new(a, b, 0.0));
+    let (x0, x1, y0, y1) = corners
+        .iter()
+        .fold((f64::MAX, f64::MIN, f64::MAX, f64::MIN), |m, p| {
+            (m.0.min(p.x), m.1.max(p.x), m.2.min(p.y), m.3.max(p.y))
+        });
+    format!(
+        "{e} (in the garment's frame, origin on the first folding line); the footprint before this fold is x {x0:.4}..{x1:.4} m, y {y0:.4}..{y1:.4} m in the base frame, {:.4} m x {:.4} m",
+        x[1] - x[0],
+        y[1] - y[0]
+    )
+}
+
 /// The flat garment of `spec` in the first fold's frame (the folding line at x = 0).
 fn flat_stack(spec: &FoldSpec) -> GarmentStack {
     let g = &spec.garment;
@@ -133,7 +155,10 @@ pub fn stacks(spec: &FoldSpec) -> Result<Vec<GarmentStack>, SequenceFailure> {
         } else {
             later_line(spec, k, &pose0).map_err(|r| fail(k + 1, r))?
         };
-        stack.fold(line).map_err(|e| fail(k + 1, e.to_string()))?;
+        let before = stack.clone();
+        stack
+            .fold(line)
+            .map_err(|e| fail(k + 1, in_base_frame(&before, &pose0, &e)))?;
         out.push(stack.clone());
     }
     Ok(out)
@@ -151,7 +176,11 @@ fn later_spec(
 ) -> Result<(FoldSpec, MovingPart), String> {
     let l = &first.later_folds[k - 1];
     let fold = later_line(first, k, pose0)?;
-    let moving = stack.fold(fold).map_err(|e| e.to_string())?.clone();
+    let before = stack.clone();
+    let moving = stack
+        .fold(fold)
+        .map_err(|e| in_base_frame(&before, pose0, &e))?
+        .clone();
     let o = 1 - fold.axis;
     let [olo, ohi] = stack.footprint()[o];
     let mut p = [0.0; 2];

@@ -38,7 +38,8 @@ pub fn pipeline_planner(
             // A fold sequence: every fold with the budget of a single fold; feasible when
             // every fold plans, the reason naming the fold that does not.
             let each = |_: &FoldTask| opts.clone();
-            return plan_sequence(task.robot_arc(), task.srdf(), task.spec(), &each, cancel)
+            let (robot, srdf) = task.given();
+            return plan_sequence(robot.clone(), srdf, task.spec(), &each, cancel)
                 .map(|p| p.plan.states.len())
                 .map_err(|f| f.to_string());
         }

@@ -179,9 +179,10 @@ pub struct FoldTask {
     /// Robot joints that no gripper needs (on no gripper chain, or passive in the SRDF):
     /// held at their home value in every step, never sampled or moved.
     held: Vec<usize>,
-    /// The robot's semantic description the task was built with (a fold sequence builds
-    /// its later folds' tasks with it).
-    srdf: Srdf,
+    /// The robot and its semantic description as the task was given them (before the
+    /// grippers' tool frames were added): a fold sequence builds its later folds' tasks
+    /// from them.
+    given: (Arc<Robot>, Srdf),
     /// Unique per task: a scratch made for another task is rebuilt, never misread.
     id: u64,
 }
@@ -217,6 +218,7 @@ impl FoldTask {
             approach_gap: spec.tool.approach_gap,
         };
         check_on_table(&spec, &geometry)?;
+        let given_robot = robot.clone();
         let mut robot = robot;
         let mut grippers = Vec::new();
         for gr in &spec.grippers {
@@ -393,7 +395,7 @@ impl FoldTask {
             home,
             torso,
             held,
-            srdf: srdf.clone(),
+            given: (given_robot, srdf.clone()),
             id: NEXT_TASK_ID.fetch_add(1, Ordering::Relaxed),
         };
         task.steps = task.build_steps();
@@ -489,9 +491,11 @@ impl FoldTask {
         &self.home
     }
 
-    /// The robot's semantic description the task was built with.
-    pub fn srdf(&self) -> &Srdf {
-        &self.srdf
+    /// The robot as the task was given it (without the tool frames its grippers' `tcp`
+    /// added) and its semantic description: what a sibling task (another fold of a
+    /// sequence) is built from.
+    pub fn given(&self) -> (&Arc<Robot>, &Srdf) {
+        (&self.given.0, &self.given.1)
     }
 
     /// Configuration index of the torso joint the torso relaxation frees, if any.

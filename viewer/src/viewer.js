@@ -15,7 +15,9 @@
 //   garment             { fold_frame: [x, y, z, qx, qy, qz, qw], width, points (samples
 //                         per polyline), fixed_points (the first ones: the part that
 //                         stays on the table), shape ("equilibrium" or "chord"),
-//                         frames[i]: [x0, z0, x1, z1, ...] in the fold plane }
+//                         frames[i]: [x0, z0, x1, z1, ...] in the fold plane,
+//                         later[]: { from, fold_frame, width }: a fold sequence's later
+//                         folds, each from its first state on }
 //   title, summary      text for the header
 import {
   AmbientLight,
@@ -165,11 +167,19 @@ function start(scene) {
 
   // The garment: one ribbon along the fold-plane polyline, across its width.
   const gm = scene.garment;
-  const foldFrame = new Matrix4().compose(
-    new Vector3(gm.fold_frame[0], gm.fold_frame[1], gm.fold_frame[2]),
-    new Quaternion(gm.fold_frame[3], gm.fold_frame[4], gm.fold_frame[5], gm.fold_frame[6]),
-    new Vector3(1, 1, 1),
+  const frameMatrix = (f) =>
+    new Matrix4().compose(
+      new Vector3(f[0], f[1], f[2]),
+      new Quaternion(f[3], f[4], f[5], f[6]),
+      new Vector3(1, 1, 1),
+    );
+  const foldFrame = frameMatrix(gm.fold_frame);
+  // A fold sequence: each later fold's strip lies in its own fold frame from its first
+  // state on.
+  const segments = [{ from: 0, width: gm.width, matrix: foldFrame }].concat(
+    (gm.later || []).map((s) => ({ from: s.from, width: s.width, matrix: frameMatrix(s.fold_frame) })),
   );
+  const segmentAt = (i) => segments.filter((s) => s.from <= i).pop();
   const np = gm.points;
   const ribbonPos = new Float32Array(np * 2 * 3);
   const ribbonCol = new Float32Array(np * 2 * 3);
@@ -261,9 +271,12 @@ function start(scene) {
         a[2] + f * (b[2] - a[2]),
       );
     }
-    const GA = gm.frames[i];
-    const GB = gm.frames[j];
-    const w = gm.width / 2;
+    const seg = segmentAt(f < 0.5 ? i : j);
+    // No blend across a join of two folds: their polylines lie in different frames.
+    const GA = gm.frames[segmentAt(i) === seg ? i : j];
+    const GB = gm.frames[segmentAt(j) === seg ? j : i];
+    const w = seg.width / 2;
+    ribbon.matrix.copy(seg.matrix);
     for (let k = 0; k < np; k++) {
       const x = GA[2 * k] + f * (GB[2 * k] - GA[2 * k]);
       const z = GA[2 * k + 1] + f * (GB[2 * k + 1] - GA[2 * k + 1]);
