@@ -192,12 +192,17 @@ fn a_sequence_that_cannot_plan_names_its_fold_and_bad_ones_are_exit_2() {
     for args in [
         &[
             "sweep",
+            "volume",
             "--robot",
             "robots/clopema.urdf",
             "--problem",
             "problems/towel-quarters.toml",
             "--x-f",
-            "0.4:0.4:0.1",
+            "0.3:0.4",
+            "--near-side",
+            "0.8:0.9",
+            "--yaw",
+            "0:15",
         ][..],
         &[
             "task",

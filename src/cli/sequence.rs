@@ -150,6 +150,8 @@ fn document(p: &SequencePlan, spec: &FoldSpec, seed: u64, planner: &str) -> serd
                 "eta": f.moving.eta,
                 "h_m": f.moving.h_m,
                 "grasp_corners": f.moving.grasp_corners.iter().map(|(c, h)| json!({"at": c, "stack_height": h})).collect::<Vec<_>>(),
+                "landing_layers": f.moving.landing_layers,
+                "landing_height": f.spec.fold.landing_height,
             },
             "planning_seconds": f.stats.planning_seconds,
             "verify": f.report,
@@ -187,7 +189,7 @@ fn summary(p: &SequencePlan, spec: &FoldSpec) -> String {
             .collect();
         let _ = writeln!(
             s,
-            "fold {}: x_f {:.4} m, yaw {:.1} deg; moving part {:.3} m x {:.3} m, {} layer(s), {:.1} mm thick, eta {:.3e}; stack at the grasped corners {}; loop h_m {:.1} mm",
+            "fold {}: x_f {:.4} m, yaw {:.1} deg; moving part {:.3} m x {:.3} m, {} layer(s), {:.1} mm thick, eta {:.3e}; stack at the grasped corners {}; laid on {} layer(s) ({:+.1} mm on its path's landing); loop h_m {:.1} mm",
             k + 1,
             f.spec.fold.x_f,
             f.spec.fold.yaw.to_degrees(),
@@ -197,6 +199,8 @@ fn summary(p: &SequencePlan, spec: &FoldSpec) -> String {
             m.strip.thickness * 1e3,
             m.eta,
             corners.join(" and "),
+            m.landing_layers,
+            f.spec.fold.landing_height * 1e3,
             m.h_m * 1e3
         );
         let _ = writeln!(

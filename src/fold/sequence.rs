@@ -202,6 +202,7 @@ fn later_spec(
     if let Some(path) = l.path {
         spec.fold.path = path;
     }
+    spec.fold.landing_height = moving.landing_height(stack.thickness, spec.fold.path);
     if let Some(states) = l.states {
         spec.fold.states = states;
     }

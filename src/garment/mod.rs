@@ -25,6 +25,7 @@ pub use phases::{FoldPhases, Phase, PhaseState};
 pub mod path;
 pub use path::{
     resample_by_arc_length, CircularPath, FoldPath, LinearPath, PathModel, PathPose, PhysicsPath,
+    RaisedLanding,
 };
 pub mod displacement;
 pub use displacement::{displacement, displacement_detail, displacement_table, Design, Execution};

@@ -486,3 +486,91 @@ pub fn resample_by_arc_length(path: &dyn FoldPath, spacing: f64) -> Vec<(f64, Pa
         })
         .collect()
 }
+
+/// A fold path whose landing is raised: the held edge is laid `rise` higher than the inner
+/// path lays it (onto a stack of layers, [`crate::task::FoldLineSpec::landing_height`]). The
+/// inner path's z rises by `rise p`, so the grasp (p = 0) is unchanged and the landing
+/// (p = 1) is `rise` up; x and the held edge's angle are the inner path's.
+#[derive(Clone)]
+pub struct RaisedLanding {
+    inner: std::sync::Arc<dyn FoldPath>,
+    rise: f64,
+}
+
+impl RaisedLanding {
+    /// `inner` with its landing `rise` m higher.
+    pub fn new(inner: std::sync::Arc<dyn FoldPath>, rise: f64) -> RaisedLanding {
+        RaisedLanding { inner, rise }
+    }
+}
+
+impl FoldPath for RaisedLanding {
+    fn pose(&self, p: f64) -> PathPose {
+        let mut q = self.inner.pose(p);
+        q.z += self.rise * p;
+        q
+    }
+    fn derivative(&self, p: f64) -> PathPose {
+        let mut d = self.inner.derivative(p);
+        d.z += self.rise;
+        d
+    }
+    fn pose_and_derivative(&self, p: f64) -> (PathPose, PathPose) {
+        let (mut q, mut d) = self.inner.pose_and_derivative(p);
+        q.z += self.rise * p;
+        d.z += self.rise;
+        (q, d)
+    }
+    fn length_moving(&self) -> f64 {
+        self.inner.length_moving()
+    }
+    fn model(&self) -> PathModel {
+        self.inner.model()
+    }
+    /// The inner shape, raised along its length from 0 at the far end of the part that
+    /// stays to `rise p` at the held edge.
+    fn garment_shape(&self, p: f64) -> Option<Vec<(f64, f64)>> {
+        let mut pts = self.inner.garment_shape(p)?;
+        let seg: Vec<f64> = pts
+            .windows(2)
+            .map(|w| (w[1].0 - w[0].0).hypot(w[1].1 - w[0].1))
+            .collect();
+        let total: f64 = seg.iter().sum();
+        let mut along = 0.0;
+        for (k, pt) in pts.iter_mut().enumerate() {
+            if k > 0 {
+                along += seg[k - 1];
+            }
+            let s = if total > 0.0 { along / total } else { 1.0 };
+            pt.1 += self.rise * p * s;
+        }
+        Some(pts)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_raised_landing_keeps_the_grasp_and_lifts_the_landing() {
+        let inner: std::sync::Arc<dyn FoldPath> =
+            std::sync::Arc::new(CircularPath::new(0.0, 0.3).unwrap());
+        let raised = RaisedLanding::new(inner.clone(), 0.006);
+        let (a0, b0) = (inner.pose(0.0), raised.pose(0.0));
+        assert_eq!((a0.x, a0.z, a0.angle), (b0.x, b0.z, b0.angle));
+        let (a1, b1) = (inner.pose(1.0), raised.pose(1.0));
+        assert!((b1.z - a1.z - 0.006).abs() < 1e-15 && a1.x == b1.x);
+        // The derivative against central differences, and the pair against the two.
+        for p in [0.1, 0.37, 0.8] {
+            let h = 1e-6;
+            let (lo, hi) = (raised.pose(p - h), raised.pose(p + h));
+            let d = raised.derivative(p);
+            assert!(((hi.z - lo.z) / (2.0 * h) - d.z).abs() < 1e-6, "p {p}");
+            assert!(((hi.x - lo.x) / (2.0 * h) - d.x).abs() < 1e-6, "p {p}");
+            let (q, d2) = raised.pose_and_derivative(p);
+            assert_eq!((q.z, d2.z), (raised.pose(p).z, d.z));
+        }
+        assert_eq!(raised.model(), inner.model());
+    }
+}

@@ -139,6 +139,23 @@ pub struct MovingPart {
     /// The corners of its grasped edge (garment frame) and the stack's height at each (the
     /// top of the layers there, or of a loop of an earlier fold that ends there), m.
     pub grasp_corners: [([f64; 2], f64); 2],
+    /// The layers that stay where its grasped edge is laid (the most across the width).
+    pub landing_layers: u32,
+}
+
+impl MovingPart {
+    /// How much higher than a fold path of `kind` lays it its edge must be laid to land on
+    /// the stack's top, for layers of thickness `h`, m. Heights are of the strip's middle
+    /// surface: grasped on the table, laid onto the m layers that stay, the edge rises by
+    /// m h. The physics path lays its strip (n h thick) onto its own thickness, a rise of
+    /// n h; the linear and circular paths lay it at the grasp's height.
+    pub fn landing_height(&self, h: f64, kind: crate::task::PathKind) -> f64 {
+        let laid = match kind {
+            crate::task::PathKind::Physics => self.strip.thickness,
+            crate::task::PathKind::Linear | crate::task::PathKind::Circular => 0.0,
+        };
+        self.landing_layers as f64 * h - laid
+    }
 }
 
 /// A garment and the folds done to it.
@@ -300,6 +317,11 @@ impl GarmentStack {
             .max()
             .unwrap_or(1);
         let edge = c - d * moving;
+        let landing_layers = omids
+            .iter()
+            .map(|&t| self.layers_at(at(c + d * (moving - 1e-7), t)))
+            .max()
+            .unwrap_or(1);
         let grasp_corners =
             [olo, ohi].map(|t| (at(edge, t), self.height_at(at(edge + d * 1e-7, t))));
         // The loops of earlier folds on the moving side turn over with it: each lands on
@@ -438,6 +460,7 @@ impl GarmentStack {
             eta,
             h_m,
             grasp_corners,
+            landing_layers,
         });
         Ok(self.moved.last().expect("just pushed"))
     }

@@ -44,7 +44,7 @@ pub fn build_path(spec: &FoldSpec) -> Result<Arc<dyn FoldPath>, TaskError> {
     })?;
     let l = spec.moving_length();
     let err = |e: crate::garment::GarmentError| TaskError::Path(e.to_string());
-    Ok(match spec.fold.path {
+    let path: Arc<dyn FoldPath> = match spec.fold.path {
         PathKind::Linear => Arc::new(LinearPath::new(0.0, l).map_err(err)?),
         PathKind::Circular => Arc::new(CircularPath::new(0.0, l).map_err(err)?),
         PathKind::Physics => {
@@ -58,5 +58,13 @@ pub fn build_path(spec: &FoldSpec) -> Result<Arc<dyn FoldPath>, TaskError> {
             let strip = Strip::new(g.length, g.width, g.thickness).map_err(err)?;
             Arc::new(PhysicsPath::solve(&strip, g.eta, 0.0, spec.fold.states).map_err(err)?)
         }
+    };
+    Ok(if spec.fold.landing_height != 0.0 {
+        Arc::new(crate::garment::RaisedLanding::new(
+            path,
+            spec.fold.landing_height,
+        ))
+    } else {
+        path
     })
 }

@@ -267,6 +267,19 @@ pub struct FoldLineSpec {
     /// Number of solved states of the physics path (GARMENT-MODEL.md 4.4).
     #[serde(default = "default_states")]
     pub states: usize,
+    /// How much higher than the fold path lays it the held edge is laid, m (default 0;
+    /// the path rises by it in proportion to its progress p). The physics path lays its
+    /// strip onto the strip's own thickness, the linear and circular paths at the grasp's
+    /// height. A later fold of a sequence sets it so that the edge lands on the stack's
+    /// top: for m layers of thickness h beneath the landing, m h less what its path rises
+    /// ([`crate::garment::MovingPart::landing_height`]); negative where fewer layers stay
+    /// than move.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub landing_height: f64,
+}
+
+fn is_zero(v: &f64) -> bool {
+    *v == 0.0
 }
 
 fn default_states() -> usize {

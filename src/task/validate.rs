@@ -191,6 +191,7 @@ impl FoldSpec {
                 ));
             }
         }
+        within("fold.landing_height", f.landing_height, (-0.1, 0.1), "m")?;
         if !(2..=MAX_FOLD_STATES).contains(&f.states) {
             return Err(format!(
                 "fold.states = {}: expected 2 to {MAX_FOLD_STATES}",
