@@ -180,7 +180,11 @@ def verify(
     problem's, else the default problem's), never those the plan declares.
 
     Args:
-        plan: a :class:`Plan`, a plan file's JSON text, or its dict.
+        plan: a :class:`Plan`, a plan file's JSON text, or its dict. A fold sequence's
+            plan file (``fold-plan --problem problems/towel-quarters.toml --out ...``)
+            is checked fold by fold: the report has ``folds`` (each fold's report) and
+            its ``violations`` carry their ``fold`` (1-based; the state index is within
+            that fold's cut, a later fold's starting at the join).
 
     Raises:
         FoldPlanError: the plan file or an option is bad input (a looser declared limit,

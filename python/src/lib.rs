@@ -7,6 +7,7 @@ use std::path::PathBuf;
 use std::sync::Arc;
 
 use fold_plan::fold::plan_file::{check_plan_file, plan_json, CheckAgainst, PlanFileError};
+use fold_plan::fold::sequence_file::{check_sequence_file, is_sequence_file};
 use fold_plan::fold::{plan_fold as plan, FoldPlanOptions};
 use fold_plan::garment::{CircularPath, FoldPath, LinearPath, PhysicsPath, Strip};
 use fold_plan::robot::RobotFileSet;
@@ -48,20 +49,25 @@ fn robot_files(
     }
 }
 
-/// The problem file's spec (or the towel's) with the overrides applied.
+/// The problem file's spec (or the towel's) with the overrides applied; a fold sequence
+/// only where `sequence` (its lines checked on the garment).
 fn spec_of(
     problem: Option<PathBuf>,
     x_f: Option<f64>,
     path: Option<String>,
     eta: Option<f64>,
+    sequence: bool,
 ) -> PyResult<FoldSpec> {
     let mut spec = match &problem {
         Some(p) => FoldSpec::from_file(p).map_err(bad)?,
         None => FoldSpec::towel(),
     };
-    if !spec.later_folds.is_empty() {
+    if sequence && !spec.later_folds.is_empty() {
+        fold_plan::fold::sequence::stacks(&spec)
+            .map_err(|f| bad(format!("problem '{}': {f}", spec.name)))?;
+    } else if !spec.later_folds.is_empty() {
         return Err(bad(format!(
-            "problem '{}' holds a fold sequence of {} [[fold]] tables; the package plans single folds so far (the command plans sequences: fold-plan --robot ... --problem ...)",
+            "problem '{}' holds a fold sequence of {} [[fold]] tables; plan_fold plans single folds (the command plans sequences: fold-plan --robot ... --problem ...; sweep and verify take them)",
             spec.name,
             1 + spec.later_folds.len()
         )));
@@ -105,7 +111,7 @@ fn plan_fold(
     joint_limits: Option<PathBuf>,
     package_paths: Vec<PathBuf>,
 ) -> PyResult<String> {
-    let spec = spec_of(problem, x_f, path, eta)?;
+    let spec = spec_of(problem, x_f, path, eta, false)?;
     let (robot, srdf) = robot_files(robot, srdf, joint_limits, package_paths)
         .load()
         .map_err(bad)?;
@@ -178,12 +184,43 @@ fn verify(
         .load()
         .map_err(bad)?;
     let robot = Arc::new(robot);
+    let file_error = |e| match e {
+        PlanFileError::BadInput(w) => bad(w),
+        PlanFileError::Stopped => bad("verify stopped"),
+    };
+    if is_sequence_file(plan) {
+        // A fold sequence: each fold on its own (as `fold-plan verify --json` reports it),
+        // and the violations of all, each with its fold (its state index is within the
+        // fold's cut, which starts at the join for a later fold).
+        let checked = py
+            .detach(|| {
+                check_sequence_file(plan, "(given)", robot, &name, &srdf, against, &|| false)
+            })
+            .map_err(file_error)?;
+        let mut folds = Vec::new();
+        let mut violations = Vec::new();
+        for (k, c) in checked.iter().enumerate() {
+            let mut doc = serde_json::to_value(&c.report).map_err(bad)?;
+            doc["limits_source"] = serde_json::json!(c.owned.source);
+            if let Some(list) = doc["violations"].as_array() {
+                for v in list {
+                    let mut v = v.clone();
+                    v["fold"] = serde_json::json!(k + 1);
+                    violations.push(v);
+                }
+            }
+            folds.push(doc);
+        }
+        let doc = serde_json::json!({
+            "valid": checked.iter().all(|c| c.report.valid),
+            "folds": folds,
+            "violations": violations,
+        });
+        return Ok(doc.to_string());
+    }
     let checked = py
         .detach(|| check_plan_file(plan, "(given)", robot, &name, &srdf, against, &|| false))
-        .map_err(|e| match e {
-            PlanFileError::BadInput(w) => bad(w),
-            PlanFileError::Stopped => bad("verify stopped"),
-        })?;
+        .map_err(file_error)?;
     let mut doc = serde_json::to_value(&checked.report).map_err(bad)?;
     doc["limits_source"] = serde_json::json!(checked.owned.source);
     Ok(doc.to_string())
@@ -299,7 +336,7 @@ fn sweep(
         }
         cells = shard_of(cells, i, n);
     }
-    let spec = spec_of(problem, None, None, None)?;
+    let spec = spec_of(problem, None, None, None, true)?;
     let seed = seed.unwrap_or(spec.planner.seed);
     let (robot, srdf) = robot_files(robot, srdf, joint_limits, package_paths)
         .load()

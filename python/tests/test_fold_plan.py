@@ -157,3 +157,32 @@ def test_a_2d_sweep_gives_the_rows_of_the_command():
         assert [int(r["states"] or 0) for r in cli] == [r["states"] or 0 for r in rows]
     with pytest.raises(fold_plan.FoldPlanError, match="one second axis"):
         fold_plan.sweep(robot=ROBOT, x_f=(0.4, 0.4, 0.1), yaw=(0, 0, 1), near_side=(0.2, 0.2, 1))
+
+
+def test_a_fold_sequence_sweeps_and_verifies_fold_by_fold(tmp_path):
+    quarters = ROOT / "problems" / "towel-quarters.toml"
+    # A sweep of the sequence: the problem's own line plans both folds.
+    rows = fold_plan.sweep(robot=ROBOT, problem=quarters, x_f=(0.4, 0.4, 0.1), cases=(3,), jobs=1)
+    assert rows[0]["feasible"], rows[0]["reason"]
+    with pytest.raises(fold_plan.FoldPlanError, match="fold sequence of 2"):
+        fold_plan.plan_fold(robot=ROBOT, problem=quarters)
+    # verify on the command's plan file (FOLD_PLAN_EXE names the binary; CI sets it).
+    exe = os.environ.get("FOLD_PLAN_EXE")
+    if not exe:
+        pytest.skip("FOLD_PLAN_EXE is not set: no plan file of a sequence to verify")
+    out = tmp_path / "quarters.json"
+    subprocess.run(
+        [exe, "--robot", str(ROBOT), "--problem", str(quarters), "--out", str(out), "--quiet"],
+        check=True,
+    )
+    doc = json.loads(out.read_text())
+    result = fold_plan.verify(doc, robot=ROBOT)
+    assert result.valid and result.violations == []
+    assert [f["valid"] for f in result.report["folds"]] == [True, True]
+    # A joint nudged mid fold 2: fold 2's report is invalid, every violation is fold 2's.
+    states = [i for i, s in enumerate(doc["states"]) if s["fold"] == 2]
+    doc["states"][states[len(states) // 2]]["x"][3] += 0.05
+    result = fold_plan.verify(doc, robot=ROBOT)
+    assert not result.valid
+    assert [f["valid"] for f in result.report["folds"]] == [True, False]
+    assert result.violations and all(v["fold"] == 2 for v in result.violations)
