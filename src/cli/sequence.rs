@@ -22,14 +22,11 @@ pub fn run(
     srdf: &Srdf,
     spec: &FoldSpec,
 ) -> Result<(), CliError> {
-    let n = 1 + spec.later_folds.len();
-    let refuse = |what: &str| {
-        Err(CliError::BadInput(format!(
-            "{what}: not yet for a fold sequence ({n} [[fold]] tables in the problem); a sequence is planned by the atlas planners and written as JSON"
-        )))
-    };
     if args.planner == "ik" {
-        return refuse("--planner ik");
+        return Err(CliError::BadInput(format!(
+            "--planner ik: not for a fold sequence ({} [[fold]] tables in the problem): the IK baseline plans single folds; a sequence is planned by the atlas planners or continuation",
+            1 + spec.later_folds.len()
+        )));
     }
     let method = parse_method(&args.planner)?;
     let opts = |task: &fold_plan::task::FoldTask| {

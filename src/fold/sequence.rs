@@ -25,7 +25,7 @@ use super::plan::Plan;
 use super::verify::VerifyReport;
 use crate::garment::{GarmentFold, GarmentStack, MovingPart};
 use crate::robot::{Robot, Srdf};
-use crate::task::{build_path, FoldSpec, FoldTask};
+use crate::task::{build_path, FoldSpec, FoldTask, PathKind};
 
 /// One fold of a planned sequence.
 #[derive(Debug, Clone)]
@@ -202,7 +202,14 @@ fn later_spec(
     if let Some(path) = l.path {
         spec.fold.path = path;
     }
-    spec.fold.landing_height = moving.landing_height(stack.thickness, spec.fold.path);
+    // The edge lands on the stack's top: the rise the path does not make itself (the
+    // physics path lays its n h strip on its own thickness, the others at the grasp's
+    // height).
+    let laid = match spec.fold.path {
+        PathKind::Physics => moving.strip.thickness,
+        PathKind::Linear | PathKind::Circular => 0.0,
+    };
+    spec.fold.landing_height = moving.landing_rise(stack.thickness) - laid;
     if let Some(states) = l.states {
         spec.fold.states = states;
     }

@@ -144,17 +144,11 @@ pub struct MovingPart {
 }
 
 impl MovingPart {
-    /// How much higher than a fold path of `kind` lays it its edge must be laid to land on
-    /// the stack's top, for layers of thickness `h`, m. Heights are of the strip's middle
-    /// surface: grasped on the table, laid onto the m layers that stay, the edge rises by
-    /// m h. The physics path lays its strip (n h thick) onto its own thickness, a rise of
-    /// n h; the linear and circular paths lay it at the grasp's height.
-    pub fn landing_height(&self, h: f64, kind: crate::task::PathKind) -> f64 {
-        let laid = match kind {
-            crate::task::PathKind::Physics => self.strip.thickness,
-            crate::task::PathKind::Linear | crate::task::PathKind::Circular => 0.0,
-        };
-        self.landing_layers as f64 * h - laid
+    /// How much its edge rises from its grasp to where it is laid, for layers of
+    /// thickness `h`, m: heights are of the strip's middle surface, so an edge grasped on
+    /// the table and laid on the m layers that stay rises by m h.
+    pub fn landing_rise(&self, h: f64) -> f64 {
+        self.landing_layers as f64 * h
     }
 }
 

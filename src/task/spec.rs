@@ -271,9 +271,9 @@ pub struct FoldLineSpec {
     /// the path rises by it in proportion to its progress p). The physics path lays its
     /// strip onto the strip's own thickness, the linear and circular paths at the grasp's
     /// height. A later fold of a sequence sets it so that the edge lands on the stack's
-    /// top: for m layers of thickness h beneath the landing, m h less what its path rises
-    /// ([`crate::garment::MovingPart::landing_height`]); negative where fewer layers stay
-    /// than move.
+    /// top: for m layers of thickness h beneath the landing, m h
+    /// ([`crate::garment::MovingPart::landing_rise`]) less what its path rises; negative
+    /// where fewer layers stay than move.
     #[serde(default, skip_serializing_if = "is_zero")]
     pub landing_height: f64,
 }
