@@ -69,6 +69,18 @@ pub struct SequenceFailure {
     pub bad_input: bool,
 }
 
+impl SequenceFailure {
+    /// Fold `fold` of `count` is bad input, for `reason`.
+    fn input(fold: usize, count: usize, reason: String) -> SequenceFailure {
+        SequenceFailure {
+            fold,
+            count,
+            reason,
+            bad_input: true,
+        }
+    }
+}
+
 /// Largest joint difference at a join, rad (the joined states are copies).
 const JOIN_TOLERANCE: f64 = 1e-9;
 
@@ -140,12 +152,7 @@ const FIRST_LINE: GarmentFold = GarmentFold {
 /// is planned. For pictures of a problem or a sweep.
 pub fn stacks(spec: &FoldSpec) -> Result<Vec<GarmentStack>, SequenceFailure> {
     let count = 1 + spec.later_folds.len();
-    let fail = |fold: usize, reason: String| SequenceFailure {
-        fold,
-        count,
-        reason,
-        bad_input: true,
-    };
+    let fail = |fold: usize, reason: String| SequenceFailure::input(fold, count, reason);
     let pose0 = spec.fold_frame();
     let mut stack = flat_stack(spec);
     let mut out = vec![stack.clone()];
@@ -370,12 +377,7 @@ pub fn fold_specs(
     homes: &[Vec<f64>],
 ) -> Result<Vec<FoldSpec>, SequenceFailure> {
     let count = 1 + spec.later_folds.len();
-    let fail = |fold: usize, reason: String| SequenceFailure {
-        fold,
-        count,
-        reason,
-        bad_input: true,
-    };
+    let fail = |fold: usize, reason: String| SequenceFailure::input(fold, count, reason);
     if homes.len() + 1 != count {
         return Err(fail(
             1,

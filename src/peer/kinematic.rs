@@ -74,8 +74,9 @@ impl Metric for ChainMetric {
         let (mut phi, mut px, mut py) = (0.0, 0.0, 0.0);
         for i in 0..self.links {
             phi += x[i];
-            px += self.length * phi.cos();
-            py += self.length * phi.sin();
+            let (sin, cos) = phi.sin_cos();
+            px += self.length * cos;
+            py += self.length * sin;
             out[2 * i] = px;
             out[2 * i + 1] = py;
         }
@@ -120,14 +121,16 @@ pub fn is_valid_chain(x: &[f64], length: f64) -> bool {
     let n = x.len().min(MAX_LINKS);
     let mut segs = [[0.0; 4]; MAX_LINKS + 1];
     let (mut th, mut px, mut py) = (0.0, 0.0, 0.0);
+    let (mut sin, mut cos) = (0.0, 1.0);
     for i in 0..n {
         th += x[i];
-        let (nx, ny) = (px + th.cos() * length, py + th.sin() * length);
+        (sin, cos) = th.sin_cos();
+        let (nx, ny) = (px + cos * length, py + sin * length);
         segs[i] = [px, py, nx, ny];
         px = nx;
         py = ny;
     }
-    segs[n] = [px, py, px + th.cos() * 0.001, py + th.sin() * 0.001];
+    segs[n] = [px, py, px + cos * 0.001, py + sin * 0.001];
     for i in 0..=n {
         for j in (i + 1)..=n {
             if segments_intersect(segs[i], segs[j]) {

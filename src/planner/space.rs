@@ -78,8 +78,9 @@ impl Metric for EuclideanMetric {
         let mut k = 0;
         for (i, &w) in self.wrapped.iter().enumerate() {
             if w {
-                out[k] = x[i].cos();
-                out[k + 1] = x[i].sin();
+                let (sin, cos) = x[i].sin_cos();
+                out[k] = cos;
+                out[k + 1] = sin;
                 k += 2;
             } else {
                 out[k] = x[i];
@@ -334,9 +335,27 @@ pub struct Space {
     tolerance: f64,
 }
 
+/// `x.rem_euclid(span)`, without the division when x is already in [0, span) (where
+/// the remainder is x itself, exactly): the same value, bit for bit.
+#[inline]
+fn rem_span(x: f64, span: f64) -> f64 {
+    if (0.0..span).contains(&x) {
+        x
+    } else {
+        x.rem_euclid(span)
+    }
+}
+
+/// The difference `d` of a wrapped coordinate of period `span`, the short way round:
+/// in [-span / 2, span / 2).
+#[inline]
+fn short_way(d: f64, span: f64) -> f64 {
+    rem_span(d + 0.5 * span, span) - 0.5 * span
+}
+
 fn wrap_angle(v: f64, lo: f64, hi: f64) -> f64 {
     let span = hi - lo;
-    let mut w = (v - lo).rem_euclid(span) + lo;
+    let mut w = rem_span(v - lo, span) + lo;
     if w >= hi {
         w -= span;
     }
@@ -483,8 +502,7 @@ impl Space {
         for i in 0..a.len() {
             let mut d = b[i] - a[i];
             if self.wrapped[i] {
-                let span = self.upper[i] - self.lower[i];
-                d = (d + 0.5 * span).rem_euclid(span) - 0.5 * span;
+                d = short_way(d, self.upper[i] - self.lower[i]);
             }
             out[i] = d;
         }
@@ -496,8 +514,7 @@ impl Space {
         for i in 0..a.len() {
             let mut d = b[i] - a[i];
             if self.wrapped[i] {
-                let span = self.upper[i] - self.lower[i];
-                d = (d + 0.5 * span).rem_euclid(span) - 0.5 * span;
+                d = short_way(d, self.upper[i] - self.lower[i]);
             }
             s += d * d;
         }
@@ -510,8 +527,7 @@ impl Space {
         for i in 0..a.len() {
             let mut d = b[i] - a[i];
             if self.wrapped[i] {
-                let span = self.upper[i] - self.lower[i];
-                d = (d + 0.5 * span).rem_euclid(span) - 0.5 * span;
+                d = short_way(d, self.upper[i] - self.lower[i]);
             }
             m = m.max(d.abs());
         }
@@ -634,5 +650,29 @@ mod tests {
         assert!((s.distance(&a, &b) - (2.0 * PI - 6.0)).abs() < 1e-9);
         assert_eq!(s.out_of_bounds(&[7.0, 0.0, 0.0]), None);
         assert_eq!(s.out_of_bounds(&[0.0, 7.0, 0.0]), Some(1));
+    }
+
+    #[test]
+    fn the_short_way_skips_only_the_division() {
+        // Against rem_euclid itself, bit for bit, across and beyond the period, with
+        // signed zeros and the period's ends.
+        let span = 2.0 * PI;
+        let mut v: Vec<f64> = vec![0.0, -0.0, span, -span, 0.5 * span, -0.5 * span, 1e-300];
+        let mut x: u64 = 7;
+        for _ in 0..100_000 {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            v.push(((x >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * 8.0 * span);
+        }
+        for d in v {
+            let reference = (d + 0.5 * span).rem_euclid(span) - 0.5 * span;
+            assert_eq!(short_way(d, span).to_bits(), reference.to_bits(), "{d}");
+            assert_eq!(
+                rem_span(d, span).to_bits(),
+                d.rem_euclid(span).to_bits(),
+                "{d}"
+            );
+        }
     }
 }
