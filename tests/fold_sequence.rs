@@ -188,37 +188,16 @@ fn a_sequence_that_cannot_plan_names_its_fold_and_bad_ones_are_exit_2() {
     ]);
     assert_eq!(code, 1, "{err}");
     assert!(err.contains("no plan: fold 2 of 2:"), "{err}");
-    // Commands that take one fold say so instead of folding only the first.
-    for args in [
-        &[
-            "sweep",
-            "volume",
-            "--robot",
-            "robots/clopema.urdf",
-            "--problem",
-            "problems/towel-quarters.toml",
-            "--x-f",
-            "0.3:0.4",
-            "--near-side",
-            "0.8:0.9",
-            "--yaw",
-            "0:15",
-        ][..],
-        &[
-            "task",
-            "--robot",
-            "robots/clopema.urdf",
-            "--problem",
-            "problems/towel-quarters.toml",
-        ][..],
-    ] {
-        let (code, _, err) = run_fold_plan(args);
-        assert_eq!(code, 2, "{args:?}: {err}");
-        assert!(
-            err.contains("holds a fold sequence of 2"),
-            "{args:?}: {err}"
-        );
-    }
+    // A command that takes one fold says so instead of folding only the first.
+    let (code, _, err) = run_fold_plan(&[
+        "task",
+        "--robot",
+        "robots/clopema.urdf",
+        "--problem",
+        "problems/towel-quarters.toml",
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("holds a fold sequence of 2"), "{err}");
     for (second, needle) in [
         (
             "[[fold]]\nx_f = 0.5475\ny_f = -0.98\nyaw = 0.3",

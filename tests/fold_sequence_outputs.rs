@@ -349,6 +349,46 @@ fn a_sweep_of_a_sequence_agrees_with_the_sweep_of_its_first_fold() {
     assert!(feasible >= 1);
     let picture = std::fs::read_to_string(&svg).unwrap();
     assert!(picture.contains("after fold 2: 0.148 x 0.360 m, 4 layers"));
+    // The volume of a sequence: its point at the problem's near side and yaw is that cell
+    // of the sweep (the same task, budget and seed); a yawed point turns every line.
+    let points = tmp("sequence-volume.csv");
+    let (code, _, err) = run_fold_plan(&[
+        "sweep",
+        "volume",
+        "--robot",
+        "robots/clopema.urdf",
+        "--problem",
+        "problems/towel-quarters.toml",
+        "--x-f",
+        "0.4:0.5",
+        "--near-side",
+        "0.8:0.85",
+        "--yaw",
+        "0:7.5",
+        "--tolerance",
+        "0.1,0.05,7.5",
+        "--levels",
+        "0",
+        "--cases",
+        "3",
+        "--out",
+        points.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let text = std::fs::read_to_string(&points).unwrap();
+    let rows: Vec<csv::StringRecord> = csv::Reader::from_reader(text.as_bytes())
+        .records()
+        .map(|r| r.unwrap())
+        .collect();
+    assert_eq!(rows.len(), 8);
+    let here = rows
+        .iter()
+        .find(|r| &r[0] == "0.4" && &r[1] == "0.8" && r[2].parse::<f64>().unwrap() == 0.0)
+        .unwrap();
+    assert_eq!((&here[5], &here[6], &here[8]), (&at[3], &at[4], &at[6]));
+    for r in &rows {
+        assert!(&r[5] == "true" || r[6].starts_with("fold "), "{:?}", r);
+    }
     // The IK baseline plans single folds only.
     let (code, _, err) = run_fold_plan(&[
         "sweep",
@@ -483,4 +523,55 @@ fn a_linear_or_circular_later_fold_is_raised_onto_the_stack() {
         "robots/clopema.urdf",
     ]);
     assert_eq!(code, 0, "{vout} {verr}");
+}
+
+#[test]
+fn a_moved_sequence_keeps_its_lines_on_the_garment() {
+    use fold_plan::fold::sequence::stacks;
+    use fold_plan::task::FoldSpec;
+    let spec = FoldSpec::from_file("problems/towel-quarters.toml").unwrap();
+    let base = stacks(&spec).unwrap();
+    let close = |a: &[fold_plan::garment::GarmentStack]| {
+        a.len() == base.len()
+            && a.iter().zip(&base).all(|(s, b)| {
+                s.layers == b.layers
+                    && (0..2).all(|k| {
+                        s.cuts[k].len() == b.cuts[k].len()
+                            && s.cuts[k]
+                                .iter()
+                                .zip(&b.cuts[k])
+                                .all(|(x, y)| (x - y).abs() < 1e-12)
+                    })
+            })
+    };
+    // As a sweep cell moves it: the line, the near side, the yaw, and all three.
+    let moves: [&dyn Fn(&mut FoldSpec); 4] = [
+        &|s| s.fold.x_f += 0.1,
+        &|s| s.garment.near_side += 0.05,
+        &|s| s.fold.yaw = 0.3,
+        &|s| {
+            s.fold.x_f -= 0.2;
+            s.garment.near_side -= 0.03;
+            s.fold.yaw = -0.5;
+        },
+    ];
+    for (k, change) in moves.iter().enumerate() {
+        let mut moved = spec.clone();
+        let before = moved.fold_frame();
+        change(&mut moved);
+        let mut carried = moved.clone();
+        carried.carry_later_folds(&before);
+        assert!(close(&stacks(&carried).unwrap()), "move {k}");
+        // The same garment in the garment's frame, so the moved lines are where they were on
+        // it; left in place instead, they fold another garment or none (except along their
+        // own direction: moving the towel along y leaves fold 2's line x = 0.5475 m on it,
+        // and the carried point moves with the towel).
+        if k == 1 {
+            let (a, b) = (&spec.later_folds[0], &carried.later_folds[0]);
+            assert!((b.y_f - (a.y_f - 0.05)).abs() < 1e-12 && (b.x_f - a.x_f).abs() < 1e-12);
+            continue;
+        }
+        let left = stacks(&moved);
+        assert!(left.is_err() || !close(&left.unwrap()), "move {k}");
+    }
 }

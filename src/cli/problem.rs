@@ -92,13 +92,13 @@ impl ProblemArgs {
     }
 
     /// Robot, its SRDF and the spec of a single fold: a problem with a fold sequence is
-    /// bad input here (the main job, sweep and bench fold take sequences; they use
+    /// bad input here (the main job, sweep, sweep volume and bench fold take sequences; they use
     /// [`ProblemArgs::load_any`]).
     pub fn load(&self) -> Result<(Arc<Robot>, Srdf, FoldSpec), CliError> {
         let loaded = self.load_any()?;
         if !loaded.2.later_folds.is_empty() {
             return Err(CliError::BadInput(format!(
-                "problem '{}' holds a fold sequence of {} [[fold]] tables; this command takes a single fold (the main job, sweep and bench fold take sequences)",
+                "problem '{}' holds a fold sequence of {} [[fold]] tables; this command takes a single fold (the main job, sweep, sweep volume and bench fold take sequences)",
                 loaded.2.name,
                 1 + loaded.2.later_folds.len()
             )));

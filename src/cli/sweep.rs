@@ -193,6 +193,24 @@ pub enum SweepSub {
     Volume(Box<super::sweep_volume::VolumeArgs>),
 }
 
+/// A sweep of a fold sequence: the atlas planner (the IK baseline plans single folds), and
+/// every line checked on the garment before any cell is planned.
+pub fn check_sequence(spec: &fold_plan::task::FoldSpec, planner: &str) -> Result<(), CliError> {
+    if spec.later_folds.is_empty() {
+        return Ok(());
+    }
+    if planner == "ik" {
+        return Err(CliError::BadInput(format!(
+            "--planner ik: problem '{}' holds a fold sequence of {} folds; the IK baseline plans single folds, a sequence sweep uses --planner atlas",
+            spec.name,
+            1 + spec.later_folds.len()
+        )));
+    }
+    fold_plan::fold::sequence::stacks(spec)
+        .map_err(|f| CliError::BadInput(format!("problem '{}': {f}", spec.name)))?;
+    Ok(())
+}
+
 /// A sweep cell's planner by name.
 pub fn cell_planner(
     name: &str,
@@ -235,18 +253,7 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
         .output("--svg", args.svg.as_deref())
         .check()?;
     let (robot, srdf, spec) = args.problem.load_any()?;
-    if !spec.later_folds.is_empty() {
-        if args.cells.planner == "ik" {
-            return Err(CliError::BadInput(format!(
-                "--planner ik: problem '{}' holds a fold sequence of {} folds; the IK baseline plans single folds, a sequence sweep uses --planner atlas",
-                spec.name,
-                1 + spec.later_folds.len()
-            )));
-        }
-        // Every line checked before any cell is planned.
-        fold_plan::fold::sequence::stacks(&spec)
-            .map_err(|f| CliError::BadInput(format!("problem '{}': {f}", spec.name)))?;
-    }
+    check_sequence(&spec, &args.cells.planner)?;
     let planner = args.cells.planner(spec.planner.seed)?;
     let setup =
         SweepSetup::new(robot, srdf, spec, second, &args.cells.planner).map_err(super::bad)?;

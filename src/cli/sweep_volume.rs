@@ -234,7 +234,8 @@ pub fn run(args: &VolumeArgs) -> Result<(), CliError> {
         .output("--svg", args.svg.as_deref())
         .output("--html", args.html.as_deref())
         .check()?;
-    let (robot, srdf, spec) = args.problem.load()?;
+    let (robot, srdf, spec) = args.problem.load_any()?;
+    super::sweep::check_sequence(&spec, &args.cells.planner)?;
     let name = spec.name.clone();
     let planner = args.cells.planner(spec.planner.seed)?;
     let base = SweepSetup::new(robot, srdf, spec, None, &args.cells.planner).map_err(super::bad)?;

@@ -186,7 +186,10 @@ impl SweepSetup {
     /// third axis: the fold path lies in the fold plane and does not depend on it.
     pub fn with_yaw(&self, yaw: f64) -> SweepSetup {
         let mut s = self.clone();
+        let before = s.spec.fold_frame();
         s.spec.fold.yaw = yaw;
+        // A fold sequence turns as a whole: its later lines keep their places on the garment.
+        s.spec.carry_later_folds(&before);
         s
     }
 }
