@@ -437,6 +437,7 @@ fn the_bench_times_each_fold() {
 #[test]
 fn three_folds_plan_on_yumi_and_the_third_grasps_the_turned_over_loop() {
     let out = tmp("eighths.json");
+    let html = tmp("eighths.html");
     let (code, stdout, err) = run_fold_plan(&[
         "--robot",
         "robots/yumi/yumi.urdf",
@@ -444,6 +445,8 @@ fn three_folds_plan_on_yumi_and_the_third_grasps_the_turned_over_loop() {
         "problems/yumi-napkin-eighths.toml",
         "--out",
         out.to_str().unwrap(),
+        "--html",
+        html.to_str().unwrap(),
     ]);
     assert_eq!(code, 0, "{stdout} {err}");
     let (code, vout, verr) = run_fold_plan(&[
@@ -482,6 +485,88 @@ fn three_folds_plan_on_yumi_and_the_third_grasps_the_turned_over_loop() {
     for h in heights(2) {
         assert!((h - (loop1 + 0.002)).abs() < 1e-12, "{h}");
     }
+    // Each gripper's corner: in fold 2 the gripper that grasps nearer the body (smaller
+    // base x, by the robot's kinematics at its first grasp state) takes fold 1's loop
+    // (x = 0.38 m), the other the two layers at x = 0.58 m.
+    let scene = scene_of(&std::fs::read_to_string(&html).unwrap());
+    let states = doc["states"].as_array().unwrap();
+    let from = seq[1]["states"][0].as_u64().unwrap() as usize;
+    let grasp = (from..states.len())
+        .find(|&i| states[i]["step"] == "grasp")
+        .unwrap();
+    let grippers = seq[1]["moving_part"]["grippers"].as_array().unwrap();
+    let mut by_x: Vec<(f64, f64)> = grippers
+        .iter()
+        .map(|g| {
+            let track = scene["grippers"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .find(|t| t["name"] == g["name"])
+                .unwrap();
+            (f(&track["path"][grasp][0]), f(&g["stack_height"]))
+        })
+        .collect();
+    by_x.sort_by(|a, b| a.0.total_cmp(&b.0));
+    assert!(
+        (by_x[0].0 - 0.38).abs() < 0.02 && (by_x[1].0 - 0.58).abs() < 0.02,
+        "{by_x:?}"
+    );
+    assert!(
+        (by_x[0].1 - loop1).abs() < 1e-12 && (by_x[1].1 - 0.002).abs() < 1e-12,
+        "{by_x:?}"
+    );
+}
+
+#[test]
+fn a_gripper_that_opens_less_than_the_stack_cannot_take_it() {
+    // towel-quarters with a gripper opening: fold 2 grasps fold 1's loop, 24.0 mm high.
+    let text = std::fs::read_to_string("problems/towel-quarters.toml").unwrap();
+    let with = |opening: &str| {
+        let t = text.replace(
+            "corner = \"far\"\n",
+            &format!("corner = \"far\"\nopening = {opening}\n"),
+        );
+        let file = tmp(&format!("quarters-opening-{opening}.toml"));
+        std::fs::write(&file, t).unwrap();
+        file
+    };
+    let run = |file: &std::path::Path, out: &std::path::Path| {
+        run_fold_plan(&[
+            "--robot",
+            "robots/clopema.urdf",
+            "--problem",
+            file.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ])
+    };
+    // 20 mm: fold 2 is infeasible before anything is planned, and nothing is written.
+    let out = tmp("opening-20.json");
+    let (code, _, err) = run(&with("0.02"), &out);
+    assert_eq!(code, 1, "{err}");
+    assert!(
+        err.contains("fold 2 of 2: gripper 'r1' opens 20.0 mm")
+            && err.contains("far corner is 24.0 mm high"),
+        "{err}"
+    );
+    assert!(!out.exists());
+    // 30 mm: it plans, and the file says what each gripper took.
+    let out = tmp("opening-30.json");
+    let (code, stdout, err) = run(&with("0.03"), &out);
+    assert_eq!(code, 0, "{stdout} {err}");
+    let doc = json_file(&out);
+    let loop1 = hm(5.8e4, &Strip::new(0.59, 0.36, 0.001).unwrap()).unwrap();
+    for g in doc["sequence"][1]["moving_part"]["grippers"]
+        .as_array()
+        .unwrap()
+    {
+        assert!((f(&g["stack_height"]) - loop1).abs() < 1e-12, "{g}");
+    }
+    // Narrower than the garment itself: bad input.
+    let (code, _, err) = run(&with("0.0005"), &tmp("opening-05.json"));
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("no wider than the garment"), "{err}");
 }
 
 #[test]

@@ -5,7 +5,7 @@
 use std::sync::atomic::Ordering;
 use std::sync::Arc;
 
-use fold_plan::fold::sequence::{plan_sequence, stacks, SequencePlan};
+use fold_plan::fold::sequence::{corner_height, plan_sequence, stacks, SequencePlan};
 use fold_plan::fold::FoldPlanOptions;
 use fold_plan::robot::{Robot, Srdf};
 use fold_plan::task::FoldSpec;
@@ -147,6 +147,12 @@ fn document(p: &SequencePlan, spec: &FoldSpec, seed: u64, planner: &str) -> serd
                 "eta": f.moving.eta,
                 "h_m": f.moving.h_m,
                 "grasp_corners": f.moving.grasp_corners.iter().map(|(c, h)| json!({"at": c, "stack_height": h})).collect::<Vec<_>>(),
+                "grippers": f.spec.grippers.iter().map(|g| json!({
+                    "name": g.name,
+                    "corner": g.corner,
+                    "stack_height": corner_height(&f.moving, &f.line, g.corner),
+                    "opening": g.opening,
+                })).collect::<Vec<_>>(),
                 "landing_layers": f.moving.landing_layers,
                 "landing_height": f.spec.fold.landing_height,
             },

@@ -25,7 +25,7 @@ use super::plan::Plan;
 use super::verify::VerifyReport;
 use crate::garment::{GarmentFold, GarmentStack, MovingPart};
 use crate::robot::{Robot, Srdf};
-use crate::task::{build_path, FoldSpec, FoldTask, PathKind};
+use crate::task::{build_path, Corner, FoldSpec, FoldTask, PathKind};
 
 /// One fold of a planned sequence.
 #[derive(Debug, Clone)]
@@ -36,6 +36,8 @@ pub struct SequenceFold {
     pub task: Arc<FoldTask>,
     /// The moving part it folded, with the stack's heights at its grasped corners.
     pub moving: MovingPart,
+    /// Its folding line in the garment's frame (the first fold's).
+    pub line: GarmentFold,
     /// Its states in the joined plan.
     pub states: Range<usize>,
     /// Its planner's statistics.
@@ -125,6 +127,44 @@ fn in_base_frame(
     )
 }
 
+/// The stack's height at the corner `corner` of `moving`'s grasped edge (folded along
+/// `line`), m: the fold frame's +y side is "near", so which end of the edge that is
+/// depends on the folding direction in the garment's frame.
+pub fn corner_height(moving: &MovingPart, line: &GarmentFold, corner: Corner) -> f64 {
+    // Fold frame y = z x (folding direction): along the edge's axis, +1 or -1.
+    let sign = if line.axis == 0 {
+        line.direction
+    } else {
+        -line.direction
+    };
+    let near = usize::from(sign > 0.0);
+    let [a, b] = moving.grasp_corners.map(|c| c.1);
+    match corner {
+        Corner::Near => [a, b][near],
+        Corner::Far => [a, b][1 - near],
+        Corner::Middle => a.max(b),
+    }
+}
+
+/// Why a gripper of `spec` cannot take the stack at its corner (its opening given and no
+/// wider than the stack there), if one cannot.
+fn too_narrow(spec: &FoldSpec, moving: &MovingPart, line: &GarmentFold) -> Option<String> {
+    spec.grippers.iter().find_map(|g| {
+        let opening = g.opening?;
+        let h = corner_height(moving, line, g.corner);
+        (h >= opening).then(|| {
+            format!(
+                "gripper '{}' opens {:.1} mm (grippers.opening) and the stack at its {} corner is {:.1} mm high ({} layer(s), or an earlier fold's loop there): its fingers cannot take it",
+                g.name,
+                opening * 1e3,
+                format!("{:?}", g.corner).to_lowercase(),
+                h * 1e3,
+                moving.layers
+            )
+        })
+    })
+}
+
 /// The flat garment of `spec` in the first fold's frame (the folding line at x = 0).
 fn flat_stack(spec: &FoldSpec) -> GarmentStack {
     let g = &spec.garment;
@@ -180,7 +220,7 @@ fn later_spec(
     pose0: &nalgebra::Isometry3<f64>,
     robot: &Robot,
     home: &[f64],
-) -> Result<(FoldSpec, MovingPart), String> {
+) -> Result<(FoldSpec, MovingPart, GarmentFold), String> {
     let l = &first.later_folds[k - 1];
     let fold = later_line(first, k, pose0)?;
     let before = stack.clone();
@@ -238,7 +278,7 @@ fn later_spec(
         .zip(home)
         .map(|(n, v)| (n.to_string(), *v))
         .collect();
-    Ok((spec, moving))
+    Ok((spec, moving, fold))
 }
 
 /// The garment after the first fold of `spec`'s sequence, that fold's moving part, its
@@ -282,29 +322,35 @@ pub fn plan_sequence(
     // on the stack before anything is planned (a bad fold 3 is bad input, not found after
     // planning folds 1 and 2).
     let pose0 = task0.geometry().pose_world_fold;
+    // So are the grippers' openings against the stack at the corners they grasp (a
+    // fold whose stack does not fit its gripper is infeasible, not bad input).
     {
         let mut dry = stack.clone();
         for k in 1..count {
-            later_spec(spec, k, &mut dry, &pose0, &robot, task0.home())
-                .map_err(|r| fail(k + 1, r, true))?;
+            let (fold_spec, moving, line) =
+                later_spec(spec, k, &mut dry, &pose0, &robot, task0.home())
+                    .map_err(|r| fail(k + 1, r, true))?;
+            if let Some(r) = too_narrow(&fold_spec, &moving, &line) {
+                return Err(fail(k + 1, r, false));
+            }
         }
     }
     let mut task0 = Some(task0);
     for k in 0..count {
-        let (task, moving) = match task0.take() {
-            Some(t) => (t, moving0.clone()),
+        let (task, moving, line) = match task0.take() {
+            Some(t) => (t, moving0.clone(), FIRST_LINE),
             None => {
                 let last = joined
                     .as_ref()
                     .and_then(|p| p.states.last())
                     .expect("a fold was planned");
-                let (fold_spec, moving) =
+                let (fold_spec, moving, line) =
                     later_spec(spec, k, &mut stack, &pose0, &robot, &last.x[..robot.dof()])
                         .map_err(|r| fail(k + 1, r, true))?;
                 let path = build_path(&fold_spec).map_err(|e| fail(k + 1, e.to_string(), true))?;
                 let task = FoldTask::new(robot.clone(), srdf, fold_spec, path)
                     .map_err(|e| fail(k + 1, e.to_string(), true))?;
-                (task, moving)
+                (task, moving, line)
             }
         };
         let fold_spec = task.spec().clone();
@@ -354,6 +400,7 @@ pub fn plan_sequence(
             spec: fold_spec,
             task: task.clone(),
             moving,
+            line,
             states: from..to,
             stats,
             report,
@@ -389,7 +436,7 @@ pub fn fold_specs(
     let first = task0.spec().clone();
     let mut out = vec![first];
     for k in 1..count {
-        let (s, _) = later_spec(spec, k, &mut stack, &pose0, robot, &homes[k - 1])
+        let (s, ..) = later_spec(spec, k, &mut stack, &pose0, robot, &homes[k - 1])
             .map_err(|r| fail(k + 1, r))?;
         out.push(s);
     }

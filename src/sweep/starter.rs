@@ -490,6 +490,7 @@ pub fn starter_problem(
                 align_rpy: None,
                 follow: (grasp == Grasp::Pinch).then_some(0.0),
                 corner,
+                opening: None,
             })
             .collect();
         match grasp {

@@ -338,6 +338,12 @@ pub struct GripperSpec {
     pub follow: Option<f64>,
     /// Which corner of the grasped edge it holds.
     pub corner: Corner,
+    /// The gap between its fingers when open, m (optional: a fact of the gripper, from
+    /// its datasheet). Given, a grasp needs the garment at its corner to fit: the
+    /// garment's thickness for a single fold, the stack's height there (up to an earlier
+    /// fold's loop) for a later fold of a sequence, which is otherwise not planned.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub opening: Option<f64>,
 }
 
 /// An offset of the tool centre point from a link (URDF `<origin>` convention).

@@ -261,6 +261,20 @@ impl FoldSpec {
                     finite(&format!("grippers.align_rpy[{i}] of '{}'", gr.name), *v)?;
                 }
             }
+            if let Some(o) = gr.opening {
+                within(
+                    &format!("grippers.opening of '{}'", gr.name),
+                    o,
+                    (0.0, 0.5),
+                    "m",
+                )?;
+                if o <= self.garment.thickness {
+                    return Err(format!(
+                        "gripper '{}': opening = {o} m is no wider than the garment (garment.thickness = {} m): its fingers cannot take the edge",
+                        gr.name, self.garment.thickness
+                    ));
+                }
+            }
             if gr.name.is_empty()
                 || !gr
                     .name
