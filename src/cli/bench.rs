@@ -42,7 +42,8 @@ struct BenchRecord<'a> {
     median_nodes: f64,
 }
 
-fn median(v: &mut [f64]) -> f64 {
+/// The median of `v` (sorted in place; NaN when empty).
+pub(super) fn median(v: &mut [f64]) -> f64 {
     if v.is_empty() {
         return f64::NAN;
     }

@@ -2,9 +2,10 @@
 
 use std::sync::Arc;
 
-use fold_plan::fold::{plan_fold, FoldPlanOptions};
+use fold_plan::fold::plan_fold;
 use serde_json::json;
 
+use super::fold::fold_options;
 use super::problem::ProblemArgs;
 use super::CliError;
 
@@ -39,13 +40,7 @@ pub fn run(args: &BenchFoldArgs) -> Result<(), CliError> {
     let mut times = Vec::new();
     let mut failures = Vec::new();
     for seed in 1..=args.runs {
-        let mut opts = FoldPlanOptions::from_task(&task);
-        opts.seed = seed;
-        opts.approach.seed = seed;
-        opts.method = method;
-        if let Some(t) = args.time_limit {
-            opts.time_limit = t;
-        }
+        let opts = fold_options(&task, method, Some(seed), args.time_limit, None);
         match plan_fold(&task, &opts, None) {
             Ok((_, stats, report)) => {
                 if !report.valid {
@@ -87,14 +82,8 @@ pub fn run(args: &BenchFoldArgs) -> Result<(), CliError> {
 /// Median, min and max of `times` (not empty).
 fn spread(times: &[f64]) -> (f64, f64, f64) {
     let mut sorted = times.to_vec();
-    sorted.sort_by(|a, b| a.total_cmp(b));
-    let n = sorted.len();
-    let median = if n % 2 == 1 {
-        sorted[n / 2]
-    } else {
-        0.5 * (sorted[n / 2 - 1] + sorted[n / 2])
-    };
-    (median, sorted[0], sorted[n - 1])
+    let median = super::bench::median(&mut sorted);
+    (median, sorted[0], sorted[sorted.len() - 1])
 }
 
 /// A fold sequence: each seed plans the whole sequence; the planning time of each fold
@@ -114,12 +103,7 @@ fn sequence(
     let mut failures = Vec::new();
     for seed in 1..=args.runs {
         let opts = |task: &fold_plan::task::FoldTask| {
-            let mut o = FoldPlanOptions::from_task(task).with_seed(seed);
-            o.method = method;
-            if let Some(t) = args.time_limit {
-                o.time_limit = t;
-            }
-            o
+            fold_options(task, method, Some(seed), args.time_limit, None)
         };
         let limit = args.time_limit.unwrap_or(spec.planner.time_limit);
         match plan_sequence(robot.clone(), srdf, spec, &opts, None) {

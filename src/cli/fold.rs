@@ -93,8 +93,25 @@ pub fn plan_with(
         let outcome = IkBaseline::new(o).plan(task, Some(&CANCEL));
         return Ok((outcome.map_err(|f| f.map_reason(|r| r.to_string())), seed));
     }
+    let opts = fold_options(task, parse_method(planner)?, seed, time_limit, rate);
+    let outcome = plan_fold(task, &opts, Some(&CANCEL));
+    Ok((
+        outcome.map_err(|f| f.map_reason(|r| r.to_string())),
+        opts.seed,
+    ))
+}
+
+/// The fold pipeline's options for `task` with the command's overrides: the method, and
+/// the seed, time limit (s) and controller rate (Hz) where given.
+pub fn fold_options(
+    task: &FoldTask,
+    method: FoldMethod,
+    seed: Option<u64>,
+    time_limit: Option<f64>,
+    rate: Option<f64>,
+) -> FoldPlanOptions {
     let mut opts = FoldPlanOptions::from_task(task);
-    opts.method = parse_method(planner)?;
+    opts.method = method;
     if let Some(s) = seed {
         opts = opts.with_seed(s);
     }
@@ -102,11 +119,7 @@ pub fn plan_with(
         opts.time_limit = t;
     }
     opts.timing.rate = rate;
-    let outcome = plan_fold(task, &opts, Some(&CANCEL));
-    Ok((
-        outcome.map_err(|f| f.map_reason(|r| r.to_string())),
-        opts.seed,
-    ))
+    opts
 }
 
 /// A planner's result (its reason as text) and the seed it used.

@@ -6,13 +6,12 @@ use std::sync::atomic::Ordering;
 use std::sync::Arc;
 
 use fold_plan::fold::sequence::{corner_height, plan_sequence, stacks, SequencePlan};
-use fold_plan::fold::FoldPlanOptions;
 use fold_plan::robot::{Robot, Srdf};
 use fold_plan::task::FoldSpec;
 use serde_json::json;
 
 use super::files::write_output;
-use super::fold::{parse_method, FoldArgs, CANCEL};
+use super::fold::{fold_options, parse_method, FoldArgs, CANCEL};
 use super::output::{plan_csv, plan_ros, Format};
 use super::CliError;
 
@@ -30,16 +29,7 @@ pub fn run(
     }
     let method = parse_method(&args.planner)?;
     let opts = |task: &fold_plan::task::FoldTask| {
-        let mut o = FoldPlanOptions::from_task(task);
-        o.method = method;
-        if let Some(s) = args.seed {
-            o = o.with_seed(s);
-        }
-        if let Some(t) = args.time_limit {
-            o.time_limit = t;
-        }
-        o.timing.rate = args.rate;
-        o
+        fold_options(task, method, args.seed, args.time_limit, args.rate)
     };
     let seed = args.seed.unwrap_or(spec.planner.seed);
     let planned = match plan_sequence(robot, srdf, spec, &opts, Some(&CANCEL)) {
