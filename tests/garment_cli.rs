@@ -125,14 +125,20 @@ fn garment_cli_branch() {
     assert!(out.contains("limit point at p = 0.58"), "{out}");
     let text = std::fs::read_to_string(&csv).unwrap();
     let mut lines = text.lines();
-    assert_eq!(lines.next(), Some("p,touchdown,gap,beyond"));
-    let beyond: Vec<f64> = lines
-        .filter(|l| l.ends_with(",true"))
+    assert_eq!(lines.next(), Some("p,touchdown,gap,beyond,landed"));
+    let rows: Vec<&str> = lines.collect();
+    let beyond: Vec<f64> = rows
+        .iter()
+        .filter(|l| l.ends_with(",true,false"))
         .map(|l| l.split(',').next().unwrap().parse().unwrap())
         .collect();
     assert!(beyond.len() > 10, "{text}");
     // Past the limit point p goes back.
     assert!(beyond.last().unwrap() < &beyond[0], "{beyond:?}");
+    // The last row is the landed state, at the limit point's p, on the lower layer.
+    let last: Vec<&str> = rows.last().unwrap().split(',').collect();
+    assert_eq!(&last[2..], ["0", "false", "true"], "{text}");
+    assert!(out.contains("it lands on the lower layer"), "{out}");
     assert!(std::fs::read_to_string(&svg).unwrap().contains("<svg"));
     let (code, _, err) = run(&["garment", "branch", "--eta-t", "5e4", "--eta-m", "1e12"]);
     assert_eq!(code, 2, "{err}");

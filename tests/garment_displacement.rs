@@ -53,20 +53,54 @@ fn garment_displacement_on_the_design_material_is_its_own_error() {
 }
 
 /// Designing for the pliable end is the safer error: |d(eta_t > eta_m)| is smaller than
-/// the mirrored |d(eta_t < eta_m)| over most of a coarse grid (the full 24 x 24 grid is
-/// the ignored test below and `fold-plan garment displacement`).
+/// the mirrored |d(eta_t < eta_m)| on every pair of a coarse grid (the full 24 x 24 grid
+/// is the ignored test below and `fold-plan garment displacement`: 276 of 276 pairs since
+/// snapped strips land, issue 15; 202 of 276 with the snap estimate before).
 #[test]
 fn garment_displacement_asymmetry_coarse() {
     let s = metre_strip();
     let grid = log_grid(1e3, 1e6, 4);
-    check_asymmetry(&s, &grid, 0.5);
+    check_asymmetry(&s, &grid, 1.0);
 }
 
 #[test]
 #[ignore = "heavy: 12 x 12 grid, about a minute in release"]
 fn garment_displacement_asymmetry_fine() {
-    // Measured: 49 of 66 pairs (exceptions: designs eta_t >= 1.5e5 on stiffer materials).
-    check_asymmetry(&metre_strip(), &log_grid(1e3, 1e6, 12), 0.7);
+    check_asymmetry(&metre_strip(), &log_grid(1e3, 1e6, 12), 1.0);
+}
+
+/// The published finding (GARMENT-MODEL.md 5.3): the design for the pliable end of a
+/// range folds every material of it to about 10 mm on a 1 m strip, four such designs
+/// covering [1e3, 1e6]. One of the four here (7.5 mm measured; every material below the
+/// design's eta snaps and lands), all four in the ignored test below.
+#[test]
+fn garment_design_for_the_pliable_end_keeps_the_published_accuracy() {
+    check_category(3.162e4, 1.778e5);
+}
+
+#[test]
+#[ignore = "heavy: four categories, 20 executions"]
+fn garment_four_designs_cover_the_common_fabrics() {
+    // Measured 2026-12-23: 9.5, 10.7, 7.5 and 4.3 mm.
+    for (lo, hi) in [
+        (1e3, 5.623e3),
+        (5.623e3, 3.162e4),
+        (3.162e4, 1.778e5),
+        (1.778e5, 1e6),
+    ] {
+        check_category(lo, hi);
+    }
+}
+
+fn check_category(lo: f64, hi: f64) {
+    let c = design_for_range(lo, hi, &metre_strip()).unwrap();
+    eprintln!("[{lo:e}, {hi:e}]: {c:?}");
+    assert!(c.estimated.is_empty(), "{c:?}");
+    assert!(
+        c.worst_displacement < 0.012,
+        "[{lo:e}, {hi:e}]: worst |d| {} mm",
+        c.worst_displacement * 1e3
+    );
 }
 
 fn check_asymmetry(s: &Strip, grid: &[f64], fraction: f64) {

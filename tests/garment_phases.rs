@@ -1,6 +1,6 @@
 //! The four folding phases (GARMENT-MODEL.md 4.4) and the BVP solver's stop reasons.
 
-use fold_plan::garment::bvp::{Cond, NewtonOptions, Problem, StopReason, StringMesh};
+use fold_plan::garment::bvp::{Cond, Coupling, NewtonOptions, Problem, StopReason, StringMesh};
 use fold_plan::garment::elastica::{energy, rhs, MOM, SHEAR, TENSION, THETA, X, Z};
 use fold_plan::garment::{FoldPhases, Strip};
 use std::f64::consts::PI;
@@ -151,6 +151,7 @@ fn garment_bvp_stop_reasons() {
         start,
         junction: vec![],
         jump: [0.0; 7],
+        coupling: Coupling::default(),
         end: vec![
             Cond::fix(THETA, 0.0),
             Cond::fix(MOM, 0.0),

@@ -338,13 +338,14 @@ pub fn run(args: &GarmentArgs) -> Result<(), CliError> {
                 &s,
             )
             .map_err(lib_err)?;
-            let mut text = String::from("design,eta_t,eta_m,d,snapped,limit_p\n");
+            let mut text = String::from("design,eta_t,eta_m,d,snapped,limit_p,landed,jump\n");
             for r in &rows {
                 let d = r.d.map(|v| v.to_string()).unwrap_or_default();
                 let lp = r.limit_point.map(|v| v.to_string()).unwrap_or_default();
+                let jump = r.jump.map(|v| v.to_string()).unwrap_or_default();
                 text.push_str(&format!(
-                    "{},{},{},{},{},{}\n",
-                    r.design, r.eta_t, r.eta_m, d, r.snapped, lp
+                    "{},{},{},{},{},{},{},{}\n",
+                    r.design, r.eta_t, r.eta_m, d, r.snapped, lp, r.landed, jump
                 ));
             }
             match csv {
@@ -391,6 +392,7 @@ pub fn run(args: &GarmentArgs) -> Result<(), CliError> {
                     "worst_displacement": choice.worst_displacement,
                     "worst_material": choice.worst_material,
                     "snapped": choice.snapped,
+                    "estimated": choice.estimated,
                 }))
             } else {
                 println!(
@@ -399,12 +401,22 @@ pub fn run(args: &GarmentArgs) -> Result<(), CliError> {
                     choice.worst_displacement * 1e3,
                     choice.worst_material
                 );
+                let list = |v: &[f64]| -> String {
+                    v.iter()
+                        .map(|e| format!("{e:.3e}"))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                };
                 if !choice.snapped.is_empty() {
-                    let list: Vec<String> =
-                        choice.snapped.iter().map(|e| format!("{e:.3e}")).collect();
                     println!(
-                        "the fold snaps through (a limit point before the layers touch; d there is an estimate) on eta_m = {}",
-                        list.join(", ")
+                        "the fold snaps through (a limit point before the layers touch; d is where the strip lands) on eta_m = {}",
+                        list(&choice.snapped)
+                    );
+                }
+                if !choice.estimated.is_empty() {
+                    println!(
+                        "no landing was found after the snap on eta_m = {}: d there is an estimate",
+                        list(&choice.estimated)
                     );
                 }
                 Ok(())
@@ -439,7 +451,7 @@ fn branch_cmd(
     }
     let d = branch_diagram(Design::Physics(eta_t), eta_m, &s).map_err(lib_err)?;
     let e = &d.execution;
-    let march = d.samples.iter().filter(|x| !x.beyond).count();
+    let march = d.samples.iter().filter(|x| !x.beyond && !x.landed).count();
     println!(
         "design eta_t = {eta_t:.4e} m^-3 on material eta_m = {eta_m:.4e} m^-3 ({march} march states)"
     );
@@ -456,10 +468,21 @@ fn branch_cmd(
                 e.stalled_at.unwrap_or(p),
                 e.gap * 1e3
             );
-            println!(
-                "d = {:+.1} mm, an estimate (laid down from the lowest point of the limit-point state)",
-                e.d * 1e3
-            );
+            match (&e.landing, &e.landing_error) {
+                (Some(l), _) => println!(
+                    "it lands on the lower layer at x = {:.1} mm (the touchdown moves {:+.1} mm, a material point up to {:.1} mm, contact force {:.3e} rho_A b g); d = {:+.1} mm",
+                    l.x_contact * 1e3,
+                    l.touchdown_jump * 1e3,
+                    l.jump * 1e3,
+                    l.reaction,
+                    e.d * 1e3
+                ),
+                (None, why) => println!(
+                    "no landing found ({}); d = {:+.1} mm, an estimate (laid down from the lowest point of the limit-point state)",
+                    why.as_deref().unwrap_or("no reason given"),
+                    e.d * 1e3
+                ),
+            }
         }
         None if e.snapped => println!(
             "the march stalled at p = {:.4} and no limit point was located; d = {:+.1} mm, an estimate",
@@ -473,9 +496,12 @@ fn branch_cmd(
         ),
     }
     if let Some(f) = csv {
-        let mut text = String::from("p,touchdown,gap,beyond\n");
+        let mut text = String::from("p,touchdown,gap,beyond,landed\n");
         for x in &d.samples {
-            text.push_str(&format!("{},{},{},{}\n", x.p, x.touchdown, x.gap, x.beyond));
+            text.push_str(&format!(
+                "{},{},{},{},{}\n",
+                x.p, x.touchdown, x.gap, x.beyond, x.landed
+            ));
         }
         write_output("--csv", f, text.as_bytes())?;
     }
@@ -486,7 +512,7 @@ fn branch_cmd(
         let pts = |beyond: bool, y: &dyn Fn(&BranchSample) -> f64| -> Vec<(f64, f64)> {
             shown
                 .iter()
-                .filter(|x| x.beyond == beyond)
+                .filter(|x| x.beyond == beyond && !x.landed)
                 .map(|x| (x.p, y(x) * 1e3))
                 .collect()
         };
@@ -517,6 +543,17 @@ fn branch_cmd(
                 label: format!("limit point, p = {p:.4}"),
                 points: vec![(p, lo), (p, hi)],
             });
+            if let Some(l) = &e.landing {
+                let x_lp = shown
+                    .iter()
+                    .filter(|x| !x.landed)
+                    .min_by(|a, b| (a.p - p).abs().total_cmp(&(b.p - p).abs()))
+                    .map_or(l.touchdown, |x| x.touchdown);
+                series.push(Series {
+                    label: "the snap: touchdown x, mm, to the landed state".into(),
+                    points: vec![(p, x_lp * 1e3), (p, l.touchdown * 1e3)],
+                });
+            }
         }
         lines(
             f,

@@ -153,7 +153,7 @@ fn draw_heat_map(
     let mut chart = ChartBuilder::on(&root)
         .caption(
             format!(
-                "|d| (red > 0, blue < 0, full at {:.0} mm, grey = failed, x = snapped); rows: designs",
+                "|d| (red > 0, blue < 0, full at {:.0} mm, grey = failed, / = snapped and landed, x = snapped, no landing); rows: designs",
                 dmax * 1e3
             ),
             ("sans-serif", 18),
@@ -215,10 +215,16 @@ fn draw_heat_map(
             )))
             .map_err(err)?;
         if r.snapped {
-            // A snapped cell: its d is an estimate (the strip passed a limit point).
+            // A snapped cell (the strip passed a limit point): one diagonal where d is the
+            // landed strip's, a cross where the landing was not found (d an estimate).
+            let mut marks = vec![[(j, i), (j + 1, i + 1)]];
+            if !r.landed {
+                marks.push([(j, i + 1), (j + 1, i)]);
+            }
             chart
                 .draw_series(
-                    [[(j, i), (j + 1, i + 1)], [(j, i + 1), (j + 1, i)]]
+                    marks
+                        .into_iter()
                         .map(|l| PathElement::new(l.to_vec(), BLACK.stroke_width(1))),
                 )
                 .map_err(err)?;

@@ -6,7 +6,7 @@
 //! up to its touch or stall; after a stall, the family followed on from the last march
 //! state by arclength continuation ([`super::branch`]) past the limit point, where p
 //! turns back (the part of the branch a quasi-static fold cannot follow: the strip
-//! snaps from the limit point to another equilibrium).
+//! snaps from the limit point to another equilibrium); last, the state it lands in.
 
 use super::branch::Branch;
 use super::continuation::Step;
@@ -36,6 +36,9 @@ pub struct BranchSample {
     pub gap: f64,
     /// True for states of the arclength continuation past the stall.
     pub beyond: bool,
+    /// True for the state the strip lands in after the snap (in contact with the lower
+    /// layer, [`super::landing`]; its gap is 0).
+    pub landed: bool,
 }
 
 /// The diagram of one (design, material) pair.
@@ -54,6 +57,7 @@ fn sample(s: &Step, h: f64, beyond: bool) -> BranchSample {
         touchdown: s.nodes[0][X],
         gap: lowest_forward(&sh).0 - 1.5 * h,
         beyond,
+        landed: false,
     }
 }
 
@@ -107,6 +111,15 @@ pub fn branch_diagram(
             }
         }
     }
+    if let Some(l) = &execution.landing {
+        samples.push(BranchSample {
+            p: l.p,
+            touchdown: l.touchdown,
+            gap: 0.0,
+            beyond: false,
+            landed: true,
+        });
+    }
     Ok(BranchDiagram { execution, samples })
 }
 
@@ -122,7 +135,11 @@ mod tests {
         let strip = Strip::new(1.0, 1.0, 1e-3).unwrap();
         let d = branch_diagram(Design::Physics(0.99 * 5e4), 5e4, &strip).unwrap();
         let p_lp = d.execution.limit_point.expect("a limit point");
-        let march: Vec<&BranchSample> = d.samples.iter().filter(|s| !s.beyond).collect();
+        let march: Vec<&BranchSample> = d
+            .samples
+            .iter()
+            .filter(|s| !s.beyond && !s.landed)
+            .collect();
         let beyond: Vec<&BranchSample> = d.samples.iter().filter(|s| s.beyond).collect();
         assert!(march.windows(2).all(|w| w[1].p > w[0].p));
         assert!(march.last().unwrap().p <= p_lp);
@@ -136,8 +153,16 @@ mod tests {
             "{:?}",
             beyond.last()
         );
-        // The strip snaps before it touches: the gap at the turn is open.
+        // The strip snaps before it touches: the gap at the turn is open; it lands at the
+        // limit point's p, its touchdown further on than any state of the march.
         assert!(d.execution.gap > 0.01, "{:?}", d.execution);
+        let landed = d.samples.last().unwrap();
+        assert!(landed.landed && landed.p == p_lp && landed.gap == 0.0);
+        let x_march = march.last().unwrap().touchdown;
+        assert!(
+            landed.touchdown > x_march + 0.01,
+            "{landed:?} after {x_march}"
+        );
 
         let d = branch_diagram(Design::Physics(5e4), 5e4, &strip).unwrap();
         assert!(d.execution.limit_point.is_none() && !d.execution.snapped);

@@ -105,8 +105,38 @@ pub struct Problem {
     pub junction: Vec<Cond>,
     /// Added to the end state of string 0 to give the start of string 1 (shear jump).
     pub jump: [f64; 7],
+    /// What else happens at the junction of a two-string problem: components that are
+    /// not continuous there and the conditions that replace their continuity.
+    pub coupling: Coupling,
     /// Conditions at the end of the last string.
     pub end: Vec<Cond>,
+}
+
+/// A linear condition `left . Y_end + right . Y_next = value` across the junction of a
+/// two-string problem: `Y_end` is the end of string 0, `Y_next` the start of string 1.
+#[derive(Debug, Clone, Copy)]
+pub struct Link {
+    /// Coefficients on the end of string 0.
+    pub left: [f64; 7],
+    /// Coefficients on the start of string 1.
+    pub right: [f64; 7],
+    /// Right-hand side.
+    pub value: f64,
+}
+
+/// The junction beyond continuity (default: every component continuous up to `jump`).
+///
+/// A component listed in `free` has no continuity row: it becomes a free unknown of
+/// string 1 (a point force of unknown size in the shear, a second unknown length in `p`,
+/// a coordinate measured from another origin in `x`), and `links` give the conditions
+/// that take the place of those rows, so `links.len()` plus the conditions at the start,
+/// junction and end count `7 + free.len()`.
+#[derive(Debug, Clone, Default)]
+pub struct Coupling {
+    /// Components not continuous at the junction.
+    pub free: Vec<usize>,
+    /// Conditions across the junction.
+    pub links: Vec<Link>,
 }
 
 /// A converged solve: unknowns at the segment starts and solver statistics.
@@ -158,8 +188,12 @@ impl Problem {
     }
 
     fn check_counts(&self, nodes: &[[f64; 7]]) {
-        let k = self.start.len() + self.junction.len() + self.end.len();
-        assert_eq!(k, 7, "a problem needs 7 boundary conditions, has {k}");
+        let k = self.start.len() + self.junction.len() + self.coupling.links.len() + self.end.len();
+        let need = 7 + self.coupling.free.len();
+        assert_eq!(
+            k, need,
+            "a problem needs {need} boundary conditions, has {k}"
+        );
         assert_eq!(nodes.len(), self.n_segments(), "one node per segment");
         assert!(self.strings.len() == 1 || self.strings.len() == 2);
     }
@@ -221,15 +255,31 @@ impl Problem {
                 }
             } else {
                 let mut jump = [0.0; 7];
+                let mut free: &[usize] = &[];
+                let y1 = &nodes[k + 1];
                 if self.strings.len() == 2 && k == last_of_string0 {
                     for c in &self.junction {
                         put_cond(row, c, &mut r, &mut jac);
                         row += 1;
                     }
+                    for link in &self.coupling.links {
+                        r[row] = dot(&link.left, &yend) + dot(&link.right, y1) - link.value;
+                        if let Some(j) = jac.as_mut() {
+                            for col in 0..7 {
+                                let v: f64 = (0..7).map(|i| link.left[i] * drow(i)[col]).sum();
+                                j.set(row, 7 * k + col, v);
+                                j.set(row, 7 * (k + 1) + col, link.right[col]);
+                            }
+                        }
+                        row += 1;
+                    }
                     jump = self.jump;
+                    free = &self.coupling.free;
                 }
-                let y1 = &nodes[k + 1];
                 for i in 0..7 {
+                    if free.contains(&i) {
+                        continue;
+                    }
                     r[row] = yend[i] + jump[i] - y1[i];
                     if let Some(j) = jac.as_mut() {
                         let d = drow(i);

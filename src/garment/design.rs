@@ -24,9 +24,12 @@ pub struct DesignChoice {
     /// The material of the largest |d|.
     pub worst_material: f64,
     /// The materials of the range on which the design's fold snaps through (passes a
-    /// limit point before the layers touch; their d is an estimate, see
-    /// [`mod@super::displacement`]).
+    /// limit point before the layers touch; their d is that of the landed strip, see
+    /// [`mod@super::landing`]).
     pub snapped: Vec<f64>,
+    /// The snapped materials whose landing was not found: their d is an estimate (see
+    /// [`mod@super::displacement`]).
+    pub estimated: Vec<f64>,
 }
 
 /// Design for a known range [eta_lo, eta_hi] (both finite, > 0, eta_lo <= eta_hi).
@@ -58,6 +61,7 @@ pub fn design_for_range(
         worst_displacement: 0.0,
         worst_material: eta_hi,
         snapped: Vec::new(),
+        estimated: Vec::new(),
     };
     for eta_m in log_grid(eta_lo, eta_hi, n) {
         let e = displacement_detail(Design::Physics(eta_hi), eta_m, strip)?;
@@ -67,6 +71,9 @@ pub fn design_for_range(
         }
         if e.snapped {
             choice.snapped.push(eta_m);
+        }
+        if e.d_estimated() {
+            choice.estimated.push(eta_m);
         }
     }
     Ok(choice)

@@ -22,18 +22,22 @@
 //! its target (positive: beyond it, towards the far end), as in the published study. So
 //! d on the diagonal is the design's own error: its phase-3 contact is not exactly rolling
 //! ([`super::phases::FoldPhases::rolling_slip`]), +7.5, +3.6 and +1.7 mm at eta = 1e3,
-//! 1e4 and 1e5 on a 1 m strip. After a snap the quasi-static model does not say where the
-//! strip lands; the d given there is laid down from the lowest point of the limit-point
-//! state, an estimate, and such cells are marked.
+//! 1e4 and 1e5 on a 1 m strip. After a snap the strip falls onto the lower layer with the
+//! gripper where it was at the limit point: [`super::landing`] finds that contact state,
+//! and d is laid down from its contact by the same rule (`x_land = x_c + l2`, l2 the
+//! free length beyond the contact). Where no admissible landing is found the d given is
+//! laid down from the lowest point of the limit-point state, an estimate
+//! ([`Execution::d_estimated`]), and the reason is kept.
 
 // Index loops over small fixed-size state arrays read like the equations.
 #![allow(clippy::needless_range_loop)]
 
-use super::branch::Branch;
-use super::bvp::{Cond, Problem, StringShape, P};
+use super::branch::{Branch, BranchPoint};
+use super::bvp::{Cond, Coupling, Problem, StringShape, P};
 use super::continuation::{solve_at, trace, Family, Step};
 use super::elastica::{MOM, TENSION, THETA, X, Z};
 use super::error::GarmentError;
+use super::landing::{land, Landing};
 use super::path::{CircularPath, FoldPath, LinearPath, PhysicsPath};
 use super::phases::string_mesh;
 use super::strip::{check_eta, Strip};
@@ -121,6 +125,19 @@ pub struct Execution {
     /// The shooting nodes of the limit-point state (for a branch diagram or a check).
     #[serde(skip)]
     pub limit_nodes: Option<Vec<[f64; 7]>>,
+    /// Where the strip came to rest after the snap ([`super::landing`]); d, the contact
+    /// and the free length are then the landed state's.
+    pub landing: Option<Landing>,
+    /// Why no landing was found after a snap (d is then laid down from the lowest point
+    /// of the limit-point state, an estimate).
+    pub landing_error: Option<String>,
+}
+
+impl Execution {
+    /// True when d is an estimate: the strip snapped and its landing was not found.
+    pub fn d_estimated(&self) -> bool {
+        self.snapped && self.landing.is_none()
+    }
 }
 
 /// Lowest point of the forward-heading part of a string (cos theta > 0), or its end:
@@ -183,6 +200,7 @@ pub(crate) fn exec_problem(
         ],
         junction: vec![],
         jump: [0.0; 7],
+        coupling: Coupling::default(),
         end: vec![
             Cond::fix(THETA, pose.2 + PI),
             Cond::fix(X, pose.0),
@@ -265,6 +283,7 @@ pub fn execute_observed(
             ],
             junction: vec![],
             jump: [0.0; 7],
+            coupling: Coupling::default(),
             end: vec![Cond::fix(MOM, 0.0)],
         };
         let guess_lift = |l: f64| {
@@ -400,14 +419,35 @@ pub fn execute_observed(
                         // The march cannot go on: the strip snaps through. The touch is
                         // taken at the lowest point of the limit-point state if the
                         // arclength continuation finds one, else of the last state.
-                        let travel = path_travel(path);
-                        let lp = find_limit_point(&build_p, cur.clone(), travel, spacing, &g);
-                        let at = lp.as_ref().unwrap_or(&cur);
+                        let branch = Branch {
+                            build: &build_p,
+                            c_scale: path_travel(path),
+                            tol: 1e-10,
+                        };
+                        let lp = find_limit_point(&branch, cur.clone(), spacing, &g);
+                        let at = lp.as_ref().map_or(&cur, |b| &b.step);
                         let mut r = record(at, x_target, &touch);
                         r.snapped = true;
-                        r.limit_point = lp.as_ref().map(|s| s.c);
+                        r.limit_point = lp.as_ref().map(|b| b.step.c);
                         r.stalled_at = Some(cur.c);
-                        r.limit_nodes = lp.map(|s| s.nodes);
+                        r.limit_nodes = lp.as_ref().map(|b| b.step.nodes.clone());
+                        if let Some(lp) = &lp {
+                            match land(&lp.step, path, eta_m, h, x_e, len_max) {
+                                Ok(landing) => {
+                                    r.x_contact = landing.x_contact;
+                                    r.s_contact = landing.s_contact;
+                                    r.free_length = landing.free_length;
+                                    r.x_land =
+                                        landing.x_contact + landing.free_length - landing.s_contact;
+                                    r.d = r.x_land - x_target;
+                                    r.edge_touched = false;
+                                    r.landing = Some(landing);
+                                }
+                                Err(e) => r.landing_error = Some(e.to_string()),
+                            }
+                        } else {
+                            r.landing_error = Some("no limit point was located".into());
+                        }
                         return Ok(r);
                     }
                     if halvings > 14 {
@@ -485,28 +525,22 @@ pub(crate) fn path_travel(path: &dyn FoldPath) -> f64 {
 }
 
 /// The limit point ahead of `from` (where a natural-parameter march stalled): the family
-/// followed by arclength continuation ([`Branch`]) in steps of a tenth of `spacing` until
+/// followed by arclength continuation on `branch` in steps of a tenth of `spacing` until
 /// its tangent turns back in p, then located. None if the layers touch first (`g` <= 0),
 /// the continuation fails, or no turn is met within 40 steps.
 fn find_limit_point(
-    build: &dyn Fn(f64) -> Problem,
+    branch: &Branch<'_>,
     from: Step,
-    travel: f64,
     spacing: f64,
     g: &dyn Fn(&Step) -> f64,
-) -> Option<Step> {
-    let branch = Branch {
-        build,
-        c_scale: travel,
-        tol: 1e-10,
-    };
+) -> Option<BranchPoint> {
     let mut pt = branch.point(from, None)?;
     let ds = 0.1 * spacing;
     for _ in 0..40 {
         let next = branch.step(&pt, ds)?;
         if next.t_c <= 0.0 {
             let lp = branch.locate_limit(&pt, ds, &next);
-            return (g(&lp.step) > 0.0).then_some(lp.step);
+            return (g(&lp.step) > 0.0).then_some(lp);
         }
         if g(&next.step) <= 0.0 {
             return None;
@@ -534,6 +568,8 @@ fn record(best: &Step, x_target: f64, touch: &dyn Fn(&Step) -> (f64, f64, f64, f
         limit_point: None,
         stalled_at: None,
         limit_nodes: None,
+        landing: None,
+        landing_error: None,
     }
 }
 
@@ -613,11 +649,15 @@ pub struct DisplacementRow {
     pub eta_m: f64,
     /// Signed displacement, metres; `None` when the execution failed (error text kept).
     pub d: Option<f64>,
-    /// True when the march stalled before the layers touched: the strip snaps through
-    /// (d is then an estimate, module doc).
+    /// True when the march stalled before the layers touched: the strip snaps through.
     pub snapped: bool,
     /// Progress of the limit point located there (None if none was found).
     pub limit_point: Option<f64>,
+    /// True when a snapped strip's landing was found ([`super::landing`]): d is the
+    /// landed state's. A snapped row without it has d estimated (module doc).
+    pub landed: bool,
+    /// Largest distance a material point moves in the snap, metres (landed rows).
+    pub jump: Option<f64>,
     /// Why d is missing.
     pub error: Option<String>,
 }
@@ -656,6 +696,11 @@ pub fn displacement_table(
                 d: r.as_ref().ok().map(|e| e.d),
                 snapped: r.as_ref().is_ok_and(|e| e.snapped),
                 limit_point: r.as_ref().ok().and_then(|e| e.limit_point),
+                landed: r.as_ref().is_ok_and(|e| e.landing.is_some()),
+                jump: r
+                    .as_ref()
+                    .ok()
+                    .and_then(|e| e.landing.as_ref().map(|l| l.jump)),
                 error: r.err().map(|e| e.to_string()),
             });
         }

@@ -56,6 +56,14 @@ pub enum GarmentError {
         /// Material folded.
         eta_m: f64,
     },
+    /// A strip snapped through and where it comes to rest could not be found.
+    #[error("displacement: no landing after the snap (eta_m = {eta_m}): {why}")]
+    NoLanding {
+        /// Material folded.
+        eta_m: f64,
+        /// What failed, as a sentence.
+        why: String,
+    },
 }
 
 /// Check `value` is finite and strictly positive.

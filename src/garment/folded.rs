@@ -14,7 +14,7 @@
 //! laid in those scaled units, which keeps h_m(eta) a smooth function (no remeshing
 //! jumps) and makes the inverse well posed.
 
-use super::bvp::{Cond, NewtonOptions, Problem, StringMesh, StringShape, P};
+use super::bvp::{Cond, Coupling, NewtonOptions, Problem, StringMesh, StringShape, P};
 use super::elastica::{rk4, State, MOM, SHEAR, TENSION, THETA, X, Z};
 use super::error::GarmentError;
 use super::strip::{check_eta, Strip};
@@ -169,6 +169,7 @@ pub(crate) fn folded_problem(eta: f64, h: f64, mesh: FoldedMesh) -> Problem {
         ],
         junction: vec![],
         jump: [0.0; 7],
+        coupling: Coupling::default(),
         end: vec![
             Cond::fix(THETA, 0.0),
             Cond::fix(MOM, 0.0),

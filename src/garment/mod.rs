@@ -28,6 +28,7 @@ pub use path::{
     RaisedLanding,
 };
 pub mod displacement;
+pub mod landing;
 pub use displacement::{displacement, displacement_detail, displacement_table, Design, Execution};
 pub mod design;
 pub use design::{design_for_hm, design_for_range, DesignChoice};

@@ -19,7 +19,7 @@
 //! so that the end of phase 3 (tension continuous across the contact) and the start of
 //! phase 4 are the same state; with h = 0 both readings coincide.
 
-use super::bvp::{Cond, Problem, StringMesh, StringShape, P};
+use super::bvp::{Cond, Coupling, Problem, StringMesh, StringShape, P};
 use super::continuation::{solve_at, trace, Family, Step};
 use super::elastica::{State, MOM, SHEAR, TENSION, THETA, X, Z};
 use super::error::GarmentError;
@@ -247,6 +247,7 @@ impl FoldPhases {
             ],
             junction: vec![],
             jump: [0.0; 7],
+            coupling: Coupling::default(),
             end: vec![Cond::fix(MOM, 0.0)],
         };
         let guess4 =
@@ -315,6 +316,7 @@ impl FoldPhases {
                 ],
                 junction: vec![Cond::fix(THETA, 0.0), Cond::fix(Z, 1.5 * h)],
                 jump,
+                coupling: Coupling::default(),
                 end: vec![Cond::fix(MOM, 0.0)],
             }
         };
@@ -387,6 +389,7 @@ impl FoldPhases {
             ],
             junction: vec![],
             jump: [0.0; 7],
+            coupling: Coupling::default(),
             end: vec![Cond::fix(MOM, 0.0)],
         };
         let guess1 = |c: f64| short_string_guess(&build1(c), PI, c, 0.5 * h, 0.0, c - x_e);
@@ -432,6 +435,7 @@ impl FoldPhases {
             ],
             junction: vec![],
             jump: [0.0; 7],
+            coupling: Coupling::default(),
             end: vec![Cond::fix(MOM, 0.0)],
         };
         let first2 = solve_at(
