@@ -1,33 +1,38 @@
 //! Where a strip comes to rest after it snaps through (issue 15).
 //!
-//! At a limit point of the executed family ([`super::displacement`]) the equilibrium
-//! without contact the gripper has been carrying stops existing; past it the family turns
-//! back in path progress p as unstable states whose gap to the lower layer closes, and
-//! reaches the lower layer at some `p_reach < p_lp`. There a second family starts: the
-//! strip in point contact with the lower layer, two strings as in phase 3 of a design
-//! ([`super::phases`]): string 1 from the table touchdown over the loop to the contact,
-//! string 2 from the contact to the gripper, the contact force a jump in the shear. That
-//! family is followed forward in p from `p_reach` to the limit point's `p_lp`; its state
-//! there is where the strip lands when it snaps (the gripper has not moved during the
-//! snap).
+//! At a limit point of the executed family ([`mod@super::displacement`]) the equilibrium
+//! without contact that the gripper has been carrying stops existing: the strip falls, the
+//! gripper standing still at the limit point's pose, until it lies on the lower layer.
+//! Where it comes to rest is a contact equilibrium: two strings as in phase 3 of a design
+//! ([`super::phases`]), string 1 from the table touchdown over the loop to a point
+//! contact with the lower layer, string 2 from the contact to the gripper, the contact
+//! force a jump in the shear.
 //!
-//! **Contact problem.** Unknowns as in [`super::bvp`]; string 1 carries its length
-//! `l1` as `p` and measures x from the touchdown (`x~ = x - x_t`, so the start condition
-//! is `x~ = 0`), string 2 carries its own length `l2`. Conditions: at the touchdown
-//! theta = pi, M = 0, z = h/2, x~ = 0; at the contact theta = 0, z = 3h/2; across it
-//! M, theta, z and T continuous, the shear free (the contact force `R = V(c+) - V(c-)`,
-//! normalised by rho_A b g like the forces), and the link
-//! `x(c+) = x~(c-) + x_e + l1 + l2` (the touchdown of a strip that does not slide on the
-//! table: `x_t = x_e + l1 + l2`); at the gripper theta, x and z of the pose.
+//! **How it is found.** The limit-point state is split at its lowest forward-heading
+//! point (a "contact" at that height with no force), and that point is lowered onto the
+//! lower layer by a homotopy in its height (`z_c` from the lowest point to 3h/2, the
+//! force free): the state the strip falls into at the point that falls first. A second,
+//! independent route reaches the same state in the tests: the unstable branch past the
+//! limit point followed by arclength continuation until its gap closes, then the contact
+//! family from there forward in p to the limit point (they agree to 1e-6 m in d).
 //!
-//! **Admissible** (checked, else the landing is refused with the reason): a pushing
-//! contact (`R >= 0`), a strip above the lower layer on both sides of the contact (no
-//! forward-heading point lower than the layer), and M >= 0 at the contact (a negative
-//! moment there means the contact spreads into a flat stretch: a different contact set,
-//! not modelled).
+//! **Contact problem.** Unknowns as in [`super::bvp`]; string 1 carries its length `l1`
+//! as `p` and measures x from the touchdown (`x~ = x - x_t`, so the start condition is
+//! `x~ = 0`), string 2 carries its own length `l2`. Conditions: at the touchdown
+//! theta = pi, M = 0, z = h/2, x~ = 0; at the contact theta = 0, z = z_c; across it M,
+//! theta, z and T continuous, the shear free (the contact force `R = V(c+) - V(c-)`,
+//! normalised by rho_A b g like the forces), and the link `x(c+) = x~(c-) + x_t` with
+//! `x_t = x_e + l1 + l2` (a strip that does not slide on the table); at the gripper
+//! theta, x and z of the pose.
 //!
-//! The displacement after a landing follows the module rule of
-//! [`super::displacement`]: the rest is laid down without sliding from the contact,
+//! **Admissible** (checked, else the landing is refused with the reason and d stays an
+//! estimate): a pushing contact (`R >= 0`), no forward-heading point of either string
+//! below the layer, and M >= 0 at the contact (a negative moment there means the contact
+//! spreads into a flat stretch: another contact set, not modelled). The stability of the
+//! landed state is not checked.
+//!
+//! The displacement after a landing follows the one rule of
+//! [`mod@super::displacement`]: the rest is laid down without sliding from the contact,
 //! `x_land = x_c + l2`.
 
 // Index loops over small fixed-size state arrays read like the equations.
