@@ -109,6 +109,7 @@ fn garment_cli_branch() {
     let dir = tempfile::tempdir().unwrap();
     let csv = dir.path().join("branch.csv");
     let svg = dir.path().join("branch.svg");
+    let shapes = dir.path().join("snap.svg");
     let (code, out, err) = run(&[
         "garment",
         "branch",
@@ -120,9 +121,13 @@ fn garment_cli_branch() {
         csv.to_str().unwrap(),
         "--svg",
         svg.to_str().unwrap(),
+        "--shapes",
+        shapes.to_str().unwrap(),
     ]);
     assert_eq!(code, 0, "{err}");
     assert!(out.contains("limit point at p = 0.58"), "{out}");
+    let picture = std::fs::read_to_string(&shapes).unwrap();
+    assert!(picture.contains("at the limit point") && picture.contains("where it lands"));
     let text = std::fs::read_to_string(&csv).unwrap();
     let mut lines = text.lines();
     assert_eq!(lines.next(), Some("p,touchdown,gap,beyond,landed"));
@@ -140,6 +145,22 @@ fn garment_cli_branch() {
     assert_eq!(&last[2..], ["0", "false", "true"], "{text}");
     assert!(out.contains("it lands on the lower layer"), "{out}");
     assert!(std::fs::read_to_string(&svg).unwrap().contains("<svg"));
+    // A pair that does not snap has no snap to draw: exit 1, and nothing is written.
+    let other = dir.path().join("other.csv");
+    let (code, _, err) = run(&[
+        "garment",
+        "branch",
+        "--eta-t",
+        "5e4",
+        "--eta-m",
+        "5e4",
+        "--csv",
+        other.to_str().unwrap(),
+        "--shapes",
+        dir.path().join("none.svg").to_str().unwrap(),
+    ]);
+    assert_eq!(code, 1, "{err}");
+    assert!(err.contains("does not snap") && !other.exists(), "{err}");
     let (code, _, err) = run(&["garment", "branch", "--eta-t", "5e4", "--eta-m", "1e12"]);
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("--eta-m"), "{err}");

@@ -9,7 +9,7 @@ use super::plot::{heat_map, lines, path_points, Series};
 use super::syntax::eta_in_range;
 use super::CliError;
 use clap::{Args, Subcommand, ValueEnum};
-use fold_plan::garment::branch_diagram::{branch_diagram, BranchSample};
+use fold_plan::garment::branch_diagram::{branch_diagram, BranchDiagram, BranchSample};
 use fold_plan::garment::displacement::{displacement_table, log_grid, Design};
 use fold_plan::garment::{
     design_for_hm, design_for_range, estimate_eta, hm, CircularPath, FoldPath, FoldPhases,
@@ -154,12 +154,17 @@ pub enum GarmentCmd {
         eta_m: f64,
         #[command(flatten)]
         strip: StripArgs,
-        /// Write p,touchdown,gap,beyond as CSV (beyond: past the stall, by arclength).
+        /// Write p,touchdown,gap,beyond,landed as CSV (beyond: past the stall, by
+        /// arclength; landed: the state the strip lands in after the snap).
         #[arg(long)]
         csv: Option<PathBuf>,
         /// Draw the touchdown and the gap against p as SVG, the limit point marked.
         #[arg(long)]
         svg: Option<PathBuf>,
+        /// Draw the strip at the limit point and where it lands after the snap (fold
+        /// plane, mm) as SVG.
+        #[arg(long)]
+        shapes: Option<PathBuf>,
     },
     /// Draw the documentation figures (paths, folded shapes, h_m(eta), phase shapes).
     Figures {
@@ -428,7 +433,13 @@ pub fn run(args: &GarmentArgs) -> Result<(), CliError> {
             strip,
             csv,
             svg,
-        } => branch_cmd(*eta_t, *eta_m, strip, csv.as_deref(), svg.as_deref()),
+            shapes,
+        } => branch_cmd(
+            *eta_t,
+            *eta_m,
+            strip,
+            [csv.as_deref(), svg.as_deref(), shapes.as_deref()],
+        ),
         GarmentCmd::Figures { out_dir } => figures(out_dir),
     }
 }
@@ -438,13 +449,13 @@ fn branch_cmd(
     eta_t: f64,
     eta_m: f64,
     strip: &StripArgs,
-    csv: Option<&Path>,
-    svg: Option<&Path>,
+    [csv, svg, shapes]: [Option<&Path>; 3],
 ) -> Result<(), CliError> {
     let s = strip_of(strip)?;
     Outputs::new()
         .output("--csv", csv)
         .output("--svg", svg)
+        .output("--shapes", shapes)
         .check()?;
     for (n, v) in [("--eta-t", eta_t), ("--eta-m", eta_m)] {
         eta_in_range(n, v).map_err(CliError::BadInput)?;
@@ -494,6 +505,14 @@ fn branch_cmd(
             e.p_touch,
             e.d * 1e3
         ),
+    }
+    // First: a pair that does not snap has no snap to draw, and nothing is written then.
+    if let Some(f) = shapes {
+        draw_snap(
+            f,
+            &d,
+            &format!("eta_t = {eta_t:.3e} on eta_m = {eta_m:.3e}: the snap"),
+        )?;
     }
     if let Some(f) = csv {
         let mut text = String::from("p,touchdown,gap,beyond,landed\n");
@@ -566,6 +585,30 @@ fn branch_cmd(
         .map_err(plot_err(f))?;
     }
     Ok(())
+}
+
+/// The strip at the limit point and where it lands (`garment branch --shapes`).
+fn draw_snap(f: &Path, d: &BranchDiagram, title: &str) -> Result<(), CliError> {
+    let mm = |v: &Vec<(f64, f64)>| v.iter().map(|(x, z)| (x * 1e3, z * 1e3)).collect();
+    let mut series = Vec::new();
+    match &d.limit_shape {
+        Some(v) => series.push(Series {
+            label: "at the limit point".into(),
+            points: mm(v),
+        }),
+        None => {
+            return Err(CliError::NoResult(
+                "--shapes: the strip does not snap for this pair: nothing to draw".into(),
+            ))
+        }
+    }
+    if let Some(v) = &d.landed_shape {
+        series.push(Series {
+            label: "where it lands".into(),
+            points: mm(v),
+        });
+    }
+    lines(f, title, "x, mm", "z, mm", &series, false).map_err(plot_err(f))
 }
 
 fn plot_err(f: &Path) -> impl Fn(String) -> CliError + '_ {

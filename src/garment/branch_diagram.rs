@@ -9,12 +9,13 @@
 //! snaps from the limit point to another equilibrium); last, the state it lands in.
 
 use super::branch::Branch;
+use super::bvp::StringShape;
 use super::continuation::Step;
 use super::displacement::{
     defaults, design_path, exec_family, execute_observed, lowest_forward, path_travel, Design,
     Execution,
 };
-use super::elastica::X;
+use super::elastica::{X, Z};
 use super::error::GarmentError;
 use super::strip::Strip;
 use serde::Serialize;
@@ -48,6 +49,18 @@ pub struct BranchDiagram {
     pub execution: Execution,
     /// The equilibria in the order they were found.
     pub samples: Vec<BranchSample>,
+    /// The strip at the limit point, (x, z) from the touchdown to the gripper, when it
+    /// snapped.
+    pub limit_shape: Option<Vec<(f64, f64)>>,
+    /// The strip where it lands after the snap, (x, z) likewise.
+    pub landed_shape: Option<Vec<(f64, f64)>>,
+}
+
+fn polyline(shapes: &[StringShape]) -> Vec<(f64, f64)> {
+    shapes
+        .iter()
+        .flat_map(|s| s.q.iter().map(|q| (q[X], q[Z])))
+        .collect()
 }
 
 fn sample(s: &Step, h: f64, beyond: bool) -> BranchSample {
@@ -111,6 +124,12 @@ pub fn branch_diagram(
             }
         }
     }
+    let limit_shape = execution.limit_nodes.as_ref().map(|nodes| {
+        let p = execution.limit_point.unwrap_or(execution.p_touch);
+        let prob = exec_family(path.as_ref(), eta_m, h, 0.0)(p);
+        polyline(&prob.shapes(nodes))
+    });
+    let landed_shape = execution.landing.as_ref().map(|l| polyline(&l.shapes));
     if let Some(l) = &execution.landing {
         samples.push(BranchSample {
             p: l.p,
@@ -120,7 +139,12 @@ pub fn branch_diagram(
             landed: true,
         });
     }
-    Ok(BranchDiagram { execution, samples })
+    Ok(BranchDiagram {
+        execution,
+        samples,
+        limit_shape,
+        landed_shape,
+    })
 }
 
 #[cfg(test)]
