@@ -188,7 +188,9 @@ mod tests {
             "{landed:?} after {x_march}"
         );
 
-        let d = branch_diagram(Design::Physics(5e4), 5e4, &strip).unwrap();
+        // A design on its own material below the branch point's range (module doc of
+        // displacement): the layers touch.
+        let d = branch_diagram(Design::Physics(1e3), 1e3, &strip).unwrap();
         assert!(d.execution.limit_point.is_none() && !d.execution.snapped);
         assert!(d.samples.iter().all(|s| !s.beyond));
         assert!(d.samples.last().unwrap().gap > defaults::TOUCH_TOL_Z);

@@ -2,8 +2,16 @@
 //! with its uncertainty), the path design to use and its predicted worst displacement.
 //!
 //! Decision: following the published finding, the design is the physics path for the
-//! pliable end of the range (`eta_t = eta_hi`); the worst case is the largest |d| of
-//! that design over `MATERIALS` log-spaced materials spanning the range (ends included).
+//! pliable end of the range, made [`PLIABLE_MARGIN`] more pliable still (`eta_t =
+//! PLIABLE_MARGIN eta_hi`); the worst case is the largest |d| of that design over
+//! `MATERIALS` log-spaced materials spanning the range (ends included).
+//!
+//! Why the margin (issue 15, docs/garment.md): a design passes a branch point of its own
+//! execution in the bend phase, so d jumps at eta_m = eta_t: a material the slightest bit
+//! more pliable than the design snaps early and lands centimetres beyond the target, one
+//! stiffer lands near the design's prediction. Designed exactly for the pliable end, the
+//! range's pliable end is that bifurcation; with the margin every material of the range is
+//! stiffer than the design.
 
 use super::displacement::{displacement_detail, log_grid, Design};
 use super::error::GarmentError;
@@ -13,6 +21,9 @@ use serde::Serialize;
 
 /// Materials sampled over the range for the worst case.
 pub const MATERIALS: usize = 5;
+
+/// How much more pliable than the range's pliable end the design is (a factor on eta).
+pub const PLIABLE_MARGIN: f64 = 1.05;
 
 /// The chosen design and its predicted worst-case displacement.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -32,7 +43,8 @@ pub struct DesignChoice {
     pub estimated: Vec<f64>,
 }
 
-/// Design for a known range [eta_lo, eta_hi] (both finite, > 0, eta_lo <= eta_hi).
+/// Design for a known range [eta_lo, eta_hi] (both finite, > 0, eta_lo <= eta_hi): the
+/// physics path for `PLIABLE_MARGIN eta_hi` and its worst |d| over the range.
 pub fn design_for_range(
     eta_lo: f64,
     eta_hi: f64,
@@ -56,15 +68,16 @@ pub fn design_for_range(
         });
     }
     let n = if eta_hi == eta_lo { 1 } else { MATERIALS };
+    let eta_t = PLIABLE_MARGIN * eta_hi;
     let mut choice = DesignChoice {
-        eta_t: eta_hi,
+        eta_t,
         worst_displacement: 0.0,
         worst_material: eta_hi,
         snapped: Vec::new(),
         estimated: Vec::new(),
     };
     for eta_m in log_grid(eta_lo, eta_hi, n) {
-        let e = displacement_detail(Design::Physics(eta_hi), eta_m, strip)?;
+        let e = displacement_detail(Design::Physics(eta_t), eta_m, strip)?;
         if e.d.abs() > choice.worst_displacement {
             choice.worst_displacement = e.d.abs();
             choice.worst_material = eta_m;
