@@ -10,9 +10,10 @@
 //! (Newton went past a limit point) is redone shorter, so that the march stalls at a limit
 //! point of the family (the strip snaps through: a quasi-static path cannot follow it)
 //! rather than jumping it; from the stall, arclength continuation ([`super::branch`])
-//! finds and locates the limit point. (Measured on the 624 executions of the displacement
-//! table: no step longer than [`defaults::MIN_DP`] changed the sign; all 112 changes came
-//! within 1e-7 in p of a stall, at the limit point itself.)
+//! finds and locates the limit point. (Before the monitor, 21 of the 624 executions of the
+//! displacement table, the diagonal cells from eta = 2.46e3 on, crossed a sign change in a
+//! single step of about 0.01 in p: Newton had carried them past the branch point their
+//! design passes, see below.)
 //!
 //! **One stopping rule** for every (eta_t, eta_m), the diagonal included: the fold stops
 //! when the gap between the lowest point of the forward-heading part of the string (or the
@@ -23,10 +24,14 @@
 //! **One definition of d.** At the stop the lowest point is at x_c, arc length s_c from
 //! the touchdown. Laying the rest down without sliding puts the grasped edge at
 //! `x_land = x_c + (l - s_c)`; `d = x_land - (x_f + L)`, the edge's signed distance from
-//! its target (positive: beyond it, towards the far end), as in the published study. So
-//! d on the diagonal is the design's own error: its phase-3 contact is not exactly rolling
+//! its target (positive: beyond it, towards the far end), as in the published study. A
+//! design's own prediction is off the target by its phase-3 slip
 //! ([`super::phases::FoldPhases::rolling_slip`]), +7.5, +3.6 and +1.7 mm at eta = 1e3,
-//! 1e4 and 1e5 on a 1 m strip. After a snap the strip falls onto the lower layer with the
+//! 1e4 and 1e5 on a 1 m strip. From about eta = 2.5e3 on, a design passes a branch point
+//! of its own execution late in the bend phase (det F_Y changes sign along its own
+//! states), so d jumps at eta_m = eta_t: a material more pliable than the design snaps
+//! early and lands centimetres beyond the target, a stiffer one lands near the prediction
+//! (docs/garment.md has the figures). After a snap the strip falls onto the lower layer with the
 //! gripper where it was at the limit point: [`super::landing`] finds that contact state,
 //! and d is laid down from its contact by the same rule (`x_land = x_c + l2`, l2 the
 //! free length beyond the contact). Where no admissible landing is found the d given is

@@ -6,7 +6,7 @@ use crate::garment::bvp::NewtonOptions;
 
 /// The snap of a design 1 % stiffer than its material (eta_m = 5e4, 1 m strip) is a
 /// genuine limit point: the arclength continuation turns back within 1e-3 of where the
-/// natural-parameter march stalled (p = 0.5840, its step below 1e-7), and Newton from
+/// natural-parameter march stalled (p = 0.584, its step below 1e-7), and Newton from
 /// the located state finds no state close by beyond it. The gap there is 2 cm.
 #[test]
 fn a_snap_is_a_located_limit_point() {

@@ -83,9 +83,6 @@ pub struct Landing {
     pub touchdown_jump: f64,
     /// States of the lowering homotopy.
     pub states: usize,
-    /// The lowering homotopy, (contact height, touchdown, force) per state.
-    #[serde(skip)]
-    pub family: Vec<(f64, f64, f64)>,
     /// The landed strings (touchdown to contact, contact to gripper), x in the fold plane.
     #[serde(skip)]
     pub shapes: Vec<StringShape>,
@@ -165,6 +162,22 @@ struct ContactState {
     moment: f64,
 }
 
+/// Nodes of the contact problem (both strings meshed by `m`) from a single string `sh`
+/// split at arc length `s_c`, string 1's x measured from the touchdown `x_t`.
+fn split_guess(sh: &StringShape, s_c: f64, x_t: f64, m: StringMesh) -> Vec<[f64; 7]> {
+    let l = sh.length();
+    let n = m.segments;
+    let one = (0..n).map(|k| {
+        let q = interp_shape(sh, s_c * k as f64 / n as f64);
+        [q[0], q[1], q[2], q[3], q[4] - x_t, q[5], s_c]
+    });
+    let two = (0..n).map(|k| {
+        let q = interp_shape(sh, s_c + (l - s_c) * k as f64 / n as f64);
+        [q[0], q[1], q[2], q[3], q[4], q[5], l - s_c]
+    });
+    one.chain(two).collect()
+}
+
 /// Position of the material point `sigma` from the held edge: on the free strings, or
 /// flat on the table beyond the touchdown (the strip does not slide there).
 fn material_point(shapes: &[StringShape], x_t: f64, h: f64, sigma: f64) -> (f64, f64) {
@@ -189,7 +202,6 @@ fn material_point(shapes: &[StringShape], x_t: f64, h: f64, sigma: f64) -> (f64,
 /// family (the gripper at `path`'s pose there): the lowest forward point of the
 /// limit-point state is lowered onto the lower layer by a homotopy in its height (module
 /// doc) and the landed contact state checked. `x_e` is the grasped edge on the table.
-#[allow(clippy::too_many_arguments)]
 pub(crate) fn land(
     lp: &Step,
     path: &dyn FoldPath,
@@ -215,15 +227,7 @@ pub(crate) fn land(
     let x_t0 = lp.nodes[0][X];
     let m = super::phases::string_mesh(eta, len_max, 0.0, 1.0);
     let meshes = [m, m];
-    let mut guess = Vec::with_capacity(2 * m.segments);
-    for k in 0..m.segments {
-        let q = interp_shape(&sh, s_c * k as f64 / m.segments as f64);
-        guess.push([q[0], q[1], q[2], q[3], q[4] - x_t0, q[5], s_c]);
-    }
-    for k in 0..m.segments {
-        let q = interp_shape(&sh, s_c + (l - s_c) * k as f64 / m.segments as f64);
-        guess.push([q[0], q[1], q[2], q[3], q[4], q[5], l - s_c]);
-    }
+    let guess = split_guess(&sh, s_c, x_t0, m);
     let q = path.pose(p_lp);
     let pose = (q.x, q.z, q.angle);
     let build = |lam: f64| {
@@ -248,13 +252,6 @@ pub(crate) fn land(
         f64::INFINITY,
         defaults::LOWERING_STATES,
     )?;
-    let family: Vec<(f64, f64, f64)> = states
-        .iter()
-        .map(|s| {
-            let (sh, st) = contact_shapes(&s.problem, &s.nodes);
-            (sh[0].end()[Z], st.x_t, st.reaction)
-        })
-        .collect();
     let landed = states.last().expect("a traced family has states");
     let (shapes, st) = contact_shapes(&landed.problem, &landed.nodes);
 
@@ -317,7 +314,6 @@ pub(crate) fn land(
         jump,
         touchdown_jump: st.x_t - x_t0,
         states: states.len(),
-        family,
         shapes,
     })
 }
@@ -404,18 +400,9 @@ mod tests {
         };
         let sh = touch.problem.shapes(&touch.nodes).remove(0);
         let (_, s_c, _) = lowest_forward(&sh);
-        let l = sh.length();
         let x_t = touch.nodes[0][X];
         let m = crate::garment::phases::string_mesh(eta_m, len_max, 0.0, 1.0);
-        let mut guess = Vec::new();
-        for k in 0..m.segments {
-            let q = interp_shape(&sh, s_c * k as f64 / m.segments as f64);
-            guess.push([q[0], q[1], q[2], q[3], q[4] - x_t, q[5], s_c]);
-        }
-        for k in 0..m.segments {
-            let q = interp_shape(&sh, s_c + (l - s_c) * k as f64 / m.segments as f64);
-            guess.push([q[0], q[1], q[2], q[3], q[4], q[5], l - s_c]);
-        }
+        let guess = split_guess(&sh, s_c, x_t, m);
         let build_c = |p: f64| {
             let q = path.pose(p);
             contact_problem(eta_m, h, x_e, [m, m], (q.x, q.z, q.angle), 1.5 * h)
