@@ -62,9 +62,6 @@ pub mod defaults {
 pub struct Landing {
     /// Progress p at which the strip lands (the limit point).
     pub p: f64,
-    /// Gap (metres) between the limit-point state's lowest forward point and the lower
-    /// layer: how far the strip falls there.
-    pub lowered_from: f64,
     /// x of the contact with the lower layer, metres.
     pub x_contact: f64,
     /// Arc length from the touchdown to the contact, metres.
@@ -304,7 +301,6 @@ pub(crate) fn land(
         .fold(0.0f64, f64::max);
     Ok(Landing {
         p: p_lp,
-        lowered_from: z_low - 1.5 * h,
         x_contact: st.x_c,
         s_contact: st.l1,
         free_length: st.l1 + st.l2,
@@ -486,7 +482,7 @@ mod tests {
         let free = sh[0].length() + sh[1].length();
         assert!((l.touchdown - (-0.5 + free)).abs() < 1e-9, "no slip");
         // The strip fell: the touchdown moved on and d is the landed strip's.
-        assert!(l.touchdown_jump > 0.0 && l.jump > l.lowered_from);
+        assert!(l.touchdown_jump > 0.0 && l.jump > ex.gap);
         assert!((ex.d - (l.x_contact + sh[1].length() - 0.5)).abs() < 1e-12);
     }
 }
