@@ -9,7 +9,7 @@
 //! half-spaces that separate it from its neighbours (the polytope P_c).
 use super::constraint::{Constraint, Workspace};
 use super::error::ChartError;
-use super::linalg::lu_solve;
+use super::linalg::{householder_qr, lu_solve, min_norm_solve, q_column};
 use super::project::{ProjectOptions, ProjectOutcome, ProjectStop};
 use nalgebra::DMatrix;
 
@@ -32,7 +32,15 @@ pub struct Chart {
     centre: Vec<f64>,
     basis: DMatrix<f64>,
     halfspaces: Vec<Halfspace>,
+    /// Householder factors of J(x_c)^T (n x m, see `linalg::householder_qr`).
+    normal_qr: Vec<f64>,
+    beta: Vec<f64>,
+    rdiag: Vec<f64>,
 }
+
+/// A chord step of [`Chart::psi`] must shrink ||F|| at least by this factor; once one
+/// does not, the remaining iterations are full Newton steps.
+pub const CHORD_CONTRACTION: f64 = 0.5;
 
 /// Buffers for [`Chart::psi`] (n = ambient, m = codim of the constraint).
 pub struct ChartScratch {
@@ -42,6 +50,10 @@ pub struct ChartScratch {
     jac: DMatrix<f64>,
     a: Vec<f64>,
     b: Vec<f64>,
+    /// -F (m), the right-hand side of a chord step.
+    rhs: Vec<f64>,
+    /// The step (n).
+    dx: Vec<f64>,
     ws: Workspace,
 }
 
@@ -56,6 +68,8 @@ impl ChartScratch {
             jac: DMatrix::zeros(m, n),
             a: vec![0.0; n * n],
             b: vec![0.0; n],
+            rhs: vec![0.0; m],
+            dx: vec![0.0; n],
             ws: Workspace::new(),
         }
     }
@@ -63,26 +77,6 @@ impl ChartScratch {
 
 fn norm(v: &[f64]) -> f64 {
     v.iter().map(|a| a * a).sum::<f64>().sqrt()
-}
-
-/// Orthonormal basis of the null space of J (m x n): the last n - m columns of
-/// Q in the QR factorisation of [J^T | I] (n x (m + n)). Also returns the
-/// smallest |R_ii| over the first m columns (rank test). Result: n x (n - m).
-pub fn tangent_basis(jac: &DMatrix<f64>) -> (DMatrix<f64>, f64) {
-    let (m, n) = (jac.nrows(), jac.ncols());
-    let mut aug = DMatrix::zeros(n, m + n);
-    aug.view_mut((0, 0), (n, m)).copy_from(&jac.transpose());
-    for i in 0..n {
-        aug[(i, m + i)] = 1.0;
-    }
-    let qr = aug.qr();
-    let r = qr.r();
-    let mut pivot = f64::INFINITY;
-    for i in 0..m.min(n) {
-        pivot = pivot.min(r[(i, i)].abs());
-    }
-    let q = qr.q();
-    (q.columns(m, n - m).into_owned(), pivot)
 }
 
 /// Orthonormal basis of the null space of J (m x n, m < n), without allocating once the
@@ -119,6 +113,10 @@ pub fn null_space_into(jac: &DMatrix<f64>, a: &mut Vec<f64>, basis: &mut Vec<Vec
 
 impl Chart {
     /// Creates a chart centred at `centre` (which must satisfy ||F|| <= `tolerance`).
+    ///
+    /// The tangent basis and the chart's normal space come from one Householder QR of
+    /// J(x_c)^T: its first m columns of Q span the normal space (kept, as reflectors,
+    /// for the chord steps of [`Chart::psi`]) and the last n - m are Phi_c.
     pub fn new(c: &dyn Constraint, centre: &[f64], tolerance: f64) -> Result<Chart, ChartError> {
         let (n, m) = (c.ambient_dim(), c.codim());
         if m >= n {
@@ -137,14 +135,30 @@ impl Chart {
         let mut jac = DMatrix::zeros(m, n);
         c.jacobian(centre, &mut jac, &mut ws);
         let scale = jac.amax().max(1e-300);
-        let (basis, pivot) = tangent_basis(&jac);
+        // J^T, column-major: column i is row i of J.
+        let mut normal_qr = vec![0.0; n * m];
+        for i in 0..m {
+            for r in 0..n {
+                normal_qr[i * n + r] = jac[(i, r)];
+            }
+        }
+        let mut beta = vec![0.0; m];
+        let mut rdiag = vec![0.0; m];
+        let pivot = householder_qr(n, m, &mut normal_qr, &mut beta, &mut rdiag);
         if !(pivot > 1e-10 * scale) {
             return Err(ChartError::Singular { pivot });
+        }
+        let mut basis = DMatrix::zeros(n, n - m);
+        for (k, col) in basis.as_mut_slice().chunks_exact_mut(n).enumerate() {
+            q_column(n, m, &normal_qr, &beta, m + k, col);
         }
         Ok(Chart {
             centre: centre.to_vec(),
             basis,
             halfspaces: Vec::new(),
+            normal_qr,
+            beta,
+            rdiag,
         })
     }
 
@@ -192,9 +206,17 @@ impl Chart {
         }
     }
 
-    /// psi(u): Newton on the square system [F(x); Phi_c^T (x - x_c) - u] = 0,
-    /// starting at phi(u), into `x` (n). Converged when ||F|| and the tangent
-    /// residual are both <= `opts.tolerance`.
+    /// psi(u): the point x with F(x) = 0 and Phi_c^T (x - x_c) = u, starting at
+    /// phi(u), into `x` (n). Converged when ||F|| and the tangent residual are both
+    /// <= `opts.tolerance`.
+    ///
+    /// The iteration solves the square system [F(x); Phi_c^T (x - x_c) - u] = 0. Its
+    /// first steps are chord steps, with J(x) replaced by the chart's J(x_c): then the
+    /// step splits into a tangent part -Phi_c t (t the tangent residual) and the
+    /// minimum-norm solution of J(x_c) d = -F(x), which the chart's QR gives in O(n m)
+    /// without evaluating J. While the centre's Jacobian is close to J(x) that contracts
+    /// quickly; once a chord step shrinks ||F|| by less than [`CHORD_CONTRACTION`], the
+    /// remaining steps are Newton steps on the full system (J(x) and an LU).
     pub fn psi(
         &self,
         c: &dyn Constraint,
@@ -207,6 +229,8 @@ impl Chart {
         let k = n - m;
         self.phi(u, x);
         let mut iterations = 0;
+        let mut chord = true;
+        let mut last_rf = f64::INFINITY;
         loop {
             c.eval(x, &mut s.f, &mut s.ws);
             let rf = norm(&s.f);
@@ -242,27 +266,53 @@ impl Chart {
                 };
             }
             iterations += 1;
-            c.jacobian(x, &mut s.jac, &mut s.ws);
-            for r in 0..m {
-                s.b[r] = -s.f[r];
-                for col in 0..n {
-                    s.a[r * n + col] = s.jac[(r, col)];
+            if chord && rf > CHORD_CONTRACTION * last_rf {
+                chord = false;
+            }
+            last_rf = rf;
+            if chord {
+                for (r, f) in s.rhs.iter_mut().zip(&s.f) {
+                    *r = -f;
                 }
-            }
-            for j in 0..k {
-                let bc = self.basis.column(j);
-                for col in 0..n {
-                    s.a[(m + j) * n + col] = bc[col];
+                min_norm_solve(
+                    n,
+                    m,
+                    &self.normal_qr,
+                    &self.beta,
+                    &self.rdiag,
+                    &s.rhs,
+                    &mut s.dx,
+                );
+                for j in 0..k {
+                    let (col, t) = (self.basis.column(j), s.b[m + j]);
+                    for i in 0..n {
+                        s.dx[i] += col[i] * t;
+                    }
                 }
+            } else {
+                c.jacobian(x, &mut s.jac, &mut s.ws);
+                for r in 0..m {
+                    s.b[r] = -s.f[r];
+                    for col in 0..n {
+                        s.a[r * n + col] = s.jac[(r, col)];
+                    }
+                }
+                for j in 0..k {
+                    let bc = self.basis.column(j);
+                    for col in 0..n {
+                        s.a[(m + j) * n + col] = bc[col];
+                    }
+                }
+                if !lu_solve(n, &mut s.a, &mut s.b) {
+                    return ProjectOutcome {
+                        reason: ProjectStop::Singular,
+                        iterations,
+                        residual: rf,
+                    };
+                }
+                s.dx.copy_from_slice(&s.b);
             }
-            if !lu_solve(n, &mut s.a, &mut s.b) {
-                return ProjectOutcome {
-                    reason: ProjectStop::Singular,
-                    iterations,
-                    residual: rf,
-                };
-            }
-            let step = norm(&s.b);
+            let step = norm(&s.dx);
             if !step.is_finite() {
                 return ProjectOutcome {
                     reason: ProjectStop::NonFinite,
@@ -276,7 +326,7 @@ impl Chart {
                 1.0
             };
             for i in 0..n {
-                x[i] += scale * s.b[i];
+                x[i] += scale * s.dx[i];
             }
         }
     }
@@ -387,6 +437,39 @@ mod tests {
             assert!(out.converged(), "{out:?}");
             for i in 0..3 {
                 assert!((z[i] - y[i]).abs() < 1e-10, "{z:?} vs {y:?}");
+            }
+        }
+    }
+
+    /// psi against the closed form on the unit sphere, x = sqrt(1 - |u|^2) x_c + Phi u,
+    /// out to |u| = 0.995, where J(x) is far from J(x_c): the chord steps stop
+    /// contracting there and Newton steps finish.
+    #[test]
+    fn psi_matches_the_closed_form_far_from_the_centre() {
+        let xc = xyz([0.3, 0.5, -0.8]);
+        let chart = Chart::new(&Sphere, &xc, 1e-12).unwrap();
+        let opts = ProjectOptions {
+            tolerance: 1e-12,
+            max_step: 10.0,
+            ..Default::default()
+        };
+        let mut s = ChartScratch::new(3, 1);
+        for (r, a) in [
+            (0.05, 0.3),
+            (0.25, 1.9),
+            (0.6, 4.0),
+            (0.9, 2.2),
+            (0.995, 5.5),
+        ] {
+            let u = [r * f64::cos(a), r * f64::sin(a)];
+            let mut x = [0.0; 3];
+            let out = chart.psi(&Sphere, &u, &mut x, &opts, &mut s);
+            assert!(out.converged(), "|u| = {r}: {out:?}");
+            let h = (1.0 - r * r).sqrt();
+            let b = chart.basis();
+            for i in 0..3 {
+                let want = h * xc[i] + b[(i, 0)] * u[0] + b[(i, 1)] * u[1];
+                assert!((x[i] - want).abs() < 1e-10, "|u| = {r}: {x:?}");
             }
         }
     }

@@ -3,11 +3,14 @@
 //! kiddo's dimension is a compile-time constant and its mutable tree silently
 //! drops points when many share a coordinate on one axis (a locked joint makes a
 //! whole axis constant; DEPENDENCIES.md). So this index:
-//! - maps each point (D entries) to K coordinates, K = 4 for D <= 4 and K = 8
-//!   otherwise (per-dimension dispatch), by a fixed projection P: orthonormal
-//!   rows when D > K (so ||P(a - b)|| is a lower bound of the Euclidean distance
-//!   ||a - b||), or a tight frame when D <= K (each coordinate repeated and
-//!   scaled, so ||P(a - b)|| = ||a - b|| and no kiddo axis is constant);
+//! - maps each point (D entries) to K coordinates, K = D for 2 <= D <= 8, K = 2 for
+//!   D = 1 and K = 8 for D > 8 (per-dimension dispatch), by a fixed projection P:
+//!   orthonormal rows when D > K (so ||P(a - b)|| is a lower bound of the Euclidean
+//!   distance ||a - b||), the identity when D = K, and a tight frame when D < K
+//!   (each coordinate repeated and scaled, so ||P(a - b)|| = ||a - b||). A kd-tree
+//!   over a tight frame of more axes than D splits on redundant axes: for points on
+//!   the unit sphere (D = 3) a query of a 4-axis tree cost 1.9x the instructions of
+//!   a 3-axis one (1,500 points, callgrind);
 //! - keeps the newest points in a brute-force buffer of at most 64 points and the
 //!   rest in immutable kiddo trees of growing sizes (the newest tree is merged with
 //!   the one before and rebuilt while it is at least a quarter of its size), so
@@ -139,15 +142,38 @@ impl<const K: usize> Forest<K> {
                 .tree
                 .query(&pq)
                 .within::<SquaredEuclidean<f64>>(r2)
+                .unsorted()
                 .execute();
+            // Unsorted (the caller sorts by distance and index); the order is a
+            // function of the tree and the query.
             out.extend(res.iter().map(|r| block.start + r.item as usize));
         }
     }
 }
 
 enum Trees {
+    K2(Forest<2>),
+    K3(Forest<3>),
     K4(Forest<4>),
+    K5(Forest<5>),
+    K6(Forest<6>),
+    K7(Forest<7>),
     K8(Forest<8>),
+}
+
+/// Runs `$body` with `$f` bound to the forest of whichever K `$trees` holds.
+macro_rules! with_forest {
+    ($trees:expr, $f:ident => $body:expr) => {
+        match $trees {
+            Trees::K2($f) => $body,
+            Trees::K3($f) => $body,
+            Trees::K4($f) => $body,
+            Trees::K5($f) => $body,
+            Trees::K6($f) => $body,
+            Trees::K7($f) => $body,
+            Trees::K8($f) => $body,
+        }
+    };
 }
 
 /// Exact nearest-neighbour index; see the module doc.
@@ -208,11 +234,16 @@ fn projection(dim: usize, k: usize) -> Vec<f64> {
 impl PointIndex {
     /// An empty index for points of `dim` coordinates.
     pub fn new(dim: usize) -> Self {
-        let (trees, exact) = if dim <= 4 {
-            (Trees::K4(Forest::new(dim)), true)
-        } else {
-            (Trees::K8(Forest::new(dim)), dim <= 8)
+        let trees = match dim {
+            0..=2 => Trees::K2(Forest::new(dim)),
+            3 => Trees::K3(Forest::new(dim)),
+            4 => Trees::K4(Forest::new(dim)),
+            5 => Trees::K5(Forest::new(dim)),
+            6 => Trees::K6(Forest::new(dim)),
+            7 => Trees::K7(Forest::new(dim)),
+            _ => Trees::K8(Forest::new(dim)),
         };
+        let exact = dim <= 8;
         Self {
             dim,
             points: Vec::new(),
@@ -239,10 +270,7 @@ impl PointIndex {
 
     /// Number of kiddo trees currently held (for tests).
     pub fn trees(&self) -> usize {
-        match &self.trees {
-            Trees::K4(f) => f.blocks.len(),
-            Trees::K8(f) => f.blocks.len(),
-        }
+        with_forest!(&self.trees, f => f.blocks.len())
     }
 
     /// Adds a point and returns its index (indices are consecutive from 0).
@@ -251,10 +279,7 @@ impl PointIndex {
         let id = self.len();
         self.points.extend_from_slice(x);
         let flush = (id + 1 - self.buffered_from >= BUFFER).then_some(self.buffered_from);
-        match &mut self.trees {
-            Trees::K4(f) => f.insert(x, flush),
-            Trees::K8(f) => f.insert(x, flush),
-        }
+        with_forest!(&mut self.trees, f => f.insert(x, flush));
         if flush.is_some() {
             self.buffered_from = id + 1;
         }
@@ -286,10 +311,7 @@ impl PointIndex {
         // The projection preserves Euclidean distances when D <= K: then each
         // tree's nearest neighbour is exact.
         let exact = euclidean && self.exact;
-        match &self.trees {
-            Trees::K4(f) => f.nearest(q, &mut best, &mut consider, exact),
-            Trees::K8(f) => f.nearest(q, &mut best, &mut consider, exact),
-        }
+        with_forest!(&self.trees, f => f.nearest(q, &mut best, &mut consider, exact));
         best
     }
 
@@ -307,10 +329,7 @@ impl PointIndex {
         mut dist: impl FnMut(usize) -> f64,
     ) -> Vec<(usize, f64)> {
         let mut cand: Vec<usize> = (self.buffered_from..self.len()).collect();
-        match &self.trees {
-            Trees::K4(f) => f.within(q, radius, &mut cand),
-            Trees::K8(f) => f.within(q, radius, &mut cand),
-        }
+        with_forest!(&self.trees, f => f.within(q, radius, &mut cand));
         let mut out: Vec<(usize, f64)> = cand
             .into_iter()
             .filter_map(|i| {
@@ -388,8 +407,16 @@ mod tests {
 
     #[test]
     fn exact_with_locked_axes_and_duplicates() {
+        // Every per-dimension forest (K = 2..8, D = 1 on a tight frame) and the
+        // projected one (D > 8).
+        check_dim(1, &[], 300);
+        check_dim(2, &[], 400);
         check_dim(3, &[], 700);
+        check_dim(4, &[3], 500);
         check_dim(5, &[1, 2], 600);
+        check_dim(6, &[], 400);
+        check_dim(7, &[0, 6], 400);
+        check_dim(8, &[5], 500);
         check_dim(19, &[4, 7, 8], 900);
         check_dim(36, &[0], 300);
     }
