@@ -38,8 +38,38 @@ pub type State = [f64; 6];
 #[inline]
 pub fn rhs(eta: f64, y: &State) -> State {
     let (s, c) = y[THETA].sin_cos();
+    rhs_sc(eta, y, s, c)
+}
+
+/// [`rhs`] with sin(theta) and cos(theta) given.
+#[inline(always)]
+fn rhs_sc(eta: f64, y: &State, s: f64, c: f64) -> State {
     let (m, v, t) = (y[MOM], y[SHEAR], y[TENSION]);
     [eta * m, v, -c + eta * m * t, s - eta * m * v, c, s]
+}
+
+/// Largest |theta - theta0| for which [`sin_cos_from`] uses its series.
+const SHIFT_SERIES: f64 = 0.1;
+
+/// sin and cos of `theta` from those of a nearby `theta0` (s0, c0): the angle-addition
+/// formulas with sin and cos of d = theta - theta0 by their Taylor series to d^9 and
+/// d^10 (truncation below 3e-19 for |d| < 0.1); `sin_cos` itself beyond that.
+///
+/// The RK4 stages of one step lie within a small angle of the step's start, so a step
+/// needs one `sin_cos` instead of four. glibc's `sincos` was 40 % of the instructions of
+/// a 60-state physics path (callgrind).
+#[inline(always)]
+fn sin_cos_from(theta0: f64, s0: f64, c0: f64, theta: f64) -> (f64, f64) {
+    let d = theta - theta0;
+    // NaN fails the comparison too and goes to sin_cos.
+    if d.abs().partial_cmp(&SHIFT_SERIES) != Some(std::cmp::Ordering::Less) {
+        return theta.sin_cos();
+    }
+    let d2 = d * d;
+    let sd = d * (1.0 - d2 / 6.0 * (1.0 - d2 / 20.0 * (1.0 - d2 / 42.0 * (1.0 - d2 / 72.0))));
+    let cd = 1.0
+        - d2 / 2.0 * (1.0 - d2 / 12.0 * (1.0 - d2 / 30.0 * (1.0 - d2 / 56.0 * (1.0 - d2 / 90.0))));
+    (s0 * cd + c0 * sd, c0 * cd - s0 * sd)
 }
 
 /// The first integral E = eta M^2 / 2 + T - z, constant along a free string.
@@ -69,10 +99,15 @@ pub fn rk4(
     let h = len / steps as f64;
     let mut y = *y0;
     for _ in 0..steps {
-        let k1 = rhs(eta, &y);
-        let k2 = rhs(eta, &axpy(&y, 0.5 * h, &k1));
-        let k3 = rhs(eta, &axpy(&y, 0.5 * h, &k2));
-        let k4 = rhs(eta, &axpy(&y, h, &k3));
+        let (th, (s0, c0)) = (y[THETA], y[THETA].sin_cos());
+        let at = |z: State| {
+            let (s, c) = sin_cos_from(th, s0, c0, z[THETA]);
+            rhs_sc(eta, &z, s, c)
+        };
+        let k1 = rhs_sc(eta, &y, s0, c0);
+        let k2 = at(axpy(&y, 0.5 * h, &k1));
+        let k3 = at(axpy(&y, 0.5 * h, &k2));
+        let k4 = at(axpy(&y, h, &k3));
         for i in 0..6 {
             y[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
         }
@@ -88,9 +123,9 @@ pub fn rk4(
 pub type Stm = [[f64; 7]; 6];
 
 #[inline]
-fn var_rhs(eta: f64, y: &State, phi: &Stm, len: f64, dlen_dp: f64) -> (State, Stm) {
-    let f = rhs(eta, y);
-    let (s, c) = y[THETA].sin_cos();
+fn var_rhs(eta: f64, y: &State, sc: (f64, f64), phi: &Stm, len: f64, dlen_dp: f64) -> (State, Stm) {
+    let (s, c) = sc;
+    let f = rhs_sc(eta, y, s, c);
     let (m, v, t) = (y[MOM], y[SHEAR], y[TENSION]);
     let mut d = [[0.0; 7]; 6];
     // Column X (4) is the constant unit vector e_x: x enters no right-hand side.
@@ -136,13 +171,17 @@ pub fn rk4_var(eta: f64, y0: &State, len: f64, dlen_dp: f64, steps: usize) -> (S
         (yo, po)
     };
     for _ in 0..steps {
-        let (k1, p1) = var_rhs(eta, &y, &phi, len, dlen_dp);
+        // The stages' sines and cosines as in rk4, so that this is the derivative of
+        // the same discrete map.
+        let (th, sc0) = (y[THETA], y[THETA].sin_cos());
+        let sc = |z: &State| sin_cos_from(th, sc0.0, sc0.1, z[THETA]);
+        let (k1, p1) = var_rhs(eta, &y, sc0, &phi, len, dlen_dp);
         let (y2, q2) = comb(&y, &phi, 0.5 * h, &k1, &p1);
-        let (k2, p2) = var_rhs(eta, &y2, &q2, len, dlen_dp);
+        let (k2, p2) = var_rhs(eta, &y2, sc(&y2), &q2, len, dlen_dp);
         let (y3, q3) = comb(&y, &phi, 0.5 * h, &k2, &p2);
-        let (k3, p3) = var_rhs(eta, &y3, &q3, len, dlen_dp);
+        let (k3, p3) = var_rhs(eta, &y3, sc(&y3), &q3, len, dlen_dp);
         let (y4, q4) = comb(&y, &phi, h, &k3, &p3);
-        let (k4, p4) = var_rhs(eta, &y4, &q4, len, dlen_dp);
+        let (k4, p4) = var_rhs(eta, &y4, sc(&y4), &q4, len, dlen_dp);
         for i in 0..6 {
             y[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
             for j in [0, 1, 2, 3, 5, 6] {
@@ -156,6 +195,25 @@ pub fn rk4_var(eta: f64, y0: &State, len: f64, dlen_dp: f64, steps: usize) -> (S
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The shifted sine and cosine against libm's, over the circle and shifts either
+    /// side of the series' bound.
+    #[test]
+    fn shifted_sin_cos_matches_libm() {
+        let mut worst: f64 = 0.0;
+        for i in 0..200 {
+            let th0 = -7.0 + 0.07 * i as f64;
+            let (s0, c0) = th0.sin_cos();
+            for d in [
+                -0.2, -0.0999, -0.05, -1e-3, 0.0, 1e-9, 0.003, 0.07, 0.0999, 0.1, 0.3,
+            ] {
+                let (s, c) = sin_cos_from(th0, s0, c0, th0 + d);
+                let (sr, cr) = (th0 + d).sin_cos();
+                worst = worst.max((s - sr).abs()).max((c - cr).abs());
+            }
+        }
+        assert!(worst < 1e-15, "worst {worst:e}");
+    }
 
     /// The variational RK4 is the exact derivative of the plain RK4 map: compare with
     /// central finite differences.

@@ -69,7 +69,11 @@ pub struct FoldedState {
 /// Universal seed: the h = 0 loop at eta = 1. One-dimensional shooting on V(0) (T(0) = 0
 /// is exact) gives the lowest point after the top at height `M^2 / 2 >= 0` (from E), so
 /// the loop is where that lowest point just ceases to exist: the edge of the family, found
-/// by bisection on existence; the BVP solve then polishes it. Returns (V(0), l1).
+/// by a scan in steps of 0.25 and bisection on existence to 0.25 / 2^24 (the shooting's
+/// own step error is larger); the BVP solve then polishes it (two Newton iterations).
+/// Returns (V(0), l1). It is computed once per process; before this bracket the scan went
+/// in steps of 0.05 with a shooting step of 0.005 and bisected 50 times, 86e6
+/// instructions of a main job's 1.6e9 (callgrind), for the same polished loop to 5e-12.
 fn universal_seed() -> (f64, f64) {
     static SEED: OnceLock<(f64, f64)> = OnceLock::new();
     *SEED.get_or_init(|| {
@@ -78,10 +82,10 @@ fn universal_seed() -> (f64, f64) {
         let mut invalid = v;
         while v > -8.0 && g(v).is_none() {
             invalid = v;
-            v -= 0.05;
+            v -= 0.25;
         }
         let (mut a, mut b) = (invalid, v); // a: no landing, b: landing
-        for _ in 0..50 {
+        for _ in 0..24 {
             let m = 0.5 * (a + b);
             if g(m).is_some() {
                 b = m;
@@ -104,7 +108,7 @@ fn universal_seed() -> (f64, f64) {
 /// (z there - 3h/2, arc length there), or None when that never happens.
 fn loop_landing(eta: f64, h: f64, v0: f64) -> Option<(f64, f64)> {
     let lam = eta.powf(-1.0 / 3.0);
-    let ds = 0.005 * lam;
+    let ds = 0.02 * lam;
     let mut y: State = [PI, 0.0, v0, -0.5 * h, 0.0, 0.5 * h];
     let mut s = 0.0;
     let mut passed_top = false;
