@@ -18,6 +18,12 @@ pub const RANGE_SLACK: f64 = 1e-9;
 /// on a plateau, and the iterations left would only spend time.
 pub const STALL_ITERATIONS: usize = 15;
 
+/// Iterations [`project_centred`] may spend on the manifold without shrinking the largest
+/// range violation by 1 % before it stops with `OutOfRange`: a coordinate the null space
+/// cannot move stays out by the same amount (in a two-cell sweep 473 of 1,367 calls sat on
+/// such a plateau, unchanged from about iteration 15 to their limit of 80).
+pub const RANGE_STALL_ITERATIONS: usize = 15;
+
 /// Tracks progress of a projection off the manifold (see [`STALL_ITERATIONS`]).
 struct Stall {
     best: f64,
@@ -188,6 +194,14 @@ pub fn project_centred(
     let mut ws = c.workspace();
     let mut iterations = 0;
     let mut stall = Stall::new();
+    // The smallest largest-range-violation seen on the manifold, and since when.
+    let (mut best_violation, mut violation_since) = (f64::INFINITY, 0);
+    let violation = |x: &[f64]| {
+        x.iter()
+            .zip(lower.iter().zip(upper))
+            .map(|(v, (lo, hi))| (lo - v).max(v - hi).max(0.0))
+            .fold(0.0f64, f64::max)
+    };
     let in_range = |x: &[f64]| {
         x.iter()
             .zip(lower.iter().zip(upper))
@@ -211,7 +225,17 @@ pub fn project_centred(
                 residual,
             };
         }
-        if iterations >= opts.max_iterations || (!on && stall.stuck(residual)) {
+        let range_stuck = on && {
+            let v = violation(x);
+            if v < 0.99 * best_violation {
+                best_violation = v;
+                violation_since = 0;
+            } else {
+                violation_since += 1;
+            }
+            violation_since >= RANGE_STALL_ITERATIONS
+        };
+        if iterations >= opts.max_iterations || (!on && stall.stuck(residual)) || range_stuck {
             let reason = if on {
                 ProjectStop::OutOfRange
             } else {
