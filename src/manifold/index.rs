@@ -11,10 +11,13 @@
 //!   over a tight frame of more axes than D splits on redundant axes: for points on
 //!   the unit sphere (D = 3) a query of a 4-axis tree cost 1.9x the instructions of
 //!   a 3-axis one (1,500 points, callgrind);
-//! - keeps the newest points in a brute-force buffer of at most 64 points and the
+//! - keeps the newest points in a brute-force buffer of at most 16 points and the
 //!   rest in immutable kiddo trees of growing sizes (the newest tree is merged with
-//!   the one before and rebuilt while it is at least a quarter of its size), so
-//!   there are few trees and no point is ever refused;
+//!   the one before and rebuilt while it is at least as large: sizes at least double,
+//!   so a point is rebuilt about log2(n / 16) times and there are as many trees at
+//!   most), and no point is ever refused. Against a buffer of 64 and merging while
+//!   the newest tree was a quarter of the one before (about 6.7 rebuilds per point at
+//!   2,000 points), the sphere problem took 4.8 % fewer instructions (callgrind);
 //! - answers exact queries for any distance d that satisfies d(a, b) >= ||a - b||
 //!   (Euclidean, the workspace distance of a chain, arc length on an angle given as
 //!   (cos, sin)): a first candidate comes from each tree's nearest neighbour in the
@@ -23,7 +26,7 @@
 use kiddo::{ImmutableKdTree, SquaredEuclidean};
 
 /// Size of the brute-force buffer of newest points.
-pub const BUFFER: usize = 64;
+pub const BUFFER: usize = 16;
 
 /// Best (index, distance) so far.
 type Best = Option<(usize, f64)>;
@@ -72,9 +75,9 @@ impl<const K: usize> Forest<K> {
             self.push_block(from, len);
             while self.blocks.len() >= 2 {
                 let l = self.blocks.len();
-                // Merge while the newest tree is at least a quarter of the one
-                // before: sizes grow by at least 5x, so there are few trees.
-                if self.blocks[l - 2].len > 4 * self.blocks[l - 1].len {
+                // Merge while the newest tree is at least as large as the one
+                // before: sizes at least double.
+                if self.blocks[l - 2].len > self.blocks[l - 1].len {
                     break;
                 }
                 let b = self.blocks.pop().expect("two blocks");
