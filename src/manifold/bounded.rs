@@ -180,7 +180,9 @@ pub fn project_bounded(
 /// Projects `x` onto {F = 0} with a secondary objective in the null space of J that pulls
 /// every bounded coordinate towards the middle of its range (gradient redundancy
 /// resolution). Stops when ||F|| <= tolerance and every coordinate lies in its range;
-/// a result on the manifold but out of range after the iteration limit is `OutOfRange`.
+/// a result on the manifold but out of range after the iteration limit, or after
+/// [`RANGE_STALL_ITERATIONS`] iterations on the manifold without progress towards the
+/// range, is `OutOfRange`.
 pub fn project_centred(
     c: &dyn Constraint,
     x: &mut [f64],
