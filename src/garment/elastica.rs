@@ -56,8 +56,8 @@ const SHIFT_SERIES: f64 = 0.1;
 /// d^10 (truncation below 3e-19 for |d| < 0.1); `sin_cos` itself beyond that.
 ///
 /// The RK4 stages of one step lie within a small angle of the step's start, so a step
-/// needs one `sin_cos` instead of four. glibc's `sincos` was 40 % of the instructions of
-/// a 60-state physics path (callgrind).
+/// needs one `sin_cos` instead of four. glibc's `sincos` was 36 % of the instructions of
+/// a 60-state physics path, the once-per-process seed included (callgrind, self cost).
 #[inline(always)]
 fn sin_cos_from(theta0: f64, s0: f64, c0: f64, theta: f64) -> (f64, f64) {
     let d = theta - theta0;

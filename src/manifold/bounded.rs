@@ -20,8 +20,9 @@ pub const STALL_ITERATIONS: usize = 15;
 
 /// Iterations [`project_centred`] may spend on the manifold without shrinking the largest
 /// range violation by 1 % before it stops with `OutOfRange`: a coordinate the null space
-/// cannot move stays out by the same amount (in a two-cell sweep 473 of 1,367 calls sat on
-/// such a plateau, unchanged from about iteration 15 to their limit of 80).
+/// cannot move stays out by the same amount (in a two-cell sweep 473 of 1,367 calls ended
+/// on the manifold but out of range at their limit of 80; those printed had the same
+/// violation, to three digits, from about iteration 15 on).
 pub const RANGE_STALL_ITERATIONS: usize = 15;
 
 /// Tracks progress of a projection off the manifold (see [`STALL_ITERATIONS`]).

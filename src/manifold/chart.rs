@@ -79,15 +79,19 @@ fn norm(v: &[f64]) -> f64 {
     v.iter().map(|a| a * a).sum::<f64>().sqrt()
 }
 
-/// Orthonormal basis of the null space of J (m x n, m < n), without allocating once the
-/// buffers have their size: a Householder QR of J^T (n x m) and the last n - m columns of
-/// its Q, into `basis` (n - m vectors of n). Returns the smallest |R_ii| relative to the
-/// largest |J_ij| (0 for a zero J); below about 1e-10 J has lost rank and the basis
-/// misses directions of the null space (use an eigen decomposition of J^T J there).
-pub fn null_space_into(jac: &DMatrix<f64>, a: &mut Vec<f64>, basis: &mut Vec<Vec<f64>>) -> f64 {
+/// Householder QR of J^T (J m x n, m <= n) into `a` (n x m, column-major: column i is
+/// row i of J), `beta` and `rdiag`, as [`householder_qr`] leaves them; the buffers are
+/// resized. Returns (the smallest |R_ii|, the largest |J_ij|).
+fn factor_transpose(
+    jac: &DMatrix<f64>,
+    a: &mut Vec<f64>,
+    beta: &mut Vec<f64>,
+    rdiag: &mut Vec<f64>,
+) -> (f64, f64) {
     let (m, n) = (jac.nrows(), jac.ncols());
-    assert!(m < n, "null_space_into: J must be wider than tall");
     a.resize(n * m, 0.0);
+    beta.resize(m, 0.0);
+    rdiag.resize(m, 0.0);
     let mut scale: f64 = 0.0;
     for i in 0..m {
         for r in 0..n {
@@ -96,13 +100,23 @@ pub fn null_space_into(jac: &DMatrix<f64>, a: &mut Vec<f64>, basis: &mut Vec<Vec
             scale = scale.max(v.abs());
         }
     }
-    let mut beta = vec![0.0; m];
-    let mut rdiag = vec![0.0; m];
-    let pivot = super::linalg::householder_qr(n, m, a, &mut beta, &mut rdiag);
+    (householder_qr(n, m, a, beta, rdiag), scale)
+}
+
+/// Orthonormal basis of the null space of J (m x n, m < n), without allocating once the
+/// buffers have their size: a Householder QR of J^T (n x m) and the last n - m columns of
+/// its Q, into `basis` (n - m vectors of n). Returns the smallest |R_ii| relative to the
+/// largest |J_ij| (0 for a zero J); below about 1e-10 J has lost rank and the basis
+/// misses directions of the null space (use an eigen decomposition of J^T J there).
+pub fn null_space_into(jac: &DMatrix<f64>, a: &mut Vec<f64>, basis: &mut Vec<Vec<f64>>) -> f64 {
+    let (m, n) = (jac.nrows(), jac.ncols());
+    assert!(m < n, "null_space_into: J must be wider than tall");
+    let (mut beta, mut rdiag) = (Vec::new(), Vec::new());
+    let (pivot, scale) = factor_transpose(jac, a, &mut beta, &mut rdiag);
     basis.resize_with(n - m, Vec::new);
     for (k, z) in basis.iter_mut().enumerate() {
         z.resize(n, 0.0);
-        super::linalg::q_column(n, m, a, &beta, m + k, z);
+        q_column(n, m, a, &beta, m + k, z);
     }
     if scale > 0.0 {
         pivot / scale
@@ -134,18 +148,9 @@ impl Chart {
         }
         let mut jac = DMatrix::zeros(m, n);
         c.jacobian(centre, &mut jac, &mut ws);
-        let scale = jac.amax().max(1e-300);
-        // J^T, column-major: column i is row i of J.
-        let mut normal_qr = vec![0.0; n * m];
-        for i in 0..m {
-            for r in 0..n {
-                normal_qr[i * n + r] = jac[(i, r)];
-            }
-        }
-        let mut beta = vec![0.0; m];
-        let mut rdiag = vec![0.0; m];
-        let pivot = householder_qr(n, m, &mut normal_qr, &mut beta, &mut rdiag);
-        if !(pivot > 1e-10 * scale) {
+        let (mut normal_qr, mut beta, mut rdiag) = (Vec::new(), Vec::new(), Vec::new());
+        let (pivot, scale) = factor_transpose(&jac, &mut normal_qr, &mut beta, &mut rdiag);
+        if !(pivot > 1e-10 * scale.max(1e-300)) {
             return Err(ChartError::Singular { pivot });
         }
         let mut basis = DMatrix::zeros(n, n - m);
