@@ -111,26 +111,59 @@ fn same_seed_gives_the_same_plan_file_apart_from_timing() {
     ]
     .concat());
     assert_eq!(code, 0, "{err}");
-    let mut second: serde_json::Value =
+    let second: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
-    let mut first = first.clone();
-    for v in [&mut first, &mut second] {
-        for timing in [
-            "planning_seconds",
-            "sampling_seconds",
-            "verify_seconds",
-            "timing_seconds",
-        ] {
-            v["planner"][timing] = serde_json::json!(0);
-        }
-        for timing in ["seconds", "verify_seconds"] {
-            v["timing"][timing] = serde_json::json!(0);
-        }
+    assert_eq!(without_timing(first.clone()), without_timing(second));
+}
+
+/// The plan file with its timing figures zeroed.
+fn without_timing(mut v: serde_json::Value) -> String {
+    for timing in [
+        "planning_seconds",
+        "sampling_seconds",
+        "verify_seconds",
+        "timing_seconds",
+    ] {
+        v["planner"][timing] = serde_json::json!(0);
     }
-    assert_eq!(
-        serde_json::to_string(&first).unwrap(),
-        serde_json::to_string(&second).unwrap()
-    );
+    for timing in ["seconds", "verify_seconds"] {
+        v["timing"][timing] = serde_json::json!(0);
+    }
+    serde_json::to_string(&v).unwrap()
+}
+
+/// The search works on several threads (end samples projected in parallel, the next
+/// backward attempt's fold followed while one is completed, the two halves of an attempt
+/// side by side): the plan must be the same on one thread as on three. Towel seed 2: its
+/// first backward attempt fails, so the attempt that succeeds is the one followed ahead.
+#[test]
+fn the_plan_does_not_depend_on_the_number_of_threads() {
+    let plans: Vec<String> = ["1", "3"]
+        .iter()
+        .map(|threads| {
+            let out = tmp(&format!("towel-threads-{threads}.json"));
+            let status = bin()
+                .env("RAYON_NUM_THREADS", threads)
+                .args([
+                    "--robot",
+                    "robots/clopema.urdf",
+                    "--fold",
+                    "x_f=0.4",
+                    "--seed",
+                    "2",
+                    "--time-limit",
+                    "60",
+                    "--quiet",
+                    "--out",
+                    out.to_str().unwrap(),
+                ])
+                .status()
+                .expect("fold-plan runs");
+            assert!(status.success(), "{threads} thread(s): {status}");
+            without_timing(serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap())
+        })
+        .collect();
+    assert!(plans[0] == plans[1], "the plans differ");
 }
 
 #[test]

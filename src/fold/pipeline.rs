@@ -101,15 +101,38 @@ pub fn plan_fold(
         stats.sampling_seconds += t.elapsed().as_secs_f64();
         stats.end_samples += ends.tries;
         stats.end_valid += ends.valid;
-        for end in ends.states.iter().take(opts.backward_per_batch) {
+        // The attempts in order, the next one's fold followed on the other thread while
+        // this one is completed (its result is used only if this attempt fails, so the
+        // plan is the sequential order's).
+        let tried: Vec<&Vec<f64>> = ends.states.iter().take(opts.backward_per_batch).collect();
+        let mut ahead: Option<Result<States, AttemptFailure>> = None;
+        for (k, end) in tried.iter().enumerate() {
             if out_of_time() {
                 break;
             }
             stats.starts_tried += 1;
-            let attempt = plan_from_end(task, end, opts);
+            let fold = ahead.take();
+            let settled = AtomicBool::new(false);
+            let (attempt, next) = rayon::join(
+                || {
+                    let attempt = fold
+                        .unwrap_or_else(|| fold_from_end(task, end, opts))
+                        .and_then(|fold| complete_from_end(task, fold, opts));
+                    if matches!(&attempt, Ok((_, report)) if report.valid) {
+                        settled.store(true, Ordering::Relaxed);
+                    }
+                    attempt
+                },
+                || {
+                    let next = tried.get(k + 1)?;
+                    // Not begun once this attempt has a plan (a busy pool runs it late).
+                    (!settled.load(Ordering::Relaxed)).then(|| fold_from_end(task, next, opts))
+                },
+            );
             if let Some(done) = accept(attempt, Direction::Backward, &mut stats) {
                 return Ok(done);
             }
+            ahead = next;
         }
         if out_of_time() {
             break;
@@ -178,14 +201,15 @@ fn follow_failure(part: FollowPart) -> impl Fn(FollowFailure) -> AttemptFailure 
     move |failure| AttemptFailure::Follow { part, failure }
 }
 
-/// Plans backwards from a state at the end of the fold: the fold followed back to p = 0,
-/// the elevations brought to zero there (the grasp holds the finger flat), the grasp
-/// followed back to d_f = 0; then the release forwards and the approach.
-fn plan_from_end(
-    task: &Arc<FoldTask>,
+/// The first part of an attempt backwards from a state at the end of the fold: the fold
+/// followed back to p = 0 and the elevations brought to zero there (the grasp holds the
+/// finger flat); the states run from the grasp's end to `end`. [`complete_from_end`]
+/// does the rest.
+fn fold_from_end(
+    task: &FoldTask,
     end: &[f64],
     opts: &FoldPlanOptions,
-) -> Result<(Plan, VerifyReport), AttemptFailure> {
+) -> Result<States, AttemptFailure> {
     let fold_step = task.step(StepKind::Fold);
     let mut fold = follow_coordinate(
         task,
@@ -217,7 +241,17 @@ fn plan_from_end(
     flatten.reverse();
     flatten.pop();
     flatten.extend(fold);
-    let fold = flatten;
+    Ok(flatten)
+}
+
+/// The rest of an attempt backwards from the fold's end, once its fold is known
+/// ([`fold_from_end`]): the grasp followed back to d_f = 0, then the release forwards and
+/// the approach ([`complete`]).
+fn complete_from_end(
+    task: &Arc<FoldTask>,
+    fold: States,
+    opts: &FoldPlanOptions,
+) -> Result<(Plan, VerifyReport), AttemptFailure> {
     let grasp_end = fold[0].clone();
     // The grasp, followed back to d_f = 0.
     let grasp = || {

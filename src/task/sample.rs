@@ -5,6 +5,7 @@ use std::collections::BTreeMap;
 
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
+use rayon::prelude::*;
 use serde::Serialize;
 
 use super::fold_task::FoldTask;
@@ -282,10 +283,25 @@ impl FoldTask {
     }
 
     /// Tries `tries` seeded samples of `which` and reports how many became valid states
-    /// and why the others failed.
+    /// and why the others failed. The random states are drawn in order from one stream and
+    /// projected in parallel (a projection depends on its state alone), so the report is
+    /// the same on any number of threads.
     pub fn sample_endpoint(&self, which: Endpoint, tries: usize, seed: u64) -> SampleReport {
-        let mut scratch = self.scratch();
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let drawn: Vec<Vec<f64>> = (0..tries)
+            .map(|_| self.random_state(which, &mut rng))
+            .collect();
+        let projected: Vec<(Vec<f64>, Result<(), SampleFailure>)> = drawn
+            .into_par_iter()
+            .map_init(
+                || self.scratch(),
+                |scratch, mut x| {
+                    let r = self.project_endpoint(which, &mut x, scratch);
+                    (x, r)
+                },
+            )
+            .collect();
+        let mut scratch = self.scratch();
         let mut report = SampleReport {
             tries,
             valid: 0,
@@ -294,9 +310,8 @@ impl FoldTask {
             limit_offenders: BTreeMap::new(),
             collision_pairs: BTreeMap::new(),
         };
-        for _ in 0..tries {
-            let mut x = self.random_state(which, &mut rng);
-            match self.project_endpoint(which, &mut x, &mut scratch) {
+        for (x, outcome) in projected {
+            match outcome {
                 Ok(()) => {
                     report.valid += 1;
                     report.states.push(x);
