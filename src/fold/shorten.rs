@@ -25,6 +25,8 @@
 //! to the timing, which verifies its samples and adds these states back as knots where a
 //! check fails.
 
+use std::sync::atomic::{AtomicBool, Ordering};
+
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
@@ -95,29 +97,40 @@ fn joint_length(path: &[Vec<f64>], nr: usize) -> f64 {
 struct Lines<'a> {
     task: &'a FoldTask,
     step: &'a Step,
-    c: Fixed<'a>,
-    ps: ProjectScratch,
-    lower: Vec<f64>,
-    upper: Vec<f64>,
-    /// Buffers of [`Lines::project`]: a reduced state and a full one.
-    zr: Vec<f64>,
-    full: Vec<f64>,
+    /// The projections of a line's samples from its start, and of single states.
+    front: Projector<'a>,
+    /// The projections of a line's samples from its end, on the other thread.
+    back: Projector<'a>,
     scratch: TaskScratch,
-    popts: ProjectOptions,
     max_joint_step: f64,
     walk: SegmentWalk,
     resolution: f64,
     nr: usize,
 }
 
-impl<'a> Lines<'a> {
-    fn new(task: &'a FoldTask, step: &'a Step, start: &[f64], max_joint_step: f64) -> Self {
+/// One thread's projections onto a step's manifold with its locks held: the constraint
+/// (whose held progress changes per sample), the ranges and buffers.
+struct Projector<'a> {
+    task: &'a FoldTask,
+    step: &'a Step,
+    c: Fixed<'a>,
+    ps: ProjectScratch,
+    lower: Vec<f64>,
+    upper: Vec<f64>,
+    /// A reduced state and a full one.
+    zr: Vec<f64>,
+    full: Vec<f64>,
+    popts: ProjectOptions,
+}
+
+impl<'a> Projector<'a> {
+    fn new(task: &'a FoldTask, step: &'a Step, start: &[f64]) -> Self {
         let mut held = step.lock_values(start);
         held.extend(step.progress.map(|p| (p, 0.0)));
         let c = Fixed::new(task, &held);
         let ps = ProjectScratch::for_constraint(&c);
         let (lower, upper) = (c.reduce(&step.lower), c.reduce(&step.upper));
-        Lines {
+        Projector {
             task,
             step,
             c,
@@ -126,15 +139,10 @@ impl<'a> Lines<'a> {
             upper,
             zr: Vec::new(),
             full: vec![0.0; task.coordinates().len()],
-            scratch: task.scratch(),
             popts: ProjectOptions {
                 tolerance: 1e-10,
                 ..ProjectOptions::default()
             },
-            max_joint_step,
-            walk: SegmentWalk::new(task.coordinates().len()),
-            resolution: task.spec().planner.check_resolution,
-            nr: task.robot().dof(),
         }
     }
 
@@ -166,6 +174,75 @@ impl<'a> Lines<'a> {
         self.task.range_violation(self.step, z).is_none()
     }
 
+    /// The samples `ks` (of `count` parts) of the chord from `a` to `b`, each projected
+    /// from its own point of the chord, chained from `end` (a or b, whichever `ks` starts
+    /// next to), with the chain's joint length; None as soon as one does not project, a
+    /// neighbour jumps more than `jump`, the chain's length plus the chord from its last
+    /// state to `far` (the other end; a lower bound of the whole line's length) is over
+    /// `budget`, or `quit` is set (the other chain gave up). None sets `quit`.
+    #[allow(clippy::too_many_arguments)]
+    fn chain(
+        &mut self,
+        (a, b, count): (&[f64], &[f64], usize),
+        end: &[f64],
+        far: &[f64],
+        ks: impl Iterator<Item = usize>,
+        (jump, budget, nr): (f64, f64, usize),
+        quit: &AtomicBool,
+    ) -> Option<(Vec<Vec<f64>>, f64)> {
+        let mut chain: Vec<Vec<f64>> = Vec::new();
+        let mut length = 0.0;
+        let give_up = || {
+            quit.store(true, Ordering::Relaxed);
+            None
+        };
+        for k in ks {
+            if quit.load(Ordering::Relaxed) {
+                return None;
+            }
+            let u = k as f64 / count as f64;
+            let mut z: Vec<f64> = a.iter().zip(b).map(|(x, y)| x + u * (y - x)).collect();
+            if !self.project(&mut z) {
+                return give_up();
+            }
+            let prev = chain.last().map_or(end, |s| s.as_slice());
+            if max_abs_diff(&prev[..nr], &z[..nr]) > jump {
+                return give_up();
+            }
+            length += dist(&prev[..nr], &z[..nr]);
+            // The slack keeps rounding from refusing a line the final check would take.
+            if length + dist(&z[..nr], &far[..nr]) > budget * (1.0 + BOUND_SLACK) {
+                return give_up();
+            }
+            chain.push(z);
+        }
+        Some((chain, length))
+    }
+}
+
+/// Relative slack of a chain's early refusal against a line's budget ([`Projector::chain`]).
+const BOUND_SLACK: f64 = 1e-9;
+
+impl<'a> Lines<'a> {
+    fn new(task: &'a FoldTask, step: &'a Step, start: &[f64], max_joint_step: f64) -> Self {
+        Lines {
+            task,
+            step,
+            front: Projector::new(task, step, start),
+            back: Projector::new(task, step, start),
+            scratch: task.scratch(),
+            max_joint_step,
+            walk: SegmentWalk::new(task.coordinates().len()),
+            resolution: task.spec().planner.check_resolution,
+            nr: task.robot().dof(),
+        }
+    }
+
+    /// `z` projected onto the step's manifold ([`Projector::project`]).
+    fn project(&mut self, z: &mut [f64]) -> bool {
+        self.front.project(z)
+    }
+
     /// The clearance a line from `a` to `b` keeps: [`SHORTEN_CLEARANCE`], or less where an
     /// end has less.
     fn floor(&mut self, a: &[f64], b: &[f64]) -> f64 {
@@ -181,12 +258,12 @@ impl<'a> Lines<'a> {
     /// twice the joint step between neighbours, and the line is shorter than `budget` in
     /// joint space; with `walk_segments`, also free along its segments.
     ///
-    /// The samples are projected from both ends towards the middle, alternately, and the
-    /// line is given up as soon as a neighbour jumps or the length so far at both ends plus
-    /// the chord between them (a lower bound of its length) reaches the budget: lines that
-    /// leave the branch of an end do so near that end, and are found after a few samples.
-    /// Every sample is projected from its own point of the chord, so the order does not
-    /// change the line, only how soon a bad one is given up.
+    /// Every sample is projected from its own point of the chord, so the line does not
+    /// depend on the order in which they are projected: the first half is chained from `a`
+    /// and the second from `b`, on two threads, each given up as soon as a neighbour jumps
+    /// or its length plus the chord to the other end reaches the budget (lines that leave
+    /// the branch of an end do so near that end, and are found after a few samples). The
+    /// line is the same as from one thread, and so is whether it is refused.
     fn line(
         &mut self,
         a: &[f64],
@@ -198,40 +275,16 @@ impl<'a> Lines<'a> {
         let count = (max_abs_diff(&a[..nr], &b[..nr]) / self.max_joint_step).ceil() as usize;
         let count = count.max(1);
         let jump = 2.0 * self.max_joint_step;
-        // Samples 1.. from a, and count - 1, count - 2, .. from b.
-        let mut front: Vec<Vec<f64>> = Vec::with_capacity(count);
-        let mut back: Vec<Vec<f64>> = Vec::new();
-        let (mut length_front, mut length_back) = (0.0, 0.0);
-        let (mut next_front, mut next_back) = (1, count - 1);
-        while next_front <= next_back {
-            let from_front = front.len() <= back.len();
-            let k = if from_front { next_front } else { next_back };
-            let u = k as f64 / count as f64;
-            let mut z: Vec<f64> = a.iter().zip(b).map(|(x, y)| x + u * (y - x)).collect();
-            if !self.project(&mut z) {
-                return None;
-            }
-            let (chain, length, end) = if from_front {
-                next_front += 1;
-                (&mut front, &mut length_front, a)
-            } else {
-                next_back -= 1;
-                (&mut back, &mut length_back, b)
-            };
-            let prev = chain.last().map_or(end, |s| s.as_slice());
-            if max_abs_diff(&prev[..nr], &z[..nr]) > jump {
-                return None;
-            }
-            *length += dist(&prev[..nr], &z[..nr]);
-            chain.push(z);
-            let (f, g) = (
-                front.last().map_or(a, |s| s.as_slice()),
-                back.last().map_or(b, |s| s.as_slice()),
-            );
-            if length_front + length_back + dist(&f[..nr], &g[..nr]) >= budget {
-                return None;
-            }
-        }
+        // Samples 1..=half from a, and count - 1 down to half + 1 from b.
+        let half = (count - 1).div_ceil(2);
+        let quit = AtomicBool::new(false);
+        let (front, back) = (&mut self.front, &mut self.back);
+        let limits = (jump, budget, nr);
+        let (front, back) = rayon::join(
+            || front.chain((a, b, count), a, b, 1..=half, limits, &quit),
+            || back.chain((a, b, count), b, a, (half + 1..count).rev(), limits, &quit),
+        );
+        let ((front, length_front), (mut back, length_back)) = (front?, back?);
         let (f, g) = (
             front.last().map_or(a, |s| s.as_slice()),
             back.last().map_or(b, |s| s.as_slice()),
@@ -239,8 +292,12 @@ impl<'a> Lines<'a> {
         if max_abs_diff(&f[..nr], &g[..nr]) > jump {
             return None;
         }
+        if count > 1 && length_front + length_back + dist(&f[..nr], &g[..nr]) >= budget {
+            return None;
+        }
         let mut stretch = front;
-        stretch.extend(back.into_iter().rev());
+        back.reverse();
+        stretch.extend(back);
         // Collisions last: the costliest check, on a stretch that is otherwise good; at
         // its states first, then (with `walk_segments`) along its segments at the
         // planner's check resolution (the continuation's guarantee: where the timing's
