@@ -7,6 +7,8 @@
 //! state at constant progress away from collisions, singularities and range ends.
 
 use std::fmt;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
 
 use crate::manifold::{
     project_centred, project_weighted, BoundedOptions, Constraint, ProjectOptions, ProjectScratch,
@@ -88,6 +90,10 @@ pub struct FollowOptions {
     pub clearance_margin: f64,
     /// When to give up (the time limit of the search this continuation is part of).
     pub deadline: Deadline,
+    /// Set by another thread when this continuation is no longer needed (the search's
+    /// fold followed ahead for the next attempt, once the current one has its fold); the
+    /// continuation then stops with [`StepRefusal::Cancelled`].
+    pub cancel: Option<Arc<AtomicBool>>,
 }
 
 /// The continuation's scratch: its projections' and the task's.
@@ -151,6 +157,8 @@ pub enum StepRefusal {
     },
     /// The search's time limit passed ([`FollowOptions::deadline`]).
     TimeLimit,
+    /// The search no longer needed this continuation ([`FollowOptions::cancel`]).
+    Cancelled,
 }
 
 /// "a <-> b, c <-> d".
@@ -190,6 +198,7 @@ impl fmt::Display for StepRefusal {
             }
             StepRefusal::Collision { pairs } => write!(f, "collision {}", pair_list(pairs)),
             StepRefusal::TimeLimit => f.write_str("the time limit was reached"),
+            StepRefusal::Cancelled => f.write_str("the search no longer needed it"),
         }
     }
 }
@@ -309,6 +318,16 @@ pub fn follow_coordinate(
             return Err(FollowFailure {
                 progress: x[i],
                 reason: StepRefusal::TimeLimit,
+            });
+        }
+        if opts
+            .cancel
+            .as_ref()
+            .is_some_and(|c| c.load(Ordering::Relaxed))
+        {
+            return Err(FollowFailure {
+                progress: x[i],
+                reason: StepRefusal::Cancelled,
             });
         }
         let next = if (end - x[i]) * dir <= h {

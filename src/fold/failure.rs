@@ -303,6 +303,7 @@ impl AttemptFailure {
                     None => "collision".into(),
                 },
                 StepRefusal::TimeLimit => "time limit".into(),
+                StepRefusal::Cancelled => "cancelled".into(),
             }
         }
         match self {

@@ -132,6 +132,7 @@ impl FoldPlanOptions {
                 min_step: MIN_PROGRESS_STEP,
                 clearance_margin: CLEARANCE_MARGIN,
                 deadline: Deadline::NEVER,
+                cancel: None,
             },
             approach: ApproachOptions {
                 check_resolution: p.check_resolution,

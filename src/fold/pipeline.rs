@@ -102,8 +102,8 @@ pub fn plan_fold(
         stats.end_samples += ends.tries;
         stats.end_valid += ends.valid;
         // The attempts in order, the next one's fold followed on the other thread while
-        // this one is completed (its result is used only if this attempt fails, so the
-        // plan is the sequential order's).
+        // this one's is (used only if this one's fails; given up once it succeeds, so that
+        // the rest of this attempt has both threads): the plan is the sequential order's.
         let tried: Vec<&Vec<f64>> = ends.states.iter().take(opts.backward_per_batch).collect();
         let mut ahead: Option<Result<States, AttemptFailure>> = None;
         for (k, end) in tried.iter().enumerate() {
@@ -112,21 +112,24 @@ pub fn plan_fold(
             }
             stats.starts_tried += 1;
             let fold = ahead.take();
-            let settled = AtomicBool::new(false);
+            let cancel = Arc::new(AtomicBool::new(false));
+            let mut spec = opts.clone();
+            spec.follow.cancel = Some(cancel.clone());
             let (attempt, next) = rayon::join(
                 || {
-                    let attempt = fold
-                        .unwrap_or_else(|| fold_from_end(task, end, opts))
-                        .and_then(|fold| complete_from_end(task, fold, opts));
-                    if matches!(&attempt, Ok((_, report)) if report.valid) {
-                        settled.store(true, Ordering::Relaxed);
-                    }
-                    attempt
+                    let fold = fold.unwrap_or_else(|| fold_from_end(task, end, opts));
+                    cancel.store(fold.is_ok(), Ordering::Relaxed);
+                    fold.and_then(|fold| complete_from_end(task, fold, opts))
                 },
                 || {
                     let next = tried.get(k + 1)?;
-                    // Not begun once this attempt has a plan (a busy pool runs it late).
-                    (!settled.load(Ordering::Relaxed)).then(|| fold_from_end(task, next, opts))
+                    // Not begun once this attempt has its fold (a busy pool runs it late),
+                    // and not kept if cancelled on the way.
+                    if cancel.load(Ordering::Relaxed) {
+                        return None;
+                    }
+                    let fold = fold_from_end(task, next, &spec);
+                    (fold.is_ok() || !cancel.load(Ordering::Relaxed)).then_some(fold)
                 },
             );
             if let Some(done) = accept(attempt, Direction::Backward, &mut stats) {
