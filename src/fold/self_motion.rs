@@ -183,25 +183,17 @@ pub fn improve(
     let mut probe = vec![0.0; n];
     let mut grad = DVector::zeros(n);
     let mut f0 = objective(task, step, y, margin, &mut jt, &mut g, ts);
-    // The manipulability's derivatives along the basis, at the start only: like the
-    // basis, they change little over the few small moves below (the clearance and range
-    // gradients, which change abruptly, are taken anew at every move).
     let h = MANIPULABILITY_FD_STEP;
-    let dm: Vec<f64> = basis
-        .iter()
-        .map(|t| {
+    for _ in 0..SELF_MOTION_STEPS {
+        grad.fill(0.0);
+        for t in &basis {
             let mut m_at = |sign: f64| {
                 for ((p, a), b) in probe.iter_mut().zip(y.iter()).zip(t.iter()) {
                     *p = a + sign * h * b;
                 }
                 manipulability(task, &probe, &mut jt, ts)
             };
-            (m_at(1.0) - m_at(-1.0)) / (2.0 * h)
-        })
-        .collect();
-    for _ in 0..SELF_MOTION_STEPS {
-        grad.fill(0.0);
-        for (t, dm) in basis.iter().zip(&dm) {
+            let dm = (m_at(1.0) - m_at(-1.0)) / (2.0 * h);
             let along =
                 t.iter().zip(&g).map(|(a, b)| a * b).sum::<f64>() + MANIPULABILITY_WEIGHT * dm;
             grad.axpy(along, t, 1.0);
