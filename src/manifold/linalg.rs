@@ -35,7 +35,36 @@ pub(crate) fn householder_qr(
         rdiag[j] = alpha;
         min_pivot = min_pivot.min(alpha.abs());
         let v = &*v;
-        for col in rest.chunks_exact_mut(n) {
+        // The reflection of the columns after j: four at a time, their dot products with
+        // v side by side (each summed in its own order, as one at a time), which lets the
+        // four sums share the loads of v.
+        let mut groups = rest.chunks_exact_mut(4 * n);
+        for g in &mut groups {
+            let (c01, c23) = g.split_at_mut(2 * n);
+            let (c0, c1) = c01.split_at_mut(n);
+            let (c2, c3) = c23.split_at_mut(n);
+            let cols = [&mut c0[j..], &mut c1[j..], &mut c2[j..], &mut c3[j..]];
+            let (mut s0, mut s1, mut s2, mut s3) = (0.0, 0.0, 0.0, 0.0);
+            for ((((x, a0), a1), a2), a3) in v
+                .iter()
+                .zip(cols[0].iter())
+                .zip(cols[1].iter())
+                .zip(cols[2].iter())
+                .zip(cols[3].iter())
+            {
+                s0 += x * a0;
+                s1 += x * a1;
+                s2 += x * a2;
+                s3 += x * a3;
+            }
+            for (c, s) in cols.into_iter().zip([s0, s1, s2, s3]) {
+                let s = s * b;
+                for (y, x) in c.iter_mut().zip(v) {
+                    *y -= s * x;
+                }
+            }
+        }
+        for col in groups.into_remainder().chunks_exact_mut(n) {
             let c = &mut col[j..];
             let s = v.iter().zip(c.iter()).fold(0.0, |s, (x, y)| s + x * y) * b;
             for (y, x) in c.iter_mut().zip(v) {
@@ -176,6 +205,74 @@ mod tests {
         assert!(jv.iter().all(|x: &f64| x.abs() < 1e-12));
         let dot: f64 = (0..n).map(|r| z[r] * v[r]).sum();
         assert!(dot.abs() < 1e-12);
+    }
+
+    /// The factors one column at a time, the way `householder_qr` computed them before
+    /// it reflected four columns side by side.
+    fn column_by_column(n: usize, m: usize, a: &mut [f64], beta: &mut [f64], rdiag: &mut [f64]) {
+        for j in 0..m {
+            let (head, rest) = a.split_at_mut((j + 1) * n);
+            let v = &mut head[j * n + j..];
+            let norm = v.iter().map(|x| x * x).fold(0.0, |s, x| s + x).sqrt();
+            let alpha = if v[0] > 0.0 { -norm } else { norm };
+            v[0] -= alpha;
+            let v2 = v.iter().map(|x| x * x).fold(0.0, |s, x| s + x);
+            beta[j] = if v2 > 0.0 { 2.0 / v2 } else { 0.0 };
+            rdiag[j] = alpha;
+            for col in rest.chunks_exact_mut(n) {
+                let c = &mut col[j..];
+                let s = v.iter().zip(c.iter()).fold(0.0, |s, (x, y)| s + x * y) * beta[j];
+                for (y, x) in c.iter_mut().zip(v.iter()) {
+                    *y -= s * x;
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn qr_is_bit_for_bit_the_column_by_column_one_and_reproduces_its_matrix() {
+        use rand::{RngExt, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
+        // Every count of trailing columns modulo four, on tall and square shapes.
+        for (n, m) in [
+            (3, 1),
+            (5, 2),
+            (7, 3),
+            (9, 4),
+            (12, 5),
+            (19, 6),
+            (20, 9),
+            (13, 13),
+        ] {
+            let a0: Vec<f64> = (0..n * m).map(|_| rng.random_range(-1.0..1.0)).collect();
+            let (mut a, mut beta, mut rdiag) = (a0.clone(), vec![0.0; m], vec![0.0; m]);
+            householder_qr(n, m, &mut a, &mut beta, &mut rdiag);
+            let (mut b, mut beta_b, mut rdiag_b) = (a0.clone(), vec![0.0; m], vec![0.0; m]);
+            column_by_column(n, m, &mut b, &mut beta_b, &mut rdiag_b);
+            assert!(a == b && beta == beta_b && rdiag == rdiag_b, "{n} x {m}");
+            // Independently: Q R is the matrix, column by column (R's column c holds
+            // R[r][c] above the diagonal at a[c * n + r] and rdiag[c] on it).
+            for c in 0..m {
+                let mut z = vec![0.0; n];
+                for r in 0..c {
+                    z[r] = a[c * n + r];
+                }
+                z[c] = rdiag[c];
+                for j in (0..m).rev() {
+                    let v = &a[j * n + j..(j + 1) * n];
+                    let s = v.iter().zip(&z[j..]).map(|(x, y)| x * y).sum::<f64>() * beta[j];
+                    for (y, x) in z[j..].iter_mut().zip(v) {
+                        *y -= s * x;
+                    }
+                }
+                for r in 0..n {
+                    assert!(
+                        (z[r] - a0[c * n + r]).abs() < 1e-12,
+                        "{n} x {m}: ({r}, {c})"
+                    );
+                }
+            }
+        }
     }
 
     #[test]
