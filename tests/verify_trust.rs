@@ -309,3 +309,66 @@ fn resolution_out_of_range_is_refused_quickly() {
         "{out}"
     );
 }
+
+/// Verify checks the states and the segments in chunks on several threads and merges
+/// their reports: the violations of a plan nudged at states spread over many chunks must
+/// come back in the order of the states, each where it was made, and the report must be
+/// the same on one thread as on three.
+#[test]
+fn violations_over_many_chunks_come_back_in_order_on_any_number_of_threads() {
+    let (_, v) = denim_plan();
+    let mut doc = v.clone();
+    let states = doc["states"].as_array().unwrap().len();
+    let fold: Vec<usize> = (0..states)
+        .filter(|&i| doc["states"][i]["step"] == "fold")
+        .collect();
+    // Every fifth fold state (a joint nudged by 0.02 rad: a closure error of about 1 cm,
+    // and segment errors on both sides).
+    let nudged: Vec<usize> = fold.iter().copied().step_by(5).collect();
+    assert!(nudged.len() >= 8, "{} fold states", fold.len());
+    for &i in &nudged {
+        let x = doc["states"][i]["x"][3].as_f64().unwrap();
+        doc["states"][i]["x"][3] = json!(x + 0.02);
+    }
+    let reports: Vec<Value> = ["1", "3"]
+        .iter()
+        .map(|threads| {
+            let p = tmp(&format!("nudged-{threads}.json"));
+            write_json(&p, &doc);
+            let out = common::fold_plan()
+                .env("RAYON_NUM_THREADS", threads)
+                .args([
+                    "verify",
+                    p.to_str().unwrap(),
+                    "--robot",
+                    "robots/clopema.urdf",
+                    "--json",
+                ])
+                .output()
+                .expect("fold-plan runs");
+            assert_eq!(out.status.code(), Some(1), "{threads} thread(s)");
+            serde_json::from_slice(&out.stdout).expect("a JSON report")
+        })
+        .collect();
+    assert!(reports[0] == reports[1], "the reports differ");
+    let violations = reports[0]["violations"].as_array().unwrap();
+    let closure: Vec<usize> = violations
+        .iter()
+        .filter(|x| x["what"] == "closure")
+        .map(|x| x["state"].as_u64().unwrap() as usize)
+        .collect();
+    assert_eq!(
+        closure, nudged,
+        "closure violations where the states were nudged"
+    );
+    // The state checks come first (step by step), then the segments, each in order.
+    let segments: Vec<usize> = violations
+        .iter()
+        .filter(|x| x["what"] == "segment closure")
+        .map(|x| x["state"].as_u64().unwrap() as usize)
+        .collect();
+    assert!(segments.windows(2).all(|w| w[0] < w[1]), "{segments:?}");
+    assert!(segments
+        .iter()
+        .all(|s| nudged.contains(s) || nudged.contains(&(s + 1))));
+}

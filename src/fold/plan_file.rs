@@ -266,7 +266,7 @@ pub fn check_plan_file(
     robot_name: &str,
     srdf: &Srdf,
     against: CheckAgainst,
-    stop: &dyn Fn() -> bool,
+    stop: &(dyn Fn() -> bool + Sync),
 ) -> Result<CheckedPlan, PlanFileError> {
     let CheckAgainst {
         problem,

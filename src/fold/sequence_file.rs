@@ -35,7 +35,7 @@ pub fn check_sequence_file(
     robot_name: &str,
     srdf: &Srdf,
     against: CheckAgainst,
-    stop: &dyn Fn() -> bool,
+    stop: &(dyn Fn() -> bool + Sync),
 ) -> Result<Vec<CheckedPlan>, PlanFileError> {
     let bad = PlanFileError::BadInput;
     let doc: Value =

@@ -6,6 +6,7 @@
 
 use std::sync::atomic::{AtomicBool, Ordering};
 
+use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use super::continuation::pair_list;
@@ -93,6 +94,13 @@ pub struct VerifyReport {
     pub violations: Vec<VerifyViolation>,
 }
 
+/// States or segments one checker goes through in a row before the report is merged
+/// ([`Checker::in_chunks`]).
+const CHUNK: usize = 32;
+
+/// A check stopped by its caller.
+struct Stopped;
+
 /// The steps in plan order.
 const STEPS: [StepKind; 4] = [
     StepKind::Approach,
@@ -115,7 +123,71 @@ struct Checker<'a> {
     walk: SegmentWalk,
 }
 
-impl Checker<'_> {
+impl<'a> Checker<'a> {
+    /// A checker of `plan` with an empty report.
+    fn new(task: &'a FoldTask, plan: &'a Plan, opts: &'a VerifyOptions) -> Self {
+        Checker {
+            task,
+            plan,
+            opts,
+            report: VerifyReport {
+                valid: false,
+                states: plan.states.len(),
+                segment_checks: 0,
+                max_residual: 0.0,
+                max_segment_residual: 0.0,
+                max_joint_step: 0.0,
+                min_clearance: f64::INFINITY,
+                max_velocity_ratio: 0.0,
+                max_acceleration_ratio: 0.0,
+                options: opts.clone(),
+                violations: vec![],
+            },
+            scratch: task.scratch(),
+            walk: SegmentWalk::new(task.coordinates().len()),
+        }
+    }
+
+    /// `each` of `items`, in chunks of [`CHUNK`] on the pool's threads, each chunk by a
+    /// checker of its own whose report is then added to this one, in the order of the
+    /// items: the report is the one checker's going through them in order (the same
+    /// violations in the same order, the same extremes and counts). False if `cancelled`
+    /// (looked at before each item) stopped it.
+    fn in_chunks(
+        &mut self,
+        items: &[usize],
+        cancelled: &(dyn Fn() -> bool + Sync),
+        each: &(dyn Fn(&mut Checker<'a>, usize) + Sync),
+    ) -> bool {
+        let (task, plan, opts) = (self.task, self.plan, self.opts);
+        let parts: Vec<Option<VerifyReport>> = items
+            .par_chunks(CHUNK)
+            .map(|chunk| {
+                let mut c = Checker::new(task, plan, opts);
+                for &i in chunk {
+                    if cancelled() {
+                        return None;
+                    }
+                    each(&mut c, i);
+                }
+                Some(c.report)
+            })
+            .collect();
+        for part in parts {
+            let Some(part) = part else { return false };
+            let r = &mut self.report;
+            r.segment_checks += part.segment_checks;
+            r.max_residual = r.max_residual.max(part.max_residual);
+            r.max_segment_residual = r.max_segment_residual.max(part.max_segment_residual);
+            r.max_joint_step = r.max_joint_step.max(part.max_joint_step);
+            r.min_clearance = r.min_clearance.min(part.min_clearance);
+            r.max_velocity_ratio = r.max_velocity_ratio.max(part.max_velocity_ratio);
+            r.max_acceleration_ratio = r.max_acceleration_ratio.max(part.max_acceleration_ratio);
+            r.violations.extend(part.violations);
+        }
+        true
+    }
+
     fn add(&mut self, state: usize, what: &str, detail: String, amount: f64) {
         self.report.violations.push(VerifyViolation {
             state,
@@ -186,12 +258,20 @@ impl Checker<'_> {
     }
 
     /// Locks, ranges, closure and collision at every state of `kind`, and its progress;
-    /// returns the step's last state (what the next step inherits), if it has states.
-    fn step(&mut self, kind: StepKind, prev_last: Option<&[f64]>) -> Option<usize> {
+    /// returns the step's last state (what the next step inherits), if it has states, or
+    /// `Err` if `cancelled` stopped it.
+    fn step(
+        &mut self,
+        kind: StepKind,
+        prev_last: Option<&[f64]>,
+        cancelled: &(dyn Fn() -> bool + Sync),
+    ) -> Result<Option<usize>, Stopped> {
         let (task, plan) = (self.task, self.plan);
         let step = task.step(kind);
         let idx: Vec<usize> = plan.step_states(kind).map(|(i, _)| i).collect();
-        let (&first, &last) = (idx.first()?, idx.last()?);
+        let (Some(&first), Some(&last)) = (idx.first(), idx.last()) else {
+            return Ok(None);
+        };
         // Locks: held values, and inherited values equal to the end of the step before.
         let mut reference = plan.states[first].x.clone();
         for (j, l) in step.locks.iter().enumerate() {
@@ -200,13 +280,13 @@ impl Checker<'_> {
             }
         }
         let locks = step.lock_values(&reference);
-        for &i in &idx {
-            self.state(kind, i, &locks);
+        if !self.in_chunks(&idx, cancelled, &|c, i| c.state(kind, i, &locks)) {
+            return Err(Stopped);
         }
         if let Some(p) = step.progress {
             self.progress(kind, &idx, p, step.increasing);
         }
-        Some(last)
+        Ok(Some(last))
     }
 
     fn state(&mut self, kind: StepKind, i: usize, locks: &[(usize, f64)]) {
@@ -525,7 +605,7 @@ pub fn verify_until(
     task: &FoldTask,
     plan: &Plan,
     opts: &VerifyOptions,
-    stop: &dyn Fn() -> bool,
+    stop: &(dyn Fn() -> bool + Sync),
 ) -> Option<VerifyReport> {
     let (report, stopped) = check(task, plan, opts, stop);
     (!stopped).then_some(report)
@@ -536,28 +616,9 @@ fn check(
     task: &FoldTask,
     plan: &Plan,
     opts: &VerifyOptions,
-    cancelled: &dyn Fn() -> bool,
+    cancelled: &(dyn Fn() -> bool + Sync),
 ) -> (VerifyReport, bool) {
-    let mut c = Checker {
-        task,
-        plan,
-        opts,
-        report: VerifyReport {
-            valid: false,
-            states: plan.states.len(),
-            segment_checks: 0,
-            max_residual: 0.0,
-            max_segment_residual: 0.0,
-            max_joint_step: 0.0,
-            min_clearance: f64::INFINITY,
-            max_velocity_ratio: 0.0,
-            max_acceleration_ratio: 0.0,
-            options: opts.clone(),
-            violations: vec![],
-        },
-        scratch: task.scratch(),
-        walk: SegmentWalk::new(task.coordinates().len()),
-    };
+    let mut c = Checker::new(task, plan, opts);
     if c.shape() {
         c.step_order();
         let mut prev_last: Option<usize> = None;
@@ -566,16 +627,16 @@ fn check(
                 return (c.report, true);
             }
             let prev = prev_last.map(|i| plan.states[i].x.as_slice());
-            if let Some(last) = c.step(kind, prev) {
-                prev_last = Some(last);
+            match c.step(kind, prev, cancelled) {
+                Ok(Some(last)) => prev_last = Some(last),
+                Ok(None) => {}
+                Err(Stopped) => return (c.report, true),
             }
         }
         let v_max = task.robot().velocity_limits();
-        for i in 0..plan.states.len().saturating_sub(1) {
-            if cancelled() {
-                return (c.report, true);
-            }
-            c.segment(i, &v_max);
+        let segments: Vec<usize> = (0..plan.states.len().saturating_sub(1)).collect();
+        if !c.in_chunks(&segments, cancelled, &|c, i| c.segment(i, &v_max)) {
+            return (c.report, true);
         }
         c.dynamics(&v_max);
     }
