@@ -35,7 +35,7 @@ use crate::task::{FoldTask, StepKind};
 
 mod piece;
 
-use piece::{build_piece, distinct, refine, sample, time_piece, Scratch};
+use piece::{build_piece, distinct, refine, sample, time_piece, Piece, Scratch};
 
 /// Largest joint move between consecutive grid points of the timing, rad: fine enough
 /// that the limits kept at the grid points hold between them within a few per mille
@@ -168,9 +168,18 @@ pub fn timed_plan(
         .iter()
         .map(|a| a.unwrap_or(f64::INFINITY))
         .collect();
+    // A step's piece is a function of its states, knots, densities and slow factors: one
+    // whose inputs did not change since it was built is used again as it is.
+    let mut pieces: Vec<Piece> = Vec::with_capacity(steps.len());
+    let mut stale = vec![true; steps.len()];
     for round in 0..=timing.refinements {
-        let mut pieces = Vec::with_capacity(steps.len());
+        let mut built = std::mem::take(&mut pieces).into_iter();
         for (k, st) in steps.iter().enumerate() {
+            let last = built.next();
+            if let (Some(p), false) = (last, stale[k]) {
+                pieces.push(p);
+                continue;
+            }
             // Built and timed; where the finite-difference accelerations of its states
             // exceed the limits, the grid is made denser there and the step built again.
             let mut tries = 0;
@@ -232,6 +241,8 @@ pub fn timed_plan(
                 }
                 tries += 1;
                 if !again || tries > DENSER_TRIES {
+                    // Out of tries, the inputs changed after this piece: stale.
+                    stale[k] = again;
                     break p;
                 }
             };
@@ -295,8 +306,10 @@ pub fn timed_plan(
         for &(k, iv) in &denser {
             if density[k][iv] < MAX_DENSITY {
                 density[k][iv] *= 2;
+                stale[k] = true;
             } else if slow[k][iv] > MIN_SLOW {
                 slow[k][iv] *= SLOWER;
+                stale[k] = true;
             }
         }
         todo.sort_unstable();
@@ -306,6 +319,7 @@ pub fn timed_plan(
                 let (d, f) = (density[k][iv], slow[k][iv]);
                 density[k].insert(iv, d);
                 slow[k].insert(iv, f);
+                stale[k] = true;
             }
         }
     }
