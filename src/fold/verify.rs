@@ -585,7 +585,7 @@ pub fn verify(task: &FoldTask, plan: &Plan, opts: &VerifyOptions) -> VerifyRepor
     check(task, plan, opts, &|| false).0
 }
 
-/// [`verify()`] that stops when `cancel` is set (looked at before each step's states and
+/// [`verify()`] that stops when `cancel` is set (looked at before each state and
 /// before each segment, so within milliseconds), for a command a user can interrupt:
 /// `None` when it was stopped, since a partial report is no verdict.
 pub fn verify_cancellable(
