@@ -204,3 +204,107 @@ fn garment_phases_extreme_eta() {
         }
     }
 }
+
+/// The loop of `garment_bvp_stop_reasons` (from the table, curling back to it) at a
+/// weight-to-stiffness ratio `eta`, on `segments` shooting segments of `steps` RK4 steps.
+fn table_loop(eta: f64, segments: usize, steps: usize) -> Problem {
+    Problem {
+        eta,
+        strings: vec![StringMesh {
+            a: 0.0,
+            b: 1.0,
+            segments,
+            steps,
+        }],
+        start: vec![
+            Cond::fix(THETA, PI),
+            Cond::fix(MOM, 0.0),
+            Cond::fix(Z, 0.0),
+            Cond::fix(X, 0.0),
+        ],
+        junction: vec![],
+        jump: [0.0; 7],
+        coupling: Coupling::default(),
+        end: vec![
+            Cond::fix(THETA, 0.0),
+            Cond::fix(MOM, 0.0),
+            Cond::fix(Z, 0.0),
+        ],
+    }
+}
+
+/// Newton with the Jacobian kept from state to state (a continuation in eta, 1 -> 3 in
+/// 20 states): every state meets the tolerance by an independent residual evaluation,
+/// agrees with plain Newton's solution from the same guess, and the whole family takes
+/// fewer Jacobians than Newton's iterations.
+#[test]
+fn kept_jacobians_give_newtons_solutions_with_fewer_jacobians() {
+    let opt = NewtonOptions::default();
+    let mut nodes = table_loop(1.0, 6, 10).shoot_guess([PI, 0.0, -3.7, 0.0, 0.0, 0.0, 4.7]);
+    nodes = table_loop(1.0, 6, 10).solve(nodes, &opt).unwrap().nodes;
+    let mut factors = None;
+    let (mut kept, mut newton) = (0, 0);
+    for k in 1..=20 {
+        let prob = table_loop(1.0 + 0.1 * k as f64, 6, 10);
+        let a = prob
+            .solve_reusing(nodes.clone(), &opt, &mut factors)
+            .unwrap();
+        let b = prob.solve(nodes.clone(), &opt).unwrap();
+        assert!(factors.is_some(), "state {k}: the factors are kept");
+        assert!(prob.residual_norm(&a.nodes) <= opt.tol, "state {k}");
+        let d = a
+            .nodes
+            .iter()
+            .zip(&b.nodes)
+            .flat_map(|(p, q)| p.iter().zip(q).map(|(u, v)| (u - v).abs()))
+            .fold(0.0, f64::max);
+        assert!(d < 1e-8, "state {k}: {d}");
+        kept += a.jacobians;
+        newton += b.jacobians;
+        nodes = a.nodes;
+    }
+    // 8 against 68 when written.
+    assert!(
+        2 * kept < newton,
+        "{kept} Jacobians kept against Newton's {newton}"
+    );
+}
+
+/// Factors of a far-away problem or of another size, or a coarse Jacobian that is poor
+/// (two RK4 steps per long segment, integrated with one), do not stop the solve: it
+/// meets the tolerance at Newton's solution.
+#[test]
+fn kept_jacobians_recover_from_poor_factors() {
+    let opt = NewtonOptions::default();
+    // The solved loop at eta = 1 on a mesh like p's.
+    let start = |p: &Problem| {
+        let one = table_loop(1.0, p.n_segments(), p.strings[0].steps);
+        let g = one.shoot_guess([PI, 0.0, -3.7, 0.0, 0.0, 0.0, 4.7]);
+        one.solve(g, &opt).unwrap().nodes
+    };
+    // Factors of eta = 1 for eta = 2; factors of 5 segments for a 6-segment problem.
+    let far = table_loop(2.0, 6, 10);
+    let mut factors = None;
+    let p1 = table_loop(1.0, 6, 10);
+    p1.solve_reusing(start(&p1), &opt, &mut factors).unwrap();
+    let mut other = None;
+    let p5 = table_loop(1.0, 5, 10);
+    p5.solve_reusing(start(&p5), &opt, &mut other).unwrap();
+    for (name, mut f) in [("far", factors), ("other size", other), ("none", None)] {
+        let a = far.solve_reusing(start(&far), &opt, &mut f).unwrap();
+        let b = far.solve(start(&far), &opt).unwrap();
+        assert!(far.residual_norm(&a.nodes) <= opt.tol, "{name}");
+        assert!(a.jacobians >= 1, "{name}");
+        let d = (a.nodes[3][SHEAR] - b.nodes[3][SHEAR]).abs();
+        assert!(d < 1e-8, "{name}: {d}");
+    }
+    // Two RK4 steps on each of 3 segments of a loop 4.7 long: the coarse Jacobian (one
+    // step of 1.6) is poor, and the solve goes on with exact ones.
+    let coarse = table_loop(1.0, 3, 2);
+    let g = coarse.shoot_guess([PI, 0.0, -3.7, 0.0, 0.0, 0.0, 4.7]);
+    let a = coarse.solve_reusing(g.clone(), &opt, &mut None).unwrap();
+    let b = coarse.solve(g, &opt).unwrap();
+    assert!(coarse.residual_norm(&a.nodes) <= opt.tol);
+    let d = (a.nodes[1][SHEAR] - b.nodes[1][SHEAR]).abs();
+    assert!(d < 1e-8, "coarse: {d}");
+}

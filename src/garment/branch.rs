@@ -172,6 +172,7 @@ impl Branch<'_> {
             nodes,
             grip,
             iterations: 0,
+            jacobians: 0,
         };
         self.point(step, Some((&from.t_y, from.t_c)))
     }

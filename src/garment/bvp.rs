@@ -9,12 +9,19 @@
 //! continuity `Y_end(k) + jump - Y(k+1) = 0` (with the junction conditions of a two-string
 //! problem before the jump), and the end conditions. The banded Jacobian is factorised
 //! by [`super::band::Band`]; Newton steps are backtracked when the residual grows.
+//!
+//! [`Problem::solve`] evaluates the exact Jacobian at every iterate. A continuation's
+//! states use [`Problem::solve_reusing`] instead: chord steps with the factors of an
+//! earlier Jacobian while they contract, and Jacobians from variational equations
+//! integrated with half the steps; its residuals, and so its solutions, are those of
+//! the same discrete problem. On the towel's 60-state path it evaluates about 1.2
+//! Jacobians per state where Newton evaluated 2.5.
 
 // Index loops over small fixed-size state arrays read like the equations.
 #![allow(clippy::needless_range_loop)]
 
-use super::band::Band;
-use super::elastica::{rk4, rk4_var, State};
+use super::band::{Band, BandLu};
+use super::elastica::{rk4, rk4_lanes, rk4_var, State};
 use serde::{Deserialize, Serialize};
 
 /// Why a Newton solve stopped.
@@ -39,6 +46,14 @@ pub struct NewtonOptions {
     pub tol: f64,
     /// Maximum step halvings per iteration.
     pub max_halvings: usize,
+    /// Largest ratio of the residual's norm after a chord step (one with the factors of
+    /// an earlier Jacobian, [`Problem::solve_reusing`]) to the norm before it for the step
+    /// to be kept.
+    pub chord_contraction: f64,
+    /// Largest such ratio for a chord step's point to be kept at all (a Jacobian is then
+    /// evaluated there); beyond it the Jacobian is evaluated at the step's start. Taking
+    /// any decrease made a lift family of the displacement study run out of iterations.
+    pub chord_progress: f64,
 }
 
 impl Default for NewtonOptions {
@@ -47,8 +62,21 @@ impl Default for NewtonOptions {
             max_iter: 30,
             tol: 1e-10,
             max_halvings: 12,
+            chord_contraction: 0.1,
+            chord_progress: 0.5,
         }
     }
+}
+
+/// How the variational equations behind a Jacobian are integrated.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Variational {
+    /// With the residual's RK4 steps: the exact derivative of the discrete map.
+    Exact,
+    /// With half as many steps (rounded up): a Jacobian good to about (h rate)^4 with
+    /// h rate <= 0.5 on the meshes of [`super::phases`], for the steps of
+    /// [`Problem::solve_reusing`], whose residuals are always exact.
+    Coarse,
 }
 
 /// Linear condition `coef . Y = value` on the 7 unknowns at one point.
@@ -144,8 +172,10 @@ pub struct Coupling {
 pub struct Solution {
     /// `Y` at the start of every segment (all strings, in order).
     pub nodes: Vec<[f64; 7]>,
-    /// Newton iterations used.
+    /// Newton iterations used (chord steps included).
     pub iterations: usize,
+    /// Jacobians evaluated.
+    pub jacobians: usize,
     /// Final residual infinity norm.
     pub residual: f64,
 }
@@ -200,6 +230,18 @@ impl Problem {
 
     /// Residual and banded Jacobian at `nodes`.
     pub(crate) fn assemble(&self, nodes: &[[f64; 7]], with_jac: bool) -> (Vec<f64>, Option<Band>) {
+        self.assemble_with(nodes, with_jac.then_some(Variational::Exact))
+    }
+
+    /// Residual, and with `jac` the banded Jacobian integrated as it says. A coarse
+    /// Jacobian's residual is not the problem's: its caller takes the residual from a
+    /// pass without one.
+    fn assemble_with(
+        &self,
+        nodes: &[[f64; 7]],
+        jac_by: Option<Variational>,
+    ) -> (Vec<f64>, Option<Band>) {
+        let with_jac = jac_by.is_some();
         let nseg = nodes.len();
         let n = 7 * nseg;
         let mut r = vec![0.0; n];
@@ -215,6 +257,7 @@ impl Problem {
             row += 1;
         }
         let last_of_string0 = self.strings[0].segments - 1;
+        let ends = (!with_jac).then(|| self.segment_ends(nodes));
         for (k, (_, mesh)) in self.segment_meshes().enumerate() {
             let y0 = &nodes[k];
             let p = y0[P];
@@ -222,9 +265,13 @@ impl Problem {
             let dlen = mesh.b / mesh.segments as f64;
             let st: State = [y0[0], y0[1], y0[2], y0[3], y0[4], y0[5]];
             let (yend6, phi) = if with_jac {
-                rk4_var(self.eta, &st, len, dlen, mesh.steps)
+                let steps = match jac_by {
+                    Some(Variational::Coarse) => mesh.steps.div_ceil(2),
+                    _ => mesh.steps,
+                };
+                rk4_var(self.eta, &st, len, dlen, steps)
             } else {
-                (rk4(self.eta, &st, len, mesh.steps, None), [[0.0; 7]; 6])
+                (ends.as_ref().expect("ends integrated")[k], [[0.0; 7]; 6])
             };
             let yend = [
                 yend6[0], yend6[1], yend6[2], yend6[3], yend6[4], yend6[5], p,
@@ -296,6 +343,41 @@ impl Problem {
         (r, jac)
     }
 
+    /// The end state of every segment from its node, by [`rk4`]; runs of segments with
+    /// the same number of steps are integrated side by side ([`rk4_lanes`]), each with
+    /// the arithmetic of [`rk4`].
+    fn segment_ends(&self, nodes: &[[f64; 7]]) -> Vec<State> {
+        let segs: Vec<(State, f64, usize)> = self
+            .segment_meshes()
+            .zip(nodes)
+            .map(|((_, mesh), y)| {
+                let len = mesh.length(y[P]) / mesh.segments as f64;
+                ([y[0], y[1], y[2], y[3], y[4], y[5]], len, mesh.steps)
+            })
+            .collect();
+        let mut ends = Vec::with_capacity(segs.len());
+        let mut k = 0;
+        while k < segs.len() {
+            let steps = segs[k].2;
+            let run = segs[k..].iter().take_while(|s| s.2 == steps).count();
+            // Pairs: four strings side by side ran slower (registers spilled).
+            if run >= 2 {
+                let g = &segs[k..k + 2];
+                ends.extend(rk4_lanes(
+                    self.eta,
+                    [g[0].0, g[1].0],
+                    [g[0].1, g[1].1],
+                    steps,
+                ));
+                k += 2;
+            } else {
+                ends.push(rk4(self.eta, &segs[k].0, segs[k].1, steps, None));
+                k += 1;
+            }
+        }
+        ends
+    }
+
     /// Residual infinity norm at `nodes` (NaN propagates as infinity).
     pub fn residual_norm(&self, nodes: &[[f64; 7]]) -> f64 {
         norm(&self.assemble(nodes, false).0)
@@ -310,11 +392,13 @@ impl Problem {
         if !rn.is_finite() {
             return Err(StopReason::NonFinite);
         }
+        let mut jacobians = 1;
         for it in 0..opt.max_iter {
             if rn <= opt.tol {
                 return Ok(Solution {
                     nodes: x,
                     iterations: it,
+                    jacobians,
                     residual: rn,
                 });
             }
@@ -329,17 +413,7 @@ impl Problem {
             let mut alpha = 1.0;
             let mut accepted = false;
             for _ in 0..=opt.max_halvings {
-                let trial: Vec<[f64; 7]> = x
-                    .iter()
-                    .enumerate()
-                    .map(|(k, y)| {
-                        let mut t = *y;
-                        for i in 0..7 {
-                            t[i] += alpha * dx[7 * k + i];
-                        }
-                        t
-                    })
-                    .collect();
+                let trial = stepped(&x, &dx, alpha);
                 let (rt, _) = self.assemble(&trial, false);
                 let tn = norm(&rt);
                 if tn.is_finite() && (tn < rn || tn <= opt.tol) {
@@ -349,12 +423,14 @@ impl Problem {
                         return Ok(Solution {
                             nodes: x,
                             iterations: it + 1,
+                            jacobians,
                             residual: rn,
                         });
                     }
                     let (ra, ja) = self.assemble(&x, true);
                     r = ra;
                     jac = ja;
+                    jacobians += 1;
                     accepted = true;
                     break;
                 }
@@ -368,6 +444,119 @@ impl Problem {
             Ok(Solution {
                 nodes: x,
                 iterations: opt.max_iter,
+                jacobians,
+                residual: rn,
+            })
+        } else {
+            Err(StopReason::IterationLimit)
+        }
+    }
+
+    /// Newton's method from `guess` with a Jacobian kept while it serves, for a
+    /// continuation: `factors` holds the LU factors of a Jacobian at an earlier point (of
+    /// the previous state, if of the same size) or nothing, and is left holding those of
+    /// the last Jacobian evaluated.
+    ///
+    /// A step with factors from an earlier point (a chord step) is taken when it shrinks
+    /// the residual's norm to `opt.chord_progress` of what it was; unless it shrinks it
+    /// to `opt.chord_contraction` or below, a Jacobian is then evaluated at the new point
+    /// (at the old one when the step was not taken) and the next step is Newton's,
+    /// backtracked as in [`Problem::solve`]. That Jacobian is integrated with half the residual's RK4
+    /// steps ([`Variational::Coarse`]) until a step with a coarse one contracts less than
+    /// chord steps must; from then on in this solve it is the exact one. Every residual
+    /// is exact, so the solution meets the same tolerance as [`Problem::solve`]'s.
+    pub fn solve_reusing(
+        &self,
+        guess: Vec<[f64; 7]>,
+        opt: &NewtonOptions,
+        factors: &mut Option<BandLu>,
+    ) -> Result<Solution, StopReason> {
+        self.check_counts(&guess);
+        let n = 7 * guess.len();
+        let mut lu: Option<BandLu> = factors.take().filter(|f| f.n() == n);
+        // Whether `lu` is of the Jacobian at x, and how the next Jacobian is integrated.
+        let mut fresh = false;
+        let mut by = Variational::Coarse;
+        let mut x = guess;
+        let mut r = self.assemble(&x, false).0;
+        let mut rn = norm(&r);
+        if !rn.is_finite() {
+            return Err(StopReason::NonFinite);
+        }
+        let mut jacobians = 0;
+        for it in 0..opt.max_iter {
+            if rn <= opt.tol {
+                *factors = lu;
+                return Ok(Solution {
+                    nodes: x,
+                    iterations: it,
+                    jacobians,
+                    residual: rn,
+                });
+            }
+            if lu.is_none() {
+                let j = self
+                    .assemble_with(&x, Some(by))
+                    .1
+                    .expect("jacobian assembled");
+                lu = Some(j.factor().ok_or(StopReason::Singular)?);
+                fresh = true;
+                jacobians += 1;
+            }
+            let mut dx: Vec<f64> = r.iter().map(|v| -v).collect();
+            lu.as_ref().expect("factors at hand").solve(&mut dx);
+            if !dx.iter().all(|v| v.is_finite()) {
+                return Err(StopReason::Singular);
+            }
+            let mut alpha = 1.0;
+            let mut accepted = false;
+            for _ in 0..=opt.max_halvings {
+                let trial = stepped(&x, &dx, alpha);
+                let (rt, _) = self.assemble(&trial, false);
+                let tn = norm(&rt);
+                let contracts = tn <= opt.tol || tn <= opt.chord_contraction * rn;
+                // A Newton step is kept if it shrinks the residual at all, a chord step if
+                // it shrinks it to `chord_progress` of what it was.
+                let enough = if fresh { rn } else { opt.chord_progress * rn };
+                if tn.is_finite() && (contracts || tn < enough) {
+                    x = trial;
+                    r = rt;
+                    rn = tn;
+                    if fresh && !contracts && by == Variational::Coarse {
+                        by = Variational::Exact;
+                        lu = None;
+                    }
+                    if !fresh && !contracts {
+                        // A chord step that shrinks the residual, but too little to go on
+                        // with these factors: its point is kept, and a Jacobian evaluated
+                        // there.
+                        lu = None;
+                    }
+                    accepted = true;
+                    break;
+                }
+                if !fresh {
+                    // A chord step that does not shrink the residual enough: a Jacobian
+                    // at x.
+                    break;
+                }
+                alpha *= 0.5;
+            }
+            if !accepted {
+                if !fresh {
+                    lu = None;
+                    continue;
+                }
+                return Err(StopReason::IterationLimit);
+            }
+            fresh = false;
+        }
+        if rn <= opt.tol {
+            *factors = lu;
+            Ok(Solution {
+                nodes: x,
+                iterations: opt.max_iter,
+                jacobians,
                 residual: rn,
             })
         } else {
@@ -424,6 +613,20 @@ impl Problem {
         }
         nodes
     }
+}
+
+/// `x + alpha dx`, node by node.
+fn stepped(x: &[[f64; 7]], dx: &[f64], alpha: f64) -> Vec<[f64; 7]> {
+    x.iter()
+        .enumerate()
+        .map(|(k, y)| {
+            let mut t = *y;
+            for i in 0..7 {
+                t[i] += alpha * dx[7 * k + i];
+            }
+            t
+        })
+        .collect()
 }
 
 #[inline]

@@ -1,10 +1,13 @@
 //! Natural-parameter continuation with step control on gripper travel: each state is
-//! solved from the previous ones (secant extrapolation), the control step adapts so the
-//! gripper moves about a requested spacing, and is halved when Newton fails.
+//! solved from the previous ones (extrapolated through the last three, or two), with the
+//! factors of the last Jacobian carried from state to state ([`Problem::solve_reusing`]);
+//! the control step adapts so the gripper moves about a requested spacing, and is halved
+//! when Newton fails.
 
 // Index loops over small fixed-size state arrays read like the equations.
 #![allow(clippy::needless_range_loop)]
 
+use super::band::BandLu;
 use super::bvp::{NewtonOptions, Problem, P};
 use super::elastica::{rk4, State};
 use super::error::GarmentError;
@@ -24,8 +27,11 @@ pub mod defaults {
     pub const MIN_STEP: f64 = 1e-9;
     /// Most states one family may have.
     pub const MAX_STATES: usize = 5000;
-    /// Newton iterations above which the next step is halved.
-    pub const SLOW_NEWTON: usize = 6;
+    /// Jacobians evaluated by one state's solve above which the next step is halved.
+    /// The solve keeps a Jacobian while its steps contract well (1.2 per state on the
+    /// towel's 60-state path, where Newton evaluated 2.5, one per iteration); the limit
+    /// was 6 Newton iterations before.
+    pub const SLOW_JACOBIANS: usize = 3;
 }
 
 /// One solved state of a family.
@@ -39,8 +45,10 @@ pub struct Step {
     pub nodes: Vec<[f64; 7]>,
     /// State at the end of the last string (the gripper).
     pub grip: State,
-    /// Newton iterations used.
+    /// Newton iterations used, chord steps included.
     pub iterations: usize,
+    /// Jacobians evaluated.
+    pub jacobians: usize,
 }
 
 /// State at the end of the last string of a solved problem.
@@ -57,7 +65,7 @@ pub fn end_state(prob: &Problem, nodes: &[[f64; 7]]) -> State {
     )
 }
 
-/// Solve one state from a guess; map failure to a phase error.
+/// Solve one state from a guess by Newton's method; map failure to a phase error.
 pub fn solve_at(
     phase: &'static str,
     control_name: &'static str,
@@ -65,7 +73,37 @@ pub fn solve_at(
     prob: Problem,
     guess: Vec<[f64; 7]>,
 ) -> Result<Step, GarmentError> {
-    match prob.solve(guess, &NewtonOptions::default()) {
+    solve_with(phase, control_name, c, prob, guess, None)
+}
+
+/// [`solve_at`] with the factors of a Jacobian of an earlier state, or nothing, in
+/// `factors`, left holding those of the last Jacobian this solve evaluated
+/// ([`Problem::solve_reusing`]).
+pub fn solve_reusing(
+    phase: &'static str,
+    control_name: &'static str,
+    c: f64,
+    prob: Problem,
+    guess: Vec<[f64; 7]>,
+    factors: &mut Option<BandLu>,
+) -> Result<Step, GarmentError> {
+    solve_with(phase, control_name, c, prob, guess, Some(factors))
+}
+
+fn solve_with(
+    phase: &'static str,
+    control_name: &'static str,
+    c: f64,
+    prob: Problem,
+    guess: Vec<[f64; 7]>,
+    factors: Option<&mut Option<BandLu>>,
+) -> Result<Step, GarmentError> {
+    let opt = NewtonOptions::default();
+    let solved = match factors {
+        Some(f) => prob.solve_reusing(guess, &opt, f),
+        None => prob.solve(guess, &opt),
+    };
+    match solved {
         Ok(sol) => {
             let grip = end_state(&prob, &sol.nodes);
             Ok(Step {
@@ -74,6 +112,7 @@ pub fn solve_at(
                 nodes: sol.nodes,
                 grip,
                 iterations: sol.iterations,
+                jacobians: sol.jacobians,
             })
         }
         Err(reason) => Err(GarmentError::NotConverged {
@@ -95,6 +134,31 @@ fn extrapolate(a: &Step, b: &Step, c: f64) -> Vec<[f64; 7]> {
             let mut y = *yb;
             for i in 0..7 {
                 y[i] += t * (yb[i] - ya[i]);
+            }
+            y
+        })
+        .collect()
+}
+
+/// Quadratic extrapolation of the nodes through three states to control `c` (linear
+/// through the last two when two controls coincide). Against the linear one, the first
+/// residual of the towel's states is about 3x smaller.
+fn extrapolate3(a: &Step, b: &Step, d: &Step, c: f64) -> Vec<[f64; 7]> {
+    let (ca, cb, cd) = (a.c, b.c, d.c);
+    if ca == cb || cb == cd || ca == cd {
+        return extrapolate(b, d, c);
+    }
+    let la = (c - cb) * (c - cd) / ((ca - cb) * (ca - cd));
+    let lb = (c - ca) * (c - cd) / ((cb - ca) * (cb - cd));
+    let ld = (c - ca) * (c - cb) / ((cd - ca) * (cd - cb));
+    d.nodes
+        .iter()
+        .zip(&b.nodes)
+        .zip(&a.nodes)
+        .map(|((yd, yb), ya)| {
+            let mut y = [0.0; 7];
+            for i in 0..7 {
+                y[i] = la * ya[i] + lb * yb[i] + ld * yd[i];
             }
             y
         })
@@ -136,6 +200,8 @@ pub fn trace(
         out.push(s);
     }
     let mut c = c0;
+    // The factors of the last Jacobian, carried from state to state.
+    let mut factors: Option<BandLu> = None;
     let stalled = |c: f64| GarmentError::NotConverged {
         phase: fam.phase,
         control_name: fam.control_name,
@@ -156,23 +222,31 @@ pub fn trace(
             let guess = match out.len() {
                 0 => (fam.first_guess)(cn),
                 1 => out[0].nodes.clone(),
-                n => extrapolate(&out[n - 2], &out[n - 1], cn),
+                2 => extrapolate(&out[0], &out[1], cn),
+                n => extrapolate3(&out[n - 3], &out[n - 2], &out[n - 1], cn),
             };
-            let solved = solve_at(fam.phase, fam.control_name, cn, (fam.build)(cn), guess)
-                .and_then(|s| {
-                    // A gripper below the table is a spurious branch (garment through the
-                    // table): treat it as a failed step.
-                    if s.grip[5] < 0.0 {
-                        Err(GarmentError::NotConverged {
-                            phase: fam.phase,
-                            control_name: fam.control_name,
-                            control: cn,
-                            reason: super::bvp::StopReason::IterationLimit,
-                        })
-                    } else {
-                        Ok(s)
-                    }
-                });
+            let solved = solve_reusing(
+                fam.phase,
+                fam.control_name,
+                cn,
+                (fam.build)(cn),
+                guess,
+                &mut factors,
+            )
+            .and_then(|s| {
+                // A gripper below the table is a spurious branch (garment through the
+                // table): treat it as a failed step.
+                if s.grip[5] < 0.0 {
+                    Err(GarmentError::NotConverged {
+                        phase: fam.phase,
+                        control_name: fam.control_name,
+                        control: cn,
+                        reason: super::bvp::StopReason::IterationLimit,
+                    })
+                } else {
+                    Ok(s)
+                }
+            });
             match solved {
                 Ok(step) => {
                     let moved = prev_grip.map(|g| {
@@ -194,7 +268,7 @@ pub fn trace(
                         }
                         _ => defaults::STEP_FACTOR.1,
                     };
-                    if step.iterations > defaults::SLOW_NEWTON {
+                    if step.jacobians > defaults::SLOW_JACOBIANS {
                         f = f.min(0.5);
                     }
                     dc = (dir * (cn - c) * f).min(max_dc);

@@ -47,6 +47,7 @@ fn a_snap_is_a_located_limit_point() {
         nodes: nodes.clone(),
         grip,
         iterations: 0,
+        jacobians: 0,
     };
     let pt = branch.point(lp, None).unwrap();
     let ds = 0.1 * defaults::SPACING_PER_L * 0.5;

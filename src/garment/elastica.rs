@@ -13,7 +13,9 @@
 //! an exactly differentiable function of the unknowns (the variational equations are
 //! integrated by the same RK4, so the Jacobian is the exact derivative of the discrete
 //! map), continuation along a phase sees no step-size jitter, and the error decreases
-//! like h^4 under refinement, which the tests check.
+//! like h^4 under refinement, which the tests check. Within a segment, each step's sine
+//! and cosine of theta come from the previous step's by angle addition
+//! ([`sin_cos_from`]); only the segment's start calls `sin_cos`.
 
 // Index loops over small fixed-size state arrays read like the equations.
 #![allow(clippy::needless_range_loop)]
@@ -98,8 +100,12 @@ pub fn rk4(
 ) -> State {
     let h = len / steps as f64;
     let mut y = *y0;
-    for _ in 0..steps {
-        let (th, (s0, c0)) = (y[THETA], y[THETA].sin_cos());
+    let (mut th, (mut s0, mut c0)) = (y[THETA], y[THETA].sin_cos());
+    for step in 0..steps {
+        if step > 0 {
+            (s0, c0) = sin_cos_from(th, s0, c0, y[THETA]);
+            th = y[THETA];
+        }
         let at = |z: State| {
             let (s, c) = sin_cos_from(th, s0, c0, z[THETA]);
             rhs_sc(eta, &z, s, c)
@@ -118,11 +124,58 @@ pub fn rk4(
     y
 }
 
+/// [`rk4`] of `N` independent strings in lockstep (the same number of steps, lengths of
+/// their own), each with exactly the arithmetic of [`rk4`]: one string's steps are a
+/// chain of dependent operations, and side by side the processor overlaps the chains.
+pub fn rk4_lanes<const N: usize>(
+    eta: f64,
+    y0: [State; N],
+    len: [f64; N],
+    steps: usize,
+) -> [State; N] {
+    let h = len.map(|l| l / steps as f64);
+    let mut y = y0;
+    let mut th = y.map(|y| y[THETA]);
+    let mut sc = th.map(f64::sin_cos);
+    for step in 0..steps {
+        let mut k1 = [[0.0; 6]; N];
+        let mut k2 = [[0.0; 6]; N];
+        let mut k3 = [[0.0; 6]; N];
+        let mut k4 = [[0.0; 6]; N];
+        for n in 0..N {
+            if step > 0 {
+                sc[n] = sin_cos_from(th[n], sc[n].0, sc[n].1, y[n][THETA]);
+                th[n] = y[n][THETA];
+            }
+            k1[n] = rhs_sc(eta, &y[n], sc[n].0, sc[n].1);
+        }
+        let at = |n: usize, z: State| {
+            let (s, c) = sin_cos_from(th[n], sc[n].0, sc[n].1, z[THETA]);
+            rhs_sc(eta, &z, s, c)
+        };
+        for n in 0..N {
+            k2[n] = at(n, axpy(&y[n], 0.5 * h[n], &k1[n]));
+        }
+        for n in 0..N {
+            k3[n] = at(n, axpy(&y[n], 0.5 * h[n], &k2[n]));
+        }
+        for n in 0..N {
+            k4[n] = at(n, axpy(&y[n], h[n], &k3[n]));
+        }
+        for n in 0..N {
+            for i in 0..6 {
+                y[n][i] += h[n] / 6.0 * (k1[n][i] + 2.0 * k2[n][i] + 2.0 * k3[n][i] + k4[n][i]);
+            }
+        }
+    }
+    y
+}
+
 /// Sensitivity of the 6 state components with respect to the 7 shooting unknowns
 /// `[theta, M, V, T, x, z, p]` (6 x 7, row-major), p being the length parameter.
 pub type Stm = [[f64; 7]; 6];
 
-#[inline]
+#[inline(always)]
 fn var_rhs(eta: f64, y: &State, sc: (f64, f64), phi: &Stm, len: f64, dlen_dp: f64) -> (State, Stm) {
     let (s, c) = sc;
     let f = rhs_sc(eta, y, s, c);
@@ -170,10 +223,14 @@ pub fn rk4_var(eta: f64, y0: &State, len: f64, dlen_dp: f64, steps: usize) -> (S
         }
         (yo, po)
     };
-    for _ in 0..steps {
-        // The stages' sines and cosines as in rk4, so that this is the derivative of
-        // the same discrete map.
-        let (th, sc0) = (y[THETA], y[THETA].sin_cos());
+    let (mut th, mut sc0) = (y[THETA], y[THETA].sin_cos());
+    for step in 0..steps {
+        // The stages' and steps' sines and cosines as in rk4, so that this is the
+        // derivative of the same discrete map.
+        if step > 0 {
+            sc0 = sin_cos_from(th, sc0.0, sc0.1, y[THETA]);
+            th = y[THETA];
+        }
         let sc = |z: &State| sin_cos_from(th, sc0.0, sc0.1, z[THETA]);
         let (k1, p1) = var_rhs(eta, &y, sc0, &phi, len, dlen_dp);
         let (y2, q2) = comb(&y, &phi, 0.5 * h, &k1, &p1);
@@ -245,6 +302,40 @@ mod tests {
                     phi[i][j]
                 );
             }
+        }
+    }
+    /// Strings integrated side by side give each string's `rk4` bit for bit, over a
+    /// curl whose angle moves more than the shifted sine's bound in some steps.
+    #[test]
+    fn strings_side_by_side_are_each_rk4_bit_for_bit() {
+        let eta = 5.8e4;
+        let a = [2.5, -1e-3, -0.02, 0.05, 0.1, 0.03];
+        let b = [0.3, 4e-4, 0.3, -0.2, -0.05, 0.01];
+        let (la, lb) = (0.03, 0.045);
+        for steps in [1, 4, 10] {
+            let pair = rk4_lanes(eta, [a, b], [la, lb], steps);
+            let one = rk4_lanes(eta, [b], [lb], steps);
+            let (ra, rb) = (rk4(eta, &a, la, steps, None), rk4(eta, &b, lb, steps, None));
+            for i in 0..6 {
+                assert_eq!(
+                    pair[0][i].to_bits(),
+                    ra[i].to_bits(),
+                    "steps {steps} a[{i}]"
+                );
+                assert_eq!(
+                    pair[1][i].to_bits(),
+                    rb[i].to_bits(),
+                    "steps {steps} b[{i}]"
+                );
+                assert_eq!(
+                    one[0][i].to_bits(),
+                    rb[i].to_bits(),
+                    "steps {steps} one[{i}]"
+                );
+            }
+            // The curl is strong enough to leave the series' range in a step.
+            let theta_moves = (ra[THETA] - a[THETA]).abs() / steps as f64;
+            assert!(steps > 1 || theta_moves > SHIFT_SERIES, "{theta_moves}");
         }
     }
 }

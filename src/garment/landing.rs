@@ -361,6 +361,7 @@ mod tests {
             nodes,
             grip,
             iterations: 0,
+            jacobians: 0,
         };
         let ds = 0.1 * spacing;
         // At the limit point the tangent's p component is ~0: the unstable side is the

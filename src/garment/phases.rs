@@ -173,6 +173,7 @@ fn trivial_state(
             nodes,
             grip,
             iterations: 0,
+            jacobians: 0,
         },
         folded_string1: None,
     }
