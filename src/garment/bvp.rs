@@ -14,7 +14,7 @@
 //! states use [`Problem::solve_reusing`] instead: chord steps with the factors of an
 //! earlier Jacobian while they contract, and Jacobians from variational equations
 //! integrated with half the steps; its residuals, and so its solutions, are those of
-//! the same discrete problem. On the towel's 60-state path it evaluates about 1.2
+//! the same discrete problem. On the towel's 60-state path it evaluates about 1.1
 //! Jacobians per state where Newton evaluated 2.5.
 
 // Index loops over small fixed-size state arrays read like the equations.

@@ -28,7 +28,7 @@ pub mod defaults {
     /// Most states one family may have.
     pub const MAX_STATES: usize = 5000;
     /// Jacobians evaluated by one state's solve above which the next step is halved.
-    /// The solve keeps a Jacobian while its steps contract well (1.2 per state on the
+    /// The solve keeps a Jacobian while its steps contract well (1.1 per state on the
     /// towel's 60-state path, where Newton evaluated 2.5, one per iteration); the limit
     /// was 6 Newton iterations before.
     pub const SLOW_JACOBIANS: usize = 3;
