@@ -140,40 +140,20 @@ fn garment_phase_shapes_conserve_energy() {
 /// Singular, one iteration from a poor guess is IterationLimit.
 #[test]
 fn garment_bvp_stop_reasons() {
-    let prob = |start: Vec<Cond>| Problem {
-        eta: 1.0,
-        strings: vec![StringMesh {
-            a: 0.0,
-            b: 1.0,
-            segments: 4,
-            steps: 8,
-        }],
-        start,
-        junction: vec![],
-        jump: [0.0; 7],
-        coupling: Coupling::default(),
-        end: vec![
-            Cond::fix(THETA, 0.0),
-            Cond::fix(MOM, 0.0),
-            Cond::fix(Z, 0.0),
-        ],
-    };
-    let good = prob(vec![
-        Cond::fix(THETA, PI),
-        Cond::fix(MOM, 0.0),
-        Cond::fix(Z, 0.0),
-        Cond::fix(X, 0.0),
-    ]);
+    let good = table_loop(1.0, 4, 8);
     let opt = NewtonOptions::default();
     let mut nan = good.shoot_guess([PI, 0.0, -3.7, 0.0, 0.0, 0.0, 4.7]);
     nan[2][SHEAR] = f64::NAN;
     assert_eq!(good.solve(nan, &opt).unwrap_err(), StopReason::NonFinite);
-    let twice = prob(vec![
-        Cond::fix(THETA, PI),
-        Cond::fix(MOM, 0.0),
-        Cond::fix(Z, 0.0),
-        Cond::fix(Z, 0.0),
-    ]);
+    let twice = Problem {
+        start: vec![
+            Cond::fix(THETA, PI),
+            Cond::fix(MOM, 0.0),
+            Cond::fix(Z, 0.0),
+            Cond::fix(Z, 0.0),
+        ],
+        ..table_loop(1.0, 4, 8)
+    };
     let g = twice.shoot_guess([PI, 0.0, -3.7, 0.0, 0.0, 0.0, 4.7]);
     assert_eq!(twice.solve(g, &opt).unwrap_err(), StopReason::Singular);
     let g = good.shoot_guess([PI, 0.0, -3.0, 0.0, 0.0, 0.0, 4.0]);
@@ -205,8 +185,9 @@ fn garment_phases_extreme_eta() {
     }
 }
 
-/// The loop of `garment_bvp_stop_reasons` (from the table, curling back to it) at a
-/// weight-to-stiffness ratio `eta`, on `segments` shooting segments of `steps` RK4 steps.
+/// A loop from the table curling back to it (theta from pi to 0, M = 0 and z = 0 at both
+/// ends) at a weight-to-stiffness ratio `eta`, on `segments` shooting segments of
+/// `steps` RK4 steps.
 fn table_loop(eta: f64, segments: usize, steps: usize) -> Problem {
     Problem {
         eta,

@@ -205,6 +205,16 @@ impl BandLu {
 mod tests {
     use super::*;
 
+    /// Fixed pseudo-random numbers in [-0.5, 0.5) (an LCG from `seed`).
+    fn lcg(mut seed: u64) -> impl FnMut() -> f64 {
+        move || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((seed >> 11) as f64 / (1u64 << 53) as f64) - 0.5
+        }
+    }
+
     /// Compare with nalgebra's dense LU on a banded system that needs pivoting.
     #[test]
     fn matches_dense_lu() {
@@ -212,14 +222,7 @@ mod tests {
         let (kl, ku) = (3, 2);
         let mut band = Band::zeros(n, kl, ku);
         let mut dense = nalgebra::DMatrix::<f64>::zeros(n, n);
-        // Fixed pseudo-random entries (LCG, seed 7).
-        let mut seed: u64 = 7;
-        let mut rnd = || {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            ((seed >> 11) as f64 / (1u64 << 53) as f64) - 0.5
-        };
+        let mut rnd = lcg(7);
         for i in 0..n {
             for j in i.saturating_sub(kl)..=(i + ku).min(n - 1) {
                 let v = if i == j { 0.01 * rnd() } else { rnd() };
@@ -247,13 +250,7 @@ mod tests {
     fn solves_many_and_signs_the_determinant() {
         let n = 21;
         let (kl, ku) = (2, 3);
-        let mut seed: u64 = 11;
-        let mut rnd = || {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            ((seed >> 11) as f64 / (1u64 << 53) as f64) - 0.5
-        };
+        let mut rnd = lcg(11);
         let mut signs = (0, 0);
         for _ in 0..40 {
             let mut band = Band::zeros(n, kl, ku);
@@ -294,13 +291,7 @@ mod tests {
     /// against nalgebra's dense LU.
     #[test]
     fn kept_factors_of_a_shooting_jacobian_solve_like_dense_lu() {
-        let mut seed: u64 = 23;
-        let mut rnd = || {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            ((seed >> 11) as f64 / (1u64 << 53) as f64) - 0.5
-        };
+        let mut rnd = lcg(23);
         let (nseg, ns) = (9, 4);
         let n = 7 * nseg;
         let mut band = Band::zeros(n, 13, 13);
