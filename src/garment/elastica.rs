@@ -15,7 +15,7 @@
 //! map), continuation along a phase sees no step-size jitter, and the error decreases
 //! like h^4 under refinement, which the tests check. Within a segment, each step's sine
 //! and cosine of theta come from the previous step's by angle addition
-//! ([`sin_cos_from`]); only the segment's start calls `sin_cos`.
+//! (`sin_cos_from`); only the segment's start calls `sin_cos`.
 
 // Index loops over small fixed-size state arrays read like the equations.
 #![allow(clippy::needless_range_loop)]
