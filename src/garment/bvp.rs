@@ -455,7 +455,7 @@ impl Problem {
     /// Newton's method from `guess` with a Jacobian kept while it serves, for a
     /// continuation: `factors` holds the LU factors of a Jacobian at an earlier point (of
     /// the previous state, if of the same size) or nothing, and is left holding those of
-    /// the last Jacobian evaluated.
+    /// the last Jacobian evaluated (nothing after a failure).
     ///
     /// A step with factors from an earlier point (a chord step) is taken when it shrinks
     /// the residual's norm to `opt.chord_progress` of what it was; unless it shrinks it
