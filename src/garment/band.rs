@@ -205,6 +205,14 @@ impl BandLu {
 mod tests {
     use super::*;
 
+    /// Every entry of `x` within `tol` of `want`'s, relative to 1 + |want|.
+    fn assert_close(x: &[f64], want: &[f64], tol: f64) {
+        assert_eq!(x.len(), want.len());
+        for (i, (a, b)) in x.iter().zip(want).enumerate() {
+            assert!((a - b).abs() < tol * (1.0 + b.abs()), "{i}: {a} vs {b}");
+        }
+    }
+
     /// Fixed pseudo-random numbers in [-0.5, 0.5) (an LCG from `seed`).
     fn lcg(mut seed: u64) -> impl FnMut() -> f64 {
         move || {
@@ -234,14 +242,7 @@ mod tests {
         let mut x = b.clone();
         assert!(band.solve(&mut x));
         let xd = dense.lu().solve(&nalgebra::DVector::from_vec(b)).unwrap();
-        for i in 0..n {
-            assert!(
-                (x[i] - xd[i]).abs() < 1e-9 * (1.0 + xd[i].abs()),
-                "{i}: {} vs {}",
-                x[i],
-                xd[i]
-            );
-        }
+        assert_close(&x, xd.as_slice(), 1e-9);
     }
 
     /// Two right-hand sides and the sign of the determinant against nalgebra's dense LU,
@@ -276,9 +277,7 @@ mod tests {
             }
             for (x, b) in [(&x1, b1), (&x2, b2)] {
                 let xd = lu.solve(&nalgebra::DVector::from_vec(b)).unwrap();
-                for i in 0..n {
-                    assert!((x[i] - xd[i]).abs() < 1e-8 * (1.0 + xd[i].abs()));
-                }
+                assert_close(x, xd.as_slice(), 1e-8);
             }
         }
         // Both signs occurred, so the test can tell them apart.
@@ -329,14 +328,7 @@ mod tests {
             let mut x = b.clone();
             lu.solve(&mut x);
             let xd = dlu.solve(&nalgebra::DVector::from_vec(b)).unwrap();
-            for i in 0..n {
-                assert!(
-                    (x[i] - xd[i]).abs() < 1e-9 * (1.0 + xd[i].abs()),
-                    "{i}: {} vs {}",
-                    x[i],
-                    xd[i]
-                );
-            }
+            assert_close(&x, xd.as_slice(), 1e-9);
         }
     }
 }

@@ -461,9 +461,10 @@ impl Problem {
     /// the residual's norm to `opt.chord_progress` of what it was; unless it shrinks it
     /// to `opt.chord_contraction` or below, a Jacobian is then evaluated at the new point
     /// (at the old one when the step was not taken) and the next step is Newton's,
-    /// backtracked as in [`Problem::solve`]. That Jacobian is integrated with half the residual's RK4
-    /// steps (`Variational::Coarse`) until a step with a coarse one contracts less than
-    /// chord steps must; from then on in this solve it is the exact one. Every residual
+    /// backtracked as in [`Problem::solve`]. That Jacobian is integrated with half the
+    /// residual's RK4 steps (`Variational::Coarse`) until a step with a coarse one
+    /// contracts less than chord steps must; from then on in this solve it is the exact
+    /// one. Every residual
     /// is exact, so the solution meets the same tolerance as [`Problem::solve`]'s.
     pub fn solve_reusing(
         &self,
