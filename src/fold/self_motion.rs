@@ -6,7 +6,7 @@
 use nalgebra::{DMatrix, DVector};
 
 use super::continuation::{FollowOptions, FollowScratch};
-use crate::manifold::{null_space_into, project, Constraint, ProjectOptions, WithLocks};
+use crate::manifold::{gram, null_space_into, project, Constraint, ProjectOptions, WithLocks};
 use crate::planner::max_abs_diff;
 use crate::task::{FoldTask, Step, TaskScratch};
 
@@ -87,9 +87,11 @@ pub fn manipulability(
     let nr = task.robot().dof();
     let m = task.codim();
     task.jacobian_with(x, j, s);
-    let jr = j.columns(0, nr);
-    match (jr * jr.transpose()).cholesky() {
-        Some(ch) => ch.l().diagonal().iter().map(|d| d.ln()).sum::<f64>() / m as f64,
+    // J_r J_r^T of the first nr columns (bit for bit nalgebra's product).
+    let mut jjt = DMatrix::zeros(m, m);
+    gram(m, nr, j.as_slice(), &mut jjt);
+    match jjt.cholesky() {
+        Some(ch) => ch.l_dirty().diagonal().iter().map(|d| d.ln()).sum::<f64>() / m as f64,
         None => SINGULAR_MANIPULABILITY,
     }
 }

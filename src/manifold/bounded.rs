@@ -4,8 +4,9 @@
 //! result is clipped to the box. Used where a projection must respect joint limits, e.g.
 //! when sampling start and goal states of a closed chain (inverse kinematics with limits).
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{Cholesky, DMatrix, DVector};
 
+use super::linalg::{gram, mul, mul_transpose};
 use super::{
     project, Constraint, ProjectOptions, ProjectOutcome, ProjectScratch, ProjectStop, Workspace,
 };
@@ -71,6 +72,49 @@ impl Default for BoundedOptions {
     }
 }
 
+/// The buffers of [`normal_solve`]: J J^T, its factor, and the right-hand side.
+struct Normal {
+    jjt: DMatrix<f64>,
+    w: DVector<f64>,
+}
+
+impl Normal {
+    fn new(m: usize) -> Normal {
+        Normal {
+            jjt: DMatrix::zeros(m, m),
+            w: DVector::zeros(m),
+        }
+    }
+}
+
+/// y = J^T (J J^T + d I)^-1 r for the m x n column-major J in `j`, d = 1e-12 times the
+/// largest diagonal entry of J J^T (at least 1e-300): the minimum-norm solution of J y = r,
+/// damped against a rank loss. Bit for bit what nalgebra gives for it (its product J J^T,
+/// the damping added as a scaled identity, its Cholesky `solve`, and `j.transpose() * w`),
+/// without the allocations. False where the Cholesky factorisation fails.
+fn normal_solve(nb: &mut Normal, j: &[f64], r: &[f64], y: &mut [f64]) -> bool {
+    let (m, n) = (nb.w.len(), y.len());
+    gram(m, n, j, &mut nb.jjt);
+    let scale = nb.jjt.diagonal().max().max(1e-300);
+    let d = 1e-12 * scale;
+    if d.is_finite() {
+        // x + 0 d = x off the diagonal (J J^T holds no -0: its sums start from +0).
+        for i in 0..m {
+            nb.jjt[(i, i)] += d;
+        }
+    } else {
+        nb.jjt = &nb.jjt + DMatrix::identity(m, m) * d;
+    }
+    let Some(chol) = Cholesky::new(std::mem::replace(&mut nb.jjt, DMatrix::zeros(0, 0))) else {
+        return false;
+    };
+    nb.w.copy_from_slice(&r[..m]);
+    chol.solve_mut(&mut nb.w);
+    nb.jjt = chol.unpack_dirty();
+    mul_transpose(m, n, j, nb.w.as_slice(), y);
+    true
+}
+
 /// Projects `x` onto {F = 0} inside `[lower, upper]` (both of length ambient_dim).
 pub fn project_bounded(
     c: &dyn Constraint,
@@ -82,6 +126,10 @@ pub fn project_bounded(
     let (n, m) = (c.ambient_dim(), c.codim());
     let mut f = vec![0.0; m];
     let mut j = DMatrix::zeros(m, n);
+    let mut jf = DMatrix::zeros(m, n);
+    let mut normal = Normal::new(m);
+    let mut frozen = vec![false; n];
+    let mut dx = DVector::zeros(n);
     let mut ws = c.workspace();
     for (v, (lo, hi)) in x.iter_mut().zip(lower.iter().zip(upper)) {
         *v = v.clamp(*lo, *hi);
@@ -114,27 +162,22 @@ pub fn project_bounded(
         }
         iterations += 1;
         c.jacobian(x, &mut j, &mut ws);
-        let fv = DVector::from_column_slice(&f);
-        let mut frozen = vec![false; n];
-        let mut dx = DVector::zeros(n);
+        frozen.fill(false);
         for _ in 0..=n {
-            let mut jf = j.clone();
+            jf.copy_from(&j);
             for (col, &fr) in frozen.iter().enumerate() {
                 if fr {
                     jf.column_mut(col).fill(0.0);
                 }
             }
-            let jjt = &jf * jf.transpose();
-            let scale = jjt.diagonal().max().max(1e-300);
-            let damped = jjt + DMatrix::identity(m, m) * (1e-12 * scale);
-            let Some(chol) = damped.cholesky() else {
+            if !normal_solve(&mut normal, jf.as_slice(), &f, dx.as_mut_slice()) {
                 return ProjectOutcome {
                     reason: ProjectStop::Singular,
                     iterations,
                     residual,
                 };
-            };
-            dx = -(jf.transpose() * chol.solve(&fv));
+            }
+            dx.neg_mut();
             let mut changed = false;
             for i in 0..n {
                 if frozen[i] {
@@ -194,6 +237,8 @@ pub fn project_centred(
     let (n, m) = (c.ambient_dim(), c.codim());
     let mut f = vec![0.0; m];
     let mut j = DMatrix::zeros(m, n);
+    let mut normal = Normal::new(m);
+    let (mut dx, mut g, mut jg) = (DVector::zeros(n), vec![0.0; n], vec![0.0; m]);
     let mut ws = c.workspace();
     let mut iterations = 0;
     let mut stall = Stall::new();
@@ -252,23 +297,15 @@ pub fn project_centred(
         }
         iterations += 1;
         c.jacobian(x, &mut j, &mut ws);
-        let jjt = &j * j.transpose();
-        let scale = jjt.diagonal().max().max(1e-300);
-        let Some(chol) = (jjt + DMatrix::identity(m, m) * (1e-12 * scale)).cholesky() else {
-            return ProjectOutcome {
-                reason: ProjectStop::Singular,
-                iterations,
-                residual,
-            };
-        };
         // Off the manifold: a Newton step. On it but out of range: a step in the null space
         // of J that pulls bounded coordinates towards mid-range; the next iterations
         // correct the second-order drift with Newton again.
-        let dx = if !on {
-            let fv = DVector::from_column_slice(&f);
-            -(j.transpose() * chol.solve(&fv))
+        let solved = if !on {
+            let ok = normal_solve(&mut normal, j.as_slice(), &f, dx.as_mut_slice());
+            dx.neg_mut();
+            ok
         } else {
-            let mut g = DVector::zeros(n);
+            g.fill(0.0);
             for i in 0..n {
                 let (lo, hi) = (lower[i], upper[i]);
                 if lo.is_finite() && hi.is_finite() && hi > lo {
@@ -283,8 +320,20 @@ pub fn project_centred(
                     g[i] = -w * half;
                 }
             }
-            &g - j.transpose() * chol.solve(&(&j * &g))
+            mul(m, n, j.as_slice(), &g, &mut jg);
+            let ok = normal_solve(&mut normal, j.as_slice(), &jg, dx.as_mut_slice());
+            for (d, gi) in dx.iter_mut().zip(&g) {
+                *d = gi - *d;
+            }
+            ok
         };
+        if !solved {
+            return ProjectOutcome {
+                reason: ProjectStop::Singular,
+                iterations,
+                residual,
+            };
+        }
         let big = dx.amax();
         if !big.is_finite() {
             return ProjectOutcome {

@@ -1,5 +1,7 @@
 //! Small in-place dense kernels used in the inner loops (no allocation).
 
+use nalgebra::DMatrix;
+
 /// Householder QR of A (n x m, column-major in `a`, n >= m), in place.
 ///
 /// On return the Householder vectors v_j are stored in `a[j.., j]`, `beta[j]` is
@@ -171,6 +173,113 @@ pub(crate) fn lu_solve(n: usize, a: &mut [f64], b: &mut [f64]) -> bool {
     true
 }
 
+/// Above this many rows and columns nalgebra multiplies dynamic matrices with
+/// matrixmultiply's kernels; at or below it, column by column (nalgebra's `SMALL_DIM`).
+const NALGEBRA_SMALL_DIM: usize = 5;
+
+/// J J^T into `out` (made m x m), J the m x n column-major matrix in `a[..m * n]`: bit for
+/// bit what nalgebra's `&j * j.transpose()` gives, without its transposed copy, its result
+/// allocation or matrixmultiply's packing. Where nalgebra hands the product to
+/// matrixmultiply's FMA kernel (m and n above 5, a CPU with FMA and AVX2), each entry is
+/// the same chain of fused multiply-adds over the columns of J in order, four rows of a
+/// column of J J^T side by side (for m up to 19); everywhere else nalgebra computes it.
+pub fn gram(m: usize, n: usize, a: &[f64], out: &mut DMatrix<f64>) {
+    let a = &a[..m * n];
+    if out.shape() != (m, m) {
+        *out = DMatrix::zeros(m, m);
+    }
+    #[cfg(target_arch = "x86_64")]
+    if m > NALGEBRA_SMALL_DIM
+        && n > NALGEBRA_SMALL_DIM
+        && std::arch::is_x86_feature_detected!("fma")
+        && std::arch::is_x86_feature_detected!("avx2")
+    {
+        let out = out.as_mut_slice();
+        // SAFETY: the CPU has the features the functions are compiled for; `a` holds m x n
+        // values and `out` m x m.
+        match m / 4 {
+            1 => return unsafe { gram_fma::<1>(m, n, a, out) },
+            2 => return unsafe { gram_fma::<2>(m, n, a, out) },
+            3 => return unsafe { gram_fma::<3>(m, n, a, out) },
+            4 => return unsafe { gram_fma::<4>(m, n, a, out) },
+            _ => {}
+        }
+    }
+    let j = nalgebra::DMatrixView::from_slice(a, m, n);
+    *out = j * j.transpose();
+}
+
+/// [`gram`] with FMA for m = 4 B + t rows (t < 4): column c of J J^T as B vectors of four
+/// rows and t single rows, each entry fma(J[r, p], J[c, p], s) over p in order from
+/// s = +0, the order of matrixmultiply's kernel.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "fma,avx2")]
+unsafe fn gram_fma<const B: usize>(m: usize, n: usize, a: &[f64], out: &mut [f64]) {
+    use std::arch::x86_64::{_mm256_fmadd_pd, _mm256_loadu_pd, _mm256_set1_pd};
+    use std::arch::x86_64::{_mm256_setzero_pd, _mm256_storeu_pd};
+    debug_assert!(m / 4 == B && a.len() == m * n && out.len() == m * m);
+    let t = m - 4 * B;
+    let pa = a.as_ptr();
+    for c in 0..m {
+        let mut acc = [_mm256_setzero_pd(); B];
+        let mut tail = [0.0f64; 3];
+        for p in 0..n {
+            // SAFETY: p < n and c, 4 B + 3 < m index inside column p of the m x n `a`.
+            unsafe {
+                let col = pa.add(p * m);
+                let b = *col.add(c);
+                let bv = _mm256_set1_pd(b);
+                for (k, v) in acc.iter_mut().enumerate() {
+                    *v = _mm256_fmadd_pd(_mm256_loadu_pd(col.add(4 * k)), bv, *v);
+                }
+                for (i, s) in tail.iter_mut().enumerate().take(t) {
+                    *s = (*col.add(4 * B + i)).mul_add(b, *s);
+                }
+            }
+        }
+        let oc = &mut out[c * m..(c + 1) * m];
+        for (k, v) in acc.iter().enumerate() {
+            // SAFETY: 4 k + 3 < 4 B <= m, inside column c of `out`.
+            unsafe { _mm256_storeu_pd(oc.as_mut_ptr().add(4 * k), *v) };
+        }
+        oc[4 * B..].copy_from_slice(&tail[..t]);
+    }
+}
+
+/// y = J^T w for the m x n column-major J in `a`, bit for bit nalgebra's
+/// `j.transpose() * w` (its sum over the rows of J in order, products rounded apart).
+pub fn mul_transpose(m: usize, n: usize, a: &[f64], w: &[f64], y: &mut [f64]) {
+    if m == 0 {
+        y[..n].fill(0.0);
+        return;
+    }
+    for (yi, col) in y[..n].iter_mut().zip(a[..m * n].chunks_exact(m)) {
+        let mut s = col[0] * w[0];
+        for (x, wk) in col[1..].iter().zip(&w[1..m]) {
+            s += x * wk;
+        }
+        *yi = s;
+    }
+}
+
+/// y = J g for the m x n column-major J in `a`, bit for bit nalgebra's `&j * &g` (its
+/// sum over the columns of J in order, products rounded apart).
+pub fn mul(m: usize, n: usize, a: &[f64], g: &[f64], y: &mut [f64]) {
+    let (y, a) = (&mut y[..m], &a[..m * n]);
+    if n == 0 {
+        y.fill(0.0);
+        return;
+    }
+    for (yi, x) in y.iter_mut().zip(&a[..m]) {
+        *yi = x * g[0];
+    }
+    for (col, gp) in a.chunks_exact(m).zip(&g[..n]).skip(1) {
+        for (yi, x) in y.iter_mut().zip(col) {
+            *yi += x * gp;
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -289,5 +398,63 @@ mod tests {
         let mut s = vec![1.0, 2.0, 2.0, 4.0];
         let mut rhs = vec![1.0, 1.0];
         assert!(!lu_solve(2, &mut s, &mut rhs));
+    }
+
+    /// Matrices of mixed magnitudes, so that the rounding of each sum depends on its order.
+    fn mixed(rng: &mut rand_chacha::ChaCha8Rng, m: usize, n: usize) -> DMatrix<f64> {
+        use rand::RngExt;
+        DMatrix::from_fn(m, n, |_, _| {
+            rng.random_range(-1.0..1.0) * 10f64.powf(rng.random_range(-3.0..3.0))
+        })
+    }
+
+    #[test]
+    fn products_are_bit_for_bit_nalgebras() {
+        use rand::SeedableRng;
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        // Both sides of nalgebra's switch to matrixmultiply (above 5 rows and columns),
+        // the fold task's shapes (12 x 13, 12 x 19) among them.
+        for (m, n) in [
+            (1, 3),
+            (3, 5),
+            (5, 9),
+            (6, 6),
+            (7, 5),
+            (9, 7),
+            (12, 13),
+            (12, 19),
+            (13, 19),
+            (16, 27),
+            (19, 21),
+            (20, 8),
+        ] {
+            for _ in 0..50 {
+                let j = mixed(&mut rng, m, n);
+                let mut out = DMatrix::zeros(0, 0);
+                gram(m, n, j.as_slice(), &mut out);
+                let want = &j * j.transpose();
+                assert_eq!(
+                    bits(out.as_slice()),
+                    bits(want.as_slice()),
+                    "J J^T, {m} x {n}"
+                );
+                // And it is J J^T (against sums in f64 taken independently).
+                for r in 0..m {
+                    for c in 0..m {
+                        let s: f64 = (0..n).map(|p| j[(r, p)] * j[(c, p)]).sum();
+                        assert!((out[(r, c)] - s).abs() <= 1e-12 * (1.0 + s.abs()));
+                    }
+                }
+                let w = mixed(&mut rng, m, 1);
+                let mut y = vec![f64::NAN; n];
+                mul_transpose(m, n, j.as_slice(), w.as_slice(), &mut y);
+                assert_eq!(bits(&y), bits((j.transpose() * &w).as_slice()), "J^T w");
+                let g = mixed(&mut rng, n, 1);
+                let mut z = vec![f64::NAN; m];
+                mul(m, n, j.as_slice(), g.as_slice(), &mut z);
+                assert_eq!(bits(&z), bits((&j * &g).as_slice()), "J g");
+            }
+        }
     }
 }

@@ -30,5 +30,6 @@ pub use constraint::{
 };
 pub use error::{ChartError, ParamsError};
 pub use index::PointIndex;
+pub use linalg::{gram, mul, mul_transpose};
 pub use params::AtlasParams;
 pub use project::{project, ProjectOptions, ProjectOutcome, ProjectScratch, ProjectStop};
