@@ -42,6 +42,10 @@ pub const STEP_GROWTH: f64 = 1.5;
 /// Largest progress increment (progress runs 0..1, so at least 20 increments a step).
 pub const MAX_PROGRESS_STEP: f64 = 0.05;
 
+/// Share of the joint step ([`FollowOptions::max_joint_step`]) the next increment is sized
+/// for, from the joint motion per progress of the last accepted one.
+pub const JOINT_STEP_SHARE: f64 = 0.8;
+
 /// Default first progress increment ([`FollowOptions::initial_step`]).
 pub const INITIAL_PROGRESS_STEP: f64 = 0.02;
 
@@ -273,6 +277,35 @@ pub fn follow_coordinate(
     extra_locks: &[(usize, f64)],
     opts: &FollowOptions,
 ) -> Result<Vec<Vec<f64>>, FollowFailure> {
+    let mut counts = FollowCounts::default();
+    follow_counted(task, step, start, i, end, extra_locks, opts, &mut counts)
+}
+
+/// How many increments a continuation took and refused, by reason.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct FollowCounts {
+    /// Increments taken (the states after the start).
+    pub accepted: usize,
+    /// Increments refused for the joint step.
+    pub joint_step: usize,
+    /// Increments refused for the chord error.
+    pub chord_error: usize,
+    /// Increments refused for any other reason (projection, range, collision).
+    pub other: usize,
+}
+
+/// [`follow_coordinate`], adding to `counts` the increments it takes and refuses.
+#[allow(clippy::too_many_arguments)]
+pub fn follow_counted(
+    task: &FoldTask,
+    step: &Step,
+    start: &[f64],
+    i: usize,
+    end: f64,
+    extra_locks: &[(usize, f64)],
+    opts: &FollowOptions,
+    counts: &mut FollowCounts,
+) -> Result<Vec<Vec<f64>>, FollowFailure> {
     let dir = if end >= start[i] { 1.0 } else { -1.0 };
     let mut base = step.lock_values(start);
     for &(j, v) in extra_locks {
@@ -342,6 +375,9 @@ pub fn follow_coordinate(
         y[i] = next;
         let out = project_weighted(&c, &mut y, &weights, &wopts, &mut scratch.project);
         let mut refusal = (!out.converged()).then_some(StepRefusal::NoProjection(out.reason));
+        // The joint motion the increment itself needs (before the self-motion, which keeps
+        // within SELF_MOTION_REACH joint steps of x on its own).
+        let followed = max_abs_diff(&x[..nr], &y[..nr]);
         if refusal.is_none() && opts.clearance_margin > 0.0 {
             improve(task, step, &locks, &x, &mut y, opts, &mut scratch);
         }
@@ -367,11 +403,25 @@ pub fn follow_coordinate(
         }
         match refusal {
             None => {
+                counts.accepted += 1;
+                let moved = (next - x[i]).abs();
                 path.push(y.clone());
                 x = y;
                 h = (h * STEP_GROWTH).min(MAX_PROGRESS_STEP);
+                if followed > 0.0 {
+                    // At the rate of joint motion per progress just seen, an increment
+                    // of h would need followed * h / moved; keep it within a share of
+                    // the joint step instead of finding out by a refusal.
+                    let fits = JOINT_STEP_SHARE * opts.max_joint_step * moved / followed;
+                    h = h.min(fits.max(opts.min_step));
+                }
             }
             Some(reason) => {
+                match reason {
+                    StepRefusal::JointStep { .. } => counts.joint_step += 1,
+                    StepRefusal::ChordError { .. } => counts.chord_error += 1,
+                    _ => counts.other += 1,
+                }
                 h *= 0.5;
                 if h < opts.min_step {
                     return Err(FollowFailure {
