@@ -1,12 +1,13 @@
-//! Fold-task closure benchmarks: F + J at a state on the manifold, and one projection
-//! from a perturbation of 1 cm / 0.05 rad scale.
+//! Fold-task closure benchmarks: F + J at a state on the manifold, one projection from a
+//! perturbation of 1 cm / 0.05 rad scale, and J J^T of the task's J (12 x 19) by nalgebra
+//! and by `manifold::gram`, which the bounded projections and the self-motion use.
 //!
 //! cargo bench --bench task
 
 use std::sync::Arc;
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use fold_plan::manifold::{project, Constraint, ProjectOptions, ProjectScratch, WithLocks};
+use fold_plan::manifold::{gram, project, Constraint, ProjectOptions, ProjectScratch, WithLocks};
 use fold_plan::robot::Robot;
 use fold_plan::task::{build_path, Endpoint, FoldSpec, FoldTask, PathKind, StepKind};
 use nalgebra::DMatrix;
@@ -33,6 +34,16 @@ fn closure(c: &mut Criterion) {
         b.iter(|| {
             task.eval(black_box(&x), &mut f, &mut ws);
             task.jacobian(black_box(&x), &mut j, &mut ws);
+        })
+    });
+    let mut jjt = DMatrix::zeros(12, 12);
+    c.bench_function("task_JJt_nalgebra", |b| {
+        b.iter(|| black_box(black_box(&j) * j.transpose()))
+    });
+    c.bench_function("task_JJt_gram", |b| {
+        b.iter(|| {
+            gram(12, 19, black_box(j.as_slice()), &mut jjt);
+            black_box(&jjt);
         })
     });
     let locks = task.step(StepKind::Fold).lock_values(&x);
