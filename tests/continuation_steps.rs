@@ -5,6 +5,7 @@ mod common;
 
 use fold_plan::fold::continuation::{follow_counted, FollowCounts};
 use fold_plan::fold::FoldPlanOptions;
+use fold_plan::planner::max_abs_diff;
 use fold_plan::task::{build_path, Endpoint, FoldSpec, FoldTask, StepKind};
 
 #[test]
@@ -40,9 +41,7 @@ fn increments_fit_the_joint_step_without_refusals() {
         };
         assert_eq!(counts.accepted - before.accepted, states.len() - 1);
         for w in states.windows(2) {
-            let jump = (0..nr)
-                .map(|k| (w[1][k] - w[0][k]).abs())
-                .fold(0.0, f64::max);
+            let jump = max_abs_diff(&w[0][..nr], &w[1][..nr]);
             assert!(jump <= opts.max_joint_step, "a joint step of {jump}");
         }
         folds += 1;

@@ -95,7 +95,13 @@ impl Normal {
 fn normal_solve(nb: &mut Normal, j: &[f64], r: &[f64], y: &mut [f64]) -> bool {
     let (m, n) = (nb.w.len(), y.len());
     gram(m, n, j, &mut nb.jjt);
-    let scale = nb.jjt.diagonal().max().max(1e-300);
+    // nalgebra's `diagonal().max()` (from the first entry, f64::max; 0 when empty), without
+    // its vector.
+    let scale = (0..m)
+        .map(|i| nb.jjt[(i, i)])
+        .reduce(f64::max)
+        .unwrap_or(0.0)
+        .max(1e-300);
     let d = 1e-12 * scale;
     if d.is_finite() {
         // x + 0 d = x off the diagonal (J J^T holds no -0: its sums start from +0).
