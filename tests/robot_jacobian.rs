@@ -69,3 +69,94 @@ fn jacobian_buffer_shape_is_checked() {
         .unwrap_err();
     assert!(err.to_string().contains("6 x 13"), "{err}");
 }
+
+/// A chain with every kind of joint before and after the others: a revolute joint, one
+/// that mimics it with a multiplier, a prismatic joint, then a revolute one.
+const MIXED: &str = r#"<robot name="mixed">
+  <link name="base"/><link name="l1"/><link name="l2"/><link name="l3"/><link name="tip"/>
+  <joint name="a" type="revolute"><parent link="base"/><child link="l1"/>
+    <origin xyz="0 0 0.3"/><axis xyz="0 0 1"/><limit lower="-2" upper="2" velocity="1" effort="1"/></joint>
+  <joint name="b" type="revolute"><parent link="l1"/><child link="l2"/>
+    <origin xyz="0.4 0 0" rpy="0.2 0 0"/><axis xyz="0 1 0"/><limit lower="-3" upper="3" velocity="1" effort="1"/>
+    <mimic joint="a" multiplier="-1.5" offset="0.25"/></joint>
+  <joint name="c" type="prismatic"><parent link="l2"/><child link="l3"/>
+    <origin xyz="0.2 0 0.1" rpy="0 0.3 0"/><axis xyz="1 0 0"/><limit lower="0" upper="0.5" velocity="1" effort="1"/></joint>
+  <joint name="d" type="revolute"><parent link="l3"/><child link="tip"/>
+    <origin xyz="0.1 0.05 0" rpy="0.4 0 0.2"/><axis xyz="0.6 0 0.8"/><limit lower="-2" upper="2" velocity="1" effort="1"/></joint>
+</robot>"#;
+
+/// sum W .* J(q) for `frame`.
+fn contraction(robot: &fold_plan::robot::Robot, q: &[f64], frame: &str, w: &DMatrix<f64>) -> f64 {
+    let mut fk = FkData::new(robot);
+    let mut j = DMatrix::zeros(6, robot.dof());
+    robot.forward_kinematics(q, &mut fk).unwrap();
+    robot
+        .frame_jacobian(&fk, robot.frame(frame).unwrap(), &mut j)
+        .unwrap();
+    j.component_mul(w).sum()
+}
+
+#[test]
+fn jacobian_contraction_gradients_equal_central_differences() {
+    use rand::{RngExt, SeedableRng};
+    let clopema = common::clopema();
+    let mixed = fold_plan::robot::Robot::from_urdf_str(MIXED, "mixed").unwrap();
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
+    let cases = [
+        (&clopema, "r1_ee"),
+        (&clopema, "r2_ee"),
+        (&clopema, "r2_link_5"),
+        (&mixed, "tip"),
+        (&mixed, "l2"),
+    ];
+    let h = 1e-5;
+    for (robot, frame) in cases {
+        let n = robot.dof();
+        let mut fk = FkData::new(robot);
+        for q in common::random_configs(robot, 20, 7) {
+            let w = DMatrix::from_fn(6, n, |_, _| rng.random_range(-1.0..1.0));
+            robot.forward_kinematics(&q, &mut fk).unwrap();
+            let mut g = vec![0.0; n];
+            robot
+                .jacobian_contraction_gradient(
+                    &fk,
+                    robot.frame(frame).unwrap(),
+                    &w.as_view(),
+                    &mut g,
+                )
+                .unwrap();
+            for b in 0..n {
+                let (mut qp, mut qm) = (q.clone(), q.clone());
+                qp[b] += h;
+                qm[b] -= h;
+                let fd = (contraction(robot, &qp, frame, &w) - contraction(robot, &qm, frame, &w))
+                    / (2.0 * h);
+                assert!(
+                    (g[b] - fd).abs() <= 1e-7 * (1.0 + fd.abs()),
+                    "{frame} joint {b}: {} against {fd} at {q:?}",
+                    g[b]
+                );
+            }
+        }
+    }
+    // The gradient is added to what `out` holds, and shapes are checked.
+    let mut fk = FkData::new(&mixed);
+    mixed
+        .forward_kinematics(&[0.3, 0.2, -0.4], &mut fk)
+        .unwrap();
+    let w = DMatrix::from_element(6, 3, 1.0);
+    let tip = mixed.frame("tip").unwrap();
+    let (mut g0, mut g1) = (vec![0.0; 3], vec![5.0; 3]);
+    mixed
+        .jacobian_contraction_gradient(&fk, tip, &w.as_view(), &mut g0)
+        .unwrap();
+    mixed
+        .jacobian_contraction_gradient(&fk, tip, &w.as_view(), &mut g1)
+        .unwrap();
+    assert_eq!(g1, g0.iter().map(|v| v + 5.0).collect::<Vec<_>>());
+    assert!(g0[..2].iter().all(|v| v.abs() > 1e-3), "{g0:?}");
+    let wrong = DMatrix::zeros(6, 2);
+    assert!(mixed
+        .jacobian_contraction_gradient(&fk, tip, &wrong.as_view(), &mut g0)
+        .is_err());
+}

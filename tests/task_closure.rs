@@ -340,3 +340,48 @@ fn clearance_gradient_equals_central_differences() {
         "{matched} of {tried} gradients match central differences (misses: {worst:?})"
     );
 }
+
+/// Issue 18: the self-motion's manipulability gradient is analytic. Against central
+/// differences of its value in the robot joints, and its value against the manipulability
+/// of the closure Jacobian's robot columns, with which it agrees on the manifold.
+#[test]
+fn manipulability_gradient_equals_central_differences() {
+    let task = towel(PathKind::Circular);
+    let nr = task.robot().dof();
+    let mut ts = task.scratch();
+    let value = |x: &[f64], ts: &mut fold_plan::task::TaskScratch| {
+        task.manipulability_gradient(x, &mut vec![0.0; nr], ts)
+            .unwrap()
+    };
+    for q in common::random_configs(task.robot(), 30, 5) {
+        let mut x = vec![0.0; task.ambient_dim()];
+        x[..nr].copy_from_slice(&q);
+        let mut g = vec![0.0; nr];
+        let v = task.manipulability_gradient(&x, &mut g, &mut ts).unwrap();
+        assert!(v.is_finite());
+        let h = 1e-6;
+        for b in 0..nr {
+            let (mut xp, mut xm) = (x.clone(), x.clone());
+            xp[b] += h;
+            xm[b] -= h;
+            let fd = (value(&xp, &mut ts) - value(&xm, &mut ts)) / (2.0 * h);
+            assert!(
+                (g[b] - fd).abs() <= 1e-6 * (1.0 + fd.abs()),
+                "joint {b}: {} against {fd}",
+                g[b]
+            );
+        }
+    }
+    let mut j = DMatrix::zeros(task.codim(), task.ambient_dim());
+    let mut compared = 0;
+    for (_, x) in manifold_states(&task, 3) {
+        if task.residual(&x, &mut ts) > 1e-8 {
+            continue;
+        }
+        let closure = fold_plan::fold::self_motion::manipulability(&task, &x, &mut j, &mut ts);
+        let v = value(&x, &mut ts);
+        assert!((closure - v).abs() < 1e-7, "{closure} against {v}");
+        compared += 1;
+    }
+    assert!(compared >= 5, "only {compared} states on the manifold");
+}

@@ -28,9 +28,6 @@ pub const SINGULAR_MANIPULABILITY: f64 = -10.0;
 /// Gradient steps of one self-motion (the rest happens over the following increments).
 pub const SELF_MOTION_STEPS: usize = 3;
 
-/// Central-difference step of the manipulability's gradient along the null space.
-pub const MANIPULABILITY_FD_STEP: f64 = 1e-3;
-
 /// Length of one gradient step, in joint steps (its largest joint change).
 pub const SELF_MOTION_STEP: f64 = 0.2;
 
@@ -148,7 +145,8 @@ pub const QR_RANK_THRESHOLD: f64 = 1e-5;
 
 /// Moves y in the null space of the locked closure (progress held) by gradient ascent on
 /// [`objective`]: the clearance and range terms by their analytic gradients, the
-/// manipulability by central differences along the null-space basis. Re-projects after
+/// manipulability by its analytic gradient in the robot joints
+/// ([`FoldTask::manipulability_gradient`]), each taken along the null-space basis. Re-projects after
 /// every move and keeps within [`SELF_MOTION_REACH`] joint steps of `prev`; a move that
 /// does not improve the objective, does not re-project or reaches too far is not taken.
 pub fn improve(
@@ -182,20 +180,19 @@ pub fn improve(
     let nr = task.robot().dof();
     let mut g = vec![0.0; n];
     let mut g1 = vec![0.0; n];
-    let mut probe = vec![0.0; n];
     let mut grad = DVector::zeros(n);
+    let mut gm = vec![0.0; nr];
     let mut f0 = objective(task, step, y, margin, &mut jt, &mut g, ts);
-    let h = MANIPULABILITY_FD_STEP;
     for _ in 0..SELF_MOTION_STEPS {
         grad.fill(0.0);
+        // The manipulability's gradient in the robot joints (none where its Jacobian is
+        // singular: the objective's value then says so).
+        gm.fill(0.0);
+        if task.manipulability_gradient(y, &mut gm, ts).is_none() {
+            gm.fill(0.0);
+        }
         for t in &basis {
-            let mut m_at = |sign: f64| {
-                for ((p, a), b) in probe.iter_mut().zip(y.iter()).zip(t.iter()) {
-                    *p = a + sign * h * b;
-                }
-                manipulability(task, &probe, &mut jt, ts)
-            };
-            let dm = (m_at(1.0) - m_at(-1.0)) / (2.0 * h);
+            let dm = t.iter().zip(&gm).map(|(a, b)| a * b).sum::<f64>();
             let along =
                 t.iter().zip(&g).map(|(a, b)| a * b).sum::<f64>() + MANIPULABILITY_WEIGHT * dm;
             grad.axpy(along, t, 1.0);

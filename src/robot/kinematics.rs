@@ -127,4 +127,71 @@ impl Robot {
         }
         Ok(())
     }
+
+    /// The gradient of the contraction sum_{r,c} W[r,c] J[r,c](q) of `frame`'s geometric
+    /// Jacobian J ([`Robot::frame_jacobian`]) with a weight W held fixed: `out[b]` gets
+    /// d/dq_b of it added, at the configuration whose kinematics `data` holds. `w` is 6 x
+    /// dof (rows as J's: linear, then angular).
+    ///
+    /// The derivatives of J's columns are those of the kinematic Hessian of a serial
+    /// chain: a revolute joint b before joint c in the chain turns c's column about b's
+    /// axis (d J_c / d q_b = z_b x J_c, both halves); a joint b at or after c moves the
+    /// frame's origin, which changes the linear half of a revolute c's column by
+    /// z_c x v_b, v_b the linear half of b's column (see Haviland and Corke, "Manipulator
+    /// differential kinematics, part I", IEEE RAM 2023). The contraction turns each
+    /// double sum over the chain into a prefix or suffix sum, so the cost is linear in the
+    /// chain's length and nothing is allocated. Mimic joints count with their multiplier,
+    /// as in [`Robot::point_jacobian`].
+    pub fn jacobian_contraction_gradient(
+        &self,
+        data: &FkData,
+        frame: FrameId,
+        w: &nalgebra::DMatrixView<'_, f64>,
+        out: &mut [f64],
+    ) -> Result<(), RobotError> {
+        if w.nrows() != 6 || w.ncols() != self.dof() || out.len() != self.dof() {
+            return Err(RobotError::JacobianShape {
+                rows: w.nrows(),
+                cols: w.ncols(),
+                expected: self.dof(),
+            });
+        }
+        let p = data.poses[frame.0].translation.vector;
+        let chain = &self.chain[frame.0];
+        // A chain joint's axis, its column's halves (unscaled), multiplier, and whether it
+        // turns.
+        let column = |j: usize| {
+            let joint = &self.joints[j];
+            let k = joint.mimic.map_or(1.0, |m| m.multiplier);
+            let child = &data.poses[joint.child];
+            let z = child.rotation * joint.axis.into_inner();
+            match joint.kind {
+                JointKind::Prismatic => (z, z, Vector3::zeros(), k, false),
+                _ => (z, z.cross(&(p - child.translation.vector)), z, k, true),
+            }
+        };
+        let w_lin = |a: usize| Vector3::new(w[(0, a)], w[(1, a)], w[(2, a)]);
+        let w_ang = |a: usize| Vector3::new(w[(3, a)], w[(4, a)], w[(5, a)]);
+        // Joints b at or after c: sum over c <= b of k_c (W_lin[c] x z_c) (revolute c),
+        // dotted with k_b v_b.
+        let mut prefix = Vector3::zeros();
+        for &(a, j) in chain {
+            let (z, lin, _, k, turns) = column(j);
+            if turns {
+                prefix += w_lin(a).cross(&z) * k;
+            }
+            out[a] += k * lin.dot(&prefix);
+        }
+        // Revolute b before c: sum over c > b of k_c (J_c x W[c]) (both halves), dotted with
+        // k_b z_b.
+        let mut suffix = Vector3::zeros();
+        for &(a, j) in chain.iter().rev() {
+            let (z, lin, ang, k, turns) = column(j);
+            if turns {
+                out[a] += k * z.dot(&suffix);
+            }
+            suffix += (lin.cross(&w_lin(a)) + ang.cross(&w_ang(a))) * k;
+        }
+        Ok(())
+    }
 }

@@ -663,6 +663,49 @@ impl FoldTask {
         }
     }
 
+    /// The manipulability of the robot part at x, the mean log of the singular values of
+    /// G, the grippers' geometric Jacobians stacked (log det(G G^T) / 2m, m = 6 per
+    /// gripper), and its gradient in the robot joints, added to `grad` (length dof).
+    /// None (and `grad` as it was) where G G^T is singular.
+    ///
+    /// G is the robot columns of the closure's Jacobian with the angular rows taken as
+    /// they are rather than through the inverse left Jacobian of the closure's rotation
+    /// error, with which they agree on the manifold (to first order in the residual). The
+    /// gradient is analytic: d/dq_b = <(G G^T)^{-1} G, dG/dq_b> / m, the contraction's
+    /// gradient from [`Robot::jacobian_contraction_gradient`].
+    pub fn manipulability_gradient(
+        &self,
+        x: &[f64],
+        grad: &mut [f64],
+        s: &mut TaskScratch,
+    ) -> Option<f64> {
+        let s = self.fit(s);
+        let nr = self.robot.dof();
+        let m = self.codim();
+        if !self.cached_fk(s, x) {
+            return None;
+        }
+        let mut g = DMatrix::zeros(m, nr);
+        for (k, (_, frame, _, _)) in self.grippers.iter().enumerate() {
+            self.robot.frame_jacobian(&s.fk, *frame, &mut s.jac).ok()?;
+            g.view_mut((6 * k, 0), (6, nr)).copy_from(&s.jac);
+        }
+        let mut a = DMatrix::zeros(m, m);
+        crate::manifold::gram(m, nr, g.as_slice(), &mut a);
+        let ch = a.cholesky()?;
+        let value = ch.l_dirty().diagonal().iter().map(|d| d.ln()).sum::<f64>() / m as f64;
+        // W = (G G^T)^{-1} G / m.
+        ch.solve_mut(&mut g);
+        g /= m as f64;
+        for (k, (_, frame, _, _)) in self.grippers.iter().enumerate() {
+            let w = g.rows(6 * k, 6);
+            self.robot
+                .jacobian_contraction_gradient(&s.fk, *frame, &w, grad)
+                .ok()?;
+        }
+        Some(value)
+    }
+
     /// The first coordinate of x outside the ranges of `step`, as (index, value, lower,
     /// upper).
     pub fn range_violation(&self, step: &Step, x: &[f64]) -> Option<(usize, f64, f64, f64)> {
