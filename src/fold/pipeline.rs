@@ -275,10 +275,11 @@ fn complete_from_end(
 }
 
 /// The rest of an attempt once its fold is known, on two threads: the grasp states
-/// (`grasp`, d_f = 0 first) and the approach to them on one; the release (`release`, or
-/// followed from the fold's end) and the fold's shortening on the other. A failure on
-/// one side stops the other's shortening; the failure reported is the one the
-/// sequential order meets first ([`first_failure`]). Then [`finish`].
+/// (`grasp`, d_f = 0 first), the release (`release`, or followed from the fold's end)
+/// and the approach to the grasp on one; the fold's shortening on the other (it needs
+/// the release only where the shortened fold ends where the fold did). A failure on the
+/// first side stops the shortening; the failures come in the sequential order: the
+/// grasp's, the release's, then the approach's. Then [`finish`].
 fn complete(
     task: &Arc<FoldTask>,
     fold: States,
@@ -287,21 +288,37 @@ fn complete(
     grasp: impl FnOnce() -> Result<States, AttemptFailure> + Send,
 ) -> Result<(Plan, VerifyReport), AttemptFailure> {
     let abandon = &AtomicBool::new(false);
-    let (front, back) = rayon::join(
+    let (front, shortened) = rayon::join(
         || {
             let grasp = abandoning(grasp(), abandon)?;
-            let approach = abandoning(approach_to(task, &grasp[0], opts), abandon)?;
-            Ok((grasp, approach))
-        },
-        move || {
             let release = match release {
                 Some(r) => r,
                 None => abandoning(release_from(task, &fold, opts), abandon)?,
             };
-            Ok(shorten_fold(task, fold, release, opts, abandon))
+            let approach = abandoning(approach_to(task, &grasp[0], opts), abandon)?;
+            Ok((grasp, release, approach))
         },
+        || shorten_fold(task, &fold, opts, abandon),
     );
-    finish(task, first_failure(front, back)?, opts)
+    let (grasp, release, approach) = front?;
+    let shortened = shortened.map(|(short, again)| {
+        let release = again.unwrap_or_else(|| release.clone());
+        (short, release)
+    });
+    let fold = FoldParts {
+        fold,
+        release,
+        shortened,
+    };
+    finish(
+        task,
+        Parts {
+            approach,
+            grasp,
+            fold,
+        },
+        opts,
+    )
 }
 
 fn plan_from(
@@ -353,24 +370,6 @@ fn abandoning<T>(r: Result<T, AttemptFailure>, abandon: &AtomicBool) -> Result<T
     r
 }
 
-/// The grasp and approach (`front`) and the fold and release (`back`) of an attempt, or
-/// the failure the sequential pipeline would have met first: the grasp's, the release's,
-/// then the approach's.
-fn first_failure(
-    front: Result<(States, States), AttemptFailure>,
-    back: Result<FoldParts, AttemptFailure>,
-) -> Result<Parts, AttemptFailure> {
-    match (front, back) {
-        (Err(e @ AttemptFailure::Follow { .. }), _) => Err(e),
-        (_, Err(e)) | (Err(e), _) => Err(e),
-        (Ok((grasp, approach)), Ok(fold)) => Ok(Parts {
-            approach,
-            grasp,
-            fold,
-        }),
-    }
-}
-
 /// A step's states.
 type States = Vec<Vec<f64>>;
 
@@ -419,23 +418,19 @@ fn approach_to(
         .map_err(|e| AttemptFailure::Approach(Box::new(e)))
 }
 
-/// The fold shortened on its manifold ([`shorten_step`]) and the release followed again
-/// from where the shortened fold ends; `abandon` stops the shortening early (its result
-/// is then not used).
+/// The fold shortened on its manifold ([`shorten_step`]), with the release followed
+/// again from where the shortened fold ends if that is not where the fold ended (None
+/// there: the fold's release serves); None where there is no shortening or the release
+/// from the new end fails. `abandon` stops the shortening early (its result is then not
+/// used).
 fn shorten_fold(
     task: &FoldTask,
-    fold: Vec<Vec<f64>>,
-    release: Vec<Vec<f64>>,
+    fold: &[Vec<f64>],
     opts: &FoldPlanOptions,
     abandon: &AtomicBool,
-) -> FoldParts {
-    let mut parts = FoldParts {
-        fold,
-        release,
-        shortened: None,
-    };
+) -> Option<(States, Option<States>)> {
     if opts.shortcuts == 0 && opts.relax_sweeps == 0 {
-        return parts;
+        return None;
     }
     let o = ShortenOptions {
         attempts: opts.shortcuts,
@@ -444,20 +439,15 @@ fn shorten_fold(
         max_joint_step: opts.verify.max_joint_step,
         seed: opts.seed,
     };
-    let short = shorten_step(task, StepKind::Fold, parts.fold.clone(), &o, &|| {
+    let short = shorten_step(task, StepKind::Fold, fold.to_vec(), &o, &|| {
         abandon.load(Ordering::Relaxed) || opts.deadline.passed()
     });
     let end = short.last().expect("a step has states");
-    // Where the fold now ends elsewhere, the release is followed again from there.
-    let release = if Some(end) == parts.fold.last() {
-        Ok(parts.release.clone())
-    } else {
-        follow(task, task.step(StepKind::Release), end, &opts.follow)
-    };
-    if let Ok(release) = release {
-        parts.shortened = Some((short, release));
+    if Some(end) == fold.last() {
+        return Some((short, None));
     }
-    parts
+    let release = follow(task, task.step(StepKind::Release), end, &opts.follow).ok()?;
+    Some((short, Some(release)))
 }
 
 /// The plan from its closed-chain parts, timed and verified: the approach from the task's

@@ -128,7 +128,6 @@ pub fn timed_plan(
     vopts: &VerifyOptions,
 ) -> Result<(Plan, VerifyReport, TimingReport), AttemptFailure> {
     let clock = std::time::Instant::now();
-    let fail = |w: String| AttemptFailure::Timing(w);
     let mut raw: Vec<Vec<Vec<f64>>> = steps.iter().map(|s| s.states.clone()).collect();
     let mut knots: Vec<Vec<usize>> = steps
         .iter()
@@ -161,7 +160,6 @@ pub fn timed_plan(
         d1: vec![0.0; task.coordinates().len()],
         d2: vec![0.0; task.coordinates().len()],
     };
-    let mut fk = FkData::new(robot);
     let mut verify_seconds = 0.0;
     let accel: Vec<f64> = robot
         .acceleration_limits()
@@ -173,79 +171,45 @@ pub fn timed_plan(
     let mut pieces: Vec<Piece> = Vec::with_capacity(steps.len());
     let mut stale = vec![true; steps.len()];
     for round in 0..=timing.refinements {
-        let mut built = std::mem::take(&mut pieces).into_iter();
-        for (k, st) in steps.iter().enumerate() {
-            let last = built.next();
-            if let (Some(p), false) = (last, stale[k]) {
-                pieces.push(p);
-                continue;
+        // The steps whose pieces are stale, built side by side (each from its own inputs
+        // only, so in any order the same); the first failure in step order is the one
+        // returned, as one at a time.
+        let mut prev: Vec<Option<Piece>> =
+            std::mem::take(&mut pieces).into_iter().map(Some).collect();
+        prev.resize_with(steps.len(), || None);
+        let mut built: Vec<Option<Result<(Piece, bool), AttemptFailure>>> =
+            (0..steps.len()).map(|_| None).collect();
+        let inputs = raw
+            .iter_mut()
+            .zip(knots.iter_mut())
+            .zip(density.iter_mut())
+            .zip(slow.iter_mut())
+            .map(|(((r, k), d), s)| StepInputs {
+                raw: r,
+                knots: k,
+                density: d,
+                slow: s,
+            });
+        let limits = (&bounds, accel.as_slice());
+        rayon::scope(|scope| {
+            for ((((st, old), out), inputs), &stale_k) in steps
+                .iter()
+                .zip(prev)
+                .zip(built.iter_mut())
+                .zip(inputs)
+                .zip(stale.iter())
+            {
+                match old {
+                    Some(p) if !stale_k => *out = Some(Ok((p, false))),
+                    _ => scope.spawn(move |_| {
+                        *out = Some(build_step(task, st, inputs, timing, vopts, limits));
+                    }),
+                }
             }
-            // Built and timed; where the finite-difference accelerations of its states
-            // exceed the limits, the grid is made denser there and the step built again.
-            let mut tries = 0;
-            let piece = loop {
-                if timing.deadline.passed() {
-                    return Err(AttemptFailure::TimeLimit);
-                }
-                let p = build_piece(
-                    task,
-                    st.kind,
-                    &raw[k],
-                    &knots[k],
-                    &density[k],
-                    timing,
-                    vopts.segment_tolerance,
-                    &mut sc,
-                )
-                .and_then(|mut p| {
-                    time_piece(task, &mut p, timing, &bounds, &slow[k], &mut fk)?;
-                    Ok(p)
-                })
-                .map_err(|w| fail(format!("{} step: {w}", st.kind.name())))?;
-                let mut again = false;
-                // A sample outside the step's ranges: the spline overshoots between its
-                // knots there, and gets a knot more (from the back, so that the knots
-                // still to refine keep their places).
-                let step = task.step(st.kind);
-                let mut outside: Vec<usize> = Vec::new();
-                for (x, &g) in p.grid_states.iter().zip(&p.grid) {
-                    if task.range_violation(step, x).is_some() {
-                        let iv = p.knot_interval(g);
-                        if !outside.contains(&iv) {
-                            outside.push(iv);
-                        }
-                    }
-                }
-                for &iv in outside.iter().rev() {
-                    if refine(task, &p, &mut raw[k], &mut knots[k], iv, &mut sc) {
-                        let (d, f) = (density[k][iv], slow[k][iv]);
-                        density[k].insert(iv, d);
-                        slow[k].insert(iv, f);
-                        again = true;
-                    }
-                }
-                if outside.is_empty() {
-                    for iv in p.fast_intervals(&bounds.velocity, &accel, vopts.dynamics_slack) {
-                        let Some(d) = density[k].get_mut(iv) else {
-                            continue;
-                        };
-                        if *d < MAX_DENSITY {
-                            *d *= 2;
-                            again = true;
-                        } else if slow[k][iv] > MIN_SLOW {
-                            // As dense as allowed: a stricter limit on this interval.
-                            slow[k][iv] *= SLOWER;
-                            again = true;
-                        }
-                    }
-                }
-                tries += 1;
-                if !again || tries > DENSER_TRIES {
-                    // Out of tries, the inputs changed after this piece: stale.
-                    stale[k] = again;
-                    break p;
-                }
-            };
+        });
+        for (k, b) in built.into_iter().enumerate() {
+            let (piece, again) = b.expect("every step is built or kept")?;
+            stale[k] = again;
             pieces.push(piece);
         }
         let (plan, owners) = sample(task, &pieces, timing, nr, &mut sc);
@@ -324,6 +288,99 @@ pub fn timed_plan(
         }
     }
     unreachable!("the last round returns")
+}
+
+/// One step's inputs to its piece, refined as its piece is built.
+struct StepInputs<'a> {
+    raw: &'a mut Vec<Vec<f64>>,
+    knots: &'a mut Vec<usize>,
+    density: &'a mut Vec<usize>,
+    slow: &'a mut Vec<f64>,
+}
+
+/// One step's piece, built and timed: where a sample leaves the step's ranges, its knot
+/// interval gets a knot more; where the finite-difference accelerations of its states
+/// exceed the limits, the grid is made denser there (or the interval's limits stricter);
+/// and the step is built again, up to [`DENSER_TRIES`] times. Returns the piece and
+/// whether its inputs changed after it was built (then it is stale).
+fn build_step(
+    task: &FoldTask,
+    st: &StepStates,
+    w: StepInputs<'_>,
+    timing: &TimingOptions,
+    vopts: &VerifyOptions,
+    (bounds, accel): (&JointBounds, &[f64]),
+) -> Result<(Piece, bool), AttemptFailure> {
+    let mut sc = Scratch {
+        fixed: None,
+        y: vec![0.0; task.coordinates().len()],
+        d1: vec![0.0; task.coordinates().len()],
+        d2: vec![0.0; task.coordinates().len()],
+    };
+    let mut fk = FkData::new(task.robot());
+    let mut tries = 0;
+    loop {
+        if timing.deadline.passed() {
+            return Err(AttemptFailure::TimeLimit);
+        }
+        let p = build_piece(
+            task,
+            st.kind,
+            w.raw,
+            w.knots,
+            w.density,
+            timing,
+            vopts.segment_tolerance,
+            &mut sc,
+        )
+        .and_then(|mut p| {
+            time_piece(task, &mut p, timing, bounds, w.slow, &mut fk)?;
+            Ok(p)
+        })
+        .map_err(|why| AttemptFailure::Timing(format!("{} step: {why}", st.kind.name())))?;
+        let mut again = false;
+        // A sample outside the step's ranges: the spline overshoots between its knots
+        // there, and gets a knot more (from the back, so that the knots still to refine
+        // keep their places).
+        let step = task.step(st.kind);
+        let mut outside: Vec<usize> = Vec::new();
+        for (x, &g) in p.grid_states.iter().zip(&p.grid) {
+            if task.range_violation(step, x).is_some() {
+                let iv = p.knot_interval(g);
+                if !outside.contains(&iv) {
+                    outside.push(iv);
+                }
+            }
+        }
+        for &iv in outside.iter().rev() {
+            if refine(task, &p, w.raw, w.knots, iv, &mut sc) {
+                let (d, f) = (w.density[iv], w.slow[iv]);
+                w.density.insert(iv, d);
+                w.slow.insert(iv, f);
+                again = true;
+            }
+        }
+        if outside.is_empty() {
+            for iv in p.fast_intervals(&bounds.velocity, accel, vopts.dynamics_slack) {
+                let Some(d) = w.density.get_mut(iv) else {
+                    continue;
+                };
+                if *d < MAX_DENSITY {
+                    *d *= 2;
+                    again = true;
+                } else if w.slow[iv] > MIN_SLOW {
+                    // As dense as allowed: a stricter limit on this interval.
+                    w.slow[iv] *= SLOWER;
+                    again = true;
+                }
+            }
+        }
+        tries += 1;
+        if !again || tries > DENSER_TRIES {
+            // Out of tries, the inputs changed after this piece: stale.
+            return Ok((p, again));
+        }
+    }
 }
 
 /// Violations a knot more can mend: the spline left the planned path there.
