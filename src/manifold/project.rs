@@ -1,12 +1,15 @@
 //! Newton projection onto {x : F(x) = 0} with minimum-norm steps.
 //!
-//! Each iteration solves J(x) dx = -F(x) for the dx of least norm,
-//! dx = -J^+ F = -Q R^{-T} F from a Householder QR of J^T (Kingston et al., IJRR
-//! 2019, eq. 5; the same step as OMPL's `Constraint::project`), limits |dx|, and
-//! stops with a typed reason. Nothing is allocated inside the loop.
+//! Each iteration solves J(x) dx = -F(x) for the dx of least norm, dx = -J^+ F
+//! (Kingston et al., IJRR 2019, eq. 5; the same step as OMPL's `Constraint::project`):
+//! from the normal equations, dx = -J^T (J J^T)^-1 F by a Cholesky factorisation of
+//! J J^T, where its pivots show J well conditioned ([`NORMAL_PIVOT`]), else as
+//! -Q R^{-T} F from a Householder QR of J^T, which also tells a rank loss. It limits
+//! |dx| and stops with a typed reason. Nothing is allocated inside the loop (but for
+//! J J^T's buffer after a failed factorisation).
 use super::constraint::{Constraint, Workspace};
-use super::linalg::{householder_qr, min_norm_solve};
-use nalgebra::DMatrix;
+use super::linalg::{gram, householder_qr, min_norm_solve, mul_transpose};
+use nalgebra::{Cholesky, DMatrix, DVector};
 use serde::{Deserialize, Serialize};
 
 /// Default tolerance on ||F|| (reference setting of PEER-PROBLEMS.md).
@@ -85,6 +88,9 @@ pub struct ProjectScratch {
     rdiag: Vec<f64>,
     dx: Vec<f64>,
     neg_f: Vec<f64>,
+    /// J J^T and its Cholesky factor, and the normal equations' right-hand side.
+    jjt: DMatrix<f64>,
+    w: DVector<f64>,
     ws: Workspace,
 }
 
@@ -102,6 +108,8 @@ impl ProjectScratch {
             rdiag: vec![0.0; m],
             dx: vec![0.0; n],
             neg_f: vec![0.0; m],
+            jjt: DMatrix::zeros(m, m),
+            w: DVector::zeros(m),
             ws: Workspace::new(),
         }
     }
@@ -116,6 +124,35 @@ impl ProjectScratch {
 
 fn norm(v: &[f64]) -> f64 {
     v.iter().map(|a| a * a).sum::<f64>().sqrt()
+}
+
+/// Smallest pivot of the Cholesky factor of J J^T, relative to J's largest entry, at
+/// which [`project`] takes the normal equations' step. Its pivots are the QR's of J^T up
+/// to rounding, which in J J^T grows with the square of J's condition: at 1e-5 it leaves
+/// them about 4e-5 of their size for a 12 x 19 J, far above the QR's rank threshold
+/// (`singular_threshold`, 1e-10), which the QR alone decides below this.
+pub const NORMAL_PIVOT: f64 = 1e-5;
+
+/// The minimum-norm Newton step dx = -J^T (J J^T)^-1 F into `s.dx`, if the Cholesky
+/// factor of J J^T has no pivot at or below `pivot` (else false, `s.dx` unset).
+fn normal_step(s: &mut ProjectScratch, pivot: f64) -> bool {
+    let (n, m) = (s.n, s.m);
+    gram(m, n, s.jac.as_slice(), &mut s.jjt);
+    let Some(chol) = Cholesky::new(std::mem::replace(&mut s.jjt, DMatrix::zeros(0, 0))) else {
+        return false;
+    };
+    let l = chol.l_dirty();
+    if (0..m).any(|i| !(l[(i, i)] > pivot)) {
+        s.jjt = chol.unpack_dirty();
+        return false;
+    }
+    for (w, f) in s.w.iter_mut().zip(&s.f) {
+        *w = -f;
+    }
+    chol.solve_mut(&mut s.w);
+    s.jjt = chol.unpack_dirty();
+    mul_transpose(m, n, s.jac.as_slice(), s.w.as_slice(), &mut s.dx);
+    true
 }
 
 /// Projects `x` onto the manifold of `c` in place by Newton iterations with
@@ -173,42 +210,55 @@ pub fn project(
         }
         iterations += 1;
         c.jacobian(x, &mut scratch.jac, &mut scratch.ws);
-        // A = J^T, column-major n x m: column i is row i of J.
-        let mut scale: f64 = 0.0;
-        for i in 0..m {
-            for r in 0..n {
-                let v = scratch.jac[(i, r)];
-                scratch.a[i * n + r] = v;
-                scale = scale.max(v.abs());
-            }
-        }
-        let pivot = householder_qr(n, m, &mut scratch.a, &mut scratch.beta, &mut scratch.rdiag);
-        if !pivot.is_finite() || !scale.is_finite() {
+        let scale = scratch
+            .jac
+            .as_slice()
+            .iter()
+            .fold(0.0_f64, |s, v| s.max(v.abs()));
+        if !scale.is_finite() {
             return ProjectOutcome {
                 reason: ProjectStop::NonFinite,
                 iterations,
                 residual,
             };
         }
-        if pivot <= opts.singular_threshold * scale.max(1e-300) {
-            return ProjectOutcome {
-                reason: ProjectStop::Singular,
-                iterations,
-                residual,
-            };
+        // The step from the normal equations where J is well conditioned; else (and to
+        // tell a rank loss) from the QR of J^T.
+        if !normal_step(scratch, NORMAL_PIVOT * scale) {
+            // A = J^T, column-major n x m: column i is row i of J.
+            for i in 0..m {
+                for r in 0..n {
+                    scratch.a[i * n + r] = scratch.jac[(i, r)];
+                }
+            }
+            let pivot = householder_qr(n, m, &mut scratch.a, &mut scratch.beta, &mut scratch.rdiag);
+            if !pivot.is_finite() {
+                return ProjectOutcome {
+                    reason: ProjectStop::NonFinite,
+                    iterations,
+                    residual,
+                };
+            }
+            if pivot <= opts.singular_threshold * scale.max(1e-300) {
+                return ProjectOutcome {
+                    reason: ProjectStop::Singular,
+                    iterations,
+                    residual,
+                };
+            }
+            for i in 0..m {
+                scratch.neg_f[i] = -scratch.f[i];
+            }
+            min_norm_solve(
+                n,
+                m,
+                &scratch.a,
+                &scratch.beta,
+                &scratch.rdiag,
+                &scratch.neg_f,
+                &mut scratch.dx,
+            );
         }
-        for i in 0..m {
-            scratch.neg_f[i] = -scratch.f[i];
-        }
-        min_norm_solve(
-            n,
-            m,
-            &scratch.a,
-            &scratch.beta,
-            &scratch.rdiag,
-            &scratch.neg_f,
-            &mut scratch.dx,
-        );
         let step = norm(&scratch.dx);
         if !step.is_finite() {
             return ProjectOutcome {
@@ -274,6 +324,57 @@ mod tests {
         let mut x = [1.0, 0.0, 0.0];
         let out = project(&c, &mut x, &ProjectOptions::default(), &mut s);
         assert_eq!(out.reason, ProjectStop::Singular);
+    }
+
+    /// The normal equations' step against the QR's on well-conditioned Jacobians, and
+    /// refused (left to the QR) where J is close to losing rank.
+    #[test]
+    fn normal_step_equals_the_qr_step_and_leaves_near_rank_loss_to_it() {
+        let (n, m) = (19, 12);
+        let mut s = ProjectScratch::new(n, m);
+        let mut seed = 7u64;
+        let mut next = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        for trial in 0..40 {
+            for v in s.jac.iter_mut() {
+                *v = next();
+            }
+            for v in s.f.iter_mut() {
+                *v = next();
+            }
+            // Every tenth: row 0 nearly a multiple of row 1 (a singular value ~1e-9).
+            if trial % 10 == 9 {
+                for c in 0..n {
+                    s.jac[(0, c)] = 2.0 * s.jac[(1, c)] + 1e-9 * next();
+                }
+            }
+            let took = normal_step(&mut s, NORMAL_PIVOT * 0.5);
+            assert_eq!(took, trial % 10 != 9, "trial {trial}");
+            if !took {
+                continue;
+            }
+            let mut a = vec![0.0; n * m];
+            for i in 0..m {
+                for r in 0..n {
+                    a[i * n + r] = s.jac[(i, r)];
+                }
+            }
+            let (mut beta, mut rdiag, mut qr) = (vec![0.0; m], vec![0.0; m], vec![0.0; n]);
+            householder_qr(n, m, &mut a, &mut beta, &mut rdiag);
+            let neg: Vec<f64> = s.f.iter().map(|v| -v).collect();
+            min_norm_solve(n, m, &a, &beta, &rdiag, &neg, &mut qr);
+            let err = qr
+                .iter()
+                .zip(&s.dx)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f64::max);
+            let size = qr.iter().fold(0.0_f64, |x, v| x.max(v.abs()));
+            assert!(err <= 1e-10 * size, "trial {trial}: {err:e} of {size:e}");
+        }
     }
 
     #[test]
