@@ -160,3 +160,24 @@ fn jacobian_contraction_gradients_equal_central_differences() {
         .jacobian_contraction_gradient(&fk, tip, &wrong.as_view(), &mut g0)
         .is_err());
 }
+
+/// Issue 18: a frame's pose from its chain alone is bit for bit the whole tree's.
+#[test]
+fn chain_poses_are_bit_for_bit_the_whole_trees() {
+    let clopema = common::clopema();
+    let mixed = fold_plan::robot::Robot::from_urdf_str(MIXED, "mixed").unwrap();
+    for robot in [&clopema, &mixed] {
+        let mut fk = FkData::new(robot);
+        for q in common::random_configs(robot, 20, 9) {
+            robot.forward_kinematics(&q, &mut fk).unwrap();
+            for name in robot.frame_names() {
+                let frame = robot.frame(name).unwrap();
+                let pose = robot.chain_pose(&q, frame).unwrap();
+                assert_eq!(&pose, fk.pose(frame), "{name} at {q:?}");
+            }
+        }
+    }
+    assert!(clopema
+        .chain_pose(&[0.0; 3], clopema.frame("r1_ee").unwrap())
+        .is_err());
+}

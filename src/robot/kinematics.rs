@@ -62,6 +62,49 @@ impl Robot {
         Ok(())
     }
 
+    /// The pose of `frame` alone for configuration `q`: only the joints from the root to
+    /// the frame's link, each composed as [`Robot::forward_kinematics`] composes it and in
+    /// the same order, so bit for bit the pose that gives, at the cost of the frame's
+    /// chain rather than the whole tree.
+    pub fn chain_pose(&self, q: &[f64], frame: FrameId) -> Result<Isometry3<f64>, RobotError> {
+        if q.len() != self.dof() {
+            return Err(RobotError::JointCount {
+                expected: self.dof(),
+                got: q.len(),
+            });
+        }
+        // Joint i moves link i + 1 (links in topological order, joints in the order of
+        // their child links): the joints up from the frame's link, then root first.
+        const DEPTH: usize = 64;
+        let mut up = [0usize; DEPTH];
+        let (mut k, mut l) = (0, frame.0);
+        while l != 0 {
+            if k == DEPTH {
+                return self.frame_pose(q, frame);
+            }
+            let j = l - 1;
+            debug_assert_eq!(self.joints[j].child, l);
+            up[k] = j;
+            k += 1;
+            l = self.joints[j].parent;
+        }
+        let mut pose = Isometry3::identity();
+        for &j in up[..k].iter().rev() {
+            let joint = &self.joints[j];
+            pose *= joint.origin;
+            match (joint.kind, joint.value(q)) {
+                (JointKind::Revolute | JointKind::Continuous, Some(v)) => {
+                    pose.rotation *= UnitQuaternion::from_axis_angle(&joint.axis, v);
+                }
+                (JointKind::Prismatic, Some(v)) => {
+                    pose *= Translation3::from(joint.axis.into_inner() * v);
+                }
+                _ => {}
+            }
+        }
+        Ok(pose)
+    }
+
     /// Allocating convenience: the pose of `frame` for configuration `q`.
     pub fn frame_pose(&self, q: &[f64], frame: FrameId) -> Result<Isometry3<f64>, RobotError> {
         let mut data = FkData::new(self);

@@ -242,7 +242,6 @@ impl FoldTask {
             .map(|(_, f)| robot.chain_of(*f).collect())
             .collect();
         let ranges: Vec<(f64, f64)> = robot.active_joints().map(|j| j.sampling_range()).collect();
-        let mut fk = crate::robot::FkData::new(robot);
         for (k, (_, frame)) in frames.iter().enumerate() {
             let own: Vec<usize> = chains[k]
                 .iter()
@@ -263,10 +262,9 @@ impl FoldTask {
                     let (a, b) = ranges[j];
                     q[j] = rng.random_range(a..b);
                 }
-                if robot.forward_kinematics(&q, &mut fk).is_err() {
+                let Ok(pose) = robot.chain_pose(&q, *frame) else {
                     continue;
-                }
-                let pose = fk.pose(*frame);
+                };
                 let dp = (pose.translation.vector - target.position).norm();
                 let r =
                     pose.rotation.to_rotation_matrix().into_inner() * target.rotation.transpose();
