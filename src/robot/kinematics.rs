@@ -171,7 +171,7 @@ impl Robot {
         Ok(())
     }
 
-    /// The gradient of the contraction sum_{r,c} W[r,c] J[r,c](q) of `frame`'s geometric
+    /// The gradient of the contraction `sum_{r,c} W[r,c] J[r,c](q)` of `frame`'s geometric
     /// Jacobian J ([`Robot::frame_jacobian`]) with a weight W held fixed: `out[b]` gets
     /// d/dq_b of it added, at the configuration whose kinematics `data` holds. `w` is 6 x
     /// dof (rows as J's: linear, then angular).
