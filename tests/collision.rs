@@ -463,3 +463,70 @@ fn padding_keeps_pairs_apart_by_at_least_the_padding() {
         );
     }
 }
+
+/// Issue 18: `is_free` keeps per-pair separation bounds in its scratch between queries.
+/// Along segment walks between free and colliding states, with the exceptions changing and
+/// another model (the padded one) using the same scratch in between, its verdicts equal a
+/// fresh scratch's and the colliding pairs' (which keep no bounds).
+#[test]
+fn kept_bounds_do_not_change_verdicts() {
+    let (robot, model) = setup();
+    let padded = model.padded(0.02).unwrap();
+    let ex_table = Exceptions::none()
+        .allow(&model, "r1_gripper", "table")
+        .unwrap();
+    let mut ends = common::random_configs(&robot, 6, 21);
+    ends.insert(1, FOREARM_INTO_PEDESTAL.to_vec());
+    ends.insert(3, GRIPPER_THROUGH_TABLE.to_vec());
+    ends.insert(5, FOREARMS_CROSSED.to_vec());
+    let mut fk = FkData::new(&robot);
+    let mut kept = model.scratch();
+    let (mut free, mut hit, mut padded_hits) = (0, 0, 0);
+    // Fine walks, and coarse ones in which the bodies move far between queries.
+    let walks = [400, 60, 15]
+        .iter()
+        .flat_map(|&n| ends.windows(2).map(move |p| (n, p)));
+    for (w, (steps, pair)) in walks.enumerate() {
+        for k in 0..=steps {
+            let t = k as f64 / steps as f64;
+            let q: Vec<f64> = pair[0]
+                .iter()
+                .zip(&pair[1])
+                .map(|(a, b)| a + t * (b - a))
+                .collect();
+            robot.forward_kinematics(&q, &mut fk).unwrap();
+            let ex = if (w + k / 50) % 2 == 0 {
+                Exceptions::none()
+            } else {
+                ex_table.clone()
+            };
+            let verdict = model.is_free(&fk, &ex, &mut kept);
+            assert_eq!(
+                verdict,
+                model.is_free(&fk, &ex, &mut model.scratch()),
+                "segment {w}, t {t}"
+            );
+            assert_eq!(
+                verdict,
+                model
+                    .colliding_pairs(&fk, &ex, &mut model.scratch())
+                    .is_empty()
+            );
+            if verdict {
+                free += 1;
+            } else {
+                hit += 1;
+            }
+            if k % 7 == 0 {
+                let v = padded.is_free(&fk, &ex, &mut kept);
+                assert_eq!(v, padded.is_free(&fk, &ex, &mut padded.scratch()));
+                padded_hits += usize::from(!v);
+            }
+        }
+    }
+    assert!(
+        free > 500 && hit > 100,
+        "{free} free and {hit} colliding states"
+    );
+    assert!(padded_hits > 0);
+}

@@ -199,6 +199,15 @@ pub struct CollisionModel {
     /// Body index pairs tested for self-collision.
     pub(crate) self_pairs: Vec<(usize, usize)>,
     pub(crate) env: Vec<EnvObject>,
+    /// This geometry's identity (its clones share it; a padded model has its own): a
+    /// scratch keeps the separation bounds of one model's pairs only.
+    pub(crate) id: u64,
+}
+
+/// The next model identity.
+fn next_id() -> u64 {
+    static NEXT: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
+    NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed)
 }
 
 impl std::fmt::Debug for CollisionModel {
@@ -385,6 +394,7 @@ impl CollisionModel {
             n_links: n,
             self_pairs,
             env,
+            id: next_id(),
         })
     }
 
@@ -437,6 +447,7 @@ impl CollisionModel {
             }
         };
         let mut out = self.clone();
+        out.id = next_id();
         for b in out.bodies.iter_mut() {
             b.shape = grow(&b.shape, &|| self.link_names[b.link].clone())?;
             b.radius += d;

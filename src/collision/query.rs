@@ -15,7 +15,20 @@ pub struct CollisionScratch {
     world: Vec<Isometry3<f64>>,
     /// The bodies' capsule segments in the world.
     segments: Vec<(Point3<f64>, Point3<f64>)>,
+    /// The model whose pairs `bounds` are for (0: none yet).
+    model: u64,
+    /// Per pair (self pairs, then each environment object against each body), a lower
+    /// bound of its distance with the bodies at `kept` ([`CollisionModel::is_free`]).
+    bounds: Vec<f64>,
+    /// The bodies' world poses that `bounds` are for.
+    kept: Vec<Isometry3<f64>>,
+    /// How far any point of each body may have moved since `kept`.
+    moved: Vec<f64>,
 }
+
+/// A kept bound, less how far its bodies moved, above this (m) means the pair does not
+/// touch: far above what a GJK intersection test could resolve either way.
+const TRUSTED: f64 = 1e-6;
 
 /// The smallest distance between two bodies that count, and which.
 #[derive(Debug, Clone, PartialEq)]
@@ -68,6 +81,17 @@ pub enum SegmentCheck {
 /// rounding of the gap's computation, far below any clearance that matters.
 const SEPARATED: f64 = 1e-9;
 
+/// How far any point within `radius` of a body's frame origin can be apart between the
+/// frame at `from` and at `to`: the origin's displacement plus the chord of the turn at
+/// the radius, 2 r sin(theta / 2), which is at most 2 r |q - q'| for the unit quaternions
+/// of the two rotations taken in the same hemisphere.
+fn motion_bound(to: &Isometry3<f64>, from: &Isometry3<f64>, radius: f64) -> f64 {
+    let (q, r) = (to.rotation.coords, from.rotation.coords);
+    let turn = (q - r).norm().min((q + r).norm());
+    let shift = (to.translation.vector - from.translation.vector).norm();
+    shift + 2.0 * radius * turn
+}
+
 fn to_pose(iso: &Isometry3<f64>) -> Pose {
     (*iso).into()
 }
@@ -78,6 +102,10 @@ impl CollisionModel {
         CollisionScratch {
             world: vec![Isometry3::identity(); self.bodies.len()],
             segments: vec![(Point3::origin(), Point3::origin()); self.bodies.len()],
+            model: 0,
+            bounds: Vec::new(),
+            kept: Vec::new(),
+            moved: Vec::new(),
         }
     }
 
@@ -117,59 +145,122 @@ impl CollisionModel {
         box_gap(&p, &q, &e.local_box) - self.bodies[i].capsule.radius
     }
 
-    fn self_hit(&self, s: &CollisionScratch, i: usize, j: usize) -> bool {
+    /// Whether bodies `i` and `j` overlap, and a lower bound of their distance (their
+    /// capsules' gap where that was measured, else none: -inf).
+    fn self_hit(&self, s: &CollisionScratch, i: usize, j: usize) -> (bool, f64) {
         let (a, b) = (&self.bodies[i], &self.bodies[j]);
         let (wa, wb) = (&s.world[i], &s.world[j]);
         let r = a.radius + b.radius;
         if (Self::centre(wa) - Self::centre(wb)).norm_squared() > r * r {
-            return false;
+            return (false, f64::NEG_INFINITY);
         }
-        if self.capsule_lower(s, i, j) > SEPARATED {
-            return false;
+        let gap = self.capsule_lower(s, i, j);
+        if gap > SEPARATED {
+            return (false, gap);
         }
-        query::intersection_test(
+        let hit = query::intersection_test(
             &to_pose(wa),
             a.shape.as_ref(),
             &to_pose(wb),
             b.shape.as_ref(),
         )
         .map(|x| x.intersecting)
-        .unwrap_or(true)
+        .unwrap_or(true);
+        (hit, f64::NEG_INFINITY)
     }
 
-    fn env_hit(&self, s: &CollisionScratch, i: usize, o: usize) -> bool {
+    /// Whether body `i` overlaps environment object `o`, and a lower bound of their
+    /// distance (as [`CollisionModel::self_hit`]'s).
+    fn env_hit(&self, s: &CollisionScratch, i: usize, o: usize) -> (bool, f64) {
         let (a, e) = (&self.bodies[i], &self.env[o]);
         let wa = &s.world[i];
         let r = a.radius + e.radius;
         if (Self::centre(wa) - e.pose_root_shape.translation.vector).norm_squared() > r * r {
-            return false;
+            return (false, f64::NEG_INFINITY);
         }
-        if self.env_lower(s, i, o) > SEPARATED {
-            return false;
+        let gap = self.env_lower(s, i, o);
+        if gap > SEPARATED {
+            return (false, gap);
         }
-        query::intersection_test(
+        let hit = query::intersection_test(
             &to_pose(wa),
             a.shape.as_ref(),
             &to_pose(&e.pose_root_shape),
             e.shape.as_ref(),
         )
         .map(|x| x.intersecting)
-        .unwrap_or(true)
+        .unwrap_or(true);
+        (hit, f64::NEG_INFINITY)
     }
 
     /// Whether the state whose kinematics `fk` holds is free of collision: no body pair
     /// that counts (not adjacent, not allowed) overlaps, and no robot body overlaps an
     /// environment object unless `ex` allows that pair. Stops at the first hit.
+    ///
+    /// Successive queries on one scratch are usually close (the points of a segment
+    /// walk): each pair keeps the gap of its capsules (a lower bound of its distance) from
+    /// the query that last measured it, less how far its bodies may have moved since, and
+    /// a pair whose bound is still above 1e-6 m is free without being measured again.
+    /// The answer is the same as without the bounds.
     pub fn is_free(&self, fk: &FkData, ex: &Exceptions, s: &mut CollisionScratch) -> bool {
         self.update(fk, s);
+        let np = self.self_pairs.len() + self.env.len() * self.bodies.len();
+        if s.model != self.id || s.bounds.len() != np || s.kept.len() != s.world.len() {
+            s.model = self.id;
+            s.bounds.clear();
+            s.bounds.resize(np, f64::NEG_INFINITY);
+            s.kept.clone_from(&s.world);
+        }
+        // How far any point of each body may have moved.
+        s.moved.clear();
+        for ((w, k), b) in s.world.iter().zip(&s.kept).zip(&self.bodies) {
+            s.moved.push(motion_bound(w, k, b.radius));
+        }
+        let free = self.free_pairs(ex, s);
+        if !free {
+            // The pairs after the hit still hold bounds for the kept poses.
+            s.bounds.fill(f64::NEG_INFINITY);
+        }
+        s.kept.clone_from(&s.world);
+        free
+    }
+
+    /// [`CollisionModel::is_free`]'s pairs, their bounds brought to the current poses.
+    fn free_pairs(&self, ex: &Exceptions, s: &mut CollisionScratch) -> bool {
+        let nb = self.bodies.len();
+        let ns = self.self_pairs.len();
         for o in 0..self.env.len() {
-            for i in 0..self.bodies.len() {
-                if !ex.ignores(self.bodies[i].link, o) && self.env_hit(s, i, o) {
+            for i in 0..nb {
+                let k = ns + o * nb + i;
+                let carried = s.bounds[k] - s.moved[i];
+                if carried > TRUSTED {
+                    s.bounds[k] = carried;
+                    continue;
+                }
+                if ex.ignores(self.bodies[i].link, o) {
+                    s.bounds[k] = f64::NEG_INFINITY;
+                    continue;
+                }
+                let (hit, bound) = self.env_hit(s, i, o);
+                s.bounds[k] = bound;
+                if hit {
                     return false;
                 }
             }
         }
-        !self.self_pairs.iter().any(|&(i, j)| self.self_hit(s, i, j))
+        for (k, &(i, j)) in self.self_pairs.iter().enumerate() {
+            let carried = s.bounds[k] - s.moved[i] - s.moved[j];
+            if carried > TRUSTED {
+                s.bounds[k] = carried;
+                continue;
+            }
+            let (hit, bound) = self.self_hit(s, i, j);
+            s.bounds[k] = bound;
+            if hit {
+                return false;
+            }
+        }
+        true
     }
 
     /// Every colliding pair of the state, by name (link names and environment object
@@ -189,7 +280,7 @@ impl CollisionModel {
             }
         };
         for &(i, j) in &self.self_pairs {
-            if self.self_hit(s, i, j) {
+            if self.self_hit(s, i, j).0 {
                 push(
                     &self.link_names[self.bodies[i].link],
                     &self.link_names[self.bodies[j].link],
@@ -198,7 +289,7 @@ impl CollisionModel {
         }
         for o in 0..self.env.len() {
             for i in 0..self.bodies.len() {
-                if !ex.ignores(self.bodies[i].link, o) && self.env_hit(s, i, o) {
+                if !ex.ignores(self.bodies[i].link, o) && self.env_hit(s, i, o).0 {
                     push(&self.link_names[self.bodies[i].link], &self.env[o].name);
                 }
             }
@@ -383,5 +474,55 @@ impl CollisionModel {
             }
         }
         Ok(SegmentCheck::Free { states: n + 1 })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::motion_bound;
+    use nalgebra::{Isometry3, UnitQuaternion, Vector3};
+
+    /// The bound against the displacement of points on the sphere of the radius (where it
+    /// is largest), for small and large turns and for quaternions of either sign.
+    #[test]
+    fn motion_bound_holds_and_is_tight_for_points_at_the_radius() {
+        let mut seed = 3u64;
+        let mut next = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        let mut tightest: f64 = 0.0;
+        for k in 0..2000 {
+            let scale = [1e-3, 0.05, 1.0, 6.0][k % 4];
+            let axis = Vector3::new(next(), next(), next());
+            let from = Isometry3::from_parts(
+                Vector3::new(next(), next(), next()).into(),
+                UnitQuaternion::from_scaled_axis(axis * 6.0),
+            );
+            let turn =
+                UnitQuaternion::from_scaled_axis(Vector3::new(next(), next(), next()) * scale);
+            let mut to = from;
+            to.rotation = turn * from.rotation;
+            if k % 2 == 1 {
+                // The same rotation by the other quaternion.
+                to.rotation = UnitQuaternion::new_unchecked(-to.rotation.into_inner());
+            }
+            to.translation.vector += Vector3::new(next(), next(), next()) * 0.01;
+            let radius = 0.55 + next();
+            let bound = motion_bound(&to, &from, radius);
+            for _ in 0..20 {
+                let v = Vector3::new(next(), next(), next()).normalize() * radius;
+                let moved =
+                    (to * nalgebra::Point3::from(v) - from * nalgebra::Point3::from(v)).norm();
+                assert!(
+                    moved <= bound * (1.0 + 1e-12) + 1e-15,
+                    "{moved} > {bound} (case {k})"
+                );
+                tightest = tightest.max(moved / bound);
+            }
+        }
+        assert!(tightest > 0.9, "the bound is loose everywhere: {tightest}");
     }
 }
