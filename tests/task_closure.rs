@@ -385,3 +385,33 @@ fn manipulability_gradient_equals_central_differences() {
     }
     assert!(compared >= 5, "only {compared} states on the manifold");
 }
+
+/// Issue 18: the closure keeps each gripper's last task pose in the scratch. Residuals
+/// and Jacobians from one scratch, visiting states that differ in one coordinate at a
+/// time, are bit for bit those from fresh scratches.
+#[test]
+fn kept_task_poses_give_the_fresh_results() {
+    let task = towel(PathKind::Physics);
+    let mut kept = task.workspace();
+    let (m, n) = (task.codim(), task.ambient_dim());
+    let nr = task.robot().dof();
+    let mut compared = 0;
+    for (_, x) in manifold_states(&task, 11).into_iter().take(8) {
+        for i in [nr, task.grasp_index(), task.fold_index(), n - 1, 0] {
+            for dx in [0.0, 1e-3, -1e-3, 0.0] {
+                let mut y = x.clone();
+                y[i] += dx;
+                let (mut f1, mut f2) = (vec![0.0; m], vec![0.0; m]);
+                let (mut j1, mut j2) = (DMatrix::zeros(m, n), DMatrix::zeros(m, n));
+                task.eval(&y, &mut f1, &mut kept);
+                task.jacobian(&y, &mut j1, &mut kept);
+                task.eval(&y, &mut f2, &mut task.workspace());
+                task.jacobian(&y, &mut j2, &mut task.workspace());
+                assert_eq!(f1, f2, "coordinate {i} moved {dx}");
+                assert_eq!(j1, j2, "coordinate {i} moved {dx}");
+                compared += 1;
+            }
+        }
+    }
+    assert!(compared >= 40);
+}

@@ -618,14 +618,28 @@ impl FoldTask {
         }
         let (idf, ip) = (self.grasp_index(), self.fold_index());
         for (k, (_, frame, _, chain)) in self.grippers.iter().enumerate() {
-            let t = self.geometry.pose(
-                self.path.as_ref(),
-                chain,
+            // The task pose depends on four coordinates; a Jacobian usually follows a
+            // residual at the same state (Newton), so the last one is kept per gripper.
+            let key = [
                 x[idf],
                 x[ip],
                 x[self.elevation_index(k)],
                 x[self.azimuth_index(k)],
-            );
+            ]
+            .map(f64::to_bits);
+            if s.task_poses.len() <= k {
+                s.task_poses.resize(k + 1, None);
+            }
+            let t = match &s.task_poses[k] {
+                Some((kept, t)) if *kept == key => t,
+                _ => {
+                    let [d_f, p, elevation, azimuth] = key.map(f64::from_bits);
+                    let t =
+                        self.geometry
+                            .pose(self.path.as_ref(), chain, d_f, p, elevation, azimuth);
+                    &s.task_poses[k].insert((key, t)).1
+                }
+            };
             let pose = s.fk.pose(*frame);
             let r_fk: Matrix3<f64> = pose.rotation.to_rotation_matrix().into_inner();
             let r_err = r_fk * t.rotation.transpose();

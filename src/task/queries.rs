@@ -4,6 +4,7 @@
 
 use nalgebra::DMatrix;
 
+use super::chain::TaskPose;
 use super::fold_task::{FoldTask, FINGER_BELOW_TOP};
 use crate::collision::{Clearance, CollisionModel, CollisionScratch, Exceptions};
 use crate::manifold::{Constraint, Workspace};
@@ -21,6 +22,8 @@ pub struct TaskScratch {
     pub(crate) fk_q: Vec<f64>,
     pub(crate) jac: DMatrix<f64>,
     pub(crate) col: CollisionScratch,
+    /// Per gripper, the task pose last computed and its four coordinates (their bits).
+    pub(crate) task_poses: Vec<Option<([u64; 4], TaskPose)>>,
 }
 
 impl FoldTask {
@@ -33,6 +36,7 @@ impl FoldTask {
             fk_q: Vec::new(),
             jac: DMatrix::zeros(6, robot.dof()),
             col: self.collision().scratch(),
+            task_poses: Vec::new(),
         }
     }
 
