@@ -481,18 +481,14 @@ impl CollisionModel {
 mod tests {
     use super::motion_bound;
     use nalgebra::{Isometry3, UnitQuaternion, Vector3};
+    use rand::{RngExt, SeedableRng};
 
     /// The bound against the displacement of points on the sphere of the radius (where it
     /// is largest), for small and large turns and for quaternions of either sign.
     #[test]
     fn motion_bound_holds_and_is_tight_for_points_at_the_radius() {
-        let mut seed = 3u64;
-        let mut next = || {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-        };
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+        let mut next = || rng.random_range(-0.5..0.5);
         let mut tightest: f64 = 0.0;
         for k in 0..2000 {
             let scale = [1e-3, 0.05, 1.0, 6.0][k % 4];

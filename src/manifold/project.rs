@@ -283,6 +283,7 @@ mod tests {
     use super::*;
     use crate::manifold::constraint::tests::Sphere;
     use crate::manifold::constraint::WithLocks;
+    use rand::{RngExt, SeedableRng};
 
     #[test]
     fn projects_onto_sphere_radially() {
@@ -332,13 +333,8 @@ mod tests {
     fn normal_step_equals_the_qr_step_and_leaves_near_rank_loss_to_it() {
         let (n, m) = (19, 12);
         let mut s = ProjectScratch::new(n, m);
-        let mut seed = 7u64;
-        let mut next = || {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-        };
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+        let mut next = || rng.random_range(-0.5..0.5);
         for trial in 0..40 {
             for v in s.jac.iter_mut() {
                 *v = next();

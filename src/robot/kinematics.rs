@@ -2,7 +2,7 @@
 
 use nalgebra::{DMatrix, Isometry3, Translation3, UnitQuaternion, Vector3};
 
-use super::model::{FrameId, JointKind, Robot};
+use super::model::{FrameId, Joint, JointKind, Robot};
 use super::RobotError;
 
 /// Per-thread scratch of forward kinematics: the pose of every link in the root frame
@@ -27,6 +27,22 @@ impl FkData {
     }
 }
 
+/// The pose of `joint`'s child link from its parent link's pose and the configuration.
+#[inline(always)]
+fn child_pose(joint: &Joint, parent: &Isometry3<f64>, q: &[f64]) -> Isometry3<f64> {
+    let mut pose = parent * joint.origin;
+    match (joint.kind, joint.value(q)) {
+        (JointKind::Revolute | JointKind::Continuous, Some(v)) => {
+            pose.rotation *= UnitQuaternion::from_axis_angle(&joint.axis, v);
+        }
+        (JointKind::Prismatic, Some(v)) => {
+            pose *= Translation3::from(joint.axis.into_inner() * v);
+        }
+        _ => {}
+    }
+    pose
+}
+
 impl Robot {
     /// Forward kinematics of every link in one pass: fills `data.poses` with the pose of
     /// each link in the root frame for configuration `q` (length [`Robot::dof`], in
@@ -46,18 +62,7 @@ impl Robot {
         // Links are in topological order and joints in the order of their child links,
         // so joint i moves link i + 1 and its parent pose is already known.
         for joint in &self.joints {
-            let parent = data.poses[joint.parent];
-            let mut pose = parent * joint.origin;
-            match (joint.kind, joint.value(q)) {
-                (JointKind::Revolute | JointKind::Continuous, Some(v)) => {
-                    pose.rotation *= UnitQuaternion::from_axis_angle(&joint.axis, v);
-                }
-                (JointKind::Prismatic, Some(v)) => {
-                    pose *= Translation3::from(joint.axis.into_inner() * v);
-                }
-                _ => {}
-            }
-            data.poses[joint.child] = pose;
+            data.poses[joint.child] = child_pose(joint, &data.poses[joint.parent], q);
         }
         Ok(())
     }
@@ -90,17 +95,7 @@ impl Robot {
         }
         let mut pose = Isometry3::identity();
         for &j in up[..k].iter().rev() {
-            let joint = &self.joints[j];
-            pose *= joint.origin;
-            match (joint.kind, joint.value(q)) {
-                (JointKind::Revolute | JointKind::Continuous, Some(v)) => {
-                    pose.rotation *= UnitQuaternion::from_axis_angle(&joint.axis, v);
-                }
-                (JointKind::Prismatic, Some(v)) => {
-                    pose *= Translation3::from(joint.axis.into_inner() * v);
-                }
-                _ => {}
-            }
+            pose = child_pose(&self.joints[j], &pose, q);
         }
         Ok(pose)
     }
