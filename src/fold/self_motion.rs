@@ -146,9 +146,10 @@ pub const QR_RANK_THRESHOLD: f64 = 1e-5;
 /// Moves y in the null space of the locked closure (progress held) by gradient ascent on
 /// [`objective`]: the clearance and range terms by their analytic gradients, the
 /// manipulability by its analytic gradient in the robot joints
-/// ([`FoldTask::manipulability_gradient`]), each taken along the null-space basis. Re-projects after
-/// every move and keeps within [`SELF_MOTION_REACH`] joint steps of `prev`; a move that
-/// does not improve the objective, does not re-project or reaches too far is not taken.
+/// ([`FoldTask::manipulability_gradient`]), each taken along the null-space basis.
+/// Re-projects after every move and keeps within [`SELF_MOTION_REACH`] joint steps of
+/// `prev`; a move that does not improve the objective, does not re-project or reaches too
+/// far is not taken.
 pub fn improve(
     task: &FoldTask,
     step: &Step,
