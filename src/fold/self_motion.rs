@@ -186,12 +186,10 @@ pub fn improve(
     let mut f0 = objective(task, step, y, margin, &mut jt, &mut g, ts);
     for _ in 0..SELF_MOTION_STEPS {
         grad.fill(0.0);
-        // The manipulability's gradient in the robot joints (none where its Jacobian is
-        // singular: the objective's value then says so).
+        // The manipulability's gradient in the robot joints (left at zero where its
+        // Jacobian is singular: the objective's value then says so).
         gm.fill(0.0);
-        if task.manipulability_gradient(y, &mut gm, ts).is_none() {
-            gm.fill(0.0);
-        }
+        let _ = task.manipulability_gradient(y, &mut gm, ts);
         for t in &basis {
             let dm = t.iter().zip(&gm).map(|(a, b)| a * b).sum::<f64>();
             let along =

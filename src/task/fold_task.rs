@@ -4,7 +4,7 @@
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::Arc;
 
-use nalgebra::{DMatrix, Matrix3, Rotation3, UnitQuaternion, Vector3};
+use nalgebra::{Cholesky, DMatrix, Matrix3, Rotation3, UnitQuaternion, Vector3};
 
 use super::chain::{GripperChain, TaskGeometry};
 use super::queries::TaskScratch;
@@ -699,18 +699,22 @@ impl FoldTask {
         if !self.cached_fk(s, x) {
             return None;
         }
-        let mut g = DMatrix::zeros(m, nr);
+        // G, then W = (G G^T)^{-1} G / m, in the scratch's buffers.
+        let g = &mut s.manip_g;
+        if g.shape() != (m, nr) {
+            *g = DMatrix::zeros(m, nr);
+        }
         for (k, (_, frame, _, _)) in self.grippers.iter().enumerate() {
             self.robot.frame_jacobian(&s.fk, *frame, &mut s.jac).ok()?;
             g.view_mut((6 * k, 0), (6, nr)).copy_from(&s.jac);
         }
-        let mut a = DMatrix::zeros(m, m);
-        crate::manifold::gram(m, nr, g.as_slice(), &mut a);
-        let ch = a.cholesky()?;
-        let value = ch.l_dirty().diagonal().iter().map(|d| d.ln()).sum::<f64>() / m as f64;
-        // W = (G G^T)^{-1} G / m.
-        ch.solve_mut(&mut g);
-        g /= m as f64;
+        crate::manifold::gram(m, nr, g.as_slice(), &mut s.manip_a);
+        let ch = Cholesky::new(std::mem::replace(&mut s.manip_a, DMatrix::zeros(0, 0)))?;
+        let l = ch.l_dirty();
+        let value = (0..m).map(|i| l[(i, i)].ln()).sum::<f64>() / m as f64;
+        ch.solve_mut(g);
+        s.manip_a = ch.unpack_dirty();
+        *g /= m as f64;
         for (k, (_, frame, _, _)) in self.grippers.iter().enumerate() {
             let w = g.rows(6 * k, 6);
             self.robot

@@ -24,6 +24,9 @@ pub struct TaskScratch {
     pub(crate) col: CollisionScratch,
     /// Per gripper, the task pose last computed and its four coordinates (their bits).
     pub(crate) task_poses: Vec<Option<([u64; 4], TaskPose)>>,
+    /// [`FoldTask::manipulability_gradient`]'s G (then W) and G G^T (then its factor).
+    pub(crate) manip_g: DMatrix<f64>,
+    pub(crate) manip_a: DMatrix<f64>,
 }
 
 impl FoldTask {
@@ -37,6 +40,8 @@ impl FoldTask {
             jac: DMatrix::zeros(6, robot.dof()),
             col: self.collision().scratch(),
             task_poses: Vec::new(),
+            manip_g: DMatrix::zeros(0, 0),
+            manip_a: DMatrix::zeros(0, 0),
         }
     }
 
