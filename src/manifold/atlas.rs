@@ -31,8 +31,28 @@ pub fn gaussian(rng: &mut ChaCha8Rng) -> f64 {
     (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
 }
 
-/// A point uniformly distributed in the k-ball of radius `r`, into `u`.
+/// Dimensions up to which [`sample_ball`] draws by rejection from the cube (accepted
+/// with probability pi/4 for k = 2, pi/6 for k = 3, 0.31 for k = 4; beyond that the
+/// cube's corners cost more draws than the normal variates save).
+const CUBE_REJECTION_MAX_K: usize = 4;
+
+/// A point uniformly distributed in the k-ball of radius `r`, into `u`: by
+/// rejection from the cube [-r, r]^k for small k, else a normal direction and a
+/// radius r U^(1/k).
 pub fn sample_ball(rng: &mut ChaCha8Rng, r: f64, u: &mut [f64]) {
+    if u.len() <= CUBE_REJECTION_MAX_K {
+        loop {
+            let mut s = 0.0;
+            for ui in u.iter_mut() {
+                *ui = 2.0 * rng.random::<f64>() - 1.0;
+                s += *ui * *ui;
+            }
+            if s <= 1.0 {
+                u.iter_mut().for_each(|ui| *ui *= r);
+                return;
+            }
+        }
+    }
     loop {
         let mut s = 0.0;
         for ui in u.iter_mut() {
@@ -171,19 +191,25 @@ impl Atlas {
         step > 0.0 && du / step < self.cos_alpha
     }
 
-    /// Samples a target: a chart uniformly at random, then u uniformly in the ball
-    /// of radius rho_s (rejected until inside the chart's polytope, at most 16
-    /// tries), and writes phi(u) into `out` (n). `u` (k) is scratch. Returns the chart.
+    /// Samples a target: a chart uniformly at random and u uniformly in its ball of
+    /// radius rho_s, both drawn again while u is outside that chart's polytope (at
+    /// most 16 tries; the last draw is kept), and writes phi(u) into `out` (n). `u`
+    /// (k) is scratch. Returns the chart.
+    ///
+    /// Drawing the chart again with each rejection (Jaillet and Porta 2013; OMPL's
+    /// `AtlasStateSampler`) samples the union of the polytopes uniformly, so charts at
+    /// the atlas's border, whose polytopes reach out to rho_s, receive more targets
+    /// than charts hemmed in by their neighbours.
     pub fn sample(&self, rng: &mut ChaCha8Rng, out: &mut [f64], u: &mut [f64]) -> usize {
-        let i = rng.random_range(0..self.charts.len());
-        let ch = &self.charts[i];
+        let mut i = 0;
         for _ in 0..16 {
+            i = rng.random_range(0..self.charts.len());
             sample_ball(rng, self.rho_s, u);
-            if ch.in_polytope(u) {
+            if self.charts[i].in_polytope(u) {
                 break;
             }
         }
-        ch.phi(u, out);
+        self.charts[i].phi(u, out);
         i
     }
 
@@ -246,6 +272,107 @@ mod tests {
             }
         }
         assert!(inside > 50);
+    }
+
+    #[test]
+    fn ball_samples_are_uniform() {
+        // Inside the ball, a fraction 2^-k within half the radius, zero mean and
+        // E[u_i^2] = r^2 / (k + 2): both drawing methods (the cube's rejection for
+        // small k, normal directions beyond).
+        let r = 0.7;
+        for k in 1..=7 {
+            let mut rng = ChaCha8Rng::seed_from_u64(11 + k as u64);
+            let n = 40_000;
+            let mut u = vec![0.0; k];
+            let (mut half, mut mean, mut second) = (0usize, vec![0.0; k], vec![0.0; k]);
+            for _ in 0..n {
+                sample_ball(&mut rng, r, &mut u);
+                let d = norm(&u);
+                assert!(d <= r * (1.0 + 1e-12), "k = {k}: |u| = {d} beyond {r}");
+                half += usize::from(d <= 0.5 * r);
+                for i in 0..k {
+                    mean[i] += u[i] / n as f64;
+                    second[i] += u[i] * u[i] / n as f64;
+                }
+            }
+            let p = 0.5f64.powi(k as i32);
+            let got = half as f64 / n as f64;
+            let sd = (p * (1.0 - p) / n as f64).sqrt();
+            assert!(
+                (got - p).abs() < 5.0 * sd,
+                "k = {k}: {got} within r/2, expected {p}"
+            );
+            let var = r * r / (k as f64 + 2.0);
+            for i in 0..k {
+                assert!(
+                    mean[i].abs() < 5.0 * (var / n as f64).sqrt(),
+                    "k = {k}: mean {mean:?}"
+                );
+                assert!(
+                    (second[i] - var).abs() < 0.03 * var,
+                    "k = {k}: E[u^2] {second:?}, expected {var}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn samples_spread_over_the_charts_by_their_polytopes() {
+        // A rejected sample draws its chart again (Jaillet and Porta; OMPL's
+        // AtlasStateSampler), so the atlas is sampled uniformly over the charts'
+        // polytopes within rho_s: a chart hemmed in by its neighbours receives fewer
+        // samples than one at the atlas's border.
+        let mut atlas = Atlas::new(3, 2, AtlasParams::default(), 1e-6).unwrap();
+        for i in 0..12 {
+            let a = i as f64 * 0.9;
+            let r = 0.1 + 0.03 * i as f64;
+            atlas
+                .create_chart(&Sphere, &unit([r * a.cos(), r * a.sin(), 1.0]))
+                .unwrap();
+        }
+        let nc = atlas.len();
+        // Each chart's share of its sampling ball inside its polytope, estimated
+        // with a stream of its own.
+        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        let mut u = [0.0; 2];
+        let area: Vec<f64> = (0..nc)
+            .map(|i| {
+                let m = 20_000;
+                let inside = (0..m)
+                    .filter(|_| {
+                        sample_ball(&mut rng, atlas.rho_s, &mut u);
+                        atlas.chart(i).in_polytope(&u)
+                    })
+                    .count();
+                inside as f64 / m as f64
+            })
+            .collect();
+        let total: f64 = area.iter().sum();
+        let (least, most) = area
+            .iter()
+            .fold((f64::MAX, 0.0f64), |(a, b), &v| (a.min(v), b.max(v)));
+        assert!(most > 2.0 * least, "the patch's polytopes differ: {area:?}");
+        let mut rng = ChaCha8Rng::seed_from_u64(4);
+        let mut x = [0.0; 3];
+        let mut count = vec![0usize; nc];
+        let mut kept = 0;
+        for _ in 0..30_000 {
+            let i = atlas.sample(&mut rng, &mut x, &mut u);
+            if atlas.chart(i).in_polytope(&u) {
+                count[i] += 1;
+                kept += 1;
+            }
+        }
+        for i in 0..nc {
+            let p = area[i] / total;
+            let got = count[i] as f64 / kept as f64;
+            let sd = (p * (1.0 - p) / kept as f64).sqrt();
+            assert!(
+                (got - p).abs() < 5.0 * sd + 0.005,
+                "chart {i}: share {got}, expected {p} (polytope fraction {})",
+                area[i]
+            );
+        }
     }
 
     #[test]
