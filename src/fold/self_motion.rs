@@ -208,14 +208,15 @@ pub fn improve(
         if !project(&c, &mut z, &popts, &mut scratch.project).converged() {
             return;
         }
-        let f1 = objective(task, step, &z, margin, &mut jt, &mut g1, ts);
-        if f1 <= f0 {
-            return;
-        }
         // Stay within one joint step of the previous state: the rest of the self-motion
-        // happens over the following increments.
+        // happens over the following increments. (Checked before the objective, the
+        // costlier test; a move failing either is not taken.)
         let jump = max_abs_diff(&prev[..nr], &z[..nr]);
         if jump > SELF_MOTION_REACH * opts.max_joint_step {
+            return;
+        }
+        let f1 = objective(task, step, &z, margin, &mut jt, &mut g1, ts);
+        if f1 <= f0 {
             return;
         }
         *y = z;
