@@ -231,11 +231,9 @@ mod tests {
         v.iter().map(|a| a / r).collect()
     }
 
-    #[test]
-    fn halfspaces_keep_samples_in_their_chart() {
+    /// A patch of 12 charts around the north pole of the unit sphere.
+    fn polar_patch() -> Atlas {
         let mut atlas = Atlas::new(3, 2, AtlasParams::default(), 1e-6).unwrap();
-        let mut rng = ChaCha8Rng::seed_from_u64(7);
-        // A patch of charts around the north pole.
         for i in 0..12 {
             let a = i as f64 * 0.9;
             let r = 0.1 + 0.03 * i as f64;
@@ -243,6 +241,13 @@ mod tests {
                 .create_chart(&Sphere, &unit([r * a.cos(), r * a.sin(), 1.0]))
                 .unwrap();
         }
+        atlas
+    }
+
+    #[test]
+    fn halfspaces_keep_samples_in_their_chart() {
+        let atlas = polar_patch();
+        let mut rng = ChaCha8Rng::seed_from_u64(7);
         assert!(atlas.chart(0).halfspaces().len() >= 3);
         let opts = ProjectOptions::default();
         let mut s = ChartScratch::new(3, 1);
@@ -322,14 +327,7 @@ mod tests {
         // AtlasStateSampler), so the atlas is sampled uniformly over the charts'
         // polytopes within rho_s: a chart hemmed in by its neighbours receives fewer
         // samples than one at the atlas's border.
-        let mut atlas = Atlas::new(3, 2, AtlasParams::default(), 1e-6).unwrap();
-        for i in 0..12 {
-            let a = i as f64 * 0.9;
-            let r = 0.1 + 0.03 * i as f64;
-            atlas
-                .create_chart(&Sphere, &unit([r * a.cos(), r * a.sin(), 1.0]))
-                .unwrap();
-        }
+        let atlas = polar_patch();
         let nc = atlas.len();
         // Each chart's share of its sampling ball inside its polytope, estimated
         // with a stream of its own.
