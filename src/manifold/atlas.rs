@@ -32,8 +32,8 @@ pub fn gaussian(rng: &mut ChaCha8Rng) -> f64 {
 }
 
 /// Dimensions up to which [`sample_ball`] draws by rejection from the cube (accepted
-/// with probability pi/4 for k = 2, pi/6 for k = 3, 0.31 for k = 4; beyond that the
-/// cube's corners cost more draws than the normal variates save).
+/// with probability pi/4 for k = 2, pi/6 for k = 3, 0.31 for k = 4, falling to 0.16
+/// for k = 5 and 0.08 for k = 6, where the normal variates take fewer draws).
 const CUBE_REJECTION_MAX_K: usize = 4;
 
 /// A point uniformly distributed in the k-ball of radius `r`, into `u`: by
