@@ -154,12 +154,7 @@ pub fn timed_plan(
             .collect(),
         scheme: Scheme::Interpolation,
     };
-    let mut sc = Scratch {
-        fixed: None,
-        y: vec![0.0; task.coordinates().len()],
-        d1: vec![0.0; task.coordinates().len()],
-        d2: vec![0.0; task.coordinates().len()],
-    };
+    let mut sc = Scratch::new(task.coordinates().len());
     let mut verify_seconds = 0.0;
     let accel: Vec<f64> = robot
         .acceleration_limits()
@@ -311,12 +306,7 @@ fn build_step(
     vopts: &VerifyOptions,
     (bounds, accel): (&JointBounds, &[f64]),
 ) -> Result<(Piece, bool), AttemptFailure> {
-    let mut sc = Scratch {
-        fixed: None,
-        y: vec![0.0; task.coordinates().len()],
-        d1: vec![0.0; task.coordinates().len()],
-        d2: vec![0.0; task.coordinates().len()],
-    };
+    let mut sc = Scratch::new(task.coordinates().len());
     let mut fk = FkData::new(task.robot());
     let mut tries = 0;
     loop {

@@ -38,6 +38,18 @@ pub(super) struct Scratch<'a> {
     pub(super) d2: Vec<f64>,
 }
 
+impl Scratch<'_> {
+    /// Empty buffers for `n` coordinates.
+    pub(super) fn new(n: usize) -> Self {
+        Scratch {
+            fixed: None,
+            y: vec![0.0; n],
+            d1: vec![0.0; n],
+            d2: vec![0.0; n],
+        }
+    }
+}
+
 impl Piece {
     /// The piece through `knot_states` at parameters `s`, not yet sampled or timed (None
     /// if the parameters do not increase).
