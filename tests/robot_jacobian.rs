@@ -181,3 +181,59 @@ fn chain_poses_are_bit_for_bit_the_whole_trees() {
         .chain_pose(&[0.0; 3], clopema.frame("r1_ee").unwrap())
         .is_err());
 }
+
+/// Issue 18: a pose composed on from an ancestor's pose is bit for bit the chain's, for
+/// every frame and every link above it; the link `first_link_moved_by` names keeps its
+/// pose when the coordinates named change, and the frame's pose then changes.
+#[test]
+fn chain_poses_from_an_ancestor_are_bit_for_bit_the_chains() {
+    use fold_plan::robot::FrameId;
+    let clopema = common::clopema();
+    let mixed = fold_plan::robot::Robot::from_urdf_str(MIXED, "mixed").unwrap();
+    let (mut composed, mut moved) = (0, 0);
+    for robot in [&clopema, &mixed] {
+        let qs = common::random_configs(robot, 10, 12);
+        for (n, q) in qs.iter().enumerate() {
+            for name in robot.frame_names() {
+                let frame = robot.frame(name).unwrap();
+                let pose = robot.chain_pose(q, frame).unwrap();
+                let mut link = Some(frame.0);
+                while let Some(l) = link {
+                    let base = robot.chain_pose(q, FrameId(l)).unwrap();
+                    let from = robot.chain_pose_from(q, frame, FrameId(l), &base);
+                    assert_eq!(from, Some(pose), "{name} from link {l}");
+                    composed += 1;
+                    link = robot.parent_link(l);
+                }
+                // The coordinates of the frame's chain after its first, changed.
+                let coords: Vec<usize> = robot.chain_of(frame).skip(1).collect();
+                let above = robot.first_link_moved_by(frame, &coords);
+                let mut q2 = q.clone();
+                let other = &qs[(n + 1) % qs.len()];
+                for &c in &coords {
+                    q2[c] = other[c];
+                }
+                assert_eq!(
+                    robot.chain_pose(&q2, above).unwrap(),
+                    robot.chain_pose(q, above).unwrap(),
+                    "{name}: link {} moved",
+                    above.0
+                );
+                if !coords.is_empty() {
+                    moved += usize::from(robot.chain_pose(&q2, frame).unwrap() != pose);
+                }
+            }
+        }
+    }
+    assert!(
+        composed > 500 && moved > 50,
+        "{composed} composed, {moved} moved"
+    );
+    // Not on the path, or the wrong number of coordinates: none.
+    let r1 = clopema.frame("r1_ee").unwrap();
+    let r2 = clopema.frame("r2_ee").unwrap();
+    let q = vec![0.0; clopema.dof()];
+    let base = clopema.chain_pose(&q, r2).unwrap();
+    assert_eq!(clopema.chain_pose_from(&q, r1, r2, &base), None);
+    assert_eq!(clopema.chain_pose_from(&q[..3], r1, r1, &base), None);
+}

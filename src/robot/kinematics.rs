@@ -100,6 +100,52 @@ impl Robot {
         Ok(pose)
     }
 
+    /// The pose of `frame` for `q`, composed on from `base`, the pose of `from` (a link on
+    /// the path from the root to the frame's link): the joints below `from` only, each
+    /// composed as [`Robot::chain_pose`] composes it and in the same order, so bit for bit
+    /// the pose that gives when `base` is its pose of `from`. For poses that vary only
+    /// joints below `from` ([`Robot::first_link_moved_by`]), the part above is then
+    /// composed once. `None` if `q` has the wrong length or `from` is not on the path.
+    pub fn chain_pose_from(
+        &self,
+        q: &[f64],
+        frame: FrameId,
+        from: FrameId,
+        base: &Isometry3<f64>,
+    ) -> Option<Isometry3<f64>> {
+        if q.len() != self.dof() {
+            return None;
+        }
+        const DEPTH: usize = 64;
+        let mut up = [0usize; DEPTH];
+        let (mut k, mut l) = (0, frame.0);
+        while l != from.0 {
+            if l == 0 || k == DEPTH {
+                return None;
+            }
+            let j = l - 1;
+            up[k] = j;
+            k += 1;
+            l = self.joints[j].parent;
+        }
+        let mut pose = *base;
+        for &j in up[..k].iter().rev() {
+            pose = child_pose(&self.joints[j], &pose, q);
+        }
+        Some(pose)
+    }
+
+    /// The highest link on the path from the root to `frame` whose pose varies with a
+    /// configuration coordinate in `coords` (the parent link of the first joint driven by
+    /// one of them, mimic joints included), or the frame's own link if none drives a joint
+    /// on the path: the `from` of [`Robot::chain_pose_from`] for poses that vary `coords`.
+    pub fn first_link_moved_by(&self, frame: FrameId, coords: &[usize]) -> FrameId {
+        self.chain[frame.0]
+            .iter()
+            .find(|(c, _)| coords.contains(c))
+            .map_or(frame, |&(_, j)| FrameId(self.joints[j].parent))
+    }
+
     /// Allocating convenience: the pose of `frame` for configuration `q`.
     pub fn frame_pose(&self, q: &[f64], frame: FrameId) -> Result<Isometry3<f64>, RobotError> {
         let mut data = FkData::new(self);

@@ -257,15 +257,26 @@ impl FoldTask {
             let target = self.task_pose(k, x);
             let mut best = (f64::INFINITY, x[..nr].to_vec());
             let mut q = x[..nr].to_vec();
+            // The links above the first one the candidates move keep their poses: composed
+            // once, each candidate's pose composed on from there (bit for bit the same).
+            let from = robot.first_link_moved_by(*frame, &own);
+            let Ok(base) = robot.chain_pose(&q, from) else {
+                continue;
+            };
             for _ in 0..SEED_CANDIDATES {
                 for &j in &own {
                     let (a, b) = ranges[j];
                     q[j] = rng.random_range(a..b);
                 }
-                let Ok(pose) = robot.chain_pose(&q, *frame) else {
+                let Some(pose) = robot.chain_pose_from(&q, *frame, from, &base) else {
                     continue;
                 };
                 let dp = (pose.translation.vector - target.position).norm();
+                // The score is dp plus a term >= 0: a candidate whose position error alone
+                // is no less than the best score cannot beat it.
+                if dp.is_nan() || dp >= best.0 {
+                    continue;
+                }
                 let r =
                     pose.rotation.to_rotation_matrix().into_inner() * target.rotation.transpose();
                 let da = crate::robot::so3::log_so3(&r).norm();
