@@ -530,3 +530,76 @@ fn kept_bounds_do_not_change_verdicts() {
     );
     assert!(padded_hits > 0);
 }
+
+/// Issue 18: the nearest pair of the scratch's last query, measured first, changes no
+/// witness: along walks between seeded states (fine ones, where the nearest pair mostly
+/// stays, and coarse ones, where it changes), with exceptions switched on and off, and
+/// with the padded model sharing the scratch, each witness equals a fresh scratch's. Two
+/// tables at the same place make ties: where the first is excepted for the gripper, the
+/// second is its nearest object; once the exception goes, both are at the same distance
+/// and the first in the order of the pairs (the first table) is the one reported.
+#[test]
+fn nearest_pair_first_changes_no_witness() {
+    let robot = common::clopema();
+    let allowed = AllowedPairs::from_srdf(&common::clopema_srdf(&robot), &robot);
+    let twin = EnvObject::table("table2", 0.0, -1.2, 0.777, 2.4, 0.9, 0.0).unwrap();
+    let model = CollisionModel::new(&robot, &allowed, vec![table(), twin]).unwrap();
+    let padded = model.padded(0.02).unwrap();
+    let ex_table = Exceptions::none()
+        .allow(&model, "r1_gripper", "table")
+        .unwrap();
+    let mut ends = common::random_configs(&robot, 6, 23);
+    ends.insert(1, GRIPPER_THROUGH_TABLE.to_vec());
+    ends.insert(3, FOREARMS_CROSSED.to_vec());
+    ends.insert(4, vec![0.0; robot.dof()]);
+    let mut fk = FkData::new(&robot);
+    let mut kept = model.scratch();
+    let (mut witnesses, mut changes, mut table2) = (0, 0, 0);
+    let mut last = None;
+    let walks = [300, 40, 8]
+        .iter()
+        .flat_map(|&n| ends.windows(2).map(move |p| (n, p)));
+    for (w, (steps, pair)) in walks.enumerate() {
+        for k in 0..=steps {
+            let t = k as f64 / steps as f64;
+            let q: Vec<f64> = pair[0]
+                .iter()
+                .zip(&pair[1])
+                .map(|(a, b)| a + t * (b - a))
+                .collect();
+            robot.forward_kinematics(&q, &mut fk).unwrap();
+            let excepted = (w + k / 5) % 2 == 1;
+            let ex = if excepted {
+                ex_table.clone()
+            } else {
+                Exceptions::none()
+            };
+            let got = model.nearest_points(&fk, &ex, &mut kept, 0.3);
+            let want = model.nearest_points(&fk, &ex, &mut model.scratch(), 0.3);
+            assert_eq!(got, want, "walk {w}, t {t}");
+            witnesses += usize::from(got.is_some());
+            let c = model.clearance(&fk, &ex, &mut kept);
+            assert_eq!(
+                c,
+                model.clearance(&fk, &ex, &mut model.scratch()),
+                "walk {w}, t {t}"
+            );
+            changes += usize::from(last.as_ref().is_some_and(|l| *l != c.between));
+            table2 += usize::from(c.between.1 == "table2");
+            assert!(
+                excepted || c.between.1 != "table2",
+                "walk {w}, t {t}: a tie with the first table goes to it"
+            );
+            last = Some(c.between);
+            if k % 9 == 0 {
+                let got = padded.nearest_points(&fk, &ex, &mut kept, 0.3);
+                let want = padded.nearest_points(&fk, &ex, &mut padded.scratch(), 0.3);
+                assert_eq!(got, want, "padded, walk {w}, t {t}");
+            }
+        }
+    }
+    assert!(
+        witnesses > 1000 && changes > 50 && table2 > 10,
+        "{witnesses} witnesses, {changes} changes of the nearest pair, {table2} at table2"
+    );
+}

@@ -24,6 +24,10 @@ pub struct CollisionScratch {
     kept: Vec<Isometry3<f64>>,
     /// How far any point of each body may have moved since `kept`.
     moved: Vec<f64>,
+    /// The pair [`CollisionModel::nearest`] last found nearest, by its place in the order
+    /// of the pairs, and the model it is of (0: none yet).
+    nearest: Option<usize>,
+    nearest_model: u64,
 }
 
 /// A kept bound, less how far its bodies moved, above this (m) means the pair does not
@@ -106,6 +110,8 @@ impl CollisionModel {
             bounds: Vec::new(),
             kept: Vec::new(),
             moved: Vec::new(),
+            nearest: None,
+            nearest_model: 0,
         }
     }
 
@@ -352,6 +358,14 @@ impl CollisionModel {
 
     /// The smallest distance below `cap` (else `cap`), the pair at it (a body index and
     /// the other body) and its closest points (world frame; `None` when they overlap).
+    ///
+    /// The pairs are those of the self pairs, then each environment object against each
+    /// body; of pairs at the same distance, the first in that order is reported. The pair
+    /// nearest at the scratch's last query is measured first: consecutive queries are
+    /// usually of nearby states with the same nearest pair, and with its distance as the
+    /// bound from the start the other pairs' bounding volumes rule most of them out. The
+    /// result is the same as in order (a pair's closest points do not depend on the bound
+    /// it is measured within, when it lies within it).
     #[allow(clippy::type_complexity)]
     fn nearest(
         &self,
@@ -364,17 +378,41 @@ impl CollisionModel {
         Option<(usize, Body, Option<(Vector3<f64>, Vector3<f64>)>)>,
     ) {
         self.update(fk, s);
+        let pairs = self.self_pairs.len();
+        let bodies = self.bodies.len();
+        // A pair by its place in the order: self pair k at k, body i against environment
+        // object o at pairs + o * bodies + i.
+        let resolve = |k: usize| -> Option<(usize, Body)> {
+            if k < pairs {
+                let (i, j) = self.self_pairs[k];
+                Some((i, Body::Link(j)))
+            } else {
+                let (o, i) = ((k - pairs) / bodies, (k - pairs) % bodies);
+                (o < self.env.len()).then_some((i, Body::Env(o)))
+            }
+        };
         let mut best = cap;
-        let mut pair = None;
-        let mut measure = |i: usize,
-                           other: Body,
-                           pa: &Isometry3<f64>,
-                           sa: &dyn parry3d_f64::shape::Shape,
-                           pb: &Isometry3<f64>,
-                           sb: &dyn parry3d_f64::shape::Shape,
-                           best: &mut f64| {
+        let mut found: Option<(usize, usize, Body, Option<(Vector3<f64>, Vector3<f64>)>)> = None;
+        let first = s
+            .nearest
+            .filter(|_| s.nearest_model == self.id)
+            .and_then(|k| {
+                let (i, other) = resolve(k)?;
+                let ignored = match other {
+                    Body::Env(o) => ex.ignores(self.bodies[i].link, o),
+                    Body::Link(_) => false,
+                };
+                (!ignored).then_some((k, i, other))
+            });
+        let world = &s.world;
+        let mut measure = |k: usize, i: usize, other: Body, best: &mut f64| {
+            let (pb, sb) = match other {
+                Body::Link(j) => (&world[j], self.bodies[j].shape.as_ref()),
+                Body::Env(o) => (&self.env[o].pose_root_shape, self.env[o].shape.as_ref()),
+            };
             // Closest points within the best so far: a pair farther away is not measured
             // exactly (Disjoint).
+            let (pa, sa) = (&world[i], self.bodies[i].shape.as_ref());
             let (d, points) = match query::closest_points(&to_pose(pa), sa, &to_pose(pb), sb, *best)
             {
                 Ok(ClosestPoints::WithinMargin(p, q)) => {
@@ -384,53 +422,51 @@ impl CollisionModel {
                 Ok(ClosestPoints::Intersecting) | Err(_) => (0.0, None),
                 Ok(ClosestPoints::Disjoint) => return,
             };
-            if d < *best {
+            // A tie goes to the earlier pair in the order (the one measured first may come
+            // later in it).
+            let earlier = found.as_ref().is_some_and(|f| k < f.0);
+            if d < *best || (d == *best && earlier) {
                 *best = d;
-                pair = Some((i, other, points));
+                found = Some((k, i, other, points));
             }
         };
-        for &(i, j) in &self.self_pairs {
+        if let Some((k, i, other)) = first {
+            measure(k, i, other, &mut best);
+        }
+        let skip = first.map(|f| f.0);
+        for (k, &(i, j)) in self.self_pairs.iter().enumerate() {
+            if skip == Some(k) {
+                continue;
+            }
             let (a, b) = (&self.bodies[i], &self.bodies[j]);
-            let lower = (Self::centre(&s.world[i]) - Self::centre(&s.world[j])).norm()
-                - a.radius
-                - b.radius;
+            let lower =
+                (Self::centre(&world[i]) - Self::centre(&world[j])).norm() - a.radius - b.radius;
             if lower >= best || self.capsule_lower(s, i, j) >= best {
                 continue;
             }
-            measure(
-                i,
-                Body::Link(j),
-                &s.world[i],
-                a.shape.as_ref(),
-                &s.world[j],
-                b.shape.as_ref(),
-                &mut best,
-            );
+            measure(k, i, Body::Link(j), &mut best);
         }
         for (o, e) in self.env.iter().enumerate() {
             for (i, a) in self.bodies.iter().enumerate() {
-                if ex.ignores(a.link, o) {
+                let k = pairs + o * bodies + i;
+                if skip == Some(k) || ex.ignores(a.link, o) {
                     continue;
                 }
-                let lower = (Self::centre(&s.world[i]) - e.pose_root_shape.translation.vector)
-                    .norm()
+                let lower = (Self::centre(&world[i]) - e.pose_root_shape.translation.vector).norm()
                     - a.radius
                     - e.radius;
                 if lower >= best || self.env_lower(s, i, o) >= best {
                     continue;
                 }
-                measure(
-                    i,
-                    Body::Env(o),
-                    &s.world[i],
-                    a.shape.as_ref(),
-                    &e.pose_root_shape,
-                    e.shape.as_ref(),
-                    &mut best,
-                );
+                measure(k, i, Body::Env(o), &mut best);
             }
         }
-        (best.max(0.0), pair)
+        s.nearest = found.as_ref().map(|f| f.0);
+        s.nearest_model = self.id;
+        (
+            best.max(0.0),
+            found.map(|(_, i, other, points)| (i, other, points)),
+        )
     }
 
     /// Checks the straight joint-space segment from `q0` to `q1`: its end states and the
