@@ -152,13 +152,15 @@ impl CollisionModel {
     }
 
     /// Whether bodies `i` and `j` overlap, and a lower bound of their distance (their
-    /// capsules' gap where that was measured, else none: -inf).
+    /// bounding spheres' gap where they are apart, else their capsules' gap where that was
+    /// measured, else none: -inf).
     fn self_hit(&self, s: &CollisionScratch, i: usize, j: usize) -> (bool, f64) {
         let (a, b) = (&self.bodies[i], &self.bodies[j]);
         let (wa, wb) = (&s.world[i], &s.world[j]);
         let r = a.radius + b.radius;
-        if (Self::centre(wa) - Self::centre(wb)).norm_squared() > r * r {
-            return (false, f64::NEG_INFINITY);
+        let d2 = (Self::centre(wa) - Self::centre(wb)).norm_squared();
+        if d2 > r * r {
+            return (false, d2.sqrt() - r);
         }
         let gap = self.capsule_lower(s, i, j);
         if gap > SEPARATED {
@@ -181,8 +183,9 @@ impl CollisionModel {
         let (a, e) = (&self.bodies[i], &self.env[o]);
         let wa = &s.world[i];
         let r = a.radius + e.radius;
-        if (Self::centre(wa) - e.pose_root_shape.translation.vector).norm_squared() > r * r {
-            return (false, f64::NEG_INFINITY);
+        let d2 = (Self::centre(wa) - e.pose_root_shape.translation.vector).norm_squared();
+        if d2 > r * r {
+            return (false, d2.sqrt() - r);
         }
         let gap = self.env_lower(s, i, o);
         if gap > SEPARATED {
@@ -556,5 +559,75 @@ mod tests {
             }
         }
         assert!(tightest > 0.9, "the bound is loose everywhere: {tightest}");
+    }
+
+    /// The lower bounds `self_hit` and `env_hit` give (the bounding spheres' gap, the
+    /// capsules' gap) never exceed the distance parry measures, and their verdicts are
+    /// parry's intersection tests, for every pair at seeded configurations of CloPeMa by
+    /// its table.
+    #[test]
+    fn pair_bounds_are_below_the_distances() {
+        use crate::collision::{AllowedPairs, CollisionModel, EnvObject};
+        use crate::robot::{FkData, Robot, Srdf};
+        let dir = env!("CARGO_MANIFEST_DIR");
+        let robot = Robot::from_urdf_file(format!("{dir}/robots/clopema.urdf")).unwrap();
+        let srdf = Srdf::from_file(format!("{dir}/robots/clopema.srdf"), &robot).unwrap();
+        let allowed = AllowedPairs::from_srdf(&srdf, &robot);
+        let table = EnvObject::table("table", 0.0, -1.2, 0.777, 2.4, 0.9, 0.0).unwrap();
+        let model = CollisionModel::new(&robot, &allowed, vec![table]).unwrap();
+        let mut s = model.scratch();
+        let mut fk = FkData::new(&robot);
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
+        let (lo, hi) = (robot.lower_limits(), robot.upper_limits());
+        let (mut bounded, mut capsules, mut hits) = (0, 0, 0);
+        for _ in 0..200 {
+            let q: Vec<f64> = lo
+                .iter()
+                .zip(&hi)
+                .map(|(a, b)| rng.random_range(*a..*b))
+                .collect();
+            robot.forward_kinematics(&q, &mut fk).unwrap();
+            model.update(&fk, &mut s);
+            let mut check = |(hit, bound): (bool, f64), pa, sa, pb, sb| {
+                let pa = super::to_pose(pa);
+                let pb = super::to_pose(pb);
+                let d = parry3d_f64::query::distance(&pa, sa, &pb, sb)
+                    .unwrap()
+                    .distance;
+                let touching = parry3d_f64::query::intersection_test(&pa, sa, &pb, sb)
+                    .unwrap()
+                    .intersecting;
+                assert!(bound <= d + 1e-12, "bound {bound} above the distance {d}");
+                assert_eq!(hit, touching, "bound {bound}, distance {d}");
+                hits += usize::from(hit);
+                bounded += usize::from(bound > 0.0);
+                capsules += usize::from(bound.is_finite() && bound <= super::SEPARATED);
+            };
+            for &(i, j) in &model.self_pairs {
+                let (a, b) = (&model.bodies[i], &model.bodies[j]);
+                check(
+                    model.self_hit(&s, i, j),
+                    &s.world[i],
+                    a.shape.as_ref(),
+                    &s.world[j],
+                    b.shape.as_ref(),
+                );
+            }
+            for (o, e) in model.env.iter().enumerate() {
+                for (i, a) in model.bodies.iter().enumerate() {
+                    check(
+                        model.env_hit(&s, i, o),
+                        &s.world[i],
+                        a.shape.as_ref(),
+                        &e.pose_root_shape,
+                        e.shape.as_ref(),
+                    );
+                }
+            }
+        }
+        assert!(
+            bounded > 1000 && hits > 50,
+            "{bounded} bounds above zero, {capsules} capsule gaps at most zero, {hits} hits"
+        );
     }
 }
