@@ -72,6 +72,35 @@ pub(crate) fn box_gap(
     gap
 }
 
+/// A lower bound of the distance between two boxes, each given by its pose and its
+/// corners in its own frame: the largest gap between their projections onto one of the
+/// six face normals (the separating-axis test's face axes; the distance along any unit
+/// axis is at most the distance). At or below 0 where every one of those axes overlaps.
+/// For the bounding boxes of two bodies it bounds the bodies' distance too.
+pub(crate) fn box_pair_gap(
+    pa: &Isometry3<f64>,
+    (alo, ahi): &(Vector3<f64>, Vector3<f64>),
+    pb: &Isometry3<f64>,
+    (blo, bhi): &(Vector3<f64>, Vector3<f64>),
+) -> f64 {
+    let (ha, hb) = ((ahi - alo) * 0.5, (bhi - blo) * 0.5);
+    let ca = pa * Point3::from((alo + ahi) * 0.5);
+    let cb = pb * Point3::from((blo + bhi) * 0.5);
+    // B's axes in A's frame (column k is b_k), and the centres' offset in both frames.
+    let r = (pa.rotation.inverse() * pb.rotation).to_rotation_matrix();
+    let r = r.matrix();
+    let t = pa.rotation.inverse_transform_vector(&(cb - ca));
+    let u = r.transpose() * t;
+    let mut gap = f64::NEG_INFINITY;
+    for i in 0..3 {
+        let spread_b = hb[0] * r[(i, 0)].abs() + hb[1] * r[(i, 1)].abs() + hb[2] * r[(i, 2)].abs();
+        gap = gap.max(t[i].abs() - ha[i] - spread_b);
+        let spread_a = ha[0] * r[(0, i)].abs() + ha[1] * r[(1, i)].abs() + ha[2] * r[(2, i)].abs();
+        gap = gap.max(u[i].abs() - hb[i] - spread_a);
+    }
+    gap
+}
+
 /// The distance between the segments p0-p1 and q0-q1 (Ericson, "Real-Time Collision
 /// Detection", 2005, section 5.1.9: the closest points by clamped parameters).
 pub(crate) fn segment_distance(
@@ -142,12 +171,90 @@ mod tests {
         best
     }
 
+    /// A box's pose and corners, and parry's cuboid and pose for the same box.
+    fn boxed(
+        pose: Isometry3<f64>,
+        centre: Vector3<f64>,
+        half: Vector3<f64>,
+    ) -> (
+        (Vector3<f64>, Vector3<f64>),
+        Cuboid,
+        parry3d_f64::math::Pose,
+    ) {
+        let shape = Cuboid::new(parry3d_f64::math::Vector::new(half.x, half.y, half.z));
+        let at: Isometry3<f64> = pose * nalgebra::Translation3::from(centre);
+        ((centre - half, centre + half), shape, at.into())
+    }
+
+    fn pose() -> impl Strategy<Value = Isometry3<f64>> {
+        (point(), point()).prop_map(|(t, r)| {
+            Isometry3::from_parts(
+                nalgebra::Translation3::from(t.coords * 0.6),
+                nalgebra::UnitQuaternion::from_scaled_axis(r.coords * 3.0),
+            )
+        })
+    }
+
+    fn half() -> impl Strategy<Value = Vector3<f64>> {
+        (0.01..0.4f64, 0.01..0.4f64, 0.01..0.4f64).prop_map(|(x, y, z)| Vector3::new(x, y, z))
+    }
+
+    /// Boxes side by side along the first axis of both, their other faces overlapping,
+    /// turned and moved together: their face-axis gap is their distance (parry's).
+    #[test]
+    fn box_pair_gap_is_the_distance_of_boxes_face_to_face() {
+        use nalgebra::{Translation3, UnitQuaternion};
+        let mut rng = 0.37f64;
+        let mut next = || {
+            rng = (rng * 9301.0 + 49297.0) % 233280.0;
+            rng / 233280.0
+        };
+        for _ in 0..200 {
+            let common = Isometry3::from_parts(
+                Translation3::new(next(), next(), next()),
+                UnitQuaternion::from_scaled_axis(
+                    Vector3::new(next() - 0.5, next() - 0.5, next() - 0.5) * 6.0,
+                ),
+            );
+            let ha = Vector3::new(0.1 + next() * 0.3, 0.2, 0.2);
+            let hb = Vector3::new(0.1 + next() * 0.3, 0.1, 0.1);
+            let gap = 0.01 + next() * 0.5;
+            let pa = common;
+            let pb = common * Translation3::new(ha.x + hb.x + gap, 0.0, 0.0);
+            let (a, sha, wa) = boxed(pa, Vector3::zeros(), ha);
+            let (b, shb, wb) = boxed(pb, Vector3::zeros(), hb);
+            let truth = parry3d_f64::query::distance(&wa, &sha, &wb, &shb)
+                .unwrap()
+                .distance;
+            assert!((truth - gap).abs() < 1e-9, "parry {truth}, built {gap}");
+            let g = box_pair_gap(&pa, &a, &pb, &b);
+            assert!((g - truth).abs() < 1e-12, "gap {g}, distance {truth}");
+            // And with B's frame on the other side: B's face axes give it.
+            let g = box_pair_gap(&pb, &b, &pa, &a);
+            assert!((g - truth).abs() < 1e-12, "gap {g}, distance {truth}");
+        }
+    }
+
     fn point() -> impl Strategy<Value = Point3<f64>> {
         (-1.0..1.0f64, -1.0..1.0f64, -1.0..1.0f64).prop_map(|(x, y, z)| Point3::new(x, y, z))
     }
 
     proptest! {
         #![proptest_config(ProptestConfig { cases: 500, failure_persistence: None, ..ProptestConfig::default() })]
+
+        /// Two boxes of any size, offset from their frames, in any poses: the face-axis gap
+        /// never exceeds parry's distance of the boxes.
+        #[test]
+        fn box_pair_gap_bounds_parry_distance(
+            pa in pose(), ca in point(), ha in half(),
+            pb in pose(), cb in point(), hb in half(),
+        ) {
+            let (a, sa, wa) = boxed(pa, ca.coords * 0.2, ha);
+            let (b, sb, wb) = boxed(pb, cb.coords * 0.2, hb);
+            let truth = parry3d_f64::query::distance(&wa, &sa, &wb, &sb).unwrap().distance;
+            let g = box_pair_gap(&pa, &a, &pb, &b);
+            prop_assert!(g <= truth + 1e-12, "gap {g} above the distance {truth}");
+        }
 
         /// Against the sampled distance: never above it, and within the sampling's error
         /// (a step of at most 2 / 400 along p's segment moves p by at most 0.0087).

@@ -20,6 +20,8 @@ pub(crate) struct Body {
     pub radius: f64,
     /// A capsule that contains the shape, in the shape frame.
     pub capsule: Capsule,
+    /// The shape's bounding box in its own frame (lower and upper corner).
+    pub local_box: (Vector3<f64>, Vector3<f64>),
 }
 
 /// A fixed obstacle of the environment, in the robot's root frame.
@@ -328,6 +330,7 @@ impl CollisionModel {
                     link: l,
                     pose_link_shape: pose,
                     capsule: Capsule::around(shape.as_ref()),
+                    local_box: local_box(shape.as_ref()),
                     shape,
                     radius,
                 });
@@ -452,6 +455,7 @@ impl CollisionModel {
             b.shape = grow(&b.shape, &|| self.link_names[b.link].clone())?;
             b.radius += d;
             b.capsule = Capsule::around(b.shape.as_ref());
+            b.local_box = local_box(b.shape.as_ref());
         }
         for e in out.env.iter_mut() {
             e.shape = grow(&e.shape, &|| e.name.clone())?;

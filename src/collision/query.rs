@@ -4,7 +4,7 @@ use nalgebra::{Isometry3, Point3, Vector3};
 use parry3d_f64::math::Pose;
 use parry3d_f64::query::{self, ClosestPoints};
 
-use super::capsule::{box_gap, capsule_gap};
+use super::capsule::{box_gap, box_pair_gap, capsule_gap};
 use super::model::{CollisionModel, Exceptions};
 use crate::planner::motion::{max_abs_diff, segment_parts};
 use crate::robot::{FkData, Robot, RobotError};
@@ -151,6 +151,29 @@ impl CollisionModel {
         box_gap(&p, &q, &e.local_box) - self.bodies[i].capsule.radius
     }
 
+    /// A lower bound of the distance between bodies `i` and `j`: their bounding boxes' gap
+    /// along the boxes' face normals.
+    fn box_lower(&self, s: &CollisionScratch, i: usize, j: usize) -> f64 {
+        box_pair_gap(
+            &s.world[i],
+            &self.bodies[i].local_box,
+            &s.world[j],
+            &self.bodies[j].local_box,
+        )
+    }
+
+    /// A lower bound of the distance between body `i` and environment object `o`: their
+    /// bounding boxes' gap along the boxes' face normals.
+    fn env_box_lower(&self, s: &CollisionScratch, i: usize, o: usize) -> f64 {
+        let e = &self.env[o];
+        box_pair_gap(
+            &s.world[i],
+            &self.bodies[i].local_box,
+            &e.pose_root_shape,
+            &e.local_box,
+        )
+    }
+
     /// Whether bodies `i` and `j` overlap, and a lower bound of their distance (their
     /// bounding spheres' gap where they are apart, else their capsules' gap where that was
     /// measured, else none: -inf).
@@ -163,6 +186,10 @@ impl CollisionModel {
             return (false, d2.sqrt() - r);
         }
         let gap = self.capsule_lower(s, i, j);
+        if gap > SEPARATED {
+            return (false, gap);
+        }
+        let gap = self.box_lower(s, i, j);
         if gap > SEPARATED {
             return (false, gap);
         }
@@ -188,6 +215,10 @@ impl CollisionModel {
             return (false, d2.sqrt() - r);
         }
         let gap = self.env_lower(s, i, o);
+        if gap > SEPARATED {
+            return (false, gap);
+        }
+        let gap = self.env_box_lower(s, i, o);
         if gap > SEPARATED {
             return (false, gap);
         }
@@ -444,7 +475,10 @@ impl CollisionModel {
             let (a, b) = (&self.bodies[i], &self.bodies[j]);
             let lower =
                 (Self::centre(&world[i]) - Self::centre(&world[j])).norm() - a.radius - b.radius;
-            if lower >= best || self.capsule_lower(s, i, j) >= best {
+            if lower >= best
+                || self.capsule_lower(s, i, j) >= best
+                || self.box_lower(s, i, j) >= best
+            {
                 continue;
             }
             measure(k, i, Body::Link(j), &mut best);
@@ -458,7 +492,10 @@ impl CollisionModel {
                 let lower = (Self::centre(&world[i]) - e.pose_root_shape.translation.vector).norm()
                     - a.radius
                     - e.radius;
-                if lower >= best || self.env_lower(s, i, o) >= best {
+                if lower >= best
+                    || self.env_lower(s, i, o) >= best
+                    || self.env_box_lower(s, i, o) >= best
+                {
                     continue;
                 }
                 measure(k, i, Body::Env(o), &mut best);
