@@ -28,6 +28,13 @@ pub struct CollisionScratch {
     /// of the pairs, and the model it is of (0: none yet).
     nearest: Option<usize>,
     nearest_model: u64,
+    /// Per pair (in the order of [`CollisionModel::nearest`]), a lower bound of its
+    /// distance with the bodies at `near_kept`, from the bounding volumes nearest last
+    /// computed, and how far each body may have moved since (as `bounds`, `kept` and
+    /// `moved` are for [`CollisionModel::is_free`]).
+    near_bounds: Vec<f64>,
+    near_kept: Vec<Isometry3<f64>>,
+    near_moved: Vec<f64>,
 }
 
 /// A kept bound, less how far its bodies moved, above this (m) means the pair does not
@@ -112,6 +119,9 @@ impl CollisionModel {
             moved: Vec::new(),
             nearest: None,
             nearest_model: 0,
+            near_bounds: Vec::new(),
+            near_kept: Vec::new(),
+            near_moved: Vec::new(),
         }
     }
 
@@ -399,7 +409,9 @@ impl CollisionModel {
     /// usually of nearby states with the same nearest pair, and with its distance as the
     /// bound from the start the other pairs' bounding volumes rule most of them out. The
     /// result is the same as in order (a pair's closest points do not depend on the bound
-    /// it is measured within, when it lies within it).
+    /// it is measured within, when it lies within it). Each pair also keeps the lower bound
+    /// of its distance its bounding volumes last gave, less how far its bodies may have
+    /// moved since; a pair whose bound is at least the best so far is not looked at again.
     #[allow(clippy::type_complexity)]
     fn nearest(
         &self,
@@ -414,6 +426,19 @@ impl CollisionModel {
         self.update(fk, s);
         let pairs = self.self_pairs.len();
         let bodies = self.bodies.len();
+        let np = pairs + self.env.len() * bodies;
+        if s.nearest_model != self.id || s.near_bounds.len() != np || s.near_kept.len() != bodies {
+            s.nearest = None;
+            s.near_bounds.clear();
+            s.near_bounds.resize(np, f64::NEG_INFINITY);
+            s.near_kept.clone_from(&s.world);
+        }
+        let mut bounds = std::mem::take(&mut s.near_bounds);
+        let mut moved = std::mem::take(&mut s.near_moved);
+        moved.clear();
+        for ((w, k), b) in s.world.iter().zip(&s.near_kept).zip(&self.bodies) {
+            moved.push(motion_bound(w, k, b.radius));
+        }
         // A pair by its place in the order: self pair k at k, body i against environment
         // object o at pairs + o * bodies + i.
         let resolve = |k: usize| -> Option<(usize, Body)> {
@@ -472,13 +497,22 @@ impl CollisionModel {
             if skip == Some(k) {
                 continue;
             }
+            let carried = bounds[k] - moved[i] - moved[j];
+            bounds[k] = carried;
+            if carried >= best {
+                continue;
+            }
             let (a, b) = (&self.bodies[i], &self.bodies[j]);
-            let lower =
+            let mut lower =
                 (Self::centre(&world[i]) - Self::centre(&world[j])).norm() - a.radius - b.radius;
-            if lower >= best
-                || self.capsule_lower(s, i, j) >= best
-                || self.box_lower(s, i, j) >= best
-            {
+            if lower < best {
+                lower = lower.max(self.capsule_lower(s, i, j));
+                if lower < best {
+                    lower = lower.max(self.box_lower(s, i, j));
+                }
+            }
+            bounds[k] = carried.max(lower);
+            if lower >= best {
                 continue;
             }
             measure(k, i, Body::Link(j), &mut best);
@@ -486,21 +520,43 @@ impl CollisionModel {
         for (o, e) in self.env.iter().enumerate() {
             for (i, a) in self.bodies.iter().enumerate() {
                 let k = pairs + o * bodies + i;
-                if skip == Some(k) || ex.ignores(a.link, o) {
+                if skip == Some(k) {
                     continue;
                 }
-                let lower = (Self::centre(&world[i]) - e.pose_root_shape.translation.vector).norm()
+                let carried = bounds[k] - moved[i];
+                bounds[k] = carried;
+                if ex.ignores(a.link, o) || carried >= best {
+                    continue;
+                }
+                let mut lower = (Self::centre(&world[i]) - e.pose_root_shape.translation.vector)
+                    .norm()
                     - a.radius
                     - e.radius;
-                if lower >= best
-                    || self.env_lower(s, i, o) >= best
-                    || self.env_box_lower(s, i, o) >= best
-                {
+                if lower < best {
+                    lower = lower.max(self.env_lower(s, i, o));
+                    if lower < best {
+                        lower = lower.max(self.env_box_lower(s, i, o));
+                    }
+                }
+                bounds[k] = carried.max(lower);
+                if lower >= best {
                     continue;
                 }
                 measure(k, i, Body::Env(o), &mut best);
             }
         }
+        // The first pair's bound, carried (it was measured, not bounded).
+        if let Some(k) = skip {
+            bounds[k] -= if k < pairs {
+                let (i, j) = self.self_pairs[k];
+                moved[i] + moved[j]
+            } else {
+                moved[(k - pairs) % bodies]
+            };
+        }
+        s.near_bounds = bounds;
+        s.near_moved = moved;
+        s.near_kept.clone_from(&s.world);
         s.nearest = found.as_ref().map(|f| f.0);
         s.nearest_model = self.id;
         (
