@@ -37,6 +37,29 @@ fn has(pairs: &[(String, String)], a: &str, b: &str) -> bool {
         .any(|(x, y)| (x == a && y == b) || (x == b && y == a))
 }
 
+/// The states of straight walks between consecutive `ends`, in `steps` parts each, for
+/// each count of `counts` in turn: (walk index, step index, fraction, state).
+fn walks<'a>(
+    ends: &'a [Vec<f64>],
+    counts: &'a [usize],
+) -> impl Iterator<Item = (usize, usize, f64, Vec<f64>)> + 'a {
+    counts
+        .iter()
+        .flat_map(move |&n| ends.windows(2).map(move |p| (n, p)))
+        .enumerate()
+        .flat_map(|(w, (steps, pair))| {
+            (0..=steps).map(move |k| {
+                let t = k as f64 / steps as f64;
+                let q = pair[0]
+                    .iter()
+                    .zip(&pair[1])
+                    .map(|(a, b)| a + t * (b - a))
+                    .collect();
+                (w, k, t, q)
+            })
+        })
+}
+
 #[test]
 fn all_zero_pose_is_free() {
     let (robot, model) = setup();
@@ -483,45 +506,34 @@ fn kept_bounds_do_not_change_verdicts() {
     let mut kept = model.scratch();
     let (mut free, mut hit, mut padded_hits) = (0, 0, 0);
     // Fine walks, and coarse ones in which the bodies move far between queries.
-    let walks = [400, 60, 15]
-        .iter()
-        .flat_map(|&n| ends.windows(2).map(move |p| (n, p)));
-    for (w, (steps, pair)) in walks.enumerate() {
-        for k in 0..=steps {
-            let t = k as f64 / steps as f64;
-            let q: Vec<f64> = pair[0]
-                .iter()
-                .zip(&pair[1])
-                .map(|(a, b)| a + t * (b - a))
-                .collect();
-            robot.forward_kinematics(&q, &mut fk).unwrap();
-            let ex = if (w + k / 50) % 2 == 0 {
-                Exceptions::none()
-            } else {
-                ex_table.clone()
-            };
-            let verdict = model.is_free(&fk, &ex, &mut kept);
-            assert_eq!(
-                verdict,
-                model.is_free(&fk, &ex, &mut model.scratch()),
-                "segment {w}, t {t}"
-            );
-            assert_eq!(
-                verdict,
-                model
-                    .colliding_pairs(&fk, &ex, &mut model.scratch())
-                    .is_empty()
-            );
-            if verdict {
-                free += 1;
-            } else {
-                hit += 1;
-            }
-            if k % 7 == 0 {
-                let v = padded.is_free(&fk, &ex, &mut kept);
-                assert_eq!(v, padded.is_free(&fk, &ex, &mut padded.scratch()));
-                padded_hits += usize::from(!v);
-            }
+    for (w, k, t, q) in walks(&ends, &[400, 60, 15]) {
+        robot.forward_kinematics(&q, &mut fk).unwrap();
+        let ex = if (w + k / 50) % 2 == 0 {
+            Exceptions::none()
+        } else {
+            ex_table.clone()
+        };
+        let verdict = model.is_free(&fk, &ex, &mut kept);
+        assert_eq!(
+            verdict,
+            model.is_free(&fk, &ex, &mut model.scratch()),
+            "segment {w}, t {t}"
+        );
+        assert_eq!(
+            verdict,
+            model
+                .colliding_pairs(&fk, &ex, &mut model.scratch())
+                .is_empty()
+        );
+        if verdict {
+            free += 1;
+        } else {
+            hit += 1;
+        }
+        if k % 7 == 0 {
+            let v = padded.is_free(&fk, &ex, &mut kept);
+            assert_eq!(v, padded.is_free(&fk, &ex, &mut padded.scratch()));
+            padded_hits += usize::from(!v);
         }
     }
     assert!(
@@ -556,46 +568,35 @@ fn nearest_pair_first_changes_no_witness() {
     let mut kept = model.scratch();
     let (mut witnesses, mut changes, mut table2) = (0, 0, 0);
     let mut last = None;
-    let walks = [300, 40, 8]
-        .iter()
-        .flat_map(|&n| ends.windows(2).map(move |p| (n, p)));
-    for (w, (steps, pair)) in walks.enumerate() {
-        for k in 0..=steps {
-            let t = k as f64 / steps as f64;
-            let q: Vec<f64> = pair[0]
-                .iter()
-                .zip(&pair[1])
-                .map(|(a, b)| a + t * (b - a))
-                .collect();
-            robot.forward_kinematics(&q, &mut fk).unwrap();
-            let excepted = (w + k / 5) % 2 == 1;
-            let ex = if excepted {
-                ex_table.clone()
-            } else {
-                Exceptions::none()
-            };
-            let got = model.nearest_points(&fk, &ex, &mut kept, 0.3);
-            let want = model.nearest_points(&fk, &ex, &mut model.scratch(), 0.3);
-            assert_eq!(got, want, "walk {w}, t {t}");
-            witnesses += usize::from(got.is_some());
-            let c = model.clearance(&fk, &ex, &mut kept);
-            assert_eq!(
-                c,
-                model.clearance(&fk, &ex, &mut model.scratch()),
-                "walk {w}, t {t}"
-            );
-            changes += usize::from(last.as_ref().is_some_and(|l| *l != c.between));
-            table2 += usize::from(c.between.1 == "table2");
-            assert!(
-                excepted || c.between.1 != "table2",
-                "walk {w}, t {t}: a tie with the first table goes to it"
-            );
-            last = Some(c.between);
-            if k % 9 == 0 {
-                let got = padded.nearest_points(&fk, &ex, &mut kept, 0.3);
-                let want = padded.nearest_points(&fk, &ex, &mut padded.scratch(), 0.3);
-                assert_eq!(got, want, "padded, walk {w}, t {t}");
-            }
+    for (w, k, t, q) in walks(&ends, &[300, 40, 8]) {
+        robot.forward_kinematics(&q, &mut fk).unwrap();
+        let excepted = (w + k / 5) % 2 == 1;
+        let ex = if excepted {
+            ex_table.clone()
+        } else {
+            Exceptions::none()
+        };
+        let got = model.nearest_points(&fk, &ex, &mut kept, 0.3);
+        let want = model.nearest_points(&fk, &ex, &mut model.scratch(), 0.3);
+        assert_eq!(got, want, "walk {w}, t {t}");
+        witnesses += usize::from(got.is_some());
+        let c = model.clearance(&fk, &ex, &mut kept);
+        assert_eq!(
+            c,
+            model.clearance(&fk, &ex, &mut model.scratch()),
+            "walk {w}, t {t}"
+        );
+        changes += usize::from(last.as_ref().is_some_and(|l| *l != c.between));
+        table2 += usize::from(c.between.1 == "table2");
+        assert!(
+            excepted || c.between.1 != "table2",
+            "walk {w}, t {t}: a tie with the first table goes to it"
+        );
+        last = Some(c.between);
+        if k % 9 == 0 {
+            let got = padded.nearest_points(&fk, &ex, &mut kept, 0.3);
+            let want = padded.nearest_points(&fk, &ex, &mut padded.scratch(), 0.3);
+            assert_eq!(got, want, "padded, walk {w}, t {t}");
         }
     }
     assert!(

@@ -184,6 +184,35 @@ impl CollisionModel {
         )
     }
 
+    /// A lower bound of the distance between body `i` and `other`: the bounding spheres'
+    /// gap, and while that is below `enough`, the capsules' gap, and while the larger is
+    /// still below it, the bounding boxes' (the cheaper bounds first); the largest of them.
+    #[inline(always)]
+    fn lower_bound(&self, s: &CollisionScratch, i: usize, other: Body, enough: f64) -> f64 {
+        let (centre, radius) = match other {
+            Body::Link(j) => (Self::centre(&s.world[j]), self.bodies[j].radius),
+            Body::Env(o) => (
+                self.env[o].pose_root_shape.translation.vector,
+                self.env[o].radius,
+            ),
+        };
+        let mut lower =
+            (Self::centre(&s.world[i]) - centre).norm() - self.bodies[i].radius - radius;
+        if lower < enough {
+            lower = lower.max(match other {
+                Body::Link(j) => self.capsule_lower(s, i, j),
+                Body::Env(o) => self.env_lower(s, i, o),
+            });
+        }
+        if lower < enough {
+            lower = lower.max(match other {
+                Body::Link(j) => self.box_lower(s, i, j),
+                Body::Env(o) => self.env_box_lower(s, i, o),
+            });
+        }
+        lower
+    }
+
     /// Whether bodies `i` and `j` overlap, and a lower bound of their distance (their
     /// bounding spheres' gap where they are apart, else their capsules' gap where that was
     /// measured, else none: -inf).
@@ -502,22 +531,14 @@ impl CollisionModel {
             if carried >= best {
                 continue;
             }
-            let (a, b) = (&self.bodies[i], &self.bodies[j]);
-            let mut lower =
-                (Self::centre(&world[i]) - Self::centre(&world[j])).norm() - a.radius - b.radius;
-            if lower < best {
-                lower = lower.max(self.capsule_lower(s, i, j));
-                if lower < best {
-                    lower = lower.max(self.box_lower(s, i, j));
-                }
-            }
+            let lower = self.lower_bound(s, i, Body::Link(j), best);
             bounds[k] = carried.max(lower);
             if lower >= best {
                 continue;
             }
             measure(k, i, Body::Link(j), &mut best);
         }
-        for (o, e) in self.env.iter().enumerate() {
+        for o in 0..self.env.len() {
             for (i, a) in self.bodies.iter().enumerate() {
                 let k = pairs + o * bodies + i;
                 if skip == Some(k) {
@@ -528,16 +549,7 @@ impl CollisionModel {
                 if ex.ignores(a.link, o) || carried >= best {
                     continue;
                 }
-                let mut lower = (Self::centre(&world[i]) - e.pose_root_shape.translation.vector)
-                    .norm()
-                    - a.radius
-                    - e.radius;
-                if lower < best {
-                    lower = lower.max(self.env_lower(s, i, o));
-                    if lower < best {
-                        lower = lower.max(self.env_box_lower(s, i, o));
-                    }
-                }
+                let lower = self.lower_bound(s, i, Body::Env(o), best);
                 bounds[k] = carried.max(lower);
                 if lower >= best {
                     continue;
