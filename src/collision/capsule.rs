@@ -4,8 +4,12 @@
 //! upper arm: a sphere of radius 0.42 m, a capsule of radius 0.124 m). Where two bodies'
 //! spheres overlap, the distance between their capsules' segments minus the two radii is
 //! a lower bound of their distance that is far closer to it, and costs a segment-segment
-//! distance instead of a GJK run. It only ever skips pairs that cannot touch (or cannot
-//! beat the nearest pair so far), so every query answers exactly as without it.
+//! distance instead of a GJK run. A capsule is in turn loose around a box's faces (the
+//! upper arm's by 0.124 - 0.0875 = 0.037 m): the third pre-test is the gap between the
+//! bodies' bounding boxes along their six face normals ([`box_pair_gap`]), which is the
+//! distance where two boxes face each other. They only ever skip pairs that cannot touch
+//! (or cannot beat the nearest pair so far), so every query answers exactly as without
+//! them.
 
 use nalgebra::{Isometry3, Point3, Vector3};
 use parry3d_f64::shape::Shape;

@@ -213,9 +213,9 @@ impl CollisionModel {
         lower
     }
 
-    /// Whether bodies `i` and `j` overlap, and a lower bound of their distance (their
-    /// bounding spheres' gap where they are apart, else their capsules' gap where that was
-    /// measured, else none: -inf).
+    /// Whether bodies `i` and `j` overlap, and a lower bound of their distance: the gap of
+    /// their bounding spheres, capsules or boxes, the first of them that proves the pair
+    /// apart; else none (-inf), the intersection test deciding.
     fn self_hit(&self, s: &CollisionScratch, i: usize, j: usize) -> (bool, f64) {
         let (a, b) = (&self.bodies[i], &self.bodies[j]);
         let (wa, wb) = (&s.world[i], &s.world[j]);
@@ -277,10 +277,10 @@ impl CollisionModel {
     /// environment object unless `ex` allows that pair. Stops at the first hit.
     ///
     /// Successive queries on one scratch are usually close (the points of a segment
-    /// walk): each pair keeps the gap of its capsules (a lower bound of its distance) from
-    /// the query that last measured it, less how far its bodies may have moved since, and
-    /// a pair whose bound is still above 1e-6 m is free without being measured again.
-    /// The answer is the same as without the bounds.
+    /// walk): each pair keeps the gap of its bounding spheres, capsules or boxes (a lower
+    /// bound of its distance) from the query that last measured it, less how far its
+    /// bodies may have moved since, and a pair whose bound is still above 1e-6 m is free
+    /// without being measured again. The answer is the same as without the bounds.
     pub fn is_free(&self, fk: &FkData, ex: &Exceptions, s: &mut CollisionScratch) -> bool {
         self.update(fk, s);
         let np = self.self_pairs.len() + self.env.len() * self.bodies.len();
