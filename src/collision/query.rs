@@ -15,26 +15,52 @@ pub struct CollisionScratch {
     world: Vec<Isometry3<f64>>,
     /// The bodies' capsule segments in the world.
     segments: Vec<(Point3<f64>, Point3<f64>)>,
-    /// The model whose pairs `bounds` are for (0: none yet).
-    model: u64,
-    /// Per pair (self pairs, then each environment object against each body), a lower
-    /// bound of its distance with the bodies at `kept` ([`CollisionModel::is_free`]).
-    bounds: Vec<f64>,
-    /// The bodies' world poses that `bounds` are for.
-    kept: Vec<Isometry3<f64>>,
-    /// How far any point of each body may have moved since `kept`.
-    moved: Vec<f64>,
-    /// The pair [`CollisionModel::nearest`] last found nearest, by its place in the order
-    /// of the pairs, and the model it is of (0: none yet).
+    /// [`CollisionModel::is_free`]'s kept bounds.
+    free: Kept,
+    /// [`CollisionModel::nearest`]'s kept bounds, and the pair it last found nearest, by
+    /// its place in the order of the pairs.
+    near: Kept,
     nearest: Option<usize>,
-    nearest_model: u64,
-    /// Per pair (in the order of [`CollisionModel::nearest`]), a lower bound of its
-    /// distance with the bodies at `near_kept`, from the bounding volumes nearest last
-    /// computed, and how far each body may have moved since (as `bounds`, `kept` and
-    /// `moved` are for [`CollisionModel::is_free`]).
-    near_bounds: Vec<f64>,
-    near_kept: Vec<Isometry3<f64>>,
-    near_moved: Vec<f64>,
+}
+
+/// Lower bounds of the pairs' distances kept from one query to the next on a scratch:
+/// per pair (self pairs, then each environment object against each body), a bound with
+/// the bodies at `poses`, and how far any point of each body may have moved since.
+#[derive(Debug, Clone, Default)]
+struct Kept {
+    /// The model whose pairs the bounds are for (0: none yet).
+    model: u64,
+    bounds: Vec<f64>,
+    poses: Vec<Isometry3<f64>>,
+    moved: Vec<f64>,
+}
+
+impl Kept {
+    /// Ready for a query of model `id` with `pairs` pairs and the bodies (of bounding
+    /// radii `radii`) at `world`: the bounds dropped if they are not this model's (true
+    /// then), and how far each body may have moved since the kept poses.
+    fn begin(
+        &mut self,
+        id: u64,
+        pairs: usize,
+        world: &[Isometry3<f64>],
+        radii: impl Iterator<Item = f64>,
+    ) -> bool {
+        let fresh =
+            self.model != id || self.bounds.len() != pairs || self.poses.len() != world.len();
+        if fresh {
+            self.model = id;
+            self.bounds.clear();
+            self.bounds.resize(pairs, f64::NEG_INFINITY);
+            self.poses.clear();
+            self.poses.extend_from_slice(world);
+        }
+        self.moved.clear();
+        for ((w, k), r) in world.iter().zip(&self.poses).zip(radii) {
+            self.moved.push(motion_bound(w, k, r));
+        }
+        fresh
+    }
 }
 
 /// A kept bound, less how far its bodies moved, above this (m) means the pair does not
@@ -113,15 +139,9 @@ impl CollisionModel {
         CollisionScratch {
             world: vec![Isometry3::identity(); self.bodies.len()],
             segments: vec![(Point3::origin(), Point3::origin()); self.bodies.len()],
-            model: 0,
-            bounds: Vec::new(),
-            kept: Vec::new(),
-            moved: Vec::new(),
+            free: Kept::default(),
+            near: Kept::default(),
             nearest: None,
-            nearest_model: 0,
-            near_bounds: Vec::new(),
-            near_kept: Vec::new(),
-            near_moved: Vec::new(),
         }
     }
 
@@ -284,23 +304,14 @@ impl CollisionModel {
     pub fn is_free(&self, fk: &FkData, ex: &Exceptions, s: &mut CollisionScratch) -> bool {
         self.update(fk, s);
         let np = self.self_pairs.len() + self.env.len() * self.bodies.len();
-        if s.model != self.id || s.bounds.len() != np || s.kept.len() != s.world.len() {
-            s.model = self.id;
-            s.bounds.clear();
-            s.bounds.resize(np, f64::NEG_INFINITY);
-            s.kept.clone_from(&s.world);
-        }
-        // How far any point of each body may have moved.
-        s.moved.clear();
-        for ((w, k), b) in s.world.iter().zip(&s.kept).zip(&self.bodies) {
-            s.moved.push(motion_bound(w, k, b.radius));
-        }
+        s.free
+            .begin(self.id, np, &s.world, self.bodies.iter().map(|b| b.radius));
         let free = self.free_pairs(ex, s);
         if !free {
             // The pairs after the hit still hold bounds for the kept poses.
-            s.bounds.fill(f64::NEG_INFINITY);
+            s.free.bounds.fill(f64::NEG_INFINITY);
         }
-        s.kept.clone_from(&s.world);
+        s.free.poses.clone_from(&s.world);
         free
     }
 
@@ -311,30 +322,30 @@ impl CollisionModel {
         for o in 0..self.env.len() {
             for i in 0..nb {
                 let k = ns + o * nb + i;
-                let carried = s.bounds[k] - s.moved[i];
+                let carried = s.free.bounds[k] - s.free.moved[i];
                 if carried > TRUSTED {
-                    s.bounds[k] = carried;
+                    s.free.bounds[k] = carried;
                     continue;
                 }
                 if ex.ignores(self.bodies[i].link, o) {
-                    s.bounds[k] = f64::NEG_INFINITY;
+                    s.free.bounds[k] = f64::NEG_INFINITY;
                     continue;
                 }
                 let (hit, bound) = self.env_hit(s, i, o);
-                s.bounds[k] = bound;
+                s.free.bounds[k] = bound;
                 if hit {
                     return false;
                 }
             }
         }
         for (k, &(i, j)) in self.self_pairs.iter().enumerate() {
-            let carried = s.bounds[k] - s.moved[i] - s.moved[j];
+            let carried = s.free.bounds[k] - s.free.moved[i] - s.free.moved[j];
             if carried > TRUSTED {
-                s.bounds[k] = carried;
+                s.free.bounds[k] = carried;
                 continue;
             }
             let (hit, bound) = self.self_hit(s, i, j);
-            s.bounds[k] = bound;
+            s.free.bounds[k] = bound;
             if hit {
                 return false;
             }
@@ -456,18 +467,14 @@ impl CollisionModel {
         let pairs = self.self_pairs.len();
         let bodies = self.bodies.len();
         let np = pairs + self.env.len() * bodies;
-        if s.nearest_model != self.id || s.near_bounds.len() != np || s.near_kept.len() != bodies {
+        if s.near
+            .begin(self.id, np, &s.world, self.bodies.iter().map(|b| b.radius))
+        {
             s.nearest = None;
-            s.near_bounds.clear();
-            s.near_bounds.resize(np, f64::NEG_INFINITY);
-            s.near_kept.clone_from(&s.world);
         }
-        let mut bounds = std::mem::take(&mut s.near_bounds);
-        let mut moved = std::mem::take(&mut s.near_moved);
-        moved.clear();
-        for ((w, k), b) in s.world.iter().zip(&s.near_kept).zip(&self.bodies) {
-            moved.push(motion_bound(w, k, b.radius));
-        }
+        // Out of the scratch while its poses are borrowed by the measurements.
+        let mut bounds = std::mem::take(&mut s.near.bounds);
+        let moved = std::mem::take(&mut s.near.moved);
         // A pair by its place in the order: self pair k at k, body i against environment
         // object o at pairs + o * bodies + i.
         let resolve = |k: usize| -> Option<(usize, Body)> {
@@ -481,17 +488,14 @@ impl CollisionModel {
         };
         let mut best = cap;
         let mut found: Option<(usize, usize, Body, Option<(Vector3<f64>, Vector3<f64>)>)> = None;
-        let first = s
-            .nearest
-            .filter(|_| s.nearest_model == self.id)
-            .and_then(|k| {
-                let (i, other) = resolve(k)?;
-                let ignored = match other {
-                    Body::Env(o) => ex.ignores(self.bodies[i].link, o),
-                    Body::Link(_) => false,
-                };
-                (!ignored).then_some((k, i, other))
-            });
+        let first = s.nearest.and_then(|k| {
+            let (i, other) = resolve(k)?;
+            let ignored = match other {
+                Body::Env(o) => ex.ignores(self.bodies[i].link, o),
+                Body::Link(_) => false,
+            };
+            (!ignored).then_some((k, i, other))
+        });
         let world = &s.world;
         let mut measure = |k: usize, i: usize, other: Body, best: &mut f64| {
             let (pb, sb) = match other {
@@ -558,19 +562,17 @@ impl CollisionModel {
             }
         }
         // The first pair's bound, carried (it was measured, not bounded).
-        if let Some(k) = skip {
-            bounds[k] -= if k < pairs {
-                let (i, j) = self.self_pairs[k];
-                moved[i] + moved[j]
-            } else {
-                moved[(k - pairs) % bodies]
-            };
+        if let Some((k, i, other)) = first {
+            bounds[k] -= moved[i]
+                + match other {
+                    Body::Link(j) => moved[j],
+                    Body::Env(_) => 0.0,
+                };
         }
-        s.near_bounds = bounds;
-        s.near_moved = moved;
-        s.near_kept.clone_from(&s.world);
+        s.near.bounds = bounds;
+        s.near.moved = moved;
+        s.near.poses.clone_from(&s.world);
         s.nearest = found.as_ref().map(|f| f.0);
-        s.nearest_model = self.id;
         (
             best.max(0.0),
             found.map(|(_, i, other, points)| (i, other, points)),

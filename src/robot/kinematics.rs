@@ -120,8 +120,18 @@ impl Robot {
         let mut up = [0usize; DEPTH];
         let (mut k, mut l) = (0, frame.0);
         while l != from.0 {
-            if l == 0 || k == DEPTH {
+            if l == 0 {
                 return None;
+            }
+            if k == DEPTH {
+                // Deeper than the buffer: the whole tree's pose (the same pose), if `from`
+                // is on the path.
+                while l != from.0 && l != 0 {
+                    l = self.joints[l - 1].parent;
+                }
+                return (l == from.0)
+                    .then(|| self.frame_pose(q, frame).ok())
+                    .flatten();
             }
             let j = l - 1;
             up[k] = j;
