@@ -28,6 +28,10 @@ use kiddo::{ImmutableKdTree, SquaredEuclidean};
 /// Size of the brute-force buffer of newest points.
 pub const BUFFER: usize = 16;
 
+/// How many queries of [`PointIndex::nearest_by`] scan every point after a query
+/// through the trees that evaluated more than half of them.
+pub const SCAN_RUN: usize = 32;
+
 /// Best (index, distance) so far.
 type Best = Option<(usize, f64)>;
 /// Evaluates a candidate index against the best so far.
@@ -186,6 +190,8 @@ pub struct PointIndex {
     trees: Trees,
     buffered_from: usize,
     exact: bool,
+    /// Queries of `nearest_by` left to answer by a scan.
+    scans_left: usize,
 }
 
 fn euclid(a: &[f64], b: &[f64]) -> f64 {
@@ -253,6 +259,7 @@ impl PointIndex {
             trees,
             buffered_from: 0,
             exact,
+            scans_left: 0,
         }
     }
 
@@ -289,10 +296,50 @@ impl PointIndex {
         id
     }
 
-    /// Nearest point to `q` under a distance `dist(i)` (distance from `q` to point
-    /// i) that is never below the Euclidean distance. Returns (index, distance).
-    pub fn nearest_by(&self, q: &[f64], dist: impl FnMut(usize) -> f64) -> Option<(usize, f64)> {
-        self.nearest_impl(q, dist, false)
+    /// Nearest point to `q` under a distance that is never below the Euclidean
+    /// distance. `dist(p, bound)` is the distance from `q` to point `p` when that is at
+    /// most `bound`, and otherwise any value above `bound` (so it may stop summing as
+    /// soon as a partial sum passes the bound). Returns (index, distance); among equal
+    /// distances the lowest index.
+    ///
+    /// Such a distance can be far above the Euclidean one (a chain's summed joint
+    /// distances are up to sqrt(links) times it), and then the trees' bound prunes
+    /// little: when a query through the trees evaluated more than half of the points,
+    /// the next [`SCAN_RUN`] queries scan every point in index order instead, with the
+    /// best distance so far as the bound. Both ways give the same answer.
+    pub fn nearest_by(
+        &mut self,
+        q: &[f64],
+        mut dist: impl FnMut(&[f64], f64) -> f64,
+    ) -> Option<(usize, f64)> {
+        let dim = self.dim;
+        let points = &self.points;
+        let mut evaluated = 0;
+        let mut consider = |i: usize, best: &mut Option<(usize, f64)>| {
+            evaluated += 1;
+            let bound = best.map_or(f64::INFINITY, |(_, bd)| bd);
+            let d = dist(&points[i * dim..(i + 1) * dim], bound);
+            if best.is_none_or(|(bi, bd)| d < bd || (d == bd && i < bi)) {
+                *best = Some((i, d));
+            }
+        };
+        let mut best: Option<(usize, f64)> = None;
+        let n = points.len() / dim.max(1);
+        if self.scans_left > 0 {
+            self.scans_left -= 1;
+            for i in 0..n {
+                consider(i, &mut best);
+            }
+            return best;
+        }
+        for i in self.buffered_from..n {
+            consider(i, &mut best);
+        }
+        with_forest!(&self.trees, f => f.nearest(q, &mut best, &mut consider, false));
+        if 2 * evaluated > n {
+            self.scans_left = SCAN_RUN;
+        }
+        best
     }
 
     fn nearest_impl(
@@ -433,5 +480,70 @@ mod tests {
         }
         assert_eq!(idx.len(), 500);
         assert_eq!(idx.within(&p, 1e-9).len(), 500);
+    }
+
+    /// Sum over coordinate pairs of their planar distances (a chain's workspace
+    /// distance: never below the Euclidean distance, up to sqrt(D / 2) times it),
+    /// stopping once a partial sum passes `bound`.
+    fn pair_sum(a: &[f64], b: &[f64], bound: f64) -> f64 {
+        let mut s = 0.0;
+        for (pa, pb) in a.chunks(2).zip(b.chunks(2)) {
+            s += pa
+                .iter()
+                .zip(pb)
+                .map(|(x, y)| (x - y) * (x - y))
+                .sum::<f64>()
+                .sqrt();
+            if s > bound {
+                return s;
+            }
+        }
+        s
+    }
+
+    #[test]
+    fn nearest_by_is_the_lowest_index_nearest_scanning_or_not() {
+        for dim in [4, 10] {
+            let mut rng = ChaCha8Rng::seed_from_u64(100 + dim as u64);
+            let mut idx = PointIndex::new(dim);
+            let mut pts: Vec<Vec<f64>> = Vec::new();
+            let (mut scanned, mut through_trees) = (0, 0);
+            for k in 0..1500 {
+                let p: Vec<f64> = if k % 7 == 6 {
+                    // exact duplicates: ties, some in the buffer, some in the trees
+                    pts[rng.random_range(0..pts.len())].clone()
+                } else {
+                    (0..dim).map(|_| rng.random_range(-1.0..1.0)).collect()
+                };
+                idx.insert(&p);
+                pts.push(p);
+                if k % 3 != 0 {
+                    continue;
+                }
+                let q: Vec<f64> = if k % 2 == 0 {
+                    pts[rng.random_range(0..pts.len())].clone()
+                } else {
+                    (0..dim).map(|_| rng.random_range(-1.2..1.2)).collect()
+                };
+                if idx.scans_left > 0 {
+                    scanned += 1;
+                } else {
+                    through_trees += 1;
+                }
+                let got = idx.nearest_by(&q, |p, bound| pair_sum(&q, p, bound));
+                let mut want: Option<(usize, f64)> = None;
+                for (i, p) in pts.iter().enumerate() {
+                    let d = pair_sum(&q, p, f64::INFINITY);
+                    if want.is_none_or(|(_, bd)| d < bd) {
+                        want = Some((i, d));
+                    }
+                }
+                assert_eq!(got, want, "dim {dim}, {} points", pts.len());
+            }
+            assert!(
+                scanned >= SCAN_RUN && through_trees >= 10,
+                "dim {dim}: both ways exercised ({scanned} scans, {through_trees} through the trees)"
+            );
+        }
     }
 }

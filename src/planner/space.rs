@@ -50,6 +50,13 @@ pub trait Metric: Send + Sync {
     fn features(&self, x: &[f64], out: &mut [f64]);
     /// Distance between two states given by their features.
     fn distance(&self, fa: &[f64], fb: &[f64]) -> f64;
+    /// `distance` when that is at most `bound`, else any value above `bound` (a
+    /// metric that sums terms may stop once the partial sum passes it). Used by the
+    /// nearest-neighbour queries with the best distance so far as the bound.
+    fn distance_below(&self, fa: &[f64], fb: &[f64], bound: f64) -> f64 {
+        let _ = bound;
+        self.distance(fa, fb)
+    }
     /// True if `distance` is exactly the Euclidean distance of the features
     /// (enables the index's exact Euclidean fast path).
     fn is_euclidean(&self) -> bool {

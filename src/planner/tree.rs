@@ -57,12 +57,11 @@ impl Tree {
         let metric = space.metric();
         metric.features(q, &mut self.feat);
         let qf = &self.feat;
-        let index = &self.index;
         if metric.is_euclidean() {
-            return index.nearest(qf).map(|(i, _)| i).unwrap_or(0);
+            return self.index.nearest(qf).map(|(i, _)| i).unwrap_or(0);
         }
-        index
-            .nearest_by(qf, |i| metric.distance(qf, index.point(i)))
+        self.index
+            .nearest_by(qf, |p, bound| metric.distance_below(qf, p, bound))
             .map(|(i, _)| i)
             .unwrap_or(0)
     }
