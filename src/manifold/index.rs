@@ -22,7 +22,9 @@
 //!   (Euclidean, the workspace distance of a chain, arc length on an angle given as
 //!   (cos, sin)): a first candidate comes from each tree's nearest neighbour in the
 //!   projection, then every point whose lower bound is within the best true
-//!   distance is evaluated.
+//!   distance is evaluated. Where that bound prunes little (a query evaluated more
+//!   than half of the points), [`PointIndex::nearest_by`] scans instead for a while,
+//!   with the best distance so far bounding each evaluation.
 use kiddo::{ImmutableKdTree, SquaredEuclidean};
 
 /// Size of the brute-force buffer of newest points.

@@ -205,8 +205,11 @@ pub fn gram(m: usize, n: usize, a: &[f64], out: &mut DMatrix<f64>) {
             _ => {}
         }
     }
+    // J J^T with J^T as a strided view of the same values: nalgebra's product of J and
+    // an explicit transpose, without allocating the transpose or the result.
     let j = nalgebra::DMatrixView::from_slice(a, m, n);
-    *out = j * j.transpose();
+    let jt = nalgebra::DMatrixView::from_slice_with_strides(a, n, m, m, 1);
+    j.mul_to(&jt, out);
 }
 
 /// [`gram`] with FMA for m = 4 B + t rows (t < 4): column c of J J^T as B vectors of four
@@ -438,6 +441,14 @@ mod tests {
                     bits(out.as_slice()),
                     bits(want.as_slice()),
                     "J J^T, {m} x {n}"
+                );
+                // Into a buffer of the right shape holding anything: the same.
+                out.fill(f64::NAN);
+                gram(m, n, j.as_slice(), &mut out);
+                assert_eq!(
+                    bits(out.as_slice()),
+                    bits(want.as_slice()),
+                    "reused, {m} x {n}"
                 );
                 // And it is J J^T (against sums in f64 taken independently).
                 for r in 0..m {

@@ -62,6 +62,8 @@ pub struct Refiner<'a> {
     ws: Workspace,
     scratch: SpaceScratch,
     max_step: Option<f64>,
+    /// A midpoint buffer per depth of the bisection.
+    mids: Vec<Vec<f64>>,
 }
 
 impl<'a> Refiner<'a> {
@@ -87,6 +89,7 @@ impl<'a> Refiner<'a> {
             ws: space.constraint().workspace(),
             scratch: space.scratch(),
             max_step,
+            mids: Vec::new(),
         }
     }
 
@@ -120,7 +123,7 @@ impl<'a> Refiner<'a> {
         b: &[f64],
         depth: usize,
         seg: usize,
-        mut out: Option<&mut Vec<Vec<f64>>>,
+        out: Option<&mut Vec<Vec<f64>>>,
     ) -> Result<(), PostError> {
         if !self.needs_split(a, b) {
             if let Some(o) = out {
@@ -131,10 +134,30 @@ impl<'a> Refiner<'a> {
         if depth >= 20 {
             return Err(PostError::TooDeep { segment: seg });
         }
-        let mut mid = vec![0.0; a.len()];
-        self.space.interpolate(a, b, 0.5, &mut mid);
+        // The midpoint's buffer of this depth, given back before returning.
+        if self.mids.len() <= depth {
+            self.mids.resize_with(depth + 1, Vec::new);
+        }
+        let mut mid = std::mem::take(&mut self.mids[depth]);
+        mid.resize(a.len(), 0.0);
+        let result = self.split_at_midpoint(a, b, &mut mid, depth, seg, out);
+        self.mids[depth] = mid;
+        result
+    }
+
+    /// [`Refiner::refine`]'s split of a-b at its projected midpoint, in `mid` (a's length).
+    fn split_at_midpoint(
+        &mut self,
+        a: &[f64],
+        b: &[f64],
+        mid: &mut [f64],
+        depth: usize,
+        seg: usize,
+        mut out: Option<&mut Vec<Vec<f64>>>,
+    ) -> Result<(), PostError> {
+        self.space.interpolate(a, b, 0.5, mid);
         let converged = if self.space.monotone().is_empty() {
-            project(&self.system, &mut mid, &self.popts, &mut self.ps).converged()
+            project(&self.system, mid, &self.popts, &mut self.ps).converged()
         } else {
             // Hold the monotone coordinates at the chord midpoint while projecting,
             // so the new state lies between its neighbours in them.
@@ -142,22 +165,22 @@ impl<'a> Refiner<'a> {
             for (r, &i) in self.space.monotone().iter().enumerate() {
                 self.system_mono.set_lock_value(first + r, mid[i]);
             }
-            project(&self.system_mono, &mut mid, &self.popts, &mut self.ps_mono).converged()
+            project(&self.system_mono, mid, &self.popts, &mut self.ps_mono).converged()
         };
         if !converged {
             return Err(PostError::Projection { segment: seg });
         }
-        self.space.wrap(&mut mid);
-        if !self.space.state_ok(&mid, &mut self.scratch)
-            || !self.space.monotone_ok(a, &mid, true)
-            || !self.space.monotone_ok(&mid, b, true)
-            || !self.space.segment_valid(a, &mid, &mut self.scratch)
-            || !self.space.segment_valid(&mid, b, &mut self.scratch)
+        self.space.wrap(mid);
+        if !self.space.state_ok(mid, &mut self.scratch)
+            || !self.space.monotone_ok(a, mid, true)
+            || !self.space.monotone_ok(mid, b, true)
+            || !self.space.segment_valid(a, mid, &mut self.scratch)
+            || !self.space.segment_valid(mid, b, &mut self.scratch)
         {
             return Err(PostError::InvalidMidpoint { segment: seg });
         }
-        self.refine(a, &mid, depth + 1, seg, out.as_deref_mut())?;
-        self.refine(&mid, b, depth + 1, seg, out)
+        self.refine(a, mid, depth + 1, seg, out.as_deref_mut())?;
+        self.refine(mid, b, depth + 1, seg, out)
     }
 }
 
