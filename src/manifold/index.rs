@@ -140,22 +140,22 @@ impl<const K: usize> Forest<K> {
         }
     }
 
-    fn within(&self, q: &[f64], radius: f64, out: &mut Vec<usize>) {
+    /// Calls `visit` with every point whose projection is within `radius` of `q`'s, in
+    /// no particular order (a function of the trees and the query), without collecting
+    /// them.
+    fn within(&self, q: &[f64], radius: f64, visit: &mut dyn FnMut(usize)) {
         if self.blocks.is_empty() {
             return;
         }
         let pq = self.project(q);
         let r2 = radius * radius * (1.0 + 1e-12) + 1e-300;
         for block in &self.blocks {
-            let res = block
+            block
                 .tree
                 .query(&pq)
                 .within::<SquaredEuclidean<f64>>(r2)
                 .unsorted()
-                .execute();
-            // Unsorted (the caller sorts by distance and index); the order is a
-            // function of the tree and the query.
-            out.extend(res.iter().map(|r| block.start + r.item as usize));
+                .visit(|r| visit(block.start + r.item as usize));
         }
     }
 }
@@ -380,15 +380,17 @@ impl PointIndex {
         radius: f64,
         mut dist: impl FnMut(usize) -> f64,
     ) -> Vec<(usize, f64)> {
-        let mut cand: Vec<usize> = (self.buffered_from..self.len()).collect();
-        with_forest!(&self.trees, f => f.within(q, radius, &mut cand));
-        let mut out: Vec<(usize, f64)> = cand
-            .into_iter()
-            .filter_map(|i| {
-                let d = dist(i);
-                (d <= radius).then_some((i, d))
-            })
-            .collect();
+        let mut out: Vec<(usize, f64)> = Vec::new();
+        let mut keep = |i: usize| {
+            let d = dist(i);
+            if d <= radius {
+                out.push((i, d));
+            }
+        };
+        for i in self.buffered_from..self.len() {
+            keep(i);
+        }
+        with_forest!(&self.trees, f => f.within(q, radius, &mut keep));
         out.sort_by(|a, b| a.1.total_cmp(&b.1).then(a.0.cmp(&b.0)));
         out
     }
