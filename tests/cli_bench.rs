@@ -90,3 +90,43 @@ fn text_output_and_bad_input() {
         );
     }
 }
+
+#[test]
+fn the_fold_bench_reports_its_cpu_time_per_run() {
+    let out = bin()
+        .args(["bench", "fold", "--robot", "robots/clopema.urdf"])
+        .args(["--runs", "2", "--json"])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value =
+        serde_json::from_str(String::from_utf8(out.stdout).unwrap().trim()).unwrap();
+    assert_eq!(v["solved"], 2, "{v}");
+    let cpu = v["cpu_s_per_run"]
+        .as_f64()
+        .expect("Linux has /proc/self/stat");
+    let (min, max) = (v["min_s"].as_f64().unwrap(), v["max_s"].as_f64().unwrap());
+    // Some thread plans all the time; no more threads than the machine's plan at once
+    // (10 ms clock ticks, and a little work outside the planning time).
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get()) as f64;
+    assert!(cpu >= 0.5 * min - 0.01, "{cpu} s against {min} s: {v}");
+    assert!(cpu <= threads * max + 0.05, "{cpu} s against {max} s: {v}");
+    // The text says the same.
+    let text = bin()
+        .args([
+            "bench",
+            "fold",
+            "--robot",
+            "robots/clopema.urdf",
+            "--runs",
+            "1",
+        ])
+        .output()
+        .unwrap();
+    let text = String::from_utf8(text.stdout).unwrap();
+    assert!(text.contains("mean CPU time per run"), "{text}");
+}

@@ -58,7 +58,7 @@ pub(super) fn median(v: &mut [f64]) -> f64 {
 
 /// CPU seconds (user + system) of this process so far, from /proc (Linux);
 /// None elsewhere. Lets the report separate contention from cost.
-fn cpu_seconds() -> Option<f64> {
+pub(super) fn cpu_seconds() -> Option<f64> {
     let stat = std::fs::read_to_string("/proc/self/stat").ok()?;
     let rest = &stat[stat.rfind(')')? + 2..];
     let f: Vec<&str> = rest.split_whitespace().collect();

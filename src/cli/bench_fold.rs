@@ -39,6 +39,7 @@ pub fn run(args: &BenchFoldArgs) -> Result<(), CliError> {
     let task = Arc::new(super::problem::build_task(robot, &srdf, spec)?);
     let mut times = Vec::new();
     let mut failures = Vec::new();
+    let cpu0 = super::bench::cpu_seconds();
     for seed in 1..=args.runs {
         let opts = fold_options(&task, method, Some(seed), args.time_limit, None);
         match plan_fold(&task, &opts, None) {
@@ -54,12 +55,17 @@ pub fn run(args: &BenchFoldArgs) -> Result<(), CliError> {
             }
         }
     }
+    // The process's CPU time over the runs (every thread), per run: against the
+    // planning times it separates a machine that is busy elsewhere from work done.
+    let cpu = super::bench::cpu_seconds()
+        .zip(cpu0)
+        .map(|(b, a)| (b - a) / args.runs as f64);
     let (median, min, max) = spread(&times);
     let solved = args.runs as usize - failures.len();
     if args.json {
         println!(
             "{}",
-            json!({"runs": args.runs, "solved": solved, "median_s": median, "min_s": min, "max_s": max, "planner": args.planner, "failures": failures})
+            json!({"runs": args.runs, "solved": solved, "median_s": median, "min_s": min, "max_s": max, "cpu_s_per_run": cpu, "planner": args.planner, "failures": failures})
         );
     } else {
         println!(
@@ -72,6 +78,12 @@ pub fn run(args: &BenchFoldArgs) -> Result<(), CliError> {
             max,
             args.planner
         );
+        if let Some(c) = cpu {
+            println!(
+                "mean CPU time per run {:.3} s, all threads (10 ms clock ticks)",
+                c
+            );
+        }
         for f in &failures {
             println!("  {f}");
         }
