@@ -24,7 +24,10 @@
 //!   projection, then every point whose lower bound is within the best true
 //!   distance is evaluated. Where that bound prunes little (a query evaluated more
 //!   than half of the points), [`PointIndex::nearest_by`] scans instead for a while,
-//!   with the best distance so far bounding each evaluation.
+//!   with the best distance so far bounding each evaluation; points added meanwhile
+//!   wait in the brute-force range and join the trees, as one tree, at the next query
+//!   through them (the chain's index then builds its trees about once per 33 queries
+//!   instead of log2(n / 16) times per point).
 use kiddo::{ImmutableKdTree, SquaredEuclidean};
 
 /// Size of the brute-force buffer of newest points.
@@ -77,19 +80,25 @@ impl<const K: usize> Forest<K> {
         let p = self.project(x);
         self.projected.push(p);
         if let Some(from) = flush_from {
-            let len = self.projected.len() - from;
-            self.push_block(from, len);
-            while self.blocks.len() >= 2 {
-                let l = self.blocks.len();
-                // Merge while the newest tree is at least as large as the one
-                // before: sizes at least double.
-                if self.blocks[l - 2].len > self.blocks[l - 1].len {
-                    break;
-                }
-                let b = self.blocks.pop().expect("two blocks");
-                let a = self.blocks.pop().expect("two blocks");
-                self.push_block(a.start, a.len + b.len);
+            self.flush(from);
+        }
+    }
+
+    /// The projected points from `from` on become a new tree, and trees are merged
+    /// while the newest is at least as large as the one before.
+    fn flush(&mut self, from: usize) {
+        let len = self.projected.len() - from;
+        self.push_block(from, len);
+        while self.blocks.len() >= 2 {
+            let l = self.blocks.len();
+            // Merge while the newest tree is at least as large as the one
+            // before: sizes at least double.
+            if self.blocks[l - 2].len > self.blocks[l - 1].len {
+                break;
             }
+            let b = self.blocks.pop().expect("two blocks");
+            let a = self.blocks.pop().expect("two blocks");
+            self.push_block(a.start, a.len + b.len);
         }
     }
 
@@ -194,6 +203,8 @@ pub struct PointIndex {
     exact: bool,
     /// Queries of `nearest_by` left to answer by a scan.
     scans_left: usize,
+    /// Points given to the trees (projected); the rest wait for a query through them.
+    indexed: usize,
 }
 
 fn euclid(a: &[f64], b: &[f64]) -> f64 {
@@ -262,6 +273,7 @@ impl PointIndex {
             buffered_from: 0,
             exact,
             scans_left: 0,
+            indexed: 0,
         }
     }
 
@@ -286,16 +298,48 @@ impl PointIndex {
     }
 
     /// Adds a point and returns its index (indices are consecutive from 0).
+    ///
+    /// While [`PointIndex::nearest_by`] scans, the point only joins the brute-force
+    /// range (every query evaluates it there), and the trees take it in at the next
+    /// query through them, with every other point added since, as one tree.
     pub fn insert(&mut self, x: &[f64]) -> usize {
         debug_assert_eq!(x.len(), self.dim);
         let id = self.len();
         self.points.extend_from_slice(x);
+        if self.scans_left > 0 || self.indexed < id {
+            return id;
+        }
+        self.indexed = id + 1;
         let flush = (id + 1 - self.buffered_from >= BUFFER).then_some(self.buffered_from);
         with_forest!(&mut self.trees, f => f.insert(x, flush));
         if flush.is_some() {
             self.buffered_from = id + 1;
         }
         id
+    }
+
+    /// Projects the points that [`PointIndex::insert`] left out of the trees, and
+    /// makes them (with the buffer) one tree if that reaches the buffer's size.
+    fn catch_up(&mut self) {
+        let n = self.len();
+        if self.indexed == n {
+            return;
+        }
+        let (dim, from, points) = (self.dim, self.indexed, &self.points);
+        let buffered_from = self.buffered_from;
+        with_forest!(&mut self.trees, f => {
+            for i in from..n {
+                let p = f.project(&points[i * dim..(i + 1) * dim]);
+                f.projected.push(p);
+            }
+            if n - buffered_from >= BUFFER {
+                f.flush(buffered_from);
+            }
+        });
+        if n - buffered_from >= BUFFER {
+            self.buffered_from = n;
+        }
+        self.indexed = n;
     }
 
     /// Nearest point to `q` under a distance that is never below the Euclidean
@@ -314,6 +358,9 @@ impl PointIndex {
         q: &[f64],
         mut dist: impl FnMut(&[f64], f64) -> f64,
     ) -> Option<(usize, f64)> {
+        if self.scans_left == 0 {
+            self.catch_up();
+        }
         let dim = self.dim;
         let points = &self.points;
         let mut evaluated = 0;
@@ -511,7 +558,7 @@ mod tests {
             let mut rng = ChaCha8Rng::seed_from_u64(100 + dim as u64);
             let mut idx = PointIndex::new(dim);
             let mut pts: Vec<Vec<f64>> = Vec::new();
-            let (mut scanned, mut through_trees) = (0, 0);
+            let (mut scanned, mut through_trees, mut deferred) = (0, 0, 0);
             for k in 0..1500 {
                 let p: Vec<f64> = if k % 7 == 6 {
                     // exact duplicates: ties, some in the buffer, some in the trees
@@ -534,7 +581,20 @@ mod tests {
                 } else {
                     through_trees += 1;
                 }
+                // Points left out of the trees while scanning are still found by the
+                // Euclidean queries.
+                deferred = deferred.max(idx.len() - idx.indexed);
+                let (_, d) = idx.nearest(&q).unwrap();
+                let (_, bd) = brute(&pts, &q);
+                assert!((d - bd).abs() < 1e-12, "dim {dim}: {d} vs {bd}");
+                let within = idx.within(&q, 1.1 * bd).len();
+                let want = pts.iter().filter(|p| euclid(p, &q) <= 1.1 * bd).count();
+                assert_eq!(within, want, "dim {dim}, {} points", pts.len());
+                let through = idx.scans_left == 0;
                 let got = idx.nearest_by(&q, |p, bound| pair_sum(&q, p, bound));
+                if through {
+                    assert_eq!(idx.indexed, idx.len(), "caught up before the trees' query");
+                }
                 let mut want: Option<(usize, f64)> = None;
                 for (i, p) in pts.iter().enumerate() {
                     let d = pair_sum(&q, p, f64::INFINITY);
@@ -547,6 +607,10 @@ mod tests {
             assert!(
                 scanned >= SCAN_RUN && through_trees >= 10,
                 "dim {dim}: both ways exercised ({scanned} scans, {through_trees} through the trees)"
+            );
+            assert!(
+                deferred >= 20,
+                "dim {dim}: at most {deferred} points waited for the trees"
             );
         }
     }
