@@ -5,28 +5,34 @@ fn bin() -> Command {
     Command::new(env!("CARGO_BIN_EXE_fold-plan"))
 }
 
-#[test]
-fn json_is_one_object_with_the_documented_keys() {
-    let out = bin()
-        .args([
-            "bench",
-            "constrained",
-            "--problem",
-            "sphere",
-            "--planner",
-            "atlas-connect",
-        ])
-        .args(["--runs", "3", "--seed", "5", "--json"])
-        .output()
-        .unwrap();
+/// The one JSON object a successful run with `args` prints.
+fn json_of(args: &[&str]) -> serde_json::Value {
+    let out = bin().args(args).output().unwrap();
     assert!(
         out.status.success(),
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
     let text = String::from_utf8(out.stdout).unwrap();
-    assert_eq!(text.trim().lines().count(), 1);
-    let v: serde_json::Value = serde_json::from_str(text.trim()).unwrap();
+    assert_eq!(text.trim().lines().count(), 1, "{text}");
+    serde_json::from_str(text.trim()).unwrap()
+}
+
+#[test]
+fn json_is_one_object_with_the_documented_keys() {
+    let v = json_of(&[
+        "bench",
+        "constrained",
+        "--problem",
+        "sphere",
+        "--planner",
+        "atlas-connect",
+        "--runs",
+        "3",
+        "--seed",
+        "5",
+        "--json",
+    ]);
     let keys: Vec<&str> = v.as_object().unwrap().keys().map(|k| k.as_str()).collect();
     let mut want = vec![
         "problem",
@@ -93,18 +99,15 @@ fn text_output_and_bad_input() {
 
 #[test]
 fn the_fold_bench_reports_its_cpu_time_per_run() {
-    let out = bin()
-        .args(["bench", "fold", "--robot", "robots/clopema.urdf"])
-        .args(["--runs", "2", "--json"])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value =
-        serde_json::from_str(String::from_utf8(out.stdout).unwrap().trim()).unwrap();
+    let v = json_of(&[
+        "bench",
+        "fold",
+        "--robot",
+        "robots/clopema.urdf",
+        "--runs",
+        "2",
+        "--json",
+    ]);
     assert_eq!(v["solved"], 2, "{v}");
     let cpu = v["cpu_s_per_run"]
         .as_f64()
