@@ -327,16 +327,17 @@ impl PointIndex {
         }
         let (dim, from, points) = (self.dim, self.indexed, &self.points);
         let buffered_from = self.buffered_from;
+        let flush = n - buffered_from >= BUFFER;
         with_forest!(&mut self.trees, f => {
             for i in from..n {
                 let p = f.project(&points[i * dim..(i + 1) * dim]);
                 f.projected.push(p);
             }
-            if n - buffered_from >= BUFFER {
+            if flush {
                 f.flush(buffered_from);
             }
         });
-        if n - buffered_from >= BUFFER {
+        if flush {
             self.buffered_from = n;
         }
         self.indexed = n;
@@ -391,15 +392,11 @@ impl PointIndex {
         best
     }
 
-    fn nearest_impl(
-        &self,
-        q: &[f64],
-        mut dist: impl FnMut(usize) -> f64,
-        euclidean: bool,
-    ) -> Option<(usize, f64)> {
+    /// Nearest point to `q` in Euclidean distance.
+    pub fn nearest(&self, q: &[f64]) -> Option<(usize, f64)> {
         let mut best: Option<(usize, f64)> = None;
         let mut consider = |i: usize, best: &mut Option<(usize, f64)>| {
-            let d = dist(i);
+            let d = euclid(q, self.point(i));
             if best.is_none_or(|(_, bd)| d < bd) {
                 *best = Some((i, d));
             }
@@ -409,14 +406,8 @@ impl PointIndex {
         }
         // The projection preserves Euclidean distances when D <= K: then each
         // tree's nearest neighbour is exact.
-        let exact = euclidean && self.exact;
-        with_forest!(&self.trees, f => f.nearest(q, &mut best, &mut consider, exact));
+        with_forest!(&self.trees, f => f.nearest(q, &mut best, &mut consider, self.exact));
         best
-    }
-
-    /// Nearest point to `q` in Euclidean distance.
-    pub fn nearest(&self, q: &[f64]) -> Option<(usize, f64)> {
-        self.nearest_impl(q, |i| euclid(q, self.point(i)), true)
     }
 
     /// All points within `radius` of `q` under `dist` (never below Euclidean),
