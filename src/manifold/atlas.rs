@@ -201,9 +201,34 @@ impl Atlas {
     /// the atlas's border, whose polytopes reach out to rho_s, receive more targets
     /// than charts hemmed in by their neighbours.
     pub fn sample(&self, rng: &mut ChaCha8Rng, out: &mut [f64], u: &mut [f64]) -> usize {
+        let n = self.charts.len();
+        self.sample_drawing(rng, out, u, |rng| rng.random_range(0..n))
+    }
+
+    /// [`Atlas::sample`] among the charts `among` only (indices of charts of this atlas;
+    /// not empty): the target is uniform over the union of their polytopes.
+    pub fn sample_among(
+        &self,
+        rng: &mut ChaCha8Rng,
+        out: &mut [f64],
+        u: &mut [f64],
+        among: &[usize],
+    ) -> usize {
+        assert!(!among.is_empty(), "sample_among needs a chart to draw from");
+        self.sample_drawing(rng, out, u, |rng| among[rng.random_range(0..among.len())])
+    }
+
+    /// The draw of [`Atlas::sample`] with the chart drawn by `chart`.
+    fn sample_drawing(
+        &self,
+        rng: &mut ChaCha8Rng,
+        out: &mut [f64],
+        u: &mut [f64],
+        mut chart: impl FnMut(&mut ChaCha8Rng) -> usize,
+    ) -> usize {
         let mut i = 0;
         for _ in 0..16 {
-            i = rng.random_range(0..self.charts.len());
+            i = chart(rng);
             sample_ball(rng, self.rho_s, u);
             if self.charts[i].in_polytope(u) {
                 break;
@@ -242,6 +267,32 @@ mod tests {
                 .unwrap();
         }
         atlas
+    }
+
+    #[test]
+    fn sample_among_draws_from_the_given_charts_only() {
+        let atlas = polar_patch();
+        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        let (mut x, mut u) = ([0.0; 3], [0.0; 2]);
+        let among = [2, 7, 11];
+        let mut seen = [0usize; 12];
+        for _ in 0..600 {
+            let i = atlas.sample_among(&mut rng, &mut x, &mut u, &among);
+            seen[i] += 1;
+            // The target is phi(u) of the chart returned: its centre plus the tangent
+            // step, within rho_s of the centre.
+            let c = atlas.chart(i).centre();
+            let d: f64 = x.iter().zip(c).map(|(a, b)| (a - b).powi(2)).sum();
+            assert!((d.sqrt() - norm(&u)).abs() < 1e-12);
+            assert!(norm(&u) <= atlas.rho_s + 1e-12);
+        }
+        for (i, &n) in seen.iter().enumerate() {
+            if among.contains(&i) {
+                assert!(n > 0, "chart {i} was never drawn");
+            } else {
+                assert_eq!(n, 0, "chart {i} is not among the given charts");
+            }
+        }
     }
 
     #[test]

@@ -8,6 +8,12 @@
 //! valid, monotone, and the segment valid. When the new point leaves C's validity
 //! region (epsilon, alpha, rho, or C's polytope) the extension moves to the chart
 //! that owns the point, or creates a chart there.
+//!
+//! Targets: a share drawn uniformly in the bounds, the rest from the atlas (a chart, then a
+//! point of its ball inside its polytope). With two trees on one atlas, a chart target in a
+//! chart that holds no node of the extending tree pulls that tree into the other's region;
+//! [`PlannerOptions::adaptive_targets`] keeps such targets at the rate at which extensions
+//! towards them have advanced, and draws the rest from the extending tree's own charts.
 use super::geodesic::{dist, sample_bounds};
 use super::postprocess::Refiner;
 use super::rrt::{edge_ok, Extend, Run, Steer};
@@ -81,6 +87,69 @@ struct AtlasSteer<'a> {
     x_new: Vec<f64>,
     target: Vec<f64>,
     phi: Vec<f64>,
+    /// Which tree holds nodes in which chart; None when every chart target is drawn from
+    /// the whole atlas.
+    holders: Option<ChartHolders>,
+}
+
+/// Which tree holds nodes in each chart, and how the extensions towards chart targets
+/// drawn from charts without a node of the extending tree have fared
+/// ([`PlannerOptions::adaptive_targets`]).
+#[derive(Debug, Default)]
+struct ChartHolders {
+    /// Per chart: bit 0 the start tree has a node in it, bit 1 the goal tree.
+    bits: Vec<u8>,
+    /// The charts holding nodes of the start tree [0] and of the goal tree [1].
+    of_tree: [Vec<usize>; 2],
+    /// Extensions towards such targets (not counting connections), and how many added a
+    /// node.
+    tried: usize,
+    advanced: usize,
+    /// The current target is such a target.
+    pending: bool,
+}
+
+impl ChartHolders {
+    fn bit(forward: bool) -> u8 {
+        if forward {
+            1
+        } else {
+            2
+        }
+    }
+
+    /// Records that the start tree (`forward`) or the goal tree has a node in chart `c`.
+    fn hold(&mut self, c: usize, forward: bool) {
+        if self.bits.len() <= c {
+            self.bits.resize(c + 1, 0);
+        }
+        let bit = Self::bit(forward);
+        if self.bits[c] & bit == 0 {
+            self.bits[c] |= bit;
+            self.of_tree[usize::from(!forward)].push(c);
+        }
+    }
+
+    /// Whether chart `c` holds a node of the start tree (`forward`) or the goal tree.
+    fn holds(&self, c: usize, forward: bool) -> bool {
+        self.bits
+            .get(c)
+            .is_some_and(|b| b & Self::bit(forward) != 0)
+    }
+
+    /// The probability of keeping a target that pulls a tree into the other's region:
+    /// (advanced + 1) / (tried + 1), 1 before any was tried.
+    fn keep(&self) -> f64 {
+        (self.advanced + 1) as f64 / (self.tried + 1) as f64
+    }
+
+    /// Counts the extension towards the current target, if it was such a target.
+    fn settle(&mut self, advanced: bool) {
+        if std::mem::take(&mut self.pending) {
+            self.tried += 1;
+            self.advanced += usize::from(advanced);
+        }
+    }
 }
 
 impl<'a> AtlasSteer<'a> {
@@ -117,6 +186,7 @@ impl<'a> AtlasSteer<'a> {
             x_new: vec![0.0; n],
             target: vec![0.0; n],
             phi: vec![0.0; n],
+            holders: opts.adaptive_targets.then(ChartHolders::default),
         })
     }
 
@@ -142,15 +212,34 @@ impl Steer for AtlasSteer<'_> {
                 .create_chart(self.system, x)
                 .map_err(|source| PlanError::Chart { what, source })?,
         };
+        if let Some(h) = &mut self.holders {
+            h.hold(c, tree.forward);
+        }
         Ok(tree.add(self.space, x, ROOT, c))
     }
 
-    fn sample(&mut self, rng: &mut ChaCha8Rng, out: &mut [f64]) {
+    fn sample(&mut self, rng: &mut ChaCha8Rng, out: &mut [f64], forward: bool) {
+        if let Some(h) = &mut self.holders {
+            h.pending = false;
+        }
         if self.ambient_fraction > 0.0 && rng.random::<f64>() < self.ambient_fraction {
             sample_bounds(self.space, rng, out);
-        } else {
-            self.atlas.sample(rng, out, &mut self.unew);
+            return;
         }
+        let c = self.atlas.sample(rng, out, &mut self.unew);
+        let Some(h) = &mut self.holders else {
+            return;
+        };
+        if h.holds(c, forward) {
+            return;
+        }
+        if rng.random::<f64>() < h.keep() {
+            h.pending = true;
+            return;
+        }
+        // Every tree has its root's chart, so its list is not empty.
+        let own = &h.of_tree[usize::from(!forward)];
+        self.atlas.sample_among(rng, out, &mut self.unew, own);
     }
 
     fn extend(
@@ -251,15 +340,24 @@ impl Steer for AtlasSteer<'_> {
                     None => break,
                 }
             }
+            if let Some(h) = &mut self.holders {
+                h.hold(c, tree.forward);
+            }
             last = tree.add(space, &self.x_new, last, c);
             advanced = true;
             std::mem::swap(&mut self.x_prev, &mut self.x_new);
             if final_step && !target_is_state {
+                if let Some(h) = &mut self.holders {
+                    h.settle(true);
+                }
                 return Extend::Reached(last);
             }
             if travelled >= max_len {
                 break;
             }
+        }
+        if let (Some(h), false) = (&mut self.holders, target_is_state) {
+            h.settle(advanced);
         }
         if advanced {
             Extend::Advanced(last)
@@ -278,5 +376,114 @@ impl Steer for AtlasSteer<'_> {
 
     fn projections(&self) -> usize {
         self.projections
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::peer::sphere;
+    use rand::SeedableRng;
+
+    #[test]
+    fn chart_holders_keep_at_the_observed_rate_and_count_only_their_targets() {
+        let mut h = ChartHolders::default();
+        assert_eq!(h.keep(), 1.0);
+        h.hold(3, true);
+        h.hold(3, true);
+        h.hold(1, false);
+        h.hold(3, false);
+        assert!(h.holds(3, true) && h.holds(3, false) && h.holds(1, false));
+        assert!(!h.holds(1, true) && !h.holds(0, true) && !h.holds(9, false));
+        assert_eq!(h.of_tree, [vec![3], vec![1, 3]]);
+        // An extension towards any other target is not counted.
+        h.settle(false);
+        assert_eq!((h.tried, h.advanced), (0, 0));
+        for advanced in [false, false, true, false] {
+            h.pending = true;
+            h.settle(advanced);
+        }
+        assert_eq!((h.tried, h.advanced), (4, 1));
+        assert!((h.keep() - 2.0 / 5.0).abs() < 1e-15);
+        assert!(!h.pending);
+    }
+
+    /// Targets drawn for the start tree of the sphere with a start chart at the south pole
+    /// and a goal chart at the north pole: how many fall in the northern hemisphere, where
+    /// only the goal tree has a chart.
+    fn northern_targets(tried: usize, advanced: usize, adaptive: bool) -> usize {
+        let prob = sphere::problem();
+        let opts = PlannerOptions {
+            ambient_fraction: 0.0,
+            adaptive_targets: adaptive,
+            ..PlannerOptions::default()
+        };
+        let system = prob.space.system();
+        let mut steer = AtlasSteer::new(&prob.space, &system, &opts).unwrap();
+        let (mut ts, mut tg) = (Tree::new(&prob.space, true), Tree::new(&prob.space, false));
+        steer.root(&mut ts, &prob.start, "start").unwrap();
+        steer.root(&mut tg, &prob.goal, "goal").unwrap();
+        assert_eq!(steer.charts(), 2);
+        if let Some(h) = &mut steer.holders {
+            (h.tried, h.advanced) = (tried, advanced);
+        }
+        let mut rng = ChaCha8Rng::seed_from_u64(11);
+        let mut x = [0.0; 3];
+        (0..2000)
+            .filter(|_| {
+                steer.sample(&mut rng, &mut x, true);
+                x[2] > 0.0
+            })
+            .count()
+    }
+
+    #[test]
+    fn targets_in_the_other_trees_charts_are_kept_at_the_rate_they_advanced() {
+        // Never tried, or always advancing: the whole atlas, half of the targets each.
+        for (tried, advanced) in [(0, 0), (50, 50)] {
+            let n = northern_targets(tried, advanced, true);
+            assert!((850..=1150).contains(&n), "{tried}/{advanced}: {n} of 2000");
+        }
+        // 1 in 1001 kept: about one in 2000 (half of the draws, kept 1 in 1001).
+        let n = northern_targets(1000, 0, true);
+        assert!(n <= 10, "{n} of 2000 targets in the goal tree's chart");
+        // With one in four advancing (kept 2 in 5): about a fifth.
+        let n = northern_targets(4, 1, true);
+        assert!((300..=500).contains(&n), "{n} of 2000");
+        // Without the adaptation the record is not kept, and the whole atlas is sampled.
+        let n = northern_targets(1000, 0, false);
+        assert!((850..=1150).contains(&n), "{n} of 2000");
+    }
+
+    #[test]
+    fn adaptive_targets_take_fewer_iterations_on_the_sphere() {
+        let prob = sphere::problem();
+        let goal = prob.goal();
+        let iterations = |adaptive: bool| -> usize {
+            (0..10)
+                .map(|seed| {
+                    let opts = PlannerOptions {
+                        seed,
+                        adaptive_targets: adaptive,
+                        budget: super::super::Budget {
+                            seconds: 1e9,
+                            ..Default::default()
+                        },
+                        ..PlannerOptions::default()
+                    };
+                    let r = AtlasRrt::connect(opts)
+                        .plan(&prob.space, &prob.start, &goal)
+                        .unwrap();
+                    r.stats.iterations
+                })
+                .sum()
+        };
+        let (whole, adaptive) = (iterations(false), iterations(true));
+        // Seeds 0-9 took 24,061 and 7,197 iterations when this was written (over seeds
+        // 0-399 the mean fell by 31 %, docs/benchmarks.md).
+        assert!(
+            (adaptive as f64) < 0.8 * whole as f64,
+            "adaptive {adaptive}, whole atlas {whole}"
+        );
     }
 }

@@ -145,8 +145,25 @@ pub struct PlannerOptions {
     /// Atlas planners: fraction of targets drawn uniformly in the bounds (as the
     /// projection planner does) instead of from a chart. Ambient targets restore
     /// the Voronoi bias of RRT towards unexplored regions, which chart sampling
-    /// loses in higher dimensions; 0 is the paper's sampling.
+    /// loses in higher dimensions; 0 (with `adaptive_targets` off) is the paper's
+    /// sampling.
     pub ambient_fraction: f64,
+    /// Atlas connect planner: a chart target drawn from a chart that holds no node of
+    /// the extending tree (one that pulls this tree into the other's region) is kept
+    /// with probability (advanced + 1) / (tried + 1), the observed rate at which the
+    /// extensions towards such targets added a node, and otherwise drawn again from the
+    /// extending tree's own charts. Where the trees see each other such targets advance
+    /// and are all kept; where obstacles part the trees (the sphere's walls) most are
+    /// trapped at once and each tree grows its own frontier instead. False draws every
+    /// chart target from the whole atlas (the paper's and OMPL's sampler).
+    #[serde(default = "adaptive_targets_default")]
+    pub adaptive_targets: bool,
+}
+
+/// Default of [`PlannerOptions::adaptive_targets`] (also for options serialised before
+/// the field existed).
+fn adaptive_targets_default() -> bool {
+    true
 }
 
 impl Default for PlannerOptions {
@@ -160,6 +177,7 @@ impl Default for PlannerOptions {
             goal_samples: GOAL_SAMPLES,
             densify: true,
             ambient_fraction: AMBIENT_FRACTION,
+            adaptive_targets: adaptive_targets_default(),
         }
     }
 }

@@ -81,7 +81,7 @@ impl Steer for ProjectionSteer<'_> {
         Ok(tree.add(self.space, x, ROOT, 0))
     }
 
-    fn sample(&mut self, rng: &mut ChaCha8Rng, out: &mut [f64]) {
+    fn sample(&mut self, rng: &mut ChaCha8Rng, out: &mut [f64], _forward: bool) {
         sample_bounds(self.space, rng, out);
     }
 

@@ -27,8 +27,9 @@ pub(crate) enum Extend {
 pub(crate) trait Steer {
     /// Adds `x` as a root of `tree` (the atlas gives it a chart).
     fn root(&mut self, tree: &mut Tree, x: &[f64], what: &'static str) -> Result<usize, PlanError>;
-    /// Draws a target into `out`.
-    fn sample(&mut self, rng: &mut ChaCha8Rng, out: &mut [f64]);
+    /// Draws a target into `out` for the tree to be extended towards it: the start tree
+    /// if `forward`, else the goal tree.
+    fn sample(&mut self, rng: &mut ChaCha8Rng, out: &mut [f64], forward: bool);
     /// Extends `tree` from node `from` towards `target`.
     fn extend(
         &mut self,
@@ -284,7 +285,7 @@ impl Run<'_> {
                 return Err(self.fail(st));
             }
             it += 1;
-            steer.sample(&mut rng, &mut target);
+            steer.sample(&mut rng, &mut target, a_is_start);
             let (ta, tb) = if a_is_start {
                 (&mut ts, &mut tg)
             } else {
@@ -366,7 +367,7 @@ impl Run<'_> {
                 target.copy_from_slice(&goals[gi]);
                 Some(gi)
             } else {
-                steer.sample(&mut rng, &mut target);
+                steer.sample(&mut rng, &mut target, true);
                 None
             };
             let near = ts.nearest(space, &target);
