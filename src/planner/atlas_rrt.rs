@@ -13,7 +13,8 @@
 //! point of its ball inside its polytope). With two trees on one atlas, a chart target in a
 //! chart that holds no node of the extending tree pulls that tree into the other's region;
 //! [`PlannerOptions::adaptive_targets`] keeps such targets at the rate at which extensions
-//! towards them have advanced, and draws the rest from the extending tree's own charts.
+//! towards them have advanced, draws the rest from the extending tree's own charts, and
+//! weights the share of ambient targets by how the extensions towards each kind advanced.
 use super::geodesic::{dist, sample_bounds};
 use super::postprocess::Refiner;
 use super::rrt::{edge_ok, Extend, Run, Steer};
@@ -52,7 +53,9 @@ impl AtlasRrt {
     pub fn plan(&self, space: &Space, start: &[f64], goal: &Goal) -> Result<PlanResult, PlanError> {
         let clock = Instant::now();
         let system = space.system();
-        let mut steer = AtlasSteer::new(space, &system, &self.opts)?;
+        // The adaptive targets are the connect planner's (a single tree has all charts).
+        let adaptive = self.bidirectional && self.opts.adaptive_targets;
+        let mut steer = AtlasSteer::new(space, &system, &self.opts, adaptive)?;
         let run = Run {
             space,
             opts: &self.opts,
@@ -87,29 +90,68 @@ struct AtlasSteer<'a> {
     x_new: Vec<f64>,
     target: Vec<f64>,
     phi: Vec<f64>,
-    /// Which tree holds nodes in which chart; None when every chart target is drawn from
-    /// the whole atlas.
-    holders: Option<ChartHolders>,
+    /// Which tree holds nodes in which chart and how the extensions towards each kind of
+    /// target have fared; None when the targets are drawn as the paper and OMPL draw them.
+    record: Option<TargetRecord>,
 }
 
-/// Which tree holds nodes in each chart, and how the extensions towards chart targets
-/// drawn from charts without a node of the extending tree have fared
-/// ([`PlannerOptions::adaptive_targets`]).
+/// Pseudo-extensions, all of them advancing, that the ambient and the chart targets each
+/// start with in the mix of [`PlannerOptions::adaptive_targets`], so that the share of
+/// ambient targets moves from [`PlannerOptions::ambient_fraction`] only once evidence has
+/// accumulated. Over seeds 0-399 (docs/benchmarks.md, tenth increment) 5, 10, 20 and 50 took
+/// the sphere's nodes down by 14-17 % and moved the kinematic chain's by +1.2 to +2.0 %
+/// (about one standard error); at 1 the kinematic chain's rose by 6.6 %, its runs ending
+/// within 8-12 iterations while the estimates are mostly the prior.
+const TARGET_MIX_PRIOR: f64 = 20.0;
+
+/// How the extensions towards one kind of target have fared.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+struct Outcomes {
+    tried: usize,
+    /// Of those, the extensions that added a node.
+    advanced: usize,
+}
+
+impl Outcomes {
+    fn record(&mut self, advanced: bool) {
+        self.tried += 1;
+        self.advanced += usize::from(advanced);
+    }
+
+    /// (advanced + prior) / (tried + prior): 1 before any was tried.
+    fn rate(&self, prior: f64) -> f64 {
+        (self.advanced as f64 + prior) / (self.tried as f64 + prior)
+    }
+}
+
+/// Where the current target came from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Source {
+    Ambient,
+    /// From a chart; `other`: one without a node of the extending tree, kept.
+    Chart {
+        other: bool,
+    },
+}
+
+/// Which tree holds nodes in each chart, and how the extensions towards each kind of
+/// target have fared ([`PlannerOptions::adaptive_targets`]).
 #[derive(Debug, Default)]
-struct ChartHolders {
+struct TargetRecord {
     /// Per chart: bit 0 the start tree has a node in it, bit 1 the goal tree.
     bits: Vec<u8>,
     /// The charts holding nodes of the start tree [0] and of the goal tree [1].
     of_tree: [Vec<usize>; 2],
-    /// Extensions towards such targets (not counting connections), and how many added a
-    /// node.
-    tried: usize,
-    advanced: usize,
-    /// The current target is such a target.
-    pending: bool,
+    /// Extensions (not connections) towards ambient targets, towards chart targets, and
+    /// towards the chart targets kept in charts without a node of the extending tree.
+    ambient: Outcomes,
+    chart: Outcomes,
+    other: Outcomes,
+    /// The source of the current target.
+    current: Option<Source>,
 }
 
-impl ChartHolders {
+impl TargetRecord {
     fn bit(forward: bool) -> u8 {
         if forward {
             1
@@ -137,26 +179,46 @@ impl ChartHolders {
             .is_some_and(|b| b & Self::bit(forward) != 0)
     }
 
-    /// The probability of keeping a target that pulls a tree into the other's region:
-    /// (advanced + 1) / (tried + 1), 1 before any was tried.
-    fn keep(&self) -> f64 {
-        (self.advanced + 1) as f64 / (self.tried + 1) as f64
+    /// The probability of keeping a chart target in a chart without a node of the
+    /// extending tree: (advanced + 1) / (tried + 1) of such targets, 1 before any was tried.
+    /// (A prior as strong as the mix's, [`TARGET_MIX_PRIOR`], kept them longer and cost
+    /// the sphere 7 % more nodes over seeds 0-399.)
+    fn keep_other(&self) -> f64 {
+        self.other.rate(1.0)
     }
 
-    /// Counts the extension towards the current target, if it was such a target.
+    /// The share of ambient targets: `fraction` of them, weighted by the rates at which the
+    /// extensions towards ambient and towards chart targets advanced (with the prior
+    /// [`TARGET_MIX_PRIOR`]), after the adaptive hybrid sampling of Hsu, Sanchez-Ante and
+    /// Sun (ICRA 2005).
+    fn ambient_share(&self, fraction: f64) -> f64 {
+        let ambient = fraction * self.ambient.rate(TARGET_MIX_PRIOR);
+        ambient / (ambient + (1.0 - fraction) * self.chart.rate(TARGET_MIX_PRIOR))
+    }
+
+    /// Counts the extension towards the current target.
     fn settle(&mut self, advanced: bool) {
-        if std::mem::take(&mut self.pending) {
-            self.tried += 1;
-            self.advanced += usize::from(advanced);
+        match self.current.take() {
+            Some(Source::Ambient) => self.ambient.record(advanced),
+            Some(Source::Chart { other }) => {
+                self.chart.record(advanced);
+                if other {
+                    self.other.record(advanced);
+                }
+            }
+            None => {}
         }
     }
 }
 
 impl<'a> AtlasSteer<'a> {
+    /// The steering of `space`'s atlas planner; `adaptive`: with
+    /// [`PlannerOptions::adaptive_targets`]' record.
     fn new(
         space: &'a Space,
         system: &'a WithLocks<'a>,
         opts: &PlannerOptions,
+        adaptive: bool,
     ) -> Result<Self, PlanError> {
         let n = space.dim();
         let m = system.codim();
@@ -186,7 +248,7 @@ impl<'a> AtlasSteer<'a> {
             x_new: vec![0.0; n],
             target: vec![0.0; n],
             phi: vec![0.0; n],
-            holders: opts.adaptive_targets.then(ChartHolders::default),
+            record: adaptive.then(TargetRecord::default),
         })
     }
 
@@ -212,33 +274,35 @@ impl Steer for AtlasSteer<'_> {
                 .create_chart(self.system, x)
                 .map_err(|source| PlanError::Chart { what, source })?,
         };
-        if let Some(h) = &mut self.holders {
-            h.hold(c, tree.forward);
+        if let Some(r) = &mut self.record {
+            r.hold(c, tree.forward);
         }
         Ok(tree.add(self.space, x, ROOT, c))
     }
 
     fn sample(&mut self, rng: &mut ChaCha8Rng, out: &mut [f64], forward: bool) {
-        if let Some(h) = &mut self.holders {
-            h.pending = false;
-        }
-        if self.ambient_fraction > 0.0 && rng.random::<f64>() < self.ambient_fraction {
+        let share = match &mut self.record {
+            Some(r) if self.ambient_fraction > 0.0 => r.ambient_share(self.ambient_fraction),
+            _ => self.ambient_fraction,
+        };
+        if share > 0.0 && rng.random::<f64>() < share {
             sample_bounds(self.space, rng, out);
+            if let Some(r) = &mut self.record {
+                r.current = Some(Source::Ambient);
+            }
             return;
         }
         let c = self.atlas.sample(rng, out, &mut self.unew);
-        let Some(h) = &mut self.holders else {
+        let Some(r) = &mut self.record else {
             return;
         };
-        if h.holds(c, forward) {
-            return;
-        }
-        if rng.random::<f64>() < h.keep() {
-            h.pending = true;
+        let other = !r.holds(c, forward) && rng.random::<f64>() < r.keep_other();
+        r.current = Some(Source::Chart { other });
+        if other || r.holds(c, forward) {
             return;
         }
         // Every tree has its root's chart, so its list is not empty.
-        let own = &h.of_tree[usize::from(!forward)];
+        let own = &r.of_tree[usize::from(!forward)];
         self.atlas.sample_among(rng, out, &mut self.unew, own);
     }
 
@@ -340,15 +404,15 @@ impl Steer for AtlasSteer<'_> {
                     None => break,
                 }
             }
-            if let Some(h) = &mut self.holders {
-                h.hold(c, tree.forward);
+            if let Some(r) = &mut self.record {
+                r.hold(c, tree.forward);
             }
             last = tree.add(space, &self.x_new, last, c);
             advanced = true;
             std::mem::swap(&mut self.x_prev, &mut self.x_new);
             if final_step && !target_is_state {
-                if let Some(h) = &mut self.holders {
-                    h.settle(true);
+                if let Some(r) = &mut self.record {
+                    r.settle(true);
                 }
                 return Extend::Reached(last);
             }
@@ -356,8 +420,8 @@ impl Steer for AtlasSteer<'_> {
                 break;
             }
         }
-        if let (Some(h), false) = (&mut self.holders, target_is_state) {
-            h.settle(advanced);
+        if let (Some(r), false) = (&mut self.record, target_is_state) {
+            r.settle(advanced);
         }
         if advanced {
             Extend::Advanced(last)
@@ -386,104 +450,182 @@ mod tests {
     use rand::SeedableRng;
 
     #[test]
-    fn chart_holders_keep_at_the_observed_rate_and_count_only_their_targets() {
-        let mut h = ChartHolders::default();
-        assert_eq!(h.keep(), 1.0);
-        h.hold(3, true);
-        h.hold(3, true);
-        h.hold(1, false);
-        h.hold(3, false);
-        assert!(h.holds(3, true) && h.holds(3, false) && h.holds(1, false));
-        assert!(!h.holds(1, true) && !h.holds(0, true) && !h.holds(9, false));
-        assert_eq!(h.of_tree, [vec![3], vec![1, 3]]);
-        // An extension towards any other target is not counted.
-        h.settle(false);
-        assert_eq!((h.tried, h.advanced), (0, 0));
-        for advanced in [false, false, true, false] {
-            h.pending = true;
-            h.settle(advanced);
+    fn the_record_counts_each_extension_under_its_target_source() {
+        let mut r = TargetRecord::default();
+        assert_eq!(r.keep_other(), 1.0);
+        assert!((r.ambient_share(0.25) - 0.25).abs() < 1e-15);
+        r.hold(3, true);
+        r.hold(3, true);
+        r.hold(1, false);
+        r.hold(3, false);
+        assert!(r.holds(3, true) && r.holds(3, false) && r.holds(1, false));
+        assert!(!r.holds(1, true) && !r.holds(0, true) && !r.holds(9, false));
+        assert_eq!(r.of_tree, [vec![3], vec![1, 3]]);
+        // A connection (no current source) is not counted.
+        r.settle(false);
+        assert_eq!(r.chart, Outcomes::default());
+        for (source, advanced) in [
+            (Source::Chart { other: true }, false),
+            (Source::Chart { other: true }, false),
+            (Source::Chart { other: true }, true),
+            (Source::Chart { other: true }, false),
+            (Source::Chart { other: false }, true),
+            (Source::Ambient, false),
+            (Source::Ambient, true),
+        ] {
+            r.current = Some(source);
+            r.settle(advanced);
+            assert_eq!(r.current, None);
         }
-        assert_eq!((h.tried, h.advanced), (4, 1));
-        assert!((h.keep() - 2.0 / 5.0).abs() < 1e-15);
-        assert!(!h.pending);
+        let o = |tried, advanced| Outcomes { tried, advanced };
+        assert_eq!((r.other, r.chart, r.ambient), (o(4, 1), o(5, 2), o(2, 1)));
+        assert!((r.keep_other() - 2.0 / 5.0).abs() < 1e-15);
+        // Rates with the prior of 20: ambient 21 / 22, charts 22 / 25.
+        let (a, c) = (0.25 * 21.0 / 22.0, 0.75 * 22.0 / 25.0);
+        assert!((r.ambient_share(0.25) - a / (a + c)).abs() < 1e-15);
     }
 
-    /// Targets drawn for the start tree of the sphere with a start chart at the south pole
-    /// and a goal chart at the north pole: how many fall in the northern hemisphere, where
-    /// only the goal tree has a chart.
-    fn northern_targets(tried: usize, advanced: usize, adaptive: bool) -> usize {
+    /// 2,000 targets drawn for the start tree of the sphere, with a start chart at the
+    /// south pole and a goal chart at the north pole, after the record was set by `set`:
+    /// how many lie in the goal tree's chart (the northern one) and how many in neither
+    /// chart (ambient targets).
+    fn targets(
+        ambient_fraction: f64,
+        adaptive: bool,
+        set: impl Fn(&mut TargetRecord),
+    ) -> (usize, usize) {
         let prob = sphere::problem();
         let opts = PlannerOptions {
-            ambient_fraction: 0.0,
-            adaptive_targets: adaptive,
+            ambient_fraction,
             ..PlannerOptions::default()
         };
         let system = prob.space.system();
-        let mut steer = AtlasSteer::new(&prob.space, &system, &opts).unwrap();
+        let mut steer = AtlasSteer::new(&prob.space, &system, &opts, adaptive).unwrap();
         let (mut ts, mut tg) = (Tree::new(&prob.space, true), Tree::new(&prob.space, false));
         steer.root(&mut ts, &prob.start, "start").unwrap();
         steer.root(&mut tg, &prob.goal, "goal").unwrap();
         assert_eq!(steer.charts(), 2);
-        if let Some(h) = &mut steer.holders {
-            (h.tried, h.advanced) = (tried, advanced);
+        if let Some(r) = &mut steer.record {
+            set(r);
         }
         let mut rng = ChaCha8Rng::seed_from_u64(11);
         let mut x = [0.0; 3];
-        (0..2000)
-            .filter(|_| {
-                steer.sample(&mut rng, &mut x, true);
-                x[2] > 0.0
-            })
-            .count()
+        let (mut north, mut off) = (0, 0);
+        for _ in 0..2000 {
+            steer.sample(&mut rng, &mut x, true);
+            // A chart target is phi(u), in the tangent plane of a pole: z = -1 or 1.
+            if (x[2].abs() - 1.0).abs() > 1e-9 {
+                off += 1;
+            } else if x[2] > 0.0 {
+                north += 1;
+            }
+        }
+        (north, off)
     }
 
     #[test]
     fn targets_in_the_other_trees_charts_are_kept_at_the_rate_they_advanced() {
+        let other =
+            |tried, advanced| move |r: &mut TargetRecord| r.other = Outcomes { tried, advanced };
         // Never tried, or always advancing: the whole atlas, half of the targets each.
         for (tried, advanced) in [(0, 0), (50, 50)] {
-            let n = northern_targets(tried, advanced, true);
+            let (n, _) = targets(0.0, true, other(tried, advanced));
             assert!((850..=1150).contains(&n), "{tried}/{advanced}: {n} of 2000");
         }
         // 1 in 1001 kept: about one in 2000 (half of the draws, kept 1 in 1001).
-        let n = northern_targets(1000, 0, true);
+        let (n, _) = targets(0.0, true, other(1000, 0));
         assert!(n <= 10, "{n} of 2000 targets in the goal tree's chart");
         // With one in four advancing (kept 2 in 5): about a fifth.
-        let n = northern_targets(4, 1, true);
+        let (n, _) = targets(0.0, true, other(4, 1));
         assert!((300..=500).contains(&n), "{n} of 2000");
-        // Without the adaptation the record is not kept, and the whole atlas is sampled.
-        let n = northern_targets(1000, 0, false);
+        // Without the adaptation there is no record, and the whole atlas is sampled.
+        let (n, _) = targets(0.0, false, other(1000, 0));
         assert!((850..=1150).contains(&n), "{n} of 2000");
     }
 
     #[test]
-    fn adaptive_targets_take_fewer_iterations_on_the_sphere() {
+    fn the_share_of_ambient_targets_follows_the_rates_they_advanced_at() {
+        let set = |ambient: (usize, usize), chart: (usize, usize)| {
+            move |r: &mut TargetRecord| {
+                r.ambient = Outcomes {
+                    tried: ambient.0,
+                    advanced: ambient.1,
+                };
+                r.chart = Outcomes {
+                    tried: chart.0,
+                    advanced: chart.1,
+                };
+            }
+        };
+        // No record yet, or both always advancing: a quarter (500 of 2000).
+        for rates in [((0, 0), (0, 0)), ((300, 300), (900, 900))] {
+            let (_, off) = targets(0.25, true, set(rates.0, rates.1));
+            assert!((420..=580).contains(&off), "{rates:?}: {off} of 2000");
+        }
+        // Ambient targets never advancing in 1,000 tries, chart targets always: rate
+        // 20 / 1020 against 1, a share of 0.0065 (13 of 2000).
+        let (_, off) = targets(0.25, true, set((1000, 0), (1000, 1000)));
+        assert!(off <= 40, "{off} of 2000");
+        // Chart targets never advancing: a share of 0.944 (1,888 of 2000).
+        let (_, off) = targets(0.25, true, set((1000, 1000), (1000, 0)));
+        assert!(off >= 1800, "{off} of 2000");
+        // Without the adaptation: the set fraction, whatever the record would say.
+        let (_, off) = targets(0.25, false, set((1000, 0), (1000, 1000)));
+        assert!((420..=580).contains(&off), "{off} of 2000");
+        // No ambient targets asked for, none drawn.
+        let (_, off) = targets(0.0, true, set((1000, 1000), (1000, 0)));
+        assert_eq!(off, 0);
+    }
+
+    fn sphere_runs(
+        kind: fn(PlannerOptions) -> AtlasRrt,
+        adaptive: bool,
+        seeds: std::ops::Range<u64>,
+    ) -> Vec<PlanResult> {
         let prob = sphere::problem();
         let goal = prob.goal();
-        let iterations = |adaptive: bool| -> usize {
-            (0..10)
-                .map(|seed| {
-                    let opts = PlannerOptions {
-                        seed,
-                        adaptive_targets: adaptive,
-                        budget: super::super::Budget {
-                            seconds: 1e9,
-                            ..Default::default()
-                        },
-                        ..PlannerOptions::default()
-                    };
-                    let r = AtlasRrt::connect(opts)
-                        .plan(&prob.space, &prob.start, &goal)
-                        .unwrap();
-                    r.stats.iterations
-                })
+        seeds
+            .map(|seed| {
+                let opts = PlannerOptions {
+                    seed,
+                    adaptive_targets: adaptive,
+                    budget: super::super::Budget {
+                        seconds: 1e9,
+                        ..Default::default()
+                    },
+                    ..PlannerOptions::default()
+                };
+                kind(opts).plan(&prob.space, &prob.start, &goal).unwrap()
+            })
+            .collect()
+    }
+
+    #[test]
+    fn adaptive_targets_take_fewer_iterations_on_the_sphere() {
+        let iterations = |adaptive| -> usize {
+            sphere_runs(AtlasRrt::connect, adaptive, 0..10)
+                .iter()
+                .map(|r| r.stats.iterations)
                 .sum()
         };
         let (whole, adaptive) = (iterations(false), iterations(true));
-        // Seeds 0-9 took 24,061 and 7,197 iterations when this was written (over seeds
-        // 0-399 the mean fell by 31 %, docs/benchmarks.md).
+        // Seeds 0-9 took 24,061 and 11,039 iterations when this was written (over seeds
+        // 0-399 the mean fell by 36 %, docs/benchmarks.md).
         assert!(
             (adaptive as f64) < 0.8 * whole as f64,
             "adaptive {adaptive}, whole atlas {whole}"
         );
+    }
+
+    #[test]
+    fn the_single_tree_planner_ignores_the_adaptive_targets() {
+        let on = sphere_runs(AtlasRrt::single, true, 0..2);
+        let off = sphere_runs(AtlasRrt::single, false, 0..2);
+        for (a, b) in on.iter().zip(&off) {
+            assert_eq!(a.path, b.path);
+            let (mut sa, sb) = (a.stats, &b.stats);
+            sa.seconds = sb.seconds;
+            assert_eq!(&sa, sb);
+        }
     }
 }

@@ -148,14 +148,19 @@ pub struct PlannerOptions {
     /// loses in higher dimensions; 0 (with `adaptive_targets` off) is the paper's
     /// sampling.
     pub ambient_fraction: f64,
-    /// Atlas connect planner: a chart target drawn from a chart that holds no node of
-    /// the extending tree (one that pulls this tree into the other's region) is kept
-    /// with probability (advanced + 1) / (tried + 1), the observed rate at which the
-    /// extensions towards such targets added a node, and otherwise drawn again from the
-    /// extending tree's own charts. Where the trees see each other such targets advance
-    /// and are all kept; where obstacles part the trees (the sphere's walls) most are
-    /// trapped at once and each tree grows its own frontier instead. False draws every
-    /// chart target from the whole atlas (the paper's and OMPL's sampler).
+    /// Atlas connect planner: targets drawn where the extensions towards them have
+    /// advanced. (1) A chart target drawn from a chart that holds no node of the extending
+    /// tree (one that pulls this tree into the other's region) is kept with probability
+    /// (advanced + 1) / (tried + 1), the observed rate at which the extensions towards such
+    /// targets added a node, and otherwise drawn again from the extending tree's own
+    /// charts: where the trees see each other such targets advance and are all kept;
+    /// where obstacles part the trees (the sphere's walls) most are trapped at once and
+    /// each tree grows its own frontier instead. (2) The share of ambient targets is
+    /// `ambient_fraction` weighted by the rates at which the extensions towards ambient and
+    /// towards chart targets advanced, each starting from 20 pseudo-extensions that did
+    /// (so it moves only once evidence accumulates). False draws the targets as before:
+    /// `ambient_fraction` of them in the bounds, the rest from the whole atlas (the
+    /// paper's and OMPL's chart sampler).
     #[serde(default = "adaptive_targets_default")]
     pub adaptive_targets: bool,
 }
