@@ -100,8 +100,9 @@ struct AtlasSteer<'a> {
 /// ambient targets moves from [`PlannerOptions::ambient_fraction`] only once evidence has
 /// accumulated. Over seeds 0-399 (docs/benchmarks.md, tenth increment) 5, 10, 20 and 50 took
 /// the sphere's nodes down by 14-17 % and moved the kinematic chain's by +1.2 to +2.0 %
-/// (about one standard error); at 1 the kinematic chain's rose by 6.6 %, its runs ending
-/// within 8-12 iterations while the estimates are mostly the prior.
+/// (about one standard error); with Laplace's estimate, (advanced + 1) / (tried + 2), the
+/// kinematic chain's rose by 6.6 %, its runs ending within 8-12 iterations while the
+/// estimates are mostly noise.
 const TARGET_MIX_PRIOR: f64 = 20.0;
 
 /// How the extensions towards one kind of target have fared.
