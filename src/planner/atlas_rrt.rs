@@ -297,11 +297,12 @@ impl Steer for AtlasSteer<'_> {
         let Some(r) = &mut self.record else {
             return;
         };
-        let other = !r.holds(c, forward) && rng.random::<f64>() < r.keep_other();
-        r.current = Some(Source::Chart { other });
-        if other || r.holds(c, forward) {
+        let other = !r.holds(c, forward);
+        if !other || rng.random::<f64>() < r.keep_other() {
+            r.current = Some(Source::Chart { other });
             return;
         }
+        r.current = Some(Source::Chart { other: false });
         // Every tree has its root's chart, so its list is not empty.
         let own = &r.of_tree[usize::from(!forward)];
         self.atlas.sample_among(rng, out, &mut self.unew, own);
