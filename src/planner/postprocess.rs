@@ -93,10 +93,16 @@ impl<'a> Refiner<'a> {
         }
     }
 
-    /// True if refining the segment a-b succeeds (every inserted midpoint projects,
-    /// is valid and in order); inserts nothing.
+    /// True if the motion a-b of the refined path is valid; inserts nothing. When a-b
+    /// needs no split, that is the straight segment a-b ([`Space::segment_valid`]);
+    /// otherwise refining it must succeed (every inserted midpoint projects, is valid
+    /// and in order, and every straight piece between them is valid), and the chord
+    /// a-b itself, which the refined path does not contain, is not looked at.
     pub fn segment_ok(&mut self, a: &[f64], b: &[f64]) -> bool {
-        self.refine(a, b, 0, 0, None).is_ok()
+        if !self.needs_split(a, b) {
+            return self.space.segment_valid(a, b, &mut self.scratch);
+        }
+        self.split(a, b, 0, 0, None).is_ok()
     }
 
     /// True if the straight segment a-b needs splitting: a joint step above the
@@ -131,6 +137,18 @@ impl<'a> Refiner<'a> {
             }
             return Ok(());
         }
+        self.split(a, b, depth, seg, out)
+    }
+
+    /// [`Refiner::refine`] of a segment that needs a split.
+    fn split(
+        &mut self,
+        a: &[f64],
+        b: &[f64],
+        depth: usize,
+        seg: usize,
+        out: Option<&mut Vec<Vec<f64>>>,
+    ) -> Result<(), PostError> {
         if depth >= 20 {
             return Err(PostError::TooDeep { segment: seg });
         }
@@ -444,4 +462,105 @@ pub fn time_scale(space: &Space, path: &[Vec<f64>], vmax: &[f64]) -> Result<Traj
         times,
         states: path.to_vec(),
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::peer::sphere::SphereConstraint;
+    use crate::planner::{check_path, CheckOptions};
+    use std::sync::Arc;
+
+    /// Two points on the unit sphere 0.05 apart (the default step): the chord's midpoint
+    /// lies 3.1e-4 inside the sphere, beyond the tolerance 1e-4, so the refinement splits
+    /// the segment at the projected midpoint (the arc's midpoint).
+    fn ends() -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+        let h = 0.025f64;
+        let c = (1.0 - h * h).sqrt();
+        (vec![-h, 0.0, c], vec![h, 0.0, c], vec![0.0, 0.0, 1.0])
+    }
+
+    fn space(valid: impl Fn(&[f64]) -> bool + Send + Sync + 'static) -> Space {
+        Space::builder(Arc::new(SphereConstraint))
+            .validity(valid)
+            .build()
+            .unwrap()
+    }
+
+    fn norm(x: &[f64]) -> f64 {
+        x.iter().map(|v| v * v).sum::<f64>().sqrt()
+    }
+
+    #[test]
+    fn a_split_segment_is_judged_by_its_refined_pieces_not_its_chord() {
+        let (a, b, _) = ends();
+        // Invalid deep inside the sphere: the chord's midpoint (radius 0.99969) is, the
+        // refined pieces' interior points (radius above 0.9999) are not.
+        let s = space(|x: &[f64]| norm(x) > 0.9997);
+        let mut scratch = s.scratch();
+        assert!(
+            !s.segment_valid(&a, &b, &mut scratch),
+            "the chord is invalid"
+        );
+        let mut r = Some(Refiner::new(&s, None));
+        // A planner's edge check, both directions of growth.
+        assert!(super::super::rrt::edge_ok(
+            &s,
+            &mut scratch,
+            &mut r,
+            &a,
+            &b,
+            true
+        ));
+        assert!(super::super::rrt::edge_ok(
+            &s,
+            &mut scratch,
+            &mut r,
+            &b,
+            &a,
+            false
+        ));
+        // Without densifying, the chord is the motion and is refused.
+        assert!(!super::super::rrt::edge_ok(
+            &s,
+            &mut scratch,
+            &mut None,
+            &a,
+            &b,
+            true
+        ));
+        // The refined path the planner would return passes the independent check.
+        let path = refine(&s, &[a.clone(), b.clone()], None).unwrap();
+        assert_eq!(path.len(), 3);
+        assert!(check_path(&s, &path, &CheckOptions::for_space(&s)).ok());
+    }
+
+    #[test]
+    fn a_segment_whose_refined_midpoint_is_invalid_is_refused_though_its_chord_is_valid() {
+        let (a, b, m) = ends();
+        // An obstacle of radius 1e-4 around the arc's midpoint: the chord's midpoint is
+        // 3.1e-4 from it.
+        let s = space(move |x: &[f64]| {
+            let d: f64 = x.iter().zip(&m).map(|(p, q)| (p - q) * (p - q)).sum();
+            d.sqrt() > 1e-4
+        });
+        let mut scratch = s.scratch();
+        assert!(s.segment_valid(&a, &b, &mut scratch), "the chord is valid");
+        let mut r = Refiner::new(&s, None);
+        assert!(!r.segment_ok(&a, &b));
+        assert!(refine(&s, &[a, b], None).is_err());
+    }
+
+    #[test]
+    fn a_segment_that_needs_no_split_is_judged_by_its_chord() {
+        // 0.01 apart: the chord's midpoint is 1.25e-5 inside, within the tolerance.
+        let h = 0.005f64;
+        let c = (1.0 - h * h).sqrt();
+        let (a, b) = (vec![-h, 0.0, c], vec![h, 0.0, c]);
+        let ok = space(|x: &[f64]| norm(x) > 0.99998);
+        let bad = space(|x: &[f64]| x[0].abs() > 1e-6);
+        assert!(Refiner::new(&ok, None).segment_ok(&a, &b));
+        assert!(!Refiner::new(&bad, None).segment_ok(&a, &b));
+        assert_eq!(refine(&ok, &[a.clone(), b.clone()], None).unwrap().len(), 2);
+    }
 }

@@ -45,8 +45,9 @@ pub(crate) trait Steer {
 }
 
 /// Whether a tree grown in direction `forward` may join `from` to `to`: the progress
-/// coordinates move the right way, the straight segment is valid, and (when the planner
-/// densifies) the final refinement will be able to refine it, checked in path order.
+/// coordinates move the right way and the motion is valid: the straight segment, or,
+/// when the planner densifies, the refined segment the final refinement will put in its
+/// place ([`postprocess::Refiner::segment_ok`]), checked in path order.
 pub(crate) fn edge_ok(
     space: &Space,
     scratch: &mut SpaceScratch,
@@ -56,14 +57,11 @@ pub(crate) fn edge_ok(
     forward: bool,
 ) -> bool {
     space.monotone_ok(from, to, forward)
-        && space.segment_valid(from, to, scratch)
-        && refiner.as_mut().is_none_or(|r| {
-            if forward {
-                r.segment_ok(from, to)
-            } else {
-                r.segment_ok(to, from)
-            }
-        })
+        && match refiner {
+            None => space.segment_valid(from, to, scratch),
+            Some(r) if forward => r.segment_ok(from, to),
+            Some(r) => r.segment_ok(to, from),
+        }
 }
 
 /// Draws from a goal set per goal root wanted before giving up (a goal set whose samples
