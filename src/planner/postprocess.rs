@@ -468,6 +468,7 @@ pub fn time_scale(space: &Space, path: &[Vec<f64>], vmax: &[f64]) -> Result<Traj
 mod tests {
     use super::*;
     use crate::peer::sphere::SphereConstraint;
+    use crate::planner::rrt::edge_ok;
     use crate::planner::{check_path, CheckOptions};
     use std::sync::Arc;
 
@@ -504,31 +505,10 @@ mod tests {
         );
         let mut r = Some(Refiner::new(&s, None));
         // A planner's edge check, both directions of growth.
-        assert!(super::super::rrt::edge_ok(
-            &s,
-            &mut scratch,
-            &mut r,
-            &a,
-            &b,
-            true
-        ));
-        assert!(super::super::rrt::edge_ok(
-            &s,
-            &mut scratch,
-            &mut r,
-            &b,
-            &a,
-            false
-        ));
+        assert!(edge_ok(&s, &mut scratch, &mut r, &a, &b, true));
+        assert!(edge_ok(&s, &mut scratch, &mut r, &b, &a, false));
         // Without densifying, the chord is the motion and is refused.
-        assert!(!super::super::rrt::edge_ok(
-            &s,
-            &mut scratch,
-            &mut None,
-            &a,
-            &b,
-            true
-        ));
+        assert!(!edge_ok(&s, &mut scratch, &mut None, &a, &b, true));
         // The refined path the planner would return passes the independent check.
         let path = refine(&s, &[a.clone(), b.clone()], None).unwrap();
         assert_eq!(path.len(), 3);
