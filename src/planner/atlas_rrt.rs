@@ -17,7 +17,7 @@
 //! weights the share of ambient targets by how the extensions towards each kind advanced.
 use super::geodesic::{dist, sample_bounds};
 use super::postprocess::Refiner;
-use super::rrt::{edge_ok, Extend, Run, Steer};
+use super::rrt::{edge_ok, plan_deferring, Extend, Run, Steer};
 use super::space::{Space, SpaceScratch};
 use super::tree::{Tree, ROOT};
 use super::{Goal, PlanError, PlanResult, PlannerOptions};
@@ -55,17 +55,20 @@ impl AtlasRrt {
         let system = space.system();
         // The adaptive targets are the connect planner's (a single tree has all charts).
         let adaptive = self.bidirectional && self.opts.adaptive_targets;
-        let mut steer = AtlasSteer::new(space, &system, &self.opts, adaptive)?;
-        let run = Run {
-            space,
-            opts: &self.opts,
-            clock,
-        };
-        if self.bidirectional {
-            run.connect(&mut steer, start, goal)
-        } else {
-            run.single(&mut steer, start, goal)
-        }
+        plan_deferring(&self.opts, |deferred| {
+            let mut steer = AtlasSteer::new(space, &system, &self.opts, adaptive, deferred)?;
+            let run = Run {
+                space,
+                opts: &self.opts,
+                clock,
+                deferred,
+            };
+            if self.bidirectional {
+                run.connect(&mut steer, start, goal)
+            } else {
+                run.single(&mut steer, start, goal)
+            }
+        })
     }
 }
 
@@ -220,6 +223,7 @@ impl<'a> AtlasSteer<'a> {
         system: &'a WithLocks<'a>,
         opts: &PlannerOptions,
         adaptive: bool,
+        deferred: bool,
     ) -> Result<Self, PlanError> {
         let n = space.dim();
         let m = system.codim();
@@ -240,7 +244,9 @@ impl<'a> AtlasSteer<'a> {
             ambient_fraction: opts.ambient_fraction,
             limit_hit: false,
             projections: 0,
-            refiner: opts.densify.then(|| Refiner::new(space, None)),
+            refiner: opts
+                .densify
+                .then(|| Refiner::new(space, None).deferring(deferred)),
             scratch: space.scratch(),
             u: vec![0.0; k],
             ut: vec![0.0; k],
@@ -449,7 +455,9 @@ impl Steer for AtlasSteer<'_> {
 mod tests {
     use super::*;
     use crate::peer::sphere;
+    use crate::planner::{check_path, CheckOptions};
     use rand::SeedableRng;
+    use std::sync::Arc;
 
     #[test]
     fn the_record_counts_each_extension_under_its_target_source() {
@@ -502,7 +510,7 @@ mod tests {
             ..PlannerOptions::default()
         };
         let system = prob.space.system();
-        let mut steer = AtlasSteer::new(&prob.space, &system, &opts, adaptive).unwrap();
+        let mut steer = AtlasSteer::new(&prob.space, &system, &opts, adaptive, false).unwrap();
         let (mut ts, mut tg) = (Tree::new(&prob.space, true), Tree::new(&prob.space, false));
         steer.root(&mut ts, &prob.start, "start").unwrap();
         steer.root(&mut tg, &prob.goal, "goal").unwrap();
@@ -629,5 +637,58 @@ mod tests {
             sa.seconds = sb.seconds;
             assert_eq!(&sa, sb);
         }
+    }
+
+    /// The unit sphere with a wall along its equator that only its surface has (within 2e-4
+    /// of radius 1, |z| < 0.01) and a gap where x < -0.5. An edge of the default step across
+    /// the wall has valid ends and a chord 2.3e-4 to 3.1e-4 inside the sphere at its checked
+    /// points, so the deferred check takes it; its projected midpoint or a refined piece's
+    /// point is on the wall, so its refinement fails.
+    fn walled_sphere() -> Space {
+        Space::builder(Arc::new(sphere::SphereConstraint))
+            .bounds(vec![-2.0; 3], vec![2.0; 3])
+            .validity(|x: &[f64]| {
+                let r = (x[0] * x[0] + x[1] * x[1] + x[2] * x[2]).sqrt();
+                !((r - 1.0).abs() < 2e-4 && x[2].abs() < 0.01 && x[0] > -0.5)
+            })
+            .build()
+            .unwrap()
+    }
+
+    #[test]
+    fn a_path_whose_deferred_refinement_fails_is_planned_again_with_the_refined_checks() {
+        let space = walled_sphere();
+        let goal = Goal::State(vec![0.0, 0.0, 1.0]);
+        let start = [0.0, 0.0, -1.0];
+        let plan = |seed, defer_refinement| {
+            let opts = PlannerOptions {
+                seed,
+                defer_refinement,
+                budget: super::super::Budget {
+                    seconds: 1e9,
+                    ..Default::default()
+                },
+                ..PlannerOptions::default()
+            };
+            AtlasRrt::connect(opts).plan(&space, &start, &goal).unwrap()
+        };
+        let mut replanned = 0;
+        for seed in 0..6 {
+            let (deferred, eager) = (plan(seed, true), plan(seed, false));
+            assert!(!eager.stats.replanned);
+            // Whichever run it came from, the path passes the independent check.
+            let check = check_path(&space, &deferred.path, &CheckOptions::for_space(&space));
+            assert!(check.ok(), "seed {seed}: {:?}", check.violations);
+            if deferred.stats.replanned {
+                replanned += 1;
+                // The second run is the planner without deferral, from the same seed.
+                assert_eq!(deferred.path, eager.path, "seed {seed}");
+                assert_eq!(deferred.stats.iterations, eager.stats.iterations);
+            }
+        }
+        assert!(
+            replanned > 0,
+            "no seed crossed the wall with a deferred check"
+        );
     }
 }

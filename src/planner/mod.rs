@@ -163,6 +163,23 @@ pub struct PlannerOptions {
     /// paper's and OMPL's chart sampler).
     #[serde(default = "adaptive_targets_default")]
     pub adaptive_targets: bool,
+    /// With `densify`: an edge that needs a split is taken if its straight segment is
+    /// valid at twice the parts it is otherwise checked at (the points where the refined
+    /// pieces are checked, to within the chord's distance from the manifold), and its
+    /// refined motion (projected midpoints and the pieces between them) is checked once,
+    /// on the path found; an edge that needs no split is checked as without this option.
+    /// If the path's refinement then fails, the planner plans again from the same seed,
+    /// within what is left of the time budget, checking each split edge's refined motion
+    /// as it is added (the path is then that run's, and its statistics say so). False
+    /// checks every split edge's refined motion as it is added.
+    #[serde(default = "defer_refinement_default")]
+    pub defer_refinement: bool,
+}
+
+/// Default of [`PlannerOptions::defer_refinement`] (also for options serialised before
+/// the field existed).
+fn defer_refinement_default() -> bool {
+    true
 }
 
 /// Default of [`PlannerOptions::adaptive_targets`] (also for options serialised before
@@ -183,6 +200,7 @@ impl Default for PlannerOptions {
             densify: true,
             ambient_fraction: AMBIENT_FRACTION,
             adaptive_targets: adaptive_targets_default(),
+            defer_refinement: defer_refinement_default(),
         }
     }
 }

@@ -64,6 +64,9 @@ pub struct Refiner<'a> {
     max_step: Option<f64>,
     /// A midpoint buffer per depth of the bisection.
     mids: Vec<Vec<f64>>,
+    /// Whether a planner's edges are judged by [`Refiner::segment_plausible`] (set by
+    /// [`Refiner::deferring`]) rather than [`Refiner::segment_ok`].
+    defer: bool,
 }
 
 impl<'a> Refiner<'a> {
@@ -90,7 +93,20 @@ impl<'a> Refiner<'a> {
             scratch: space.scratch(),
             max_step,
             mids: Vec::new(),
+            defer: false,
         }
+    }
+
+    /// This refiner, judging a planner's edges by
+    /// [`Refiner::segment_plausible`] if `defer`, else by [`Refiner::segment_ok`].
+    pub fn deferring(mut self, defer: bool) -> Self {
+        self.defer = defer;
+        self
+    }
+
+    /// Whether [`Refiner::deferring`] set this refiner to defer the refined checks.
+    pub fn defers(&self) -> bool {
+        self.defer
     }
 
     /// True if the motion a-b of the refined path is valid; inserts nothing. When a-b
@@ -103,6 +119,20 @@ impl<'a> Refiner<'a> {
             return self.space.segment_valid(a, b, &mut self.scratch);
         }
         self.split(a, b, 0, 0, None).is_ok()
+    }
+
+    /// Whether the motion a -> b (a before b in path order) may be taken before its
+    /// refinement is checked ([`super::PlannerOptions::defer_refinement`]): a segment
+    /// that needs no split as in [`Refiner::segment_ok`] (its straight segment), one that
+    /// needs a split by its straight segment at twice the parts
+    /// ([`Space::segment_valid_finer`]), without projecting its midpoints. The refined
+    /// motion may still fail where an obstacle's boundary passes between the chord and
+    /// the manifold; the path found is refined and checked once more for that.
+    pub fn segment_plausible(&mut self, a: &[f64], b: &[f64]) -> bool {
+        if !self.needs_split(a, b) {
+            return self.space.segment_valid(a, b, &mut self.scratch);
+        }
+        self.space.segment_valid_finer(a, b, &mut self.scratch)
     }
 
     /// True if the straight segment a-b needs splitting: a joint step above the
@@ -542,5 +572,88 @@ mod tests {
         assert!(Refiner::new(&ok, None).segment_ok(&a, &b));
         assert!(!Refiner::new(&bad, None).segment_ok(&a, &b));
         assert_eq!(refine(&ok, &[a.clone(), b.clone()], None).unwrap().len(), 2);
+    }
+
+    #[test]
+    fn a_deferring_refiner_takes_a_split_segment_by_its_chord_at_the_pieces_check_points() {
+        let (a, b, m) = ends();
+        // The obstacle of radius 1e-4 at the arc's midpoint: the refined motion is refused;
+        // the chord's points at t = 1/4, 1/2, 3/4 are 2.3e-4 to 3.1e-4 inside the sphere,
+        // clear of it, so the deferred check takes the edge (and the path's refinement
+        // fails later, which the planner catches).
+        let s = space(move |x: &[f64]| {
+            let d: f64 = x.iter().zip(&m).map(|(p, q)| (p - q) * (p - q)).sum();
+            d.sqrt() > 1e-4
+        });
+        let mut scratch = s.scratch();
+        let mut r = Some(Refiner::new(&s, None).deferring(true));
+        assert!(edge_ok(&s, &mut scratch, &mut r, &a, &b, true));
+        assert!(edge_ok(&s, &mut scratch, &mut r, &b, &a, false));
+        let mut eager = Some(Refiner::new(&s, None));
+        assert!(!edge_ok(&s, &mut scratch, &mut eager, &a, &b, true));
+        assert!(refine(&s, &[a.clone(), b.clone()], None).is_err());
+        // An obstacle at the chord's quarter point, which the chord's own check (its
+        // midpoint) does not look at: refused.
+        let q: Vec<f64> = a.iter().zip(&b).map(|(x, y)| x + 0.25 * (y - x)).collect();
+        let s = space(move |x: &[f64]| {
+            let d: f64 = x.iter().zip(&q).map(|(p, r)| (p - r) * (p - r)).sum();
+            d.sqrt() > 1e-6
+        });
+        let mut scratch = s.scratch();
+        assert!(s.segment_valid(&a, &b, &mut scratch));
+        assert!(!Refiner::new(&s, None)
+            .deferring(true)
+            .segment_plausible(&a, &b));
+        // The chord's midpoint is among its points: invalid deep inside the sphere, the
+        // deferred check refuses what the refined check takes.
+        let s = space(|x: &[f64]| norm(x) > 0.9997);
+        assert!(!Refiner::new(&s, None)
+            .deferring(true)
+            .segment_plausible(&a, &b));
+        assert!(Refiner::new(&s, None).segment_ok(&a, &b));
+    }
+
+    #[test]
+    fn a_deferring_refiner_judges_a_segment_that_needs_no_split_by_its_chord() {
+        // 0.01 apart, within the tolerance unsplit: the chord at its own parts (its
+        // midpoint only), as without deferral.
+        let h = 0.005f64;
+        let c = (1.0 - h * h).sqrt();
+        let (a, b) = (vec![-h, 0.0, c], vec![h, 0.0, c]);
+        let quarter = -0.5 * h;
+        let s = space(move |x: &[f64]| (x[0] - quarter).abs() > 1e-6);
+        let mut scratch = s.scratch();
+        assert!(!s.segment_valid_finer(&a, &b, &mut scratch));
+        assert!(Refiner::new(&s, None)
+            .deferring(true)
+            .segment_plausible(&a, &b));
+        let bad = space(|x: &[f64]| x[0].abs() > 1e-6);
+        assert!(!Refiner::new(&bad, None)
+            .deferring(true)
+            .segment_plausible(&a, &b));
+    }
+
+    #[test]
+    fn the_finer_segment_check_looks_at_twice_the_parts() {
+        use std::sync::Mutex;
+        let seen = Arc::new(Mutex::new(Vec::<f64>::new()));
+        let record = seen.clone();
+        let s = space(move |x: &[f64]| {
+            record.lock().unwrap().push(x[0]);
+            true
+        });
+        let mut scratch = s.scratch();
+        // Spans 0.04 and 0.12 at the default resolution 0.05: 2 and 4 parts, so 4 and 8.
+        for (span, parts) in [(0.04, 4), (0.12, 8)] {
+            let (a, b) = (vec![0.0, 0.0, 1.0], vec![span, 0.0, 1.0]);
+            seen.lock().unwrap().clear();
+            assert!(s.segment_valid_finer(&a, &b, &mut scratch));
+            let xs = seen.lock().unwrap().clone();
+            let want: Vec<f64> = (1..parts).map(|j| j as f64 / parts as f64 * span).collect();
+            assert_eq!(xs.len(), want.len(), "span {span}");
+            for (x, w) in xs.iter().zip(&want) {
+                assert!((x - w).abs() < 1e-15, "span {span}: {xs:?}");
+            }
+        }
     }
 }

@@ -4,7 +4,7 @@
 //! `ProjectedStateSpace`). The baseline the atlas planners are measured against.
 use super::geodesic::{dist, geodesic_step, sample_bounds, StepScratch};
 use super::postprocess::Refiner;
-use super::rrt::{edge_ok, Extend, Run, Steer};
+use super::rrt::{edge_ok, plan_deferring, Extend, Run, Steer};
 use super::space::{Space, SpaceScratch};
 use super::tree::{Tree, ROOT};
 use super::{Goal, PlanError, PlanResult, PlannerOptions};
@@ -28,13 +28,16 @@ impl ProjectionRrt {
     pub fn plan(&self, space: &Space, start: &[f64], goal: &Goal) -> Result<PlanResult, PlanError> {
         let clock = Instant::now();
         let system = space.system();
-        let mut steer = ProjectionSteer::new(space, &system, &self.opts);
-        let run = Run {
-            space,
-            opts: &self.opts,
-            clock,
-        };
-        run.connect(&mut steer, start, goal)
+        plan_deferring(&self.opts, |deferred| {
+            let mut steer = ProjectionSteer::new(space, &system, &self.opts, deferred);
+            let run = Run {
+                space,
+                opts: &self.opts,
+                clock,
+                deferred,
+            };
+            run.connect(&mut steer, start, goal)
+        })
     }
 }
 
@@ -53,7 +56,12 @@ struct ProjectionSteer<'a> {
 }
 
 impl<'a> ProjectionSteer<'a> {
-    fn new(space: &'a Space, system: &'a WithLocks<'a>, opts: &PlannerOptions) -> Self {
+    fn new(
+        space: &'a Space,
+        system: &'a WithLocks<'a>,
+        opts: &PlannerOptions,
+        deferred: bool,
+    ) -> Self {
         let n = space.dim();
         Self {
             space,
@@ -62,7 +70,9 @@ impl<'a> ProjectionSteer<'a> {
             lambda: opts.params.lambda,
             scratch: StepScratch::new(space),
             projections: 0,
-            refiner: opts.densify.then(|| Refiner::new(space, None)),
+            refiner: opts
+                .densify
+                .then(|| Refiner::new(space, None).deferring(deferred)),
             space_scratch: space.scratch(),
             x_prev: vec![0.0; n],
             x_new: vec![0.0; n],

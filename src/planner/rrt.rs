@@ -47,7 +47,9 @@ pub(crate) trait Steer {
 /// Whether a tree grown in direction `forward` may join `from` to `to`: the progress
 /// coordinates move the right way and the motion is valid: the straight segment, or,
 /// when the planner densifies, the refined segment the final refinement will put in its
-/// place ([`postprocess::Refiner::segment_ok`]), checked in path order.
+/// place ([`postprocess::Refiner::segment_ok`]), or with the refiner deferring, the
+/// straight segment at the refined pieces' check points
+/// ([`postprocess::Refiner::segment_plausible`]); in path order.
 pub(crate) fn edge_ok(
     space: &Space,
     scratch: &mut SpaceScratch,
@@ -59,9 +61,33 @@ pub(crate) fn edge_ok(
     space.monotone_ok(from, to, forward)
         && match refiner {
             None => space.segment_valid(from, to, scratch),
-            Some(r) if forward => r.segment_ok(from, to),
-            Some(r) => r.segment_ok(to, from),
+            Some(r) => {
+                let (a, b) = if forward { (from, to) } else { (to, from) };
+                if r.defers() {
+                    r.segment_plausible(a, b)
+                } else {
+                    r.segment_ok(a, b)
+                }
+            }
         }
+}
+
+/// Plans by `run(deferred)`: deferring the split edges' refined checks where `opts` asks
+/// for it ([`PlannerOptions::defer_refinement`] with `densify`), and if that run's path
+/// fails its refinement, again with the checks made as edges are added (the result then
+/// says `replanned`). `run` builds the planner's steer afresh, from the seed, and a [`Run`]
+/// with the given `deferred` and the first run's clock.
+pub(crate) fn plan_deferring(
+    opts: &PlannerOptions,
+    mut run: impl FnMut(bool) -> Result<Option<PlanResult>, PlanError>,
+) -> Result<PlanResult, PlanError> {
+    let defer = opts.densify && opts.defer_refinement;
+    if let Some(result) = run(defer)? {
+        return Ok(result);
+    }
+    let mut result = run(false)?.expect("a run that does not defer returns the path it finds");
+    result.stats.replanned = true;
+    Ok(result)
 }
 
 /// Draws from a goal set per goal root wanted before giving up (a goal set whose samples
@@ -157,6 +183,9 @@ pub(crate) struct Run<'a> {
     pub space: &'a Space,
     pub opts: &'a PlannerOptions,
     pub clock: Instant,
+    /// The steer's refiner defers the refined checks of split edges: a path found is
+    /// returned only if its refinement succeeds (else `None`).
+    pub deferred: bool,
 }
 
 impl Run<'_> {
@@ -168,6 +197,7 @@ impl Run<'_> {
             projections: steer.projections(),
             seconds: self.clock.elapsed().as_secs_f64(),
             stop,
+            replanned: false,
         }
     }
 
@@ -192,21 +222,27 @@ impl Run<'_> {
         }
     }
 
-    fn finish(&self, mut path: Vec<Vec<f64>>, stats: PlannerStats) -> PlanResult {
+    /// The path found, refined when densifying; `None` if its edges' refined checks
+    /// were deferred and its refinement fails (a midpoint does not project, is invalid or
+    /// out of order, or a refined piece is invalid).
+    fn finish(&self, mut path: Vec<Vec<f64>>, stats: PlannerStats) -> Option<PlanResult> {
         for x in path.iter_mut() {
             self.space.wrap(x);
         }
         path.dedup_by(|a, b| a == b);
         if self.opts.densify {
-            // On failure the unrefined path is returned; the independent check
-            // then reports which segment leaves the tolerance.
-            if let Ok(p) = postprocess::refine(self.space, &path, None) {
-                path = p;
+            match postprocess::refine(self.space, &path, None) {
+                Ok(p) => path = p,
+                Err(_) if self.deferred => return None,
+                // Every edge's refined motion was checked as it was added, so this does
+                // not happen; were it to, the unrefined path is returned and the
+                // independent check reports which segment leaves the tolerance.
+                Err(_) => {}
             }
         }
         let mut stats = stats;
         stats.seconds = self.clock.elapsed().as_secs_f64();
-        PlanResult { path, stats }
+        Some(PlanResult { path, stats })
     }
 
     /// Validates start and goal, and returns the goal roots.
@@ -248,13 +284,14 @@ impl Run<'_> {
     }
 
     /// RRT-Connect: alternate trees; extend one towards a sample, then connect the
-    /// other to the new node.
+    /// other to the new node. `None`: a path was found but its deferred refinement
+    /// failed ([`Run::finish`]).
     pub fn connect(
         &self,
         steer: &mut dyn Steer,
         start: &[f64],
         goal: &Goal,
-    ) -> Result<PlanResult, PlanError> {
+    ) -> Result<Option<PlanResult>, PlanError> {
         let space = self.space;
         let mut rng = ChaCha8Rng::seed_from_u64(self.opts.seed);
         let goals = self.prepare(start, goal, &mut rng)?;
@@ -329,13 +366,14 @@ impl Run<'_> {
     }
 
     /// Single-tree RRT with goal bias: with probability `goal_bias` steer towards
-    /// a goal state (a goal root for goal sets), else towards a sample.
+    /// a goal state (a goal root for goal sets), else towards a sample. `None` as for
+    /// [`Run::connect`].
     pub fn single(
         &self,
         steer: &mut dyn Steer,
         start: &[f64],
         goal: &Goal,
-    ) -> Result<PlanResult, PlanError> {
+    ) -> Result<Option<PlanResult>, PlanError> {
         let space = self.space;
         let mut rng = ChaCha8Rng::seed_from_u64(self.opts.seed);
         let goals = self.prepare(start, goal, &mut rng)?;

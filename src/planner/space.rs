@@ -586,6 +586,27 @@ impl Space {
             })
     }
 
+    /// [`Space::segment_valid`] at twice as many parts: the straight segment a-b cut into
+    /// 2k equal parts, k the parts of the one motion rule at the space's resolution, and
+    /// its 2k - 1 interior points checked in order. These are the points at which the two
+    /// halves of a segment split at its midpoint are checked, each half cut into k parts
+    /// as a segment of its span at most needs (with the midpoint on the chord rather than
+    /// projected).
+    pub fn segment_valid_finer(&self, a: &[f64], b: &[f64], s: &mut SpaceScratch) -> bool {
+        if self.validity.is_none() {
+            return true;
+        }
+        s.delta.resize(a.len(), 0.0);
+        self.difference(a, b, &mut s.delta);
+        let span = s.delta.iter().fold(0.0f64, |m, d| m.max(d.abs()));
+        let parts = 2 * super::motion::segment_parts(span, self.resolution, 2);
+        let (ws, wrapped) = (&mut s.validity, &mut s.wrapped);
+        s.walk
+            .interior_along(a, &s.delta, self.resolution, parts, |_, z| {
+                self.valid_with(z, ws, wrapped)
+            })
+    }
+
     /// Distance between two states under the metric (allocates).
     pub fn distance(&self, a: &[f64], b: &[f64]) -> f64 {
         let d = self.metric.feature_dim();

@@ -29,4 +29,9 @@ pub struct PlannerStats {
     pub seconds: f64,
     /// Why it stopped.
     pub stop: StopReason,
+    /// The path of a first run failed its refinement and this is a second run's
+    /// ([`super::PlannerOptions::defer_refinement`]); the counters are the second run's,
+    /// the seconds both runs'.
+    #[serde(default)]
+    pub replanned: bool,
 }
