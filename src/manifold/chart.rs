@@ -191,21 +191,20 @@ impl Chart {
     pub fn phi(&self, u: &[f64], out: &mut [f64]) {
         let n = self.centre.len();
         out[..n].copy_from_slice(&self.centre);
-        for (j, &uj) in u.iter().enumerate() {
-            let col = self.basis.column(j);
-            for i in 0..n {
-                out[i] += col[i] * uj;
+        for (col, &uj) in self.basis.as_slice().chunks_exact(n).zip(u) {
+            for (o, c) in out[..n].iter_mut().zip(col) {
+                *o += c * uj;
             }
         }
     }
 
     /// psi_inverse(x) = Phi_c^T (x - x_c), into `u` (k).
     pub fn psi_inverse(&self, x: &[f64], u: &mut [f64]) {
-        for (j, uj) in u.iter_mut().enumerate() {
-            let col = self.basis.column(j);
+        let n = self.centre.len();
+        for (uj, col) in u.iter_mut().zip(self.basis.as_slice().chunks_exact(n)) {
             let mut s = 0.0;
-            for i in 0..self.centre.len() {
-                s += col[i] * (x[i] - self.centre[i]);
+            for ((c, xi), ci) in col.iter().zip(&x[..n]).zip(&self.centre) {
+                s += c * (xi - ci);
             }
             *uj = s;
         }
@@ -240,11 +239,10 @@ impl Chart {
             c.eval(x, &mut s.f, &mut s.ws);
             let rf = norm(&s.f);
             let mut rt2 = 0.0;
-            for j in 0..k {
-                let col = self.basis.column(j);
+            for (j, col) in self.basis.as_slice().chunks_exact(n).take(k).enumerate() {
                 let mut t = -u[j];
-                for i in 0..n {
-                    t += col[i] * (x[i] - self.centre[i]);
+                for ((c, xi), ci) in col.iter().zip(&x[..n]).zip(&self.centre) {
+                    t += c * (xi - ci);
                 }
                 s.b[m + j] = -t;
                 rt2 += t * t;
@@ -288,10 +286,10 @@ impl Chart {
                     &s.rhs,
                     &mut s.dx,
                 );
-                for j in 0..k {
-                    let (col, t) = (self.basis.column(j), s.b[m + j]);
-                    for i in 0..n {
-                        s.dx[i] += col[i] * t;
+                for (j, col) in self.basis.as_slice().chunks_exact(n).take(k).enumerate() {
+                    let t = s.b[m + j];
+                    for (d, c) in s.dx[..n].iter_mut().zip(col) {
+                        *d += c * t;
                     }
                 }
             } else {
