@@ -53,6 +53,16 @@ struct Block<const K: usize> {
     tree: Option<ImmutableKdTree<f64, K>>,
 }
 
+/// Squared distance of two projected points, summed over the axes in order.
+fn squared_k<const K: usize>(p: &[f64; K], q: &[f64; K]) -> f64 {
+    let mut d2 = 0.0;
+    for k in 0..K {
+        let d = p[k] - q[k];
+        d2 += d * d;
+    }
+    d2
+}
+
 /// Blocks of fewer points than this get no kiddo tree: queries scan their projected
 /// points by squared distances.
 pub const SCANNED_BLOCK: usize = 64;
@@ -127,11 +137,7 @@ impl<const K: usize> Forest<K> {
             .iter()
             .enumerate()
         {
-            let mut d2 = 0.0;
-            for k in 0..K {
-                let d = p[k] - pq[k];
-                d2 += d * d;
-            }
+            let d2 = squared_k(p, pq);
             if d2 < best {
                 best = d2;
                 at = block.start + i;
@@ -162,12 +168,7 @@ impl<const K: usize> Forest<K> {
             .iter()
             .enumerate()
         {
-            let mut d2 = 0.0;
-            for k in 0..K {
-                let d = p[k] - pq[k];
-                d2 += d * d;
-            }
-            if d2 <= r2 {
+            if squared_k(p, pq) <= r2 {
                 visit(block.start + i);
             }
         }
