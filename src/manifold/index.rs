@@ -33,6 +33,7 @@
 //!   through them (the chain's index then builds its trees about once per 33 queries
 //!   instead of log2(n / 16) times per point).
 use kiddo::{ImmutableKdTree, SquaredEuclidean};
+use std::ops::Range;
 
 /// Size of the brute-force buffer of newest points.
 pub const BUFFER: usize = 16;
@@ -51,6 +52,13 @@ struct Block<const K: usize> {
     len: usize,
     /// None for a block below [`SCANNED_BLOCK`] points, which queries scan.
     tree: Option<ImmutableKdTree<f64, K>>,
+}
+
+impl<const K: usize> Block<K> {
+    /// The indices of its points.
+    fn range(&self) -> Range<usize> {
+        self.start..self.start + self.len
+    }
 }
 
 /// Squared distance of two projected points, summed over the axes in order.
@@ -129,18 +137,15 @@ impl<const K: usize> Forest<K> {
         self.blocks.push(Block { start, len, tree });
     }
 
-    /// The point of `block` nearest to `pq` in projected squared distance (the first of
-    /// equal ones).
-    fn scan_nearest(&self, block: &Block<K>, pq: &[f64; K]) -> usize {
-        let (mut best, mut at) = (f64::INFINITY, block.start);
-        for (i, p) in self.projected[block.start..block.start + block.len]
-            .iter()
-            .enumerate()
-        {
+    /// The point of `points` (a range of indices) nearest to `pq` in projected squared
+    /// distance (the first of equal ones); `points.start` if the range is empty.
+    fn scan_nearest(&self, points: Range<usize>, pq: &[f64; K]) -> usize {
+        let (mut best, mut at) = (f64::INFINITY, points.start);
+        for (i, p) in self.projected[points.clone()].iter().enumerate() {
             let d2 = squared_k(p, pq);
             if d2 < best {
                 best = d2;
-                at = block.start + i;
+                at = points.start + i;
             }
         }
         at
@@ -150,26 +155,22 @@ impl<const K: usize> Forest<K> {
     /// distance (the first of equal ones); None if there is none or the buffer is not
     /// projected yet.
     fn scan_buffer(&self, q: &[f64], from: usize) -> Option<usize> {
-        if from >= self.projected.len() {
-            return None;
-        }
-        let block = Block {
-            start: from,
-            len: self.projected.len() - from,
-            tree: None,
-        };
-        Some(self.scan_nearest(&block, &self.project(q)))
+        let to = self.projected.len();
+        (from < to).then(|| self.scan_nearest(from..to, &self.project(q)))
     }
 
-    /// Calls `visit` with every point of `block` whose projected squared distance from
+    /// Calls `visit` with every point of `points` whose projected squared distance from
     /// `pq` is at most `r2`, in index order.
-    fn scan_within(&self, block: &Block<K>, pq: &[f64; K], r2: f64, visit: &mut dyn FnMut(usize)) {
-        for (i, p) in self.projected[block.start..block.start + block.len]
-            .iter()
-            .enumerate()
-        {
+    fn scan_within(
+        &self,
+        points: Range<usize>,
+        pq: &[f64; K],
+        r2: f64,
+        visit: &mut dyn FnMut(usize),
+    ) {
+        for (i, p) in self.projected[points.clone()].iter().enumerate() {
             if squared_k(p, pq) <= r2 {
-                visit(block.start + i);
+                visit(points.start + i);
             }
         }
     }
@@ -194,7 +195,7 @@ impl<const K: usize> Forest<K> {
                         .execute();
                     block.start + r.item as usize
                 }
-                None => self.scan_nearest(block, &pq),
+                None => self.scan_nearest(block.range(), &pq),
             };
             consider(i, best);
         }
@@ -207,7 +208,7 @@ impl<const K: usize> Forest<K> {
         let r2 = bd * bd * (1.0 + 1e-12) + 1e-300;
         for block in &self.blocks {
             let Some(tree) = &block.tree else {
-                self.scan_within(block, &pq, r2, &mut |i| consider(i, best));
+                self.scan_within(block.range(), &pq, r2, &mut |i| consider(i, best));
                 continue;
             };
             let res = tree
@@ -239,7 +240,7 @@ impl<const K: usize> Forest<K> {
                     .within::<SquaredEuclidean<f64>>(r2)
                     .unsorted()
                     .visit(|r| visit(block.start + r.item as usize)),
-                None => self.scan_within(block, &pq, r2, visit),
+                None => self.scan_within(block.range(), &pq, r2, visit),
             }
         }
     }

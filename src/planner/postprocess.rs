@@ -522,6 +522,14 @@ mod tests {
         x.iter().map(|v| v * v).sum::<f64>().sqrt()
     }
 
+    /// Valid farther than `r` from `c`: a ball-shaped obstacle.
+    fn away_from(c: Vec<f64>, r: f64) -> impl Fn(&[f64]) -> bool + Send + Sync + 'static {
+        move |x: &[f64]| {
+            let d: f64 = x.iter().zip(&c).map(|(p, q)| (p - q) * (p - q)).sum();
+            d.sqrt() > r
+        }
+    }
+
     #[test]
     fn a_split_segment_is_judged_by_its_refined_pieces_not_its_chord() {
         let (a, b, _) = ends();
@@ -550,10 +558,7 @@ mod tests {
         let (a, b, m) = ends();
         // An obstacle of radius 1e-4 around the arc's midpoint: the chord's midpoint is
         // 3.1e-4 from it.
-        let s = space(move |x: &[f64]| {
-            let d: f64 = x.iter().zip(&m).map(|(p, q)| (p - q) * (p - q)).sum();
-            d.sqrt() > 1e-4
-        });
+        let s = space(away_from(m, 1e-4));
         let mut scratch = s.scratch();
         assert!(s.segment_valid(&a, &b, &mut scratch), "the chord is valid");
         let mut r = Refiner::new(&s, None);
@@ -581,10 +586,7 @@ mod tests {
         // the chord's points at t = 1/4, 1/2, 3/4 are 2.3e-4 to 3.1e-4 inside the sphere,
         // clear of it, so the deferred check takes the edge (and the path's refinement
         // fails later, which the planner catches).
-        let s = space(move |x: &[f64]| {
-            let d: f64 = x.iter().zip(&m).map(|(p, q)| (p - q) * (p - q)).sum();
-            d.sqrt() > 1e-4
-        });
+        let s = space(away_from(m, 1e-4));
         let mut scratch = s.scratch();
         let mut r = Some(Refiner::new(&s, None).deferring(true));
         assert!(edge_ok(&s, &mut scratch, &mut r, &a, &b, true));
@@ -595,10 +597,7 @@ mod tests {
         // An obstacle at the chord's quarter point, which the chord's own check (its
         // midpoint) does not look at: refused.
         let q: Vec<f64> = a.iter().zip(&b).map(|(x, y)| x + 0.25 * (y - x)).collect();
-        let s = space(move |x: &[f64]| {
-            let d: f64 = x.iter().zip(&q).map(|(p, r)| (p - r) * (p - r)).sum();
-            d.sqrt() > 1e-6
-        });
+        let s = space(away_from(q, 1e-6));
         let mut scratch = s.scratch();
         assert!(s.segment_valid(&a, &b, &mut scratch));
         assert!(!Refiner::new(&s, None)

@@ -574,16 +574,7 @@ impl Space {
     /// at the points of the one motion rule ([`super::motion`]) at the space's
     /// resolution; the end points are checked separately, as states.
     pub fn segment_valid(&self, a: &[f64], b: &[f64], s: &mut SpaceScratch) -> bool {
-        if self.validity.is_none() {
-            return true;
-        }
-        s.delta.resize(a.len(), 0.0);
-        self.difference(a, b, &mut s.delta);
-        let (ws, wrapped) = (&mut s.validity, &mut s.wrapped);
-        s.walk
-            .interior_along(a, &s.delta, self.resolution, 2, |_, z| {
-                self.valid_with(z, ws, wrapped)
-            })
+        self.segment_valid_in(a, b, 1, s)
     }
 
     /// [`Space::segment_valid`] at twice as many parts: the straight segment a-b cut into
@@ -593,13 +584,24 @@ impl Space {
     /// as a segment of its span at most needs (with the midpoint on the chord rather than
     /// projected).
     pub fn segment_valid_finer(&self, a: &[f64], b: &[f64], s: &mut SpaceScratch) -> bool {
+        self.segment_valid_in(a, b, 2, s)
+    }
+
+    /// The interior points of a-b valid, the segment cut into `factor` times the parts of
+    /// the one motion rule at the space's resolution.
+    fn segment_valid_in(&self, a: &[f64], b: &[f64], factor: usize, s: &mut SpaceScratch) -> bool {
         if self.validity.is_none() {
             return true;
         }
         s.delta.resize(a.len(), 0.0);
         self.difference(a, b, &mut s.delta);
-        let span = s.delta.iter().fold(0.0f64, |m, d| m.max(d.abs()));
-        let parts = 2 * super::motion::segment_parts(span, self.resolution, 2);
+        // Factor 1: the walk's own count (at least 2 parts); more: that count times it.
+        let parts = if factor == 1 {
+            2
+        } else {
+            let span = s.delta.iter().fold(0.0f64, |m, d| m.max(d.abs()));
+            factor * super::motion::segment_parts(span, self.resolution, 2)
+        };
         let (ws, wrapped) = (&mut s.validity, &mut s.wrapped);
         s.walk
             .interior_along(a, &s.delta, self.resolution, parts, |_, z| {
