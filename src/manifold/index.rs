@@ -1,8 +1,7 @@
-//! Exact nearest-neighbour index over runtime-dimension points, built on kiddo.
+//! Exact nearest-neighbour index over runtime-dimension points.
 //!
-//! kiddo's dimension is a compile-time constant and its mutable tree silently
-//! drops points when many share a coordinate on one axis (a locked joint makes a
-//! whole axis constant; DEPENDENCIES.md). So this index:
+//! Points have a runtime dimension D, and the kd-tree ([`super::kdtree`]) a
+//! compile-time one. So this index:
 //! - maps each point (D entries) to K coordinates, K = D for 2 <= D <= 8, K = 2 for
 //!   D = 1 and K = 8 for D > 8 (per-dimension dispatch), by a fixed projection P:
 //!   orthonormal rows when D > K (so ||P(a - b)|| is a lower bound of the Euclidean
@@ -11,35 +10,25 @@
 //!   over a tight frame of more axes than D splits on redundant axes: for points on
 //!   the unit sphere (D = 3) a query of a 4-axis tree cost 1.9x the instructions of
 //!   a 3-axis one (1,500 points, callgrind);
-//! - keeps the newest points in a brute-force buffer of at most 16 points and the
-//!   rest in immutable kiddo trees of growing sizes (the newest tree is merged with
-//!   the one before and rebuilt while it is at least as large: sizes at least double,
-//!   so a point is rebuilt about log2(n / 16) times and there are as many trees at
-//!   most), and no point is ever refused. Against a buffer of 64 and merging while
-//!   the newest tree was a quarter of the one before (about 6.7 rebuilds per point at
-//!   2,000 points), the sphere problem took 4.8 % fewer instructions (callgrind);
-//!   a block of fewer than [`SCANNED_BLOCK`] points gets no kiddo tree, and queries scan
-//!   its projected points (and, where the projection preserves distances, the buffer's)
-//!   by squared distances: cheaper than building and querying the small trees (the
-//!   sphere's seeds 0-19 2.5 % fewer instructions, the same plans);
+//! - adds each projected point to one incremental kd-tree, which keeps every point
+//!   (equal coordinates, locked axes and duplicates included). It replaced a forest
+//!   of immutable kiddo trees of doubling sizes with a scanned buffer of the newest
+//!   points: the sphere problem's seeds 0-19 took 10.7 % fewer instructions, with the
+//!   same plans (callgrind). kiddo 6.3's mutable tree lost a stored point after 4,096
+//!   insertions from the torus maze (a query no longer found it);
 //! - answers exact queries for any distance d that satisfies d(a, b) >= ||a - b||
 //!   (Euclidean, the workspace distance of a chain, arc length on an angle given as
-//!   (cos, sin)): a first candidate comes from each tree's nearest neighbour in the
+//!   (cos, sin)): a first candidate comes from the tree's nearest neighbour in the
 //!   projection, then every point whose lower bound is within the best true
 //!   distance is evaluated. Where that bound prunes little (a query evaluated more
 //!   than half of the points), [`PointIndex::nearest_by`] scans instead for a while,
 //!   with the best distance so far bounding each evaluation; points added meanwhile
-//!   wait in the brute-force range and join the trees, as one tree, at the next query
-//!   through them (the chain's index then builds its trees about once per 33 queries
-//!   instead of log2(n / 16) times per point).
-use kiddo::{ImmutableKdTree, SquaredEuclidean};
-use std::ops::Range;
-
-/// Size of the brute-force buffer of newest points.
-pub const BUFFER: usize = 16;
+//!   are only stored (every query evaluates them) and join the tree at the next query
+//!   through it.
+use super::kdtree::KdTree;
 
 /// How many queries of [`PointIndex::nearest_by`] scan every point after a query
-/// through the trees that evaluated more than half of them.
+/// through the tree that evaluated more than half of them.
 pub const SCAN_RUN: usize = 32;
 
 /// Best (index, distance) so far.
@@ -47,47 +36,17 @@ type Best = Option<(usize, f64)>;
 /// Evaluates a candidate index against the best so far.
 type Consider<'a> = dyn FnMut(usize, &mut Best) + 'a;
 
-struct Block<const K: usize> {
-    start: usize,
-    len: usize,
-    /// None for a block below [`SCANNED_BLOCK`] points, which queries scan.
-    tree: Option<ImmutableKdTree<f64, K>>,
-}
-
-impl<const K: usize> Block<K> {
-    /// The indices of its points.
-    fn range(&self) -> Range<usize> {
-        self.start..self.start + self.len
-    }
-}
-
-/// Squared distance of two projected points, summed over the axes in order.
-fn squared_k<const K: usize>(p: &[f64; K], q: &[f64; K]) -> f64 {
-    let mut d2 = 0.0;
-    for k in 0..K {
-        let d = p[k] - q[k];
-        d2 += d * d;
-    }
-    d2
-}
-
-/// Blocks of fewer points than this get no kiddo tree: queries scan their projected
-/// points by squared distances.
-pub const SCANNED_BLOCK: usize = 64;
-
-/// Projected points and their trees for one K.
-struct Forest<const K: usize> {
+/// The projection and the tree for one K.
+struct ProjectedTree<const K: usize> {
     proj: Vec<f64>,
-    projected: Vec<[f64; K]>,
-    blocks: Vec<Block<K>>,
+    tree: KdTree<K>,
 }
 
-impl<const K: usize> Forest<K> {
+impl<const K: usize> ProjectedTree<K> {
     fn new(dim: usize) -> Self {
         Self {
             proj: projection(dim, K),
-            projected: Vec::new(),
-            blocks: Vec::new(),
+            tree: KdTree::default(),
         }
     }
 
@@ -101,78 +60,9 @@ impl<const K: usize> Forest<K> {
         out
     }
 
-    /// Adds a point; when `flush_from` is given, the buffered points from there on
-    /// become a new tree and equal-size trees are merged.
-    fn insert(&mut self, x: &[f64], flush_from: Option<usize>) {
+    fn insert(&mut self, id: usize, x: &[f64]) {
         let p = self.project(x);
-        self.projected.push(p);
-        if let Some(from) = flush_from {
-            self.flush(from);
-        }
-    }
-
-    /// The projected points from `from` on become a new tree, and trees are merged
-    /// while the newest is at least as large as the one before.
-    fn flush(&mut self, from: usize) {
-        let len = self.projected.len() - from;
-        self.push_block(from, len);
-        while self.blocks.len() >= 2 {
-            let l = self.blocks.len();
-            // Merge while the newest tree is at least as large as the one
-            // before: sizes at least double.
-            if self.blocks[l - 2].len > self.blocks[l - 1].len {
-                break;
-            }
-            let b = self.blocks.pop().expect("two blocks");
-            let a = self.blocks.pop().expect("two blocks");
-            self.push_block(a.start, a.len + b.len);
-        }
-    }
-
-    fn push_block(&mut self, start: usize, len: usize) {
-        let tree = (len >= SCANNED_BLOCK).then(|| {
-            ImmutableKdTree::new_from_slice(&self.projected[start..start + len])
-                .expect("kiddo builds an immutable tree from any finite slice")
-        });
-        self.blocks.push(Block { start, len, tree });
-    }
-
-    /// The point of `points` (a range of indices) nearest to `pq` in projected squared
-    /// distance (the first of equal ones); `points.start` if the range is empty.
-    fn scan_nearest(&self, points: Range<usize>, pq: &[f64; K]) -> usize {
-        let (mut best, mut at) = (f64::INFINITY, points.start);
-        for (i, p) in self.projected[points.clone()].iter().enumerate() {
-            let d2 = squared_k(p, pq);
-            if d2 < best {
-                best = d2;
-                at = points.start + i;
-            }
-        }
-        at
-    }
-
-    /// The point from `from` on (the buffer) nearest to `q` in projected squared
-    /// distance (the first of equal ones); None if there is none or the buffer is not
-    /// projected yet.
-    fn scan_buffer(&self, q: &[f64], from: usize) -> Option<usize> {
-        let to = self.projected.len();
-        (from < to).then(|| self.scan_nearest(from..to, &self.project(q)))
-    }
-
-    /// Calls `visit` with every point of `points` whose projected squared distance from
-    /// `pq` is at most `r2`, in index order.
-    fn scan_within(
-        &self,
-        points: Range<usize>,
-        pq: &[f64; K],
-        r2: f64,
-        visit: &mut dyn FnMut(usize),
-    ) {
-        for (i, p) in self.projected[points.clone()].iter().enumerate() {
-            if squared_k(p, pq) <= r2 {
-                visit(points.start + i);
-            }
-        }
+        self.tree.insert(id, p);
     }
 
     fn nearest(
@@ -182,21 +72,8 @@ impl<const K: usize> Forest<K> {
         consider: &mut Consider<'_>,
         exact: bool,
     ) {
-        if self.blocks.is_empty() {
-            return;
-        }
         let pq = self.project(q);
-        for block in &self.blocks {
-            let i = match &block.tree {
-                Some(tree) => {
-                    let r = tree
-                        .query(&pq)
-                        .nearest_one::<SquaredEuclidean<f64>>()
-                        .execute();
-                    block.start + r.item as usize
-                }
-                None => self.scan_nearest(block.range(), &pq),
-            };
+        if let Some((i, _)) = self.tree.nearest(&pq, f64::INFINITY) {
             consider(i, best);
         }
         if exact {
@@ -206,58 +83,31 @@ impl<const K: usize> Forest<K> {
             return;
         };
         let r2 = bd * bd * (1.0 + 1e-12) + 1e-300;
-        for block in &self.blocks {
-            let Some(tree) = &block.tree else {
-                self.scan_within(block.range(), &pq, r2, &mut |i| consider(i, best));
-                continue;
-            };
-            let res = tree
-                .query(&pq)
-                .within::<SquaredEuclidean<f64>>(r2)
-                .unsorted()
-                .execute();
-            // kiddo's result order is a function of the tree and the query only,
-            // so ties resolve deterministically.
-            for r in res.iter() {
-                consider(block.start + r.item as usize, best);
-            }
-        }
+        self.tree.within(&pq, r2, &mut |i| consider(i, best));
     }
 
     /// Calls `visit` with every point whose projection is within `radius` of `q`'s, in
-    /// no particular order (a function of the trees and the query), without collecting
+    /// no particular order (a function of the tree and the query), without collecting
     /// them.
     fn within(&self, q: &[f64], radius: f64, visit: &mut dyn FnMut(usize)) {
-        if self.blocks.is_empty() {
-            return;
-        }
         let pq = self.project(q);
         let r2 = radius * radius * (1.0 + 1e-12) + 1e-300;
-        for block in &self.blocks {
-            match &block.tree {
-                Some(tree) => tree
-                    .query(&pq)
-                    .within::<SquaredEuclidean<f64>>(r2)
-                    .unsorted()
-                    .visit(|r| visit(block.start + r.item as usize)),
-                None => self.scan_within(block.range(), &pq, r2, visit),
-            }
-        }
+        self.tree.within(&pq, r2, visit);
     }
 }
 
 enum Trees {
-    K2(Forest<2>),
-    K3(Forest<3>),
-    K4(Forest<4>),
-    K5(Forest<5>),
-    K6(Forest<6>),
-    K7(Forest<7>),
-    K8(Forest<8>),
+    K2(ProjectedTree<2>),
+    K3(ProjectedTree<3>),
+    K4(ProjectedTree<4>),
+    K5(ProjectedTree<5>),
+    K6(ProjectedTree<6>),
+    K7(ProjectedTree<7>),
+    K8(ProjectedTree<8>),
 }
 
-/// Runs `$body` with `$f` bound to the forest of whichever K `$trees` holds.
-macro_rules! with_forest {
+/// Runs `$body` with `$f` bound to the projected tree of whichever K `$trees` holds.
+macro_rules! with_tree {
     ($trees:expr, $f:ident => $body:expr) => {
         match $trees {
             Trees::K2($f) => $body,
@@ -276,11 +126,10 @@ pub struct PointIndex {
     dim: usize,
     points: Vec<f64>,
     trees: Trees,
-    buffered_from: usize,
     exact: bool,
     /// Queries of `nearest_by` left to answer by a scan.
     scans_left: usize,
-    /// Points given to the trees (projected); the rest wait for a query through them.
+    /// Points given to the tree; the rest wait for a query through it.
     indexed: usize,
 }
 
@@ -334,20 +183,19 @@ impl PointIndex {
     /// An empty index for points of `dim` coordinates.
     pub fn new(dim: usize) -> Self {
         let trees = match dim {
-            0..=2 => Trees::K2(Forest::new(dim)),
-            3 => Trees::K3(Forest::new(dim)),
-            4 => Trees::K4(Forest::new(dim)),
-            5 => Trees::K5(Forest::new(dim)),
-            6 => Trees::K6(Forest::new(dim)),
-            7 => Trees::K7(Forest::new(dim)),
-            _ => Trees::K8(Forest::new(dim)),
+            0..=2 => Trees::K2(ProjectedTree::new(dim)),
+            3 => Trees::K3(ProjectedTree::new(dim)),
+            4 => Trees::K4(ProjectedTree::new(dim)),
+            5 => Trees::K5(ProjectedTree::new(dim)),
+            6 => Trees::K6(ProjectedTree::new(dim)),
+            7 => Trees::K7(ProjectedTree::new(dim)),
+            _ => Trees::K8(ProjectedTree::new(dim)),
         };
         let exact = dim <= 8;
         Self {
             dim,
             points: Vec::new(),
             trees,
-            buffered_from: 0,
             exact,
             scans_left: 0,
             indexed: 0,
@@ -369,55 +217,28 @@ impl PointIndex {
         &self.points[i * self.dim..(i + 1) * self.dim]
     }
 
-    /// Number of kiddo trees currently held (for tests).
-    pub fn trees(&self) -> usize {
-        with_forest!(&self.trees, f => f.blocks.iter().filter(|b| b.tree.is_some()).count())
-    }
-
     /// Adds a point and returns its index (indices are consecutive from 0).
     ///
-    /// While [`PointIndex::nearest_by`] scans, the point only joins the brute-force
-    /// range (every query evaluates it there), and the trees take it in at the next
-    /// query through them, with every other point added since, as one tree.
+    /// While [`PointIndex::nearest_by`] scans, the point is only stored (every query
+    /// evaluates it), and the tree takes it in at the next query through it.
     pub fn insert(&mut self, x: &[f64]) -> usize {
         debug_assert_eq!(x.len(), self.dim);
         let id = self.len();
         self.points.extend_from_slice(x);
-        if self.scans_left > 0 || self.indexed < id {
-            return id;
-        }
-        self.indexed = id + 1;
-        let flush = (id + 1 - self.buffered_from >= BUFFER).then_some(self.buffered_from);
-        with_forest!(&mut self.trees, f => f.insert(x, flush));
-        if flush.is_some() {
-            self.buffered_from = id + 1;
+        if self.scans_left == 0 && self.indexed == id {
+            with_tree!(&mut self.trees, f => f.insert(id, x));
+            self.indexed = id + 1;
         }
         id
     }
 
-    /// Projects the points that [`PointIndex::insert`] left out of the trees, and
-    /// makes them (with the buffer) one tree if that reaches the buffer's size.
+    /// Gives the tree the points that [`PointIndex::insert`] only stored.
     fn catch_up(&mut self) {
-        let n = self.len();
-        if self.indexed == n {
-            return;
+        let (dim, points) = (self.dim, &self.points);
+        for id in self.indexed..self.len() {
+            with_tree!(&mut self.trees, f => f.insert(id, &points[id * dim..(id + 1) * dim]));
         }
-        let (dim, from, points) = (self.dim, self.indexed, &self.points);
-        let buffered_from = self.buffered_from;
-        let flush = n - buffered_from >= BUFFER;
-        with_forest!(&mut self.trees, f => {
-            for i in from..n {
-                let p = f.project(&points[i * dim..(i + 1) * dim]);
-                f.projected.push(p);
-            }
-            if flush {
-                f.flush(buffered_from);
-            }
-        });
-        if flush {
-            self.buffered_from = n;
-        }
-        self.indexed = n;
+        self.indexed = self.len();
     }
 
     /// Nearest point to `q` under a distance that is never below the Euclidean
@@ -427,8 +248,8 @@ impl PointIndex {
     /// distances the lowest index.
     ///
     /// Such a distance can be far above the Euclidean one (a chain's summed joint
-    /// distances are up to sqrt(links) times it), and then the trees' bound prunes
-    /// little: when a query through the trees evaluated more than half of the points,
+    /// distances are up to sqrt(links) times it), and then the tree's bound prunes
+    /// little: when a query through the tree evaluated more than half of the points,
     /// the next [`SCAN_RUN`] queries scan every point in index order instead, with the
     /// best distance so far as the bound. Both ways give the same answer.
     pub fn nearest_by(
@@ -459,10 +280,7 @@ impl PointIndex {
             }
             return best;
         }
-        for i in self.buffered_from..n {
-            consider(i, &mut best);
-        }
-        with_forest!(&self.trees, f => f.nearest(q, &mut best, &mut consider, false));
+        with_tree!(&self.trees, f => f.nearest(q, &mut best, &mut consider, false));
         if 2 * evaluated > n {
             self.scans_left = SCAN_RUN;
         }
@@ -478,24 +296,12 @@ impl PointIndex {
                 *best = Some((i, d));
             }
         };
-        // Where the projection preserves distances, the buffer's nearest by its projected
-        // points (as a scanned block's); else every buffered point.
-        let scanned = if self.exact && self.indexed == self.len() {
-            with_forest!(&self.trees, f => f.scan_buffer(q, self.buffered_from))
-        } else {
-            None
-        };
-        match scanned {
-            Some(i) => consider(i, &mut best),
-            None => {
-                for i in self.buffered_from..self.len() {
-                    consider(i, &mut best);
-                }
-            }
+        for i in self.indexed..self.len() {
+            consider(i, &mut best);
         }
-        // The projection preserves Euclidean distances when D <= K: then each
+        // The projection preserves Euclidean distances when D <= K: then the
         // tree's nearest neighbour is exact.
-        with_forest!(&self.trees, f => f.nearest(q, &mut best, &mut consider, self.exact));
+        with_tree!(&self.trees, f => f.nearest(q, &mut best, &mut consider, self.exact));
         best
     }
 
@@ -514,10 +320,10 @@ impl PointIndex {
                 out.push((i, d));
             }
         };
-        for i in self.buffered_from..self.len() {
+        for i in self.indexed..self.len() {
             keep(i);
         }
-        with_forest!(&self.trees, f => f.within(q, radius, &mut keep));
+        with_tree!(&self.trees, f => f.within(q, radius, &mut keep));
         out.sort_by(|a, b| a.1.total_cmp(&b.1).then(a.0.cmp(&b.0)));
         out
     }
@@ -568,7 +374,6 @@ mod tests {
             assert_eq!(idx.insert(&p), i);
             pts.push(p);
         }
-        assert!(idx.trees() >= 1, "trees are used");
         // Every point is found (distance zero) and nothing is lost.
         for p in pts.iter() {
             let (_, d) = idx.nearest(p).unwrap();
@@ -587,16 +392,21 @@ mod tests {
     }
 
     #[test]
-    fn queries_are_exact_at_every_size_with_scanned_and_kiddo_blocks() {
-        // Up to 300 points in 3-D (blocks of 16, 32, 64, 128, 256: the smaller ones
-        // scanned) and in 12-D (projected, lower bounds): after each insertion the nearest
-        // point and the points within a radius match brute force.
-        for dim in [3, 12] {
+    fn queries_are_exact_at_every_size() {
+        // After each insertion the nearest point and the points within a radius match
+        // brute force: in 3-D, in 12-D (projected, lower bounds) and in 3-D with a
+        // locked axis.
+        for (dim, locked) in [(3, None), (12, None), (3, Some(1))] {
             let mut rng = ChaCha8Rng::seed_from_u64(7 + dim as u64);
             let mut idx = PointIndex::new(dim);
             let mut pts: Vec<Vec<f64>> = Vec::new();
-            for _ in 0..300 {
-                let p: Vec<f64> = (0..dim).map(|_| rng.random_range(-1.0..1.0)).collect();
+            for _ in 0..600 {
+                let p: Vec<f64> = (0..dim)
+                    .map(|c| match locked {
+                        Some(l) if l == c => 0.5,
+                        _ => rng.random_range(-1.0..1.0),
+                    })
+                    .collect();
                 idx.insert(&p);
                 pts.push(p);
                 let q: Vec<f64> = (0..dim).map(|_| rng.random_range(-1.2..1.2)).collect();
@@ -611,7 +421,6 @@ mod tests {
                     .collect();
                 assert_eq!(got, want, "dim {dim}, {} points", pts.len());
             }
-            assert!(idx.trees() >= 1);
         }
     }
 
@@ -667,10 +476,10 @@ mod tests {
             let mut rng = ChaCha8Rng::seed_from_u64(100 + dim as u64);
             let mut idx = PointIndex::new(dim);
             let mut pts: Vec<Vec<f64>> = Vec::new();
-            let (mut scanned, mut through_trees, mut deferred) = (0, 0, 0);
+            let (mut scanned, mut through_tree, mut deferred) = (0, 0, 0);
             for k in 0..1500 {
                 let p: Vec<f64> = if k % 7 == 6 {
-                    // exact duplicates: ties, some in the buffer, some in the trees
+                    // exact duplicates: ties, some waiting, some in the tree
                     pts[rng.random_range(0..pts.len())].clone()
                 } else {
                     (0..dim).map(|_| rng.random_range(-1.0..1.0)).collect()
@@ -688,9 +497,9 @@ mod tests {
                 if idx.scans_left > 0 {
                     scanned += 1;
                 } else {
-                    through_trees += 1;
+                    through_tree += 1;
                 }
-                // Points left out of the trees while scanning are still found by the
+                // Points left out of the tree while scanning are still found by the
                 // Euclidean queries.
                 deferred = deferred.max(idx.len() - idx.indexed);
                 let (_, d) = idx.nearest(&q).unwrap();
@@ -702,7 +511,7 @@ mod tests {
                 let through = idx.scans_left == 0;
                 let got = idx.nearest_by(&q, |p, bound| pair_sum(&q, p, bound));
                 if through {
-                    assert_eq!(idx.indexed, idx.len(), "caught up before the trees' query");
+                    assert_eq!(idx.indexed, idx.len(), "caught up before the tree's query");
                 }
                 let mut want: Option<(usize, f64)> = None;
                 for (i, p) in pts.iter().enumerate() {
@@ -714,12 +523,12 @@ mod tests {
                 assert_eq!(got, want, "dim {dim}, {} points", pts.len());
             }
             assert!(
-                scanned >= SCAN_RUN && through_trees >= 10,
-                "dim {dim}: both ways exercised ({scanned} scans, {through_trees} through the trees)"
+                scanned >= SCAN_RUN && through_tree >= 10,
+                "dim {dim}: both ways exercised ({scanned} scans, {through_tree} through the tree)"
             );
             assert!(
                 deferred >= 20,
-                "dim {dim}: at most {deferred} points waited for the trees"
+                "dim {dim}: at most {deferred} points waited for the tree"
             );
         }
     }

@@ -17,6 +17,7 @@ pub mod chart;
 pub mod constraint;
 pub mod error;
 pub mod index;
+pub mod kdtree;
 mod linalg;
 pub mod params;
 pub mod project;
