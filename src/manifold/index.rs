@@ -13,7 +13,7 @@
 //! - adds each projected point to one incremental kd-tree, which keeps every point
 //!   (equal coordinates, locked axes and duplicates included). It replaced a forest
 //!   of immutable kiddo trees of doubling sizes with a scanned buffer of the newest
-//!   points: the sphere problem's seeds 0-19 took 10.7 % fewer instructions, with the
+//!   points: the sphere problem's seeds 0-19 took 19.4 % fewer instructions, with the
 //!   same plans (callgrind). kiddo 6.3's mutable tree lost a stored point after 4,096
 //!   insertions from the torus maze (a query no longer found it);
 //! - answers exact queries for any distance d that satisfies d(a, b) >= ||a - b||

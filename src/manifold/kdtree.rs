@@ -9,11 +9,16 @@
 //! rebuilt balanced (median splits from the root), which bounds the depth of the
 //! queries' recursion.
 //!
-//! Queries are exact: a subtree is skipped only when the squared distance from the
-//! query to its cell (accumulated per axis, as Arya and Mount's incremental distance)
-//! exceeds the bound. kiddo 6.3's mutable tree was measured here first: after
-//! 4,096 insertions from the torus maze planner, one stored point was no longer found
-//! (docs/benchmarks.md).
+//! Every node keeps the bounding box of its points. Queries are exact: a subtree is
+//! skipped only when the squared distance from the query to its box is not below the
+//! bound, and of two children the nearer box is searched first. Against the cell
+//! bound (the distance to the splits' half-spaces, accumulated per axis as in Arya and
+//! Mount), the boxes took the sphere problem's seeds 0-19 from 527.4e6 to 477.3e6
+//! instructions: its queries often lie far outside the points, where the border cells
+//! are unbounded.
+//!
+//! kiddo 6.3's mutable tree was tried first: after 4,096 insertions from the torus
+//! maze planner, one stored point was no longer found by a query (docs/benchmarks.md).
 
 /// Most points a leaf holds before it is split (unless they are all equal).
 pub const LEAF: usize = 32;
@@ -47,9 +52,26 @@ pub fn squared<const K: usize>(p: &[f64; K], q: &[f64; K]) -> f64 {
     d2
 }
 
+/// The box of no point.
+fn empty_box<const K: usize>() -> ([f64; K], [f64; K]) {
+    ([f64::INFINITY; K], [f64::NEG_INFINITY; K])
+}
+
+/// Squared distance from `q` to the box (lo, hi); 0 inside.
+fn box_distance<const K: usize>(q: &[f64; K], b: &([f64; K], [f64; K])) -> f64 {
+    let mut d2 = 0.0;
+    for k in 0..K {
+        let d = (b.0[k] - q[k]).max(q[k] - b.1[k]).max(0.0);
+        d2 += d * d;
+    }
+    d2
+}
+
 /// See the module doc.
 pub struct KdTree<const K: usize> {
     nodes: Vec<Node<K>>,
+    /// Each node's bounding box of its points (lower and upper corners).
+    boxes: Vec<([f64; K], [f64; K])>,
     len: usize,
     leaves: usize,
 }
@@ -61,6 +83,7 @@ impl<const K: usize> Default for KdTree<K> {
                 ids: Vec::new(),
                 points: Vec::new(),
             }],
+            boxes: vec![empty_box()],
             len: 0,
             leaves: 1,
         }
@@ -96,6 +119,7 @@ impl<const K: usize> KdTree<K> {
     pub fn insert(&mut self, id: usize, p: [f64; K]) {
         let mut n = 0;
         let mut depth = 0;
+        grow(&mut self.boxes[0], &p);
         while let Node::Split {
             axis,
             value,
@@ -105,6 +129,7 @@ impl<const K: usize> KdTree<K> {
         {
             n = if p[*axis] < *value { *left } else { *right };
             depth += 1;
+            grow(&mut self.boxes[n], &p);
         }
         let Node::Leaf { ids, points } = &mut self.nodes[n] else {
             unreachable!("the descent ends at a leaf");
@@ -134,30 +159,41 @@ impl<const K: usize> KdTree<K> {
         }
         items.sort_unstable_by_key(|&(id, _)| id);
         self.nodes.truncate(1);
+        self.boxes.truncate(1);
         self.leaves = 0;
         self.build(0, items);
     }
 
     /// Makes node `n` a balanced subtree of `items`: a leaf if they fit or are all
     /// equal, else a split at the median of their widest axis.
-    fn build(&mut self, n: usize, mut items: Vec<(usize, [f64; K])>) {
-        let split = (items.len() > LEAF).then(|| widest_axis(&items)).flatten();
+    fn build(&mut self, n: usize, items: Vec<(usize, [f64; K])>) {
+        let mut b = empty_box();
+        for (_, p) in &items {
+            grow(&mut b, p);
+        }
+        self.boxes[n] = b;
+        let split = (items.len() > LEAF).then(|| widest_axis(&b)).flatten();
         let Some(axis) = split else {
-            let (ids, points) = items.into_iter().unzip();
+            let mut ids = Vec::with_capacity(LEAF + 1);
+            let mut points = Vec::with_capacity(LEAF + 1);
+            for (id, p) in items {
+                ids.push(id);
+                points.push(p);
+            }
             self.nodes[n] = Node::Leaf { ids, points };
             self.leaves += 1;
             return;
         };
-        items.sort_by(|a, b| a.1[axis].total_cmp(&b.1[axis]).then(a.0.cmp(&b.0)));
-        let at = split_index(&items, axis);
-        let value = items[at].1[axis];
-        let right_items = items.split_off(at);
+        let value = split_value(&items, axis);
+        let (items, right_items): (Vec<_>, Vec<_>) =
+            items.into_iter().partition(|it| it.1[axis] < value);
         let (left, right) = (self.nodes.len(), self.nodes.len() + 1);
         for _ in 0..2 {
             self.nodes.push(Node::Leaf {
                 ids: Vec::new(),
                 points: Vec::new(),
             });
+            self.boxes.push(empty_box());
         }
         self.nodes[n] = Node::Split {
             axis,
@@ -173,19 +209,14 @@ impl<const K: usize> KdTree<K> {
     /// distance is below `bound` (among equal ones, the first found).
     pub fn nearest(&self, q: &[f64; K], bound: f64) -> Option<(usize, f64)> {
         let mut best = (usize::MAX, bound);
-        let mut off = [0.0; K];
-        self.nearest_in(0, q, 0.0, &mut off, &mut best);
+        let d0 = box_distance(q, &self.boxes[0]);
+        if d0 < bound {
+            self.nearest_in(0, q, &mut best);
+        }
         (best.0 != usize::MAX).then_some(best)
     }
 
-    fn nearest_in(
-        &self,
-        n: usize,
-        q: &[f64; K],
-        rd: f64,
-        off: &mut [f64; K],
-        best: &mut (usize, f64),
-    ) {
+    fn nearest_in(&self, n: usize, q: &[f64; K], best: &mut (usize, f64)) {
         match &self.nodes[n] {
             Node::Leaf { ids, points } => {
                 for (id, p) in ids.iter().zip(points) {
@@ -195,25 +226,19 @@ impl<const K: usize> KdTree<K> {
                     }
                 }
             }
-            Node::Split {
-                axis,
-                value,
-                left,
-                right,
-            } => {
-                let diff = q[*axis] - value;
-                let (near, far) = if diff < 0.0 {
-                    (*left, *right)
+            Node::Split { left, right, .. } => {
+                let dl = box_distance(q, &self.boxes[*left]);
+                let dr = box_distance(q, &self.boxes[*right]);
+                let ((near, dn), (far, df)) = if dl <= dr {
+                    ((*left, dl), (*right, dr))
                 } else {
-                    (*right, *left)
+                    ((*right, dr), (*left, dl))
                 };
-                self.nearest_in(near, q, rd, off, best);
-                let old = off[*axis];
-                let far_rd = rd - old * old + diff * diff;
-                if far_rd < best.1 {
-                    off[*axis] = diff;
-                    self.nearest_in(far, q, far_rd, off, best);
-                    off[*axis] = old;
+                if dn < best.1 {
+                    self.nearest_in(near, q, best);
+                }
+                if df < best.1 {
+                    self.nearest_in(far, q, best);
                 }
             }
         }
@@ -222,19 +247,12 @@ impl<const K: usize> KdTree<K> {
     /// Calls `visit` with the index of every stored point within squared distance
     /// `r2` of `q`, in an order that is a function of the tree and the query.
     pub fn within(&self, q: &[f64; K], r2: f64, visit: &mut dyn FnMut(usize)) {
-        let mut off = [0.0; K];
-        self.within_in(0, q, r2, 0.0, &mut off, visit);
+        if box_distance(q, &self.boxes[0]) <= r2 {
+            self.within_in(0, q, r2, visit);
+        }
     }
 
-    fn within_in(
-        &self,
-        n: usize,
-        q: &[f64; K],
-        r2: f64,
-        rd: f64,
-        off: &mut [f64; K],
-        visit: &mut dyn FnMut(usize),
-    ) {
+    fn within_in(&self, n: usize, q: &[f64; K], r2: f64, visit: &mut dyn FnMut(usize)) {
         match &self.nodes[n] {
             Node::Leaf { ids, points } => {
                 for (id, p) in ids.iter().zip(points) {
@@ -243,64 +261,50 @@ impl<const K: usize> KdTree<K> {
                     }
                 }
             }
-            Node::Split {
-                axis,
-                value,
-                left,
-                right,
-            } => {
-                let diff = q[*axis] - value;
-                let (near, far) = if diff < 0.0 {
-                    (*left, *right)
-                } else {
-                    (*right, *left)
-                };
-                self.within_in(near, q, r2, rd, off, visit);
-                let old = off[*axis];
-                let far_rd = rd - old * old + diff * diff;
-                if far_rd <= r2 {
-                    off[*axis] = diff;
-                    self.within_in(far, q, r2, far_rd, off, visit);
-                    off[*axis] = old;
+            Node::Split { left, right, .. } => {
+                for c in [*left, *right] {
+                    if box_distance(q, &self.boxes[c]) <= r2 {
+                        self.within_in(c, q, r2, visit);
+                    }
                 }
             }
         }
     }
 }
 
-/// The axis along which `items` spread most, None if they are all equal.
-fn widest_axis<const K: usize>(items: &[(usize, [f64; K])]) -> Option<usize> {
-    let mut lo = [f64::INFINITY; K];
-    let mut hi = [f64::NEG_INFINITY; K];
-    for (_, p) in items {
-        for k in 0..K {
-            lo[k] = lo[k].min(p[k]);
-            hi[k] = hi[k].max(p[k]);
-        }
+/// Extends box `b` to hold `p`.
+fn grow<const K: usize>(b: &mut ([f64; K], [f64; K]), p: &[f64; K]) {
+    for k in 0..K {
+        b.0[k] = b.0[k].min(p[k]);
+        b.1[k] = b.1[k].max(p[k]);
     }
+}
+
+/// The axis along which box `b` is widest, None if it is a point.
+fn widest_axis<const K: usize>(b: &([f64; K], [f64; K])) -> Option<usize> {
     let (axis, spread) =
         (0..K)
-            .map(|k| (k, hi[k] - lo[k]))
-            .fold((0, 0.0), |a, b| if b.1 > a.1 { b } else { a });
+            .map(|k| (k, b.1[k] - b.0[k]))
+            .fold((0, 0.0), |a, c| if c.1 > a.1 { c } else { a });
     (spread > 0.0).then_some(axis)
 }
 
-/// In `items` sorted along `axis` (not all equal there), the first index of the right
-/// side: near the middle, with every point before it strictly below the point at it.
-fn split_index<const K: usize>(items: &[(usize, [f64; K])], axis: usize) -> usize {
-    let v = |i: usize| items[i].1[axis];
-    let mid = items.len() / 2;
-    let mut at = mid;
-    while at > 0 && v(at - 1) == v(mid) {
-        at -= 1;
+/// The split value of `items` (not all equal on `axis`): their median coordinate on
+/// `axis` if some are below it, else the least coordinate above it, so that both
+/// sides (below it; at or above it) get a point.
+fn split_value<const K: usize>(items: &[(usize, [f64; K])], axis: usize) -> f64 {
+    let mut v: Vec<f64> = items.iter().map(|it| it.1[axis]).collect();
+    let mid = v.len() / 2;
+    let (below, &mut m, above) = v.select_nth_unstable_by(mid, f64::total_cmp);
+    if below.iter().any(|&x| x < m) {
+        return m;
     }
-    if at == 0 {
-        at = mid;
-        while v(at) == v(mid) {
-            at += 1;
-        }
-    }
-    at
+    above
+        .iter()
+        .copied()
+        .filter(|&x| x > m)
+        .min_by(f64::total_cmp)
+        .expect("the points are not all equal on the axis")
 }
 
 #[cfg(test)]
