@@ -137,7 +137,8 @@ impl<const K: usize> KdTree<K> {
         ids.push(id);
         points.push(p);
         self.len += 1;
-        if ids.len() <= LEAF {
+        // A leaf of equal points (its box a point) stays as it is.
+        if ids.len() <= LEAF || widest_axis(&self.boxes[n]).is_none() {
             return;
         }
         let items: Vec<(usize, [f64; K])> = ids.drain(..).zip(points.drain(..)).collect();
@@ -365,7 +366,11 @@ mod tests {
         // Every point equal: one leaf that grows.
         let same = vec![[0.5; 2]; 300];
         let t = check(&same, &mut rng);
-        assert_eq!(t.depth(), 0);
+        assert_eq!((t.depth(), t.leaves), (0, 1));
+        // Equal points, then others: the leaf of equal points splits off the others.
+        let mut mixed = vec![[0.5; 3]; 100];
+        mixed.extend((0..400).map(|_| std::array::from_fn(|_| rng.random_range(-1.0..1.0))));
+        check(&mixed, &mut rng);
     }
 
     #[test]
