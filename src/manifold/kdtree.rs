@@ -13,7 +13,7 @@
 //! skipped only when the squared distance from the query to its box is not below the
 //! bound, and of two children the nearer box is searched first. Against the cell
 //! bound (the distance to the splits' half-spaces, accumulated per axis as in Arya and
-//! Mount), the boxes took the sphere problem's seeds 0-19 from 527.4e6 to 477.3e6
+//! Mount), the boxes took the sphere problem's seeds 0-19 from 527.4e6 to 483.1e6
 //! instructions: its queries often lie far outside the points, where the border cells
 //! are unbounded.
 //!
