@@ -90,47 +90,55 @@ pub fn plan_fold(
         if cancelled() {
             return fail(FoldFailure::Cancelled, stats);
         }
-        // Backward: from seeded states at the end of the fold.
+        // Backward: from seeded states at the end of the fold. The attempts in order, the
+        // next one's fold followed on the other thread while one is completed (used only
+        // if that one fails; given up once it succeeds, so that the rest of that attempt
+        // has both threads): the plan is the sequential order's. The first attempt begins
+        // as soon as the batch's first valid end is known, while the other thread projects
+        // the rest of the batch and then follows the next end's fold.
         let t = Instant::now();
-        let ends = task.sample_endpoint(
+        let end_seed = opts.seed.wrapping_mul(END_SEED_STRIDE).wrapping_add(batch);
+        batch += 1;
+        let per_batch = opts.backward_per_batch;
+        let cancel = Arc::new(AtomicBool::new(false));
+        let spec = ahead_options(opts, &cancel);
+        let (ends, first, (sampled, mut ahead)) = task.sample_endpoint_overlapped(
             Endpoint::FoldEnd,
             opts.end_batch,
-            opts.seed.wrapping_mul(END_SEED_STRIDE).wrapping_add(batch),
+            end_seed,
+            |end| {
+                (per_batch > 0 && !out_of_time()).then(|| attempt(task, end, None, &cancel, opts))
+            },
+            |ends| {
+                let sampled = t.elapsed().as_secs_f64();
+                let next = ends.states.get(1).filter(|_| per_batch > 1);
+                (
+                    sampled,
+                    next.and_then(|next| follow_ahead(task, next, &cancel, &spec)),
+                )
+            },
         );
-        batch += 1;
-        stats.sampling_seconds += t.elapsed().as_secs_f64();
+        stats.sampling_seconds += sampled;
         stats.end_samples += ends.tries;
         stats.end_valid += ends.valid;
-        // The attempts in order, the next one's fold followed on the other thread while
-        // this one's is (used only if this one's fails; given up once it succeeds, so that
-        // the rest of this attempt has both threads): the plan is the sequential order's.
-        let tried: Vec<&Vec<f64>> = ends.states.iter().take(opts.backward_per_batch).collect();
-        let mut ahead: Option<Result<States, AttemptFailure>> = None;
-        for (k, end) in tried.iter().enumerate() {
+        let tried: Vec<&Vec<f64>> = ends.states.iter().take(per_batch).collect();
+        if let Some(Some(attempt)) = first {
+            stats.starts_tried += 1;
+            if let Some(done) = accept(attempt, Direction::Backward, &mut stats) {
+                return Ok(done);
+            }
+        }
+        for (k, end) in tried.iter().enumerate().skip(1) {
             if out_of_time() {
                 break;
             }
             stats.starts_tried += 1;
             let fold = ahead.take();
             let cancel = Arc::new(AtomicBool::new(false));
-            let mut spec = opts.clone();
-            spec.follow.cancel = Some(cancel.clone());
+            let spec = ahead_options(opts, &cancel);
             let (attempt, next) = rayon::join(
-                || {
-                    let fold = fold.unwrap_or_else(|| fold_from_end(task, end, opts));
-                    cancel.store(fold.is_ok(), Ordering::Relaxed);
-                    fold.and_then(|fold| complete_from_end(task, fold, opts))
-                },
-                || {
-                    let next = tried.get(k + 1)?;
-                    // Not begun once this attempt has its fold (a busy pool runs it late),
-                    // and not kept if cancelled on the way.
-                    if cancel.load(Ordering::Relaxed) {
-                        return None;
-                    }
-                    let fold = fold_from_end(task, next, &spec);
-                    (fold.is_ok() || !cancel.load(Ordering::Relaxed)).then_some(fold)
-                },
+                || attempt(task, end, fold, &cancel, opts),
+                || follow_ahead(task, tried.get(k + 1)?, &cancel, &spec),
             );
             if let Some(done) = accept(attempt, Direction::Backward, &mut stats) {
                 return Ok(done);
@@ -198,6 +206,44 @@ pub fn plan_fold(
         }
     };
     fail(reason, stats)
+}
+
+/// One backward attempt from `end`: its fold (`fold`, if followed ahead, else followed
+/// now), then [`complete_from_end`]. `cancel` is set once the fold is known to succeed,
+/// which stops the next end's fold followed ahead ([`follow_ahead`]).
+fn attempt(
+    task: &Arc<FoldTask>,
+    end: &[f64],
+    fold: Option<Result<States, AttemptFailure>>,
+    cancel: &AtomicBool,
+    opts: &FoldPlanOptions,
+) -> Result<(Plan, VerifyReport), AttemptFailure> {
+    let fold = fold.unwrap_or_else(|| fold_from_end(task, end, opts));
+    cancel.store(fold.is_ok(), Ordering::Relaxed);
+    fold.and_then(|fold| complete_from_end(task, fold, opts))
+}
+
+/// The options of a fold followed ahead: its continuation stops once `cancel` is set.
+fn ahead_options(opts: &FoldPlanOptions, cancel: &Arc<AtomicBool>) -> FoldPlanOptions {
+    let mut spec = opts.clone();
+    spec.follow.cancel = Some(cancel.clone());
+    spec
+}
+
+/// The fold from `next` followed ahead, while the attempt before it runs on the other
+/// thread: not begun once that attempt has its fold (`cancel` set; a busy pool runs this
+/// late), and not kept if cancelled on the way.
+fn follow_ahead(
+    task: &FoldTask,
+    next: &[f64],
+    cancel: &AtomicBool,
+    spec: &FoldPlanOptions,
+) -> Option<Result<States, AttemptFailure>> {
+    if cancel.load(Ordering::Relaxed) {
+        return None;
+    }
+    let fold = fold_from_end(task, next, spec);
+    (fold.is_ok() || !cancel.load(Ordering::Relaxed)).then_some(fold)
 }
 
 fn follow_failure(part: FollowPart) -> impl Fn(FollowFailure) -> AttemptFailure {

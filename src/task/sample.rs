@@ -296,10 +296,7 @@ impl FoldTask {
     /// projected in parallel (a projection depends on its state alone), so the report is
     /// the same on any number of threads.
     pub fn sample_endpoint(&self, which: Endpoint, tries: usize, seed: u64) -> SampleReport {
-        let mut rng = ChaCha8Rng::seed_from_u64(seed);
-        let drawn: Vec<Vec<f64>> = (0..tries)
-            .map(|_| self.random_state(which, &mut rng))
-            .collect();
+        let drawn = self.draw_endpoint(which, tries, seed);
         let projected: Vec<(Vec<f64>, Result<(), SampleFailure>)> = drawn
             .into_par_iter()
             .map_init(
@@ -310,9 +307,94 @@ impl FoldTask {
                 },
             )
             .collect();
+        self.endpoint_report(which, projected)
+    }
+
+    /// [`FoldTask::sample_endpoint`], with work begun on its first valid state before the
+    /// rest of the samples are projected: `first` runs on the first valid state (in the
+    /// order drawn) as soon as every sample before it is known to fail, while the other
+    /// thread projects the samples left and then runs `after` on the complete report. The
+    /// report, and the state `first` is given, are those of [`FoldTask::sample_endpoint`]
+    /// on any number of threads. `first` is not called where no sample is valid.
+    pub fn sample_endpoint_overlapped<A: Send, B: Send>(
+        &self,
+        which: Endpoint,
+        tries: usize,
+        seed: u64,
+        first: impl FnOnce(&[f64]) -> A + Send,
+        after: impl FnOnce(&SampleReport) -> B + Send,
+    ) -> (SampleReport, Option<A>, B) {
+        use std::sync::atomic::{AtomicUsize, Ordering};
+        use std::sync::OnceLock;
+        type Projected = (Vec<f64>, Result<(), SampleFailure>);
+        let drawn = self.draw_endpoint(which, tries, seed);
+        let done: Vec<OnceLock<Projected>> = (0..drawn.len()).map(|_| OnceLock::new()).collect();
+        let next = AtomicUsize::new(0);
+        // Projects the next sample not yet taken; false once every one is taken.
+        let project_next = |scratch: &mut TaskScratch| {
+            let i = next.fetch_add(1, Ordering::Relaxed);
+            let Some(x) = drawn.get(i) else {
+                return false;
+            };
+            let mut x = x.clone();
+            let r = self.project_endpoint(which, &mut x, scratch);
+            let _ = done[i].set((x, r));
+            true
+        };
+        // Some(the first valid sample) once every sample before it is known, Some(None)
+        // once all are known and none is valid; None while that is open.
+        let first_valid = || {
+            for (i, d) in done.iter().enumerate() {
+                match d.get() {
+                    None => return None,
+                    Some((_, Ok(()))) => return Some(Some(i)),
+                    Some(_) => {}
+                }
+            }
+            Some(None)
+        };
+        // Both threads take samples in order until the first valid one is settled.
+        let until_first = || {
+            let mut scratch = self.scratch();
+            while first_valid().is_none() && project_next(&mut scratch) {}
+        };
+        rayon::join(until_first, until_first);
+        let found = first_valid().flatten();
+        let (a, (report, b)) = rayon::join(
+            || found.map(|i| first(&done[i].get().expect("settled").0)),
+            || {
+                let mut scratch = self.scratch();
+                while project_next(&mut scratch) {}
+                let projected: Vec<Projected> = done
+                    .iter()
+                    .map(|d| d.get().expect("every sample projected").clone())
+                    .collect();
+                let report = self.endpoint_report(which, projected);
+                let b = after(&report);
+                (report, b)
+            },
+        );
+        (report, a, b)
+    }
+
+    /// The `tries` random states of [`FoldTask::sample_endpoint`], drawn in order from one
+    /// stream.
+    fn draw_endpoint(&self, which: Endpoint, tries: usize, seed: u64) -> Vec<Vec<f64>> {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        (0..tries)
+            .map(|_| self.random_state(which, &mut rng))
+            .collect()
+    }
+
+    /// The report of projected samples, in the order drawn.
+    fn endpoint_report(
+        &self,
+        which: Endpoint,
+        projected: Vec<(Vec<f64>, Result<(), SampleFailure>)>,
+    ) -> SampleReport {
         let mut scratch = self.scratch();
         let mut report = SampleReport {
-            tries,
+            tries: projected.len(),
             valid: 0,
             failures: BTreeMap::new(),
             states: Vec::new(),
