@@ -532,25 +532,25 @@ fn finish(
         grasp,
         fold,
     } = parts;
-    let steps = vec![
+    // The fold as planned and its release are thinned only if the shortened fold fails.
+    let mut steps = vec![
         step(StepKind::Approach, approach),
         step(StepKind::Grasp, grasp),
-        step(StepKind::Fold, fold.fold),
-        step(StepKind::Release, fold.release),
     ];
     if let Some((short, release)) = fold.shortened {
-        let mut shortened = steps.clone();
-        shortened[2] = step(StepKind::Fold, short);
-        shortened[3] = step(StepKind::Release, release);
-        if let Ok((mut plan, report, timing)) =
-            timed_plan(task, &shortened, &opts.timing, &opts.verify)
+        steps.push(step(StepKind::Fold, short));
+        steps.push(step(StepKind::Release, release));
+        if let Ok((mut plan, report, timing)) = timed_plan(task, &steps, &opts.timing, &opts.verify)
         {
             if report.valid {
                 plan.timing = Some(timing);
                 return Ok((plan, report));
             }
         }
+        steps.truncate(2);
     }
+    steps.push(step(StepKind::Fold, fold.fold));
+    steps.push(step(StepKind::Release, fold.release));
     let (mut plan, report, timing) = timed_plan(task, &steps, &opts.timing, &opts.verify)?;
     plan.timing = Some(timing);
     Ok((plan, report))

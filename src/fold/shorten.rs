@@ -26,6 +26,7 @@
 //! check fails.
 
 use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Mutex;
 
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -177,15 +178,19 @@ impl<'a> Projector<'a> {
     /// The samples `ks` (of `count` parts) of the chord from `a` to `b`, each projected
     /// from its own point of the chord, chained from `end` (a or b, whichever `ks` starts
     /// next to), with the chain's joint length; None as soon as one does not project, a
-    /// neighbour jumps more than `jump`, the chain's length plus the chord from its last
-    /// state to `far` (the other end; a lower bound of the whole line's length) is over
-    /// `budget`, or `quit` is set (the other chain gave up). None sets `quit`.
+    /// neighbour jumps more than `jump`, the line's length is bound to exceed `budget`, or
+    /// `quit` is set (the other chain gave up). None sets `quit`.
+    ///
+    /// The bound: this chain's length, plus the chord from its last state to the other
+    /// chain's last state, plus the other chain's length so far (`theirs`, which starts as
+    /// the other end with length 0; this chain keeps `mine` so). Whatever the two chains
+    /// add, the line runs through both last states, so it is at least this long.
     #[allow(clippy::too_many_arguments)]
     fn chain(
         &mut self,
         (a, b, count): (&[f64], &[f64], usize),
         end: &[f64],
-        far: &[f64],
+        (mine, theirs): (&Mutex<ChainEnd>, &Mutex<ChainEnd>),
         ks: impl Iterator<Item = usize>,
         (jump, budget, nr): (f64, f64, usize),
         quit: &AtomicBool,
@@ -210,9 +215,18 @@ impl<'a> Projector<'a> {
                 return give_up();
             }
             length += dist(&prev[..nr], &z[..nr]);
+            let bound = {
+                let other = theirs.lock().unwrap_or_else(|e| e.into_inner());
+                length + dist(&z[..nr], &other.state) + other.length
+            };
             // The slack keeps rounding from refusing a line the final check would take.
-            if length + dist(&z[..nr], &far[..nr]) > budget * (1.0 + BOUND_SLACK) {
+            if bound > budget * (1.0 + BOUND_SLACK) {
                 return give_up();
+            }
+            {
+                let mut m = mine.lock().unwrap_or_else(|e| e.into_inner());
+                m.length = length;
+                m.state.copy_from_slice(&z[..nr]);
             }
             chain.push(z);
         }
@@ -222,6 +236,22 @@ impl<'a> Projector<'a> {
 
 /// Relative slack of a chain's early refusal against a line's budget ([`Projector::chain`]).
 const BOUND_SLACK: f64 = 1e-9;
+
+/// Where one of a line's two chains has got to: the robot joints of its last state (the
+/// line's end before its first sample) and its joint length so far.
+struct ChainEnd {
+    state: Vec<f64>,
+    length: f64,
+}
+
+impl ChainEnd {
+    fn at(x: &[f64]) -> Mutex<ChainEnd> {
+        Mutex::new(ChainEnd {
+            state: x.to_vec(),
+            length: 0.0,
+        })
+    }
+}
 
 impl<'a> Lines<'a> {
     fn new(task: &'a FoldTask, step: &'a Step, start: &[f64], max_joint_step: f64) -> Self {
@@ -261,9 +291,10 @@ impl<'a> Lines<'a> {
     /// Every sample is projected from its own point of the chord, so the line does not
     /// depend on the order in which they are projected: the first half is chained from `a`
     /// and the second from `b`, on two threads, each given up as soon as a neighbour jumps
-    /// or its length plus the chord to the other end reaches the budget (lines that leave
-    /// the branch of an end do so near that end, and are found after a few samples). The
-    /// line is the same as from one thread, and so is whether it is refused.
+    /// (lines that leave the branch of an end do so near that end, and are found after a
+    /// few samples) or the two chains' lengths plus the chord between their last states
+    /// reach the budget. The line is the same as from one thread, and so is whether it is
+    /// refused (only how soon).
     fn line(
         &mut self,
         a: &[f64],
@@ -280,9 +311,13 @@ impl<'a> Lines<'a> {
         let quit = AtomicBool::new(false);
         let (front, back) = (&mut self.front, &mut self.back);
         let limits = (jump, budget, nr);
+        let (at_a, at_b) = (ChainEnd::at(&a[..nr]), ChainEnd::at(&b[..nr]));
         let (front, back) = rayon::join(
-            || front.chain((a, b, count), a, b, 1..=half, limits, &quit),
-            || back.chain((a, b, count), b, a, (half + 1..count).rev(), limits, &quit),
+            || front.chain((a, b, count), a, (&at_a, &at_b), 1..=half, limits, &quit),
+            || {
+                let ks = (half + 1..count).rev();
+                back.chain((a, b, count), b, (&at_b, &at_a), ks, limits, &quit)
+            },
         );
         let ((front, length_front), (mut back, length_back)) = (front?, back?);
         let (f, g) = (
