@@ -3,7 +3,7 @@
 //! - random shortcuts (Geraerts and Overmars, "Creating high-quality paths for motion
 //!   planning", IJRR 26(8), 2007, on a constraint manifold as in OMPL's constrained path
 //!   simplification): two states of the step are joined by the straight line between them,
-//!   sampled at the joint step and each sample projected back onto the step's manifold with
+//!   sampled every [`LINE_STEPS`] joint steps and each sample projected back onto the step's manifold with
 //!   the step's locks and the progress coordinate (interpolated, so it stays monotone)
 //!   held. The new stretch replaces the old one if it is shorter in joint space, every
 //!   projected state is in range and at least [`SHORTEN_CLEARANCE`] from contact (less
@@ -48,11 +48,24 @@ pub struct ShortenOptions {
     /// The relaxation may move the last state within the step's end (its progress and
     /// the locks held); the caller then plans the next step from where this one ends.
     pub free_end: bool,
-    /// Largest joint move between the states of a shortcut, rad.
+    /// The plan's joint step, rad: a projected line's samples are [`LINE_STEPS`] of it
+    /// apart.
     pub max_joint_step: f64,
     /// Seed of the choice of the states joined.
     pub seed: u64,
 }
+
+/// Spacing of a projected line's samples, in joint steps ([`ShortenOptions::max_joint_step`]):
+/// the shortened states are the knots' candidates ([`super::pipeline::KNOT_SPACING`], 5
+/// joint steps) and the states the timing adds back as knots, not the plan's states (the
+/// timing's spline samples, which verify checks at the joint step), and the segments
+/// between them are walked at the check resolution as before. Over the towel's seeds 1-40
+/// (2026-12-25), against samples one joint step apart: the main job's planning time median
+/// 0.088 -> 0.078 s, the plans' joint paths 562.75 -> 561.39 rad and durations 366.84 ->
+/// 365.60 s in all, the smallest clearance of the 40 plans 4 -> 5 mm (their sum 0.504 ->
+/// 0.443 m); seeds 41-80 alike (579.98 -> 576.93 rad, 377.45 -> 376.24 s). Three steps
+/// took the smallest clearance to 2 mm, four lengthened the plans (575.64 rad on 1-40).
+pub const LINE_STEPS: f64 = 2.0;
 
 /// A shortcut is tried only if its chord is this fraction shorter than the stretch it
 /// would replace.
@@ -285,7 +298,7 @@ impl<'a> Lines<'a> {
 
     /// The interior states of the projected line from `a` to `b`, if every one projects,
     /// is in range and keeps the clearance of [`Lines::floor`], no joint jumps more than
-    /// twice the joint step between neighbours, and the line is shorter than `budget` in
+    /// twice the sample spacing between neighbours, and the line is shorter than `budget` in
     /// joint space; with `walk_segments`, also free along its segments.
     ///
     /// Every sample is projected from its own point of the chord, so the line does not
@@ -303,9 +316,10 @@ impl<'a> Lines<'a> {
         walk_segments: bool,
     ) -> Option<Vec<Vec<f64>>> {
         let nr = self.nr;
-        let count = (max_abs_diff(&a[..nr], &b[..nr]) / self.max_joint_step).ceil() as usize;
+        let spacing = LINE_STEPS * self.max_joint_step;
+        let count = (max_abs_diff(&a[..nr], &b[..nr]) / spacing).ceil() as usize;
         let count = count.max(1);
-        let jump = 2.0 * self.max_joint_step;
+        let jump = 2.0 * spacing;
         // Samples 1..=half from a, and count - 1 down to half + 1 from b.
         let half = (count - 1).div_ceil(2);
         let quit = AtomicBool::new(false);
