@@ -164,16 +164,19 @@ pub fn free_motion(
             .map_err(ApproachFailure::Planner)?;
         // Past the deadline every segment is refused, so the post-processing ends at once
         // (and the attempt with it).
-        let corners = thin(&found.path, Scan::Farthest, |a, b| {
-            !opts.deadline.passed() && space.segment_valid(a, b, &mut scratch)
-        });
+        // Most segments these ask about cut through an obstacle: checked coarse to fine,
+        // they are refused after a few points (the same verdicts as in order).
+        let mut free = |a: &[f64], b: &[f64]| {
+            !opts.deadline.passed() && space.segment_valid_coarse_first(a, b, &mut scratch)
+        };
+        let corners = thin(&found.path, Scan::Farthest, &mut free);
         partial_shortcut(
             &space,
             &corners,
             APPROACH_SHORTCUTS,
             APPROACH_MIN_GAIN,
             opts.seed,
-            |a, b| !opts.deadline.passed() && space.segment_valid(a, b, &mut scratch),
+            free,
         )
     };
     let path = subdivide(&space, &path, opts.max_joint_step);

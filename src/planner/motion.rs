@@ -46,6 +46,8 @@ pub fn segment_parts(span: f64, resolution: f64, min_parts: usize) -> usize {
 pub struct SegmentWalk {
     delta: Vec<f64>,
     point: Vec<f64>,
+    /// The intervals still open in [`SegmentWalk::interior_along_coarse_first`].
+    spans: std::collections::VecDeque<(usize, usize)>,
 }
 
 impl SegmentWalk {
@@ -54,6 +56,7 @@ impl SegmentWalk {
         Self {
             delta: vec![0.0; n],
             point: vec![0.0; n],
+            spans: Default::default(),
         }
     }
 
@@ -88,6 +91,47 @@ impl SegmentWalk {
         self.delta.clear();
         self.delta.extend_from_slice(delta);
         self.walk(a, resolution, min_parts, check)
+    }
+
+    /// [`SegmentWalk::interior_along`] with the same points checked coarse to fine: the
+    /// midpoint first (t = m / k at m = k / 2), then the midpoints of the two halves, and
+    /// so on, level by level, down to the points in between. Whether every check passes is
+    /// the same in either order; a segment through an obstacle wider than a few points is
+    /// refused after a few checks instead of after the walk up to it (OMPL's discrete
+    /// motion validator checks in this order).
+    pub fn interior_along_coarse_first(
+        &mut self,
+        a: &[f64],
+        delta: &[f64],
+        resolution: f64,
+        min_parts: usize,
+        mut check: impl FnMut(f64, &[f64]) -> bool,
+    ) -> bool {
+        self.delta.clear();
+        self.delta.extend_from_slice(delta);
+        let span = self.delta.iter().fold(0.0f64, |m, d| m.max(d.abs()));
+        let k = segment_parts(span, resolution, min_parts);
+        self.point.resize(a.len(), 0.0);
+        // Intervals (lo, hi) of parts whose interior points are still to check; each
+        // point is the midpoint of exactly one of them, so is checked once.
+        self.spans.clear();
+        self.spans.push_back((0, k));
+        while let Some((lo, hi)) = self.spans.pop_front() {
+            if hi - lo < 2 {
+                continue;
+            }
+            let m = lo + (hi - lo) / 2;
+            let t = m as f64 / k as f64;
+            for ((z, x), d) in self.point.iter_mut().zip(a).zip(&self.delta) {
+                *z = x + t * d;
+            }
+            if !check(t, &self.point) {
+                return false;
+            }
+            self.spans.push_back((lo, m));
+            self.spans.push_back((m, hi));
+        }
+        true
     }
 
     fn walk(
@@ -171,5 +215,46 @@ mod tests {
         }));
         assert_eq!(pts.len(), 1);
         assert!((pts[0] - 3.1).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_coarse_first_walk_checks_the_same_points_once_coarse_to_fine() {
+        let mut w = SegmentWalk::new(2);
+        for span in [0.0, 0.05, 0.3, 0.41, 0.97, 1.6, 3.3] {
+            let (a, delta) = ([0.5, -0.2], [0.3 * span, span]);
+            let mut in_order = Vec::new();
+            assert!(w.interior_along(&a, &delta, 0.1, 2, |t, z| {
+                in_order.push((t, z.to_vec()));
+                true
+            }));
+            let mut spread = Vec::new();
+            assert!(w.interior_along_coarse_first(&a, &delta, 0.1, 2, |t, z| {
+                spread.push((t, z.to_vec()));
+                true
+            }));
+            // The midpoint first (k is even).
+            let k = in_order.len() + 1;
+            assert_eq!(spread[0], in_order[k / 2 - 1], "span {span}");
+            // A point is checked where it is in the walk in order, bit for bit.
+            let mut sorted = spread.clone();
+            sorted.sort_by(|x, y| x.0.total_cmp(&y.0));
+            assert_eq!(sorted, in_order, "span {span}, {k} parts");
+        }
+        // A refusal stops it, and the verdict is the in-order walk's: an obstacle over
+        // t in [0.6, 0.7] of 32 parts is met by the sixth check (t = 1/2, 1/4, 3/4, 1/8,
+        // 3/8, 5/8),
+        // against the 20th in order.
+        let (a, delta) = ([0.0], [3.2]);
+        let blocked = |t: f64| !(0.6..=0.7).contains(&t);
+        let (mut calls, mut calls_in_order) = (0, 0);
+        assert!(!w.interior_along_coarse_first(&a, &delta, 0.1, 2, |t, _| {
+            calls += 1;
+            blocked(t)
+        }));
+        assert!(!w.interior_along(&a, &delta, 0.1, 2, |t, _| {
+            calls_in_order += 1;
+            blocked(t)
+        }));
+        assert_eq!((calls, calls_in_order), (6, 20));
     }
 }

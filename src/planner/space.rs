@@ -577,6 +577,24 @@ impl Space {
         self.segment_valid_in(a, b, 1, s)
     }
 
+    /// [`Space::segment_valid`] with the same points checked coarse to fine
+    /// ([`SegmentWalk::interior_along_coarse_first`]): the same verdict, found sooner where
+    /// most segments asked about are not free (shortcuts in free space). Walks that mostly
+    /// pass keep the in-order walk, whose neighbouring points let the collision checks
+    /// reuse their bounds.
+    pub fn segment_valid_coarse_first(&self, a: &[f64], b: &[f64], s: &mut SpaceScratch) -> bool {
+        if self.validity.is_none() {
+            return true;
+        }
+        s.delta.resize(a.len(), 0.0);
+        self.difference(a, b, &mut s.delta);
+        let (ws, wrapped) = (&mut s.validity, &mut s.wrapped);
+        s.walk
+            .interior_along_coarse_first(a, &s.delta, self.resolution, 2, |_, z| {
+                self.valid_with(z, ws, wrapped)
+            })
+    }
+
     /// [`Space::segment_valid`] at twice as many parts: the straight segment a-b cut into
     /// 2k equal parts, k the parts of the one motion rule at the space's resolution, and
     /// its 2k - 1 interior points checked in order. These are the points at which the two
