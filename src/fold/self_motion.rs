@@ -52,15 +52,20 @@ fn reprojection(opts: &FollowOptions) -> ProjectOptions {
 /// part's manipulability (keeps the arms away from singular wrists, where following needs
 /// huge joint motions), minus a penalty for coordinates near the ends of their ranges.
 /// Returns the value; `grad` gets the analytic gradient of the clearance and range terms
-/// (the clearance's from the closest points of the nearest pair; the manipulability's is
-/// left to the caller).
+/// (the clearance's from the closest points of the nearest pair), `grad_m` (length dof)
+/// the manipulability's in the robot joints, zero where its Jacobian is singular.
+///
+/// The manipulability is that of the grippers' geometric Jacobians
+/// ([`FoldTask::manipulability_gradient`]), which on the manifold agrees with the
+/// closure's ([`manipulability`]) to first order in the residual: its gradient comes with
+/// it, so a move taken needs no second evaluation at its state.
 pub fn objective(
     task: &FoldTask,
     step: &Step,
     x: &[f64],
     margin: f64,
-    j: &mut DMatrix<f64>,
     grad: &mut [f64],
+    grad_m: &mut [f64],
     s: &mut TaskScratch,
 ) -> f64 {
     let d = task.clearance_gradient(x, margin, grad, s);
@@ -70,7 +75,11 @@ pub fn objective(
         grad.fill(0.0);
     }
     let pen = range_penalty(step, x, Some((grad, -RANGE_WEIGHT)));
-    d / margin + MANIPULABILITY_WEIGHT * manipulability(task, x, j, s) - RANGE_WEIGHT * pen
+    grad_m.fill(0.0);
+    let m = task
+        .manipulability_gradient(x, grad_m, s)
+        .unwrap_or(SINGULAR_MANIPULABILITY);
+    d / margin + MANIPULABILITY_WEIGHT * m - RANGE_WEIGHT * pen
 }
 
 /// Mean log of the singular values of the robot columns of J (log det(J_r J_r^T) / 2m);
@@ -182,14 +191,10 @@ pub fn improve(
     let mut g = vec![0.0; n];
     let mut g1 = vec![0.0; n];
     let mut grad = DVector::zeros(n);
-    let mut gm = vec![0.0; nr];
-    let mut f0 = objective(task, step, y, margin, &mut jt, &mut g, ts);
+    let (mut gm, mut gm1) = (vec![0.0; nr], vec![0.0; nr]);
+    let mut f0 = objective(task, step, y, margin, &mut g, &mut gm, ts);
     for _ in 0..SELF_MOTION_STEPS {
         grad.fill(0.0);
-        // The manipulability's gradient in the robot joints (left at zero where its
-        // Jacobian is singular: the objective's value then says so).
-        gm.fill(0.0);
-        let _ = task.manipulability_gradient(y, &mut gm, ts);
         for t in &basis {
             let dm = t.iter().zip(&gm).map(|(a, b)| a * b).sum::<f64>();
             let along =
@@ -215,12 +220,13 @@ pub fn improve(
         if jump > SELF_MOTION_REACH * opts.max_joint_step {
             return;
         }
-        let f1 = objective(task, step, &z, margin, &mut jt, &mut g1, ts);
+        let f1 = objective(task, step, &z, margin, &mut g1, &mut gm1, ts);
         if f1 <= f0 {
             return;
         }
         *y = z;
         f0 = f1;
         std::mem::swap(&mut g, &mut g1);
+        std::mem::swap(&mut gm, &mut gm1);
     }
 }
