@@ -111,7 +111,10 @@ pub fn plan_fold(
             },
             |ends| {
                 let sampled = t.elapsed().as_secs_f64();
-                let next = ends.states.get(1).filter(|_| per_batch > 1);
+                let next = ends
+                    .states
+                    .get(1)
+                    .filter(|_| per_batch > 1 && !out_of_time());
                 (
                     sampled,
                     next.and_then(|next| follow_ahead(task, next, &cancel, &spec)),
