@@ -105,13 +105,46 @@ impl SegmentWalk {
         delta: &[f64],
         resolution: f64,
         min_parts: usize,
-        mut check: impl FnMut(f64, &[f64]) -> bool,
+        check: impl FnMut(f64, &[f64]) -> bool,
     ) -> bool {
         self.delta.clear();
         self.delta.extend_from_slice(delta);
+        self.walk_in(a, resolution, min_parts, true, check)
+    }
+
+    fn walk(
+        &mut self,
+        a: &[f64],
+        resolution: f64,
+        min_parts: usize,
+        check: impl FnMut(f64, &[f64]) -> bool,
+    ) -> bool {
+        self.walk_in(a, resolution, min_parts, false, check)
+    }
+
+    /// The walk over `self.delta` from `a`: in order, or coarse to fine.
+    fn walk_in(
+        &mut self,
+        a: &[f64],
+        resolution: f64,
+        min_parts: usize,
+        coarse_first: bool,
+        mut check: impl FnMut(f64, &[f64]) -> bool,
+    ) -> bool {
         let span = self.delta.iter().fold(0.0f64, |m, d| m.max(d.abs()));
         let k = segment_parts(span, resolution, min_parts);
         self.point.resize(a.len(), 0.0);
+        let (point, delta) = (&mut self.point, &self.delta);
+        let mut check_at = |m: usize| {
+            let t = m as f64 / k as f64;
+            for ((z, x), d) in point.iter_mut().zip(a).zip(delta) {
+                *z = x + t * d;
+            }
+            check(t, point)
+        };
+        if !coarse_first {
+            return (1..k).all(check_at);
+        }
         // Intervals (lo, hi) of parts whose interior points are still to check; each
         // point is the midpoint of exactly one of them, so is checked once.
         self.spans.clear();
@@ -121,37 +154,11 @@ impl SegmentWalk {
                 continue;
             }
             let m = lo + (hi - lo) / 2;
-            let t = m as f64 / k as f64;
-            for ((z, x), d) in self.point.iter_mut().zip(a).zip(&self.delta) {
-                *z = x + t * d;
-            }
-            if !check(t, &self.point) {
+            if !check_at(m) {
                 return false;
             }
             self.spans.push_back((lo, m));
             self.spans.push_back((m, hi));
-        }
-        true
-    }
-
-    fn walk(
-        &mut self,
-        a: &[f64],
-        resolution: f64,
-        min_parts: usize,
-        mut check: impl FnMut(f64, &[f64]) -> bool,
-    ) -> bool {
-        let span = self.delta.iter().fold(0.0f64, |m, d| m.max(d.abs()));
-        let k = segment_parts(span, resolution, min_parts);
-        self.point.resize(a.len(), 0.0);
-        for m in 1..k {
-            let t = m as f64 / k as f64;
-            for ((z, x), d) in self.point.iter_mut().zip(a).zip(&self.delta) {
-                *z = x + t * d;
-            }
-            if !check(t, &self.point) {
-                return false;
-            }
         }
         true
     }

@@ -574,7 +574,7 @@ impl Space {
     /// at the points of the one motion rule ([`super::motion`]) at the space's
     /// resolution; the end points are checked separately, as states.
     pub fn segment_valid(&self, a: &[f64], b: &[f64], s: &mut SpaceScratch) -> bool {
-        self.segment_valid_in(a, b, 1, s)
+        self.segment_valid_in(a, b, 1, false, s)
     }
 
     /// [`Space::segment_valid`] with the same points checked coarse to fine
@@ -583,16 +583,7 @@ impl Space {
     /// pass keep the in-order walk, whose neighbouring points let the collision checks
     /// reuse their bounds.
     pub fn segment_valid_coarse_first(&self, a: &[f64], b: &[f64], s: &mut SpaceScratch) -> bool {
-        if self.validity.is_none() {
-            return true;
-        }
-        s.delta.resize(a.len(), 0.0);
-        self.difference(a, b, &mut s.delta);
-        let (ws, wrapped) = (&mut s.validity, &mut s.wrapped);
-        s.walk
-            .interior_along_coarse_first(a, &s.delta, self.resolution, 2, |_, z| {
-                self.valid_with(z, ws, wrapped)
-            })
+        self.segment_valid_in(a, b, 1, true, s)
     }
 
     /// [`Space::segment_valid`] at twice as many parts: the straight segment a-b cut into
@@ -602,12 +593,19 @@ impl Space {
     /// as a segment of its span at most needs (with the midpoint on the chord rather than
     /// projected).
     pub fn segment_valid_finer(&self, a: &[f64], b: &[f64], s: &mut SpaceScratch) -> bool {
-        self.segment_valid_in(a, b, 2, s)
+        self.segment_valid_in(a, b, 2, false, s)
     }
 
     /// The interior points of a-b valid, the segment cut into `factor` times the parts of
-    /// the one motion rule at the space's resolution.
-    fn segment_valid_in(&self, a: &[f64], b: &[f64], factor: usize, s: &mut SpaceScratch) -> bool {
+    /// the one motion rule at the space's resolution; checked in order, or coarse to fine.
+    fn segment_valid_in(
+        &self,
+        a: &[f64],
+        b: &[f64],
+        factor: usize,
+        coarse_first: bool,
+        s: &mut SpaceScratch,
+    ) -> bool {
         if self.validity.is_none() {
             return true;
         }
@@ -621,10 +619,14 @@ impl Space {
             factor * super::motion::segment_parts(span, self.resolution, 2)
         };
         let (ws, wrapped) = (&mut s.validity, &mut s.wrapped);
-        s.walk
-            .interior_along(a, &s.delta, self.resolution, parts, |_, z| {
-                self.valid_with(z, ws, wrapped)
-            })
+        let valid = |_, z: &[f64]| self.valid_with(z, ws, wrapped);
+        if coarse_first {
+            s.walk
+                .interior_along_coarse_first(a, &s.delta, self.resolution, parts, valid)
+        } else {
+            s.walk
+                .interior_along(a, &s.delta, self.resolution, parts, valid)
+        }
     }
 
     /// Distance between two states under the metric (allocates).
