@@ -75,7 +75,7 @@ impl SegmentWalk {
         for ((d, x), y) in self.delta.iter_mut().zip(a).zip(b) {
             *d = y - x;
         }
-        self.walk(a, resolution, min_parts, check)
+        self.walk_in(a, resolution, min_parts, false, check)
     }
 
     /// [`SegmentWalk::interior`] for a segment given by its start and its difference
@@ -88,9 +88,7 @@ impl SegmentWalk {
         min_parts: usize,
         check: impl FnMut(f64, &[f64]) -> bool,
     ) -> bool {
-        self.delta.clear();
-        self.delta.extend_from_slice(delta);
-        self.walk(a, resolution, min_parts, check)
+        self.along(a, delta, resolution, min_parts, false, check)
     }
 
     /// [`SegmentWalk::interior_along`] with the same points checked coarse to fine: the
@@ -107,19 +105,22 @@ impl SegmentWalk {
         min_parts: usize,
         check: impl FnMut(f64, &[f64]) -> bool,
     ) -> bool {
-        self.delta.clear();
-        self.delta.extend_from_slice(delta);
-        self.walk_in(a, resolution, min_parts, true, check)
+        self.along(a, delta, resolution, min_parts, true, check)
     }
 
-    fn walk(
+    /// The walk of the segment from `a` by `delta`, in order or coarse to fine.
+    fn along(
         &mut self,
         a: &[f64],
+        delta: &[f64],
         resolution: f64,
         min_parts: usize,
+        coarse_first: bool,
         check: impl FnMut(f64, &[f64]) -> bool,
     ) -> bool {
-        self.walk_in(a, resolution, min_parts, false, check)
+        self.delta.clear();
+        self.delta.extend_from_slice(delta);
+        self.walk_in(a, resolution, min_parts, coarse_first, check)
     }
 
     /// The walk over `self.delta` from `a`: in order, or coarse to fine.
