@@ -11,12 +11,14 @@
 //!   and no joint jumps between neighbours. Shortcuts straighten the path on the large
 //!   scale;
 //! - relaxation of waypoints (the discrete geodesic of an elastic band): the path is
-//!   reduced to waypoints about [`WAYPOINT_SPACING`] apart, and each waypoint in turn is
-//!   moved towards the midpoint of its neighbours, [`RELAX_OVER`] times the way there
+//!   reduced to waypoints about [`WAYPOINT_SPACING`] apart, and each waypoint is moved
+//!   towards the midpoint of its neighbours, [`RELAX_OVER`] times the way there
 //!   (over-relaxation) or else the plain way, and projected (progress included, so it
 //!   stays monotone) where that is in range, keeps its clearance and shortens the path,
 //!   over up to [`RELAX_SWEEPS`] sweeps or until a sweep gains less than [`RELAX_GAIN`];
-//!   the last waypoint may slide within the step's end.
+//!   the last waypoint may slide within the step's end. A sweep moves the odd waypoints,
+//!   then the even ones (red-black Gauss-Seidel): no two waypoints moved together are
+//!   neighbours, so each half-sweep's moves are independent and run on two threads.
 //!   The waypoints are then joined by projected lines checked as the shortcuts are. This
 //!   removes the small-scale detours that no shortcut between two states of the path can
 //!   remove, because each waypoint leaves the path.
@@ -88,8 +90,8 @@ pub const RELAX_SWEEPS: usize = 30;
 pub const RELAX_GAIN: f64 = 1e-4;
 
 /// Over-relaxation of the waypoint moves: an interior waypoint moves this many times the
-/// way to its neighbours' midpoint (1 is plain Gauss-Seidel; below 2 the move stays
-/// between the neighbours' progress).
+/// way to its neighbours' midpoint (1 is plain red-black Gauss-Seidel; below 2 the move
+/// stays between the neighbours' progress).
 pub const RELAX_OVER: f64 = 1.5;
 
 /// Clearance a shortened path keeps, m: every new state at least this far from contact, or
@@ -116,6 +118,8 @@ struct Lines<'a> {
     /// The projections of a line's samples from its end, on the other thread.
     back: Projector<'a>,
     scratch: TaskScratch,
+    /// The other thread's scratch.
+    other_scratch: TaskScratch,
     max_joint_step: f64,
     walk: SegmentWalk,
     resolution: f64,
@@ -274,6 +278,7 @@ impl<'a> Lines<'a> {
             front: Projector::new(task, step, start),
             back: Projector::new(task, step, start),
             scratch: task.scratch(),
+            other_scratch: task.scratch(),
             max_joint_step,
             walk: SegmentWalk::new(task.coordinates().len()),
             resolution: task.spec().planner.check_resolution,
@@ -352,10 +357,7 @@ impl<'a> Lines<'a> {
         // planner's check resolution (the continuation's guarantee: where the timing's
         // spline needs these states as knots, the path between them is free).
         let floor = self.floor(a, b);
-        if !stretch
-            .iter()
-            .all(|z| self.task.clearance_within(z, floor, &mut self.scratch) >= floor)
-        {
+        if !self.all_clear(&stretch, floor) {
             return None;
         }
         if walk_segments {
@@ -372,6 +374,30 @@ impl<'a> Lines<'a> {
             }
         }
         Some(stretch)
+    }
+
+    /// Whether every state of `states` keeps clearance `floor`: the halves on two threads,
+    /// each stopping once either finds a state that does not.
+    fn all_clear(&mut self, states: &[Vec<f64>], floor: f64) -> bool {
+        let task = self.task;
+        let refused = AtomicBool::new(false);
+        let clear = |part: &[Vec<f64>], scratch: &mut TaskScratch| {
+            part.iter().all(|z| {
+                let ok = !refused.load(Ordering::Relaxed)
+                    && task.clearance_within(z, floor, scratch) >= floor;
+                if !ok {
+                    refused.store(true, Ordering::Relaxed);
+                }
+                ok
+            })
+        };
+        if states.len() < 2 {
+            return clear(states, &mut self.scratch);
+        }
+        let (first, second) = states.split_at(states.len() / 2);
+        let (sa, sb) = (&mut self.scratch, &mut self.other_scratch);
+        let (a, b) = rayon::join(|| clear(first, sa), || clear(second, sb));
+        a && b
     }
 
     /// Whether the straight segment a -> b is free at the planner's check resolution.
@@ -504,6 +530,62 @@ fn mend(lines: &mut Lines, a: &[f64], b: &[f64], depth: usize) -> Option<Vec<Vec
 /// How many times a shortcut's segment that is not free may be halved.
 const MEND_DEPTH: usize = 2;
 
+/// The relaxation's moves of waypoints `ks` (none two neighbours) from the waypoints `w`
+/// with clearances `clear`: for each, the moved waypoint and its clearance, or None where
+/// no move projects, shortens the path between its neighbours and keeps its clearance.
+fn relax_moves(
+    proj: &mut Projector<'_>,
+    scratch: &mut TaskScratch,
+    step: &Step,
+    w: &[Vec<f64>],
+    clear: &[f64],
+    ks: &[usize],
+) -> Vec<Option<(Vec<f64>, f64)>> {
+    let (task, nr, n) = (proj.task, proj.task.robot().dof(), w.len());
+    let mut z = vec![0.0; w[0].len()];
+    ks.iter()
+        .map(|&k| {
+            // Interior: the midpoint of the neighbours. The end: halfway to its neighbour,
+            // at its own progress.
+            let (a, b) = if k < n - 1 {
+                (&w[k - 1], &w[k + 1])
+            } else {
+                (&w[k - 1], &w[k])
+            };
+            // Over-relaxed first; where that does not shorten or keep clearance, plain.
+            let omegas: &[f64] = if k < n - 1 {
+                &[RELAX_OVER, 1.0]
+            } else {
+                &[1.0]
+            };
+            for &omega in omegas {
+                for (((zi, ai), bi), wi) in z.iter_mut().zip(a).zip(b).zip(&w[k]) {
+                    *zi = wi + omega * (0.5 * (ai + bi) - wi);
+                }
+                if let (true, Some(p)) = (k == n - 1, step.progress) {
+                    z[p] = w[k][p];
+                }
+                if !proj.project(&mut z) {
+                    continue;
+                }
+                let span = |x: &[f64]| {
+                    dist(&w[k - 1][..nr], &x[..nr])
+                        + w.get(k + 1).map_or(0.0, |b| dist(&x[..nr], &b[..nr]))
+                };
+                if span(&z) >= span(&w[k]) - 1e-9 {
+                    continue;
+                }
+                let c = task.clearance_within(&z, SHORTEN_CLEARANCE, scratch);
+                if c < clear[k].min(SHORTEN_CLEARANCE) {
+                    continue;
+                }
+                return Some((z.clone(), c));
+            }
+            None
+        })
+        .collect()
+}
+
 /// The waypoint relaxation (module docs); None if the result is not shorter. With
 /// `free_end` the last waypoint moves too, towards its neighbour within the step's end
 /// (progress and locks held). Where two relaxed waypoints cannot be joined, both go back
@@ -537,7 +619,6 @@ fn relax(
         .iter()
         .map(|x| task.clearance_within(x, SHORTEN_CLEARANCE, &mut lines.scratch))
         .collect();
-    let mut z = vec![0.0; path[0].len()];
     let movable = if free_end { n } else { n - 1 };
     let mut last_length = joint_length(&w, nr);
     for _ in 0..sweeps {
@@ -545,50 +626,31 @@ fn relax(
             return None;
         }
         let mut any = false;
-        for k in 1..movable {
-            // Interior: the midpoint of the neighbours. The end: halfway to its neighbour,
-            // at its own progress.
-            let (a, b) = if k < n - 1 {
-                (&w[k - 1], &w[k + 1])
-            } else {
-                (&w[k - 1], &w[k])
-            };
-            // Over-relaxed first; where that does not shorten or keep clearance, plain.
-            let omegas: &[f64] = if k < n - 1 {
-                &[RELAX_OVER, 1.0]
-            } else {
-                &[1.0]
-            };
-            let mut found = None;
-            for &omega in omegas {
-                for (((zi, ai), bi), wi) in z.iter_mut().zip(a).zip(b).zip(&w[k]) {
-                    *zi = wi + omega * (0.5 * (ai + bi) - wi);
-                }
-                if let (true, Some(p)) = (k == n - 1, lines.step.progress) {
-                    z[p] = w[k][p];
-                }
-                if !lines.project(&mut z) {
-                    continue;
-                }
-                let span = |x: &[f64]| {
-                    dist(&w[k - 1][..nr], &x[..nr])
-                        + w.get(k + 1).map_or(0.0, |b| dist(&x[..nr], &b[..nr]))
-                };
-                if span(&z) >= span(&w[k]) - 1e-9 {
-                    continue;
-                }
-                let c = task.clearance_within(&z, SHORTEN_CLEARANCE, &mut lines.scratch);
-                if c < clear[k].min(SHORTEN_CLEARANCE) {
-                    continue;
-                }
-                found = Some(c);
-                break;
+        // Red-black: the odd waypoints, then the even ones. Waypoints of one parity have
+        // no neighbour of that parity, so each move sees the same neighbours in any order;
+        // the halves of a parity are moved on two threads.
+        for parity in [1, 0] {
+            let ks: Vec<usize> = (1..movable).filter(|k| k % 2 == parity).collect();
+            let (first, second) = ks.split_at(ks.len().div_ceil(2));
+            let (w_ref, clear_ref) = (&w, &clear);
+            let step = lines.step;
+            let (front, back) = (&mut lines.front, &mut lines.back);
+            let (scratch_a, scratch_b) = (&mut lines.scratch, &mut lines.other_scratch);
+            let (moves_a, moves_b) = rayon::join(
+                || relax_moves(front, scratch_a, step, w_ref, clear_ref, first),
+                || relax_moves(back, scratch_b, step, w_ref, clear_ref, second),
+            );
+            for (k, found) in first
+                .iter()
+                .chain(second)
+                .zip(moves_a.into_iter().chain(moves_b))
+            {
+                let Some((z, c)) = found else { continue };
+                w[*k] = z;
+                clear[*k] = c;
+                moved[*k] = true;
+                any = true;
             }
-            let Some(c) = found else { continue };
-            w[k].copy_from_slice(&z);
-            clear[k] = c;
-            moved[k] = true;
-            any = true;
         }
         // Stop where a sweep no longer shortens the waypoints' path by RELAX_GAIN of it.
         let length = joint_length(&w, nr);

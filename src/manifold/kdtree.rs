@@ -186,8 +186,17 @@ impl<const K: usize> KdTree<K> {
             return;
         };
         let value = split_value(&items, axis);
-        let (items, right_items): (Vec<_>, Vec<_>) =
-            items.into_iter().partition(|it| it.1[axis] < value);
+        // A stable partition: each side keeps the points' order (ties in the queries
+        // go to the first found).
+        let mut items = items;
+        let mut right_items = Vec::with_capacity(items.len());
+        items.retain(|it| {
+            let below = it.1[axis] < value;
+            if !below {
+                right_items.push(*it);
+            }
+            below
+        });
         let (left, right) = (self.nodes.len(), self.nodes.len() + 1);
         for _ in 0..2 {
             self.nodes.push(Node::Leaf {
