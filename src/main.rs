@@ -75,6 +75,7 @@ fn main() -> ExitCode {
         Some(Command::Bench(Bench::IkVsAtlas(args))) => cli::bench_ik::run(args),
     };
     match result {
+        Ok(()) if cli::stdout_failed() => ExitCode::from(2),
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("fold-plan: {e}");

@@ -225,3 +225,41 @@ fn joint_limits_files_are_checked_and_applied() {
         "the given file replaces the default one"
     );
 }
+
+/// A reader that leaves early (`fold-plan robot ... | head -1`) closes the pipe: the
+/// output stops without a panic and the exit code is the command's (0). Against a full
+/// disk the output is an I/O error: one line on standard error and exit 2.
+#[test]
+fn closed_or_full_standard_output_does_not_panic() {
+    use std::process::Stdio;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_fold-plan"))
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .args(["robot", "--robot", "robots/clopema.urdf"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("binary runs");
+    // The read end closed before the command writes a line.
+    drop(child.stdout.take());
+    let out = child.wait_with_output().expect("the command ends");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+    assert!(err.is_empty(), "a closed pipe is not reported: {err}");
+    if std::path::Path::new("/dev/full").exists() {
+        let full = std::fs::OpenOptions::new()
+            .write(true)
+            .open("/dev/full")
+            .expect("/dev/full opens");
+        let out = Command::new(env!("CARGO_BIN_EXE_fold-plan"))
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .args(["robot", "--robot", "robots/clopema.urdf"])
+            .stdout(full)
+            .output()
+            .expect("binary runs");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{err}");
+        assert!(!err.contains("panicked"), "{err}");
+        assert!(err.contains("cannot write to standard output"), "{err}");
+    }
+}

@@ -149,27 +149,25 @@ pub fn run_constrained(args: &BenchConstrainedArgs) -> Result<(), CliError> {
             median_nodes: med_nodes,
         };
         let v = serde_json::to_string(&v).map_err(|e| CliError::Io(e.to_string()))?;
-        println!("{v}");
+        outln!("{v}");
     } else {
-        println!(
+        outln!(
             "problem {} planner {} runs {}",
             args.problem,
             kind.name(),
             args.runs
         );
-        println!(
+        outln!(
             "solved {solved} of {} ({:.0} %), paths passing the check: {checked} of {solved}",
             args.runs,
             100.0 * solved as f64 / args.runs as f64
         );
-        println!(
+        outln!(
             "time ms: median {med:.2}  min {min:.2}  max {max:.2} (failures counted at the limit)"
         );
-        println!("median charts {med_charts:.0}  median nodes {med_nodes:.0}  median path length {med_len:.3}");
+        outln!("median charts {med_charts:.0}  median nodes {med_nodes:.0}  median path length {med_len:.3}");
         if let Some(c) = cpu {
-            println!(
-                "mean CPU time per run {c:.1} ms (10 ms clock ticks; includes the path check)"
-            );
+            outln!("mean CPU time per run {c:.1} ms (10 ms clock ticks; includes the path check)");
         }
     }
     if solved == 0 {

@@ -63,12 +63,12 @@ pub fn run(args: &BenchFoldArgs) -> Result<(), CliError> {
     let (median, min, max) = spread(&times);
     let solved = args.runs as usize - failures.len();
     if args.json {
-        println!(
+        outln!(
             "{}",
             json!({"runs": args.runs, "solved": solved, "median_s": median, "min_s": min, "max_s": max, "cpu_s_per_run": cpu, "planner": args.planner, "failures": failures})
         );
     } else {
-        println!(
+        outln!(
             "fold '{}' x_f = {}: solved {solved} of {} (failures counted at the time limit); planning time median {:.3} s, min {:.3} s, max {:.3} s ({})",
             task.spec().name,
             task.spec().fold.x_f,
@@ -79,13 +79,13 @@ pub fn run(args: &BenchFoldArgs) -> Result<(), CliError> {
             args.planner
         );
         if let Some(c) = cpu {
-            println!(
+            outln!(
                 "mean CPU time per run {:.3} s, all threads (10 ms clock ticks)",
                 c
             );
         }
         for f in &failures {
-            println!("  {f}");
+            outln!("  {f}");
         }
     }
     Ok(())
@@ -152,19 +152,19 @@ fn sequence(
         })
         .collect();
     if args.json {
-        println!(
+        outln!(
             "{}",
             json!({"runs": args.runs, "solved": solved, "median_s": median, "min_s": min, "max_s": max, "planner": args.planner, "folds": folds, "failures": failures})
         );
         return Ok(());
     }
-    println!(
+    outln!(
         "fold sequence '{}' ({count} folds): solved {solved} of {} (failures counted at the time limit of each fold not planned); whole sequence median {median:.3} s, min {min:.3} s, max {max:.3} s ({})",
         spec.name, args.runs, args.planner
     );
     for f in &folds {
         match f.get("median_s") {
-            Some(m) => println!(
+            Some(m) => outln!(
                 "  fold {}: median {:.3} s, min {:.3} s, max {:.3} s over {} solved runs",
                 f["fold"],
                 m.as_f64().unwrap_or(0.0),
@@ -172,11 +172,11 @@ fn sequence(
                 f["max_s"].as_f64().unwrap_or(0.0),
                 f["runs"]
             ),
-            None => println!("  fold {}: no solved run", f["fold"]),
+            None => outln!("  fold {}: no solved run", f["fold"]),
         }
     }
     for f in &failures {
-        println!("  {f}");
+        outln!("  {f}");
     }
     Ok(())
 }

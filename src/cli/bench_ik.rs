@@ -82,7 +82,7 @@ pub fn run(args: &BenchIkArgs) -> Result<(), CliError> {
         walls.push((name, clock.elapsed().as_secs_f64()));
         all.extend(results);
     }
-    println!(
+    outln!(
         "'{}', x_f {} ({} values), cases {}, {jobs} threads, atlas budget {} batches per cell, seed {seed}",
         spec.name,
         args.x_f,
@@ -90,15 +90,15 @@ pub fn run(args: &BenchIkArgs) -> Result<(), CliError> {
         args.cases,
         args.batches
     );
-    println!();
-    print!("{}", summary(&all, &x_f, &cases, None, None));
-    println!();
+    outln!();
+    out!("{}", summary(&all, &x_f, &cases, None, None));
+    outln!();
     for (name, wall) in walls {
-        println!("{name}: {} cells in {wall:.1} s wall-clock", cells.len());
+        outln!("{name}: {} cells in {wall:.1} s wall-clock", cells.len());
     }
     if args.csv {
-        println!();
-        print!("{}", fold_plan::sweep::csv(&all, None, true));
+        outln!();
+        out!("{}", fold_plan::sweep::csv(&all, None, true));
     }
     Ok(())
 }

@@ -219,7 +219,7 @@ fn print_summary(
     out: Option<&PathBuf>,
 ) {
     let spec = task.spec();
-    println!(
+    outln!(
         "fold '{}' at x_f = {} m, {} path, relaxations: azimuth {}, elevation {}, torso {}",
         spec.name,
         spec.fold.x_f,
@@ -237,7 +237,7 @@ fn print_summary(
     .iter()
     .map(|k| format!("{} {}", k.name(), plan.step_states(*k).count()))
     .collect();
-    println!(
+    outln!(
         "plan: {} states ({}), duration {:.2} s",
         plan.states.len(),
         counts.join(", "),
@@ -270,12 +270,12 @@ fn print_summary(
         .zip(&lengths)
         .map(|((n, _), l)| format!("{n} {l:.3} m"))
         .collect();
-    println!(
+    outln!(
         "path length: joint space {:.3} rad; grippers {}",
         plan.joint_path_length(),
         grippers.join(", ")
     );
-    println!("planning time: {seconds:.3} s ({planner})");
+    outln!("planning time: {seconds:.3} s ({planner})");
     if let Some(timing) = &plan.timing {
         let steps: Vec<String> = timing
             .steps
@@ -286,7 +286,7 @@ fn print_summary(
             .rate
             .map(|r| format!(", states at {r} Hz"))
             .unwrap_or_default();
-        println!(
+        outln!(
             "timing: time-optimal under the joint limits and a tool speed of {} m/s while holding ({}{rate})",
             timing.tool_speed,
             steps.join(", ")
@@ -308,7 +308,7 @@ fn print_summary(
                 .unwrap_or_else(|| "no limits given".into())
         };
         let v_lim: Vec<Option<f64>> = robot.velocity_limits().into_iter().map(Some).collect();
-        println!(
+        outln!(
             "peak joint speed {} of its limit, peak acceleration {} (finite differences: {:.0} % and {:.0} %)",
             peak(|s| &s.v, &v_lim),
             peak(|s| &s.a, &robot.acceleration_limits()),
@@ -354,8 +354,8 @@ fn print_summary(
         }
         None => String::new(),
     };
-    println!("relaxations used: {}{torso}", used.join("; "));
-    println!(
+    outln!("relaxations used: {}{torso}", used.join("; "));
+    outln!(
         "minimum clearance: {:.3} m; verify: {} (max ||F|| {:.1e} at states, {:.1e} along segments, {} segment checks)",
         report.min_clearance,
         if report.valid { "valid" } else { "INVALID" },
@@ -364,6 +364,6 @@ fn print_summary(
         report.segment_checks
     );
     if let Some(p) = out {
-        println!("plan written to {}", p.display());
+        outln!("plan written to {}", p.display());
     }
 }

@@ -208,9 +208,10 @@ pub fn run(args: &GarmentArgs) -> Result<(), CliError> {
                     json!({"eta": eta, "length": s.length, "thickness": s.thickness, "h_m": h}),
                 )
             } else {
-                println!(
+                outln!(
                     "h_m = {h:.6} m  (eta = {eta:e} m^-3, length = {} m, thickness = {} m)",
-                    s.length, s.thickness
+                    s.length,
+                    s.thickness
                 );
                 Ok(())
             }
@@ -221,7 +222,7 @@ pub fn run(args: &GarmentArgs) -> Result<(), CliError> {
             if *json {
                 print_json(json!({"h_m": h, "eta": e}))
             } else {
-                println!("eta = {e:.6e} m^-3  (h_m = {h} m)");
+                outln!("eta = {e:.6e} m^-3  (h_m = {h} m)");
                 Ok(())
             }
         }
@@ -302,9 +303,9 @@ pub fn run(args: &GarmentArgs) -> Result<(), CliError> {
                     json!({"model": name, "eta": eta_v, "states": st, "solve_seconds": secs}),
                 )
             } else {
-                println!("p,x,z,angle");
+                outln!("p,x,z,angle");
                 for (p, x, z, a) in &samples {
-                    println!("{p:.6},{x:.6},{z:.6},{a:.6}");
+                    outln!("{p:.6},{x:.6},{z:.6},{a:.6}");
                 }
                 eprintln!("{name} path solved in {secs:.4} s");
                 Ok(())
@@ -355,7 +356,7 @@ pub fn run(args: &GarmentArgs) -> Result<(), CliError> {
             }
             match csv {
                 Some(f) => write_output("--csv", f, text.as_bytes())?,
-                None => print!("{text}"),
+                None => out!("{text}"),
             }
             if let Some(f) = svg {
                 heat_map(f, &rows, 0.05)
@@ -400,7 +401,7 @@ pub fn run(args: &GarmentArgs) -> Result<(), CliError> {
                     "estimated": choice.estimated,
                 }))
             } else {
-                println!(
+                outln!(
                     "use the physics path for eta_t = {:.4e} m^-3; predicted worst |d| = {:.2} mm (on eta_m = {:.3e})",
                     choice.eta_t,
                     choice.worst_displacement * 1e3,
@@ -413,13 +414,13 @@ pub fn run(args: &GarmentArgs) -> Result<(), CliError> {
                         .join(", ")
                 };
                 if !choice.snapped.is_empty() {
-                    println!(
+                    outln!(
                         "the fold snaps through (a limit point before the layers touch; d is where the strip lands) on eta_m = {}",
                         list(&choice.snapped)
                     );
                 }
                 if !choice.estimated.is_empty() {
-                    println!(
+                    outln!(
                         "no landing was found after the snap on eta_m = {}: d there is an estimate",
                         list(&choice.estimated)
                     );
@@ -463,7 +464,7 @@ fn branch_cmd(
     let d = branch_diagram(Design::Physics(eta_t), eta_m, &s).map_err(lib_err)?;
     let e = &d.execution;
     let march = d.samples.iter().filter(|x| !x.beyond && !x.landed).count();
-    println!(
+    outln!(
         "design eta_t = {eta_t:.4e} m^-3 on material eta_m = {eta_m:.4e} m^-3 ({march} march states)"
     );
     match e.limit_point {
@@ -474,13 +475,13 @@ fn branch_cmd(
                 .filter(|x| x.beyond)
                 .map(|x| x.p)
                 .fold(f64::INFINITY, f64::min);
-            println!(
+            outln!(
                 "the strip snaps through: limit point at p = {p:.4} (the march stalled at p = {:.4}), gap {:.1} mm above the lower layer; past it the branch turns back to p = {back:.4}",
                 e.stalled_at.unwrap_or(p),
                 e.gap * 1e3
             );
             match (&e.landing, &e.landing_error) {
-                (Some(l), _) => println!(
+                (Some(l), _) => outln!(
                     "it lands on the lower layer at x = {:.1} mm (the touchdown moves {:+.1} mm, a material point up to {:.1} mm, contact force {:.3e} rho_A b g); d = {:+.1} mm",
                     l.x_contact * 1e3,
                     l.touchdown_jump * 1e3,
@@ -488,19 +489,19 @@ fn branch_cmd(
                     l.reaction,
                     e.d * 1e3
                 ),
-                (None, why) => println!(
+                (None, why) => outln!(
                     "no landing found ({}); d = {:+.1} mm, an estimate (laid down from the lowest point of the limit-point state)",
                     why.as_deref().unwrap_or("no reason given"),
                     e.d * 1e3
                 ),
             }
         }
-        None if e.snapped => println!(
+        None if e.snapped => outln!(
             "the march stalled at p = {:.4} and no limit point was located; d = {:+.1} mm, an estimate",
             e.p_touch,
             e.d * 1e3
         ),
-        None => println!(
+        None => outln!(
             "the layers touch at p = {:.4}; d = {:+.1} mm",
             e.p_touch,
             e.d * 1e3

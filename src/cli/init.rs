@@ -77,7 +77,7 @@ pub fn run(args: &InitArgs) -> Result<(), CliError> {
         args.out.display()
     );
     write_output("--out", &args.out, format!("{header}{body}").as_bytes())?;
-    println!(
+    outln!(
         "wrote {}: {} gripper(s), a {:.2} x {:.2} m garment; {} placements screened, {} planned",
         args.out.display(),
         found.spec.grippers.len(),
@@ -86,7 +86,7 @@ pub fn run(args: &InitArgs) -> Result<(), CliError> {
         found.screened,
         found.planned
     );
-    println!(
+    outln!(
         "plan it with: fold-plan --robot {} --problem {}",
         args.robot.display(),
         args.out.display()

@@ -2,6 +2,23 @@
 //! library, output and exit codes (0 success, 1 no result such as no plan found, 2 bad
 //! input or an I/O error). No algorithm lives here.
 
+/// `println!` to standard output that does not panic ([`out`]).
+macro_rules! outln {
+    () => {
+        $crate::cli::out(format_args!("\n"))
+    };
+    ($($arg:tt)*) => {
+        $crate::cli::out(format_args!("{}\n", format_args!($($arg)*)))
+    };
+}
+
+/// `print!` to standard output that does not panic ([`out`]).
+macro_rules! out {
+    ($($arg:tt)*) => {
+        $crate::cli::out(format_args!($($arg)*))
+    };
+}
+
 pub mod bench;
 pub mod bench_fold;
 pub mod bench_ik;
@@ -28,6 +45,38 @@ pub mod volume_picture;
 
 use std::fmt;
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
+
+/// Set once standard output could not be written.
+static STDOUT_GONE: AtomicBool = AtomicBool::new(false);
+
+/// Set if standard output failed other than by a closed pipe.
+static STDOUT_FAILED: AtomicBool = AtomicBool::new(false);
+
+/// True if standard output failed other than by a closed pipe (a full disk, say): the
+/// command's output is incomplete, an I/O error (exit 2).
+pub fn stdout_failed() -> bool {
+    STDOUT_FAILED.load(Ordering::Relaxed)
+}
+
+/// Writes to standard output, as `print!` does, but without its panic: once standard
+/// output is closed (the reader of a pipe, such as `head`, is done) or cannot be written,
+/// the rest of the output is dropped, with one line on standard error for a failure other
+/// than a closed pipe, and the command goes on (its files are still written). A closed
+/// pipe leaves the exit code as it is; another failure makes it 2 ([`stdout_failed`]).
+pub fn out(args: fmt::Arguments<'_>) {
+    use std::io::Write;
+    if STDOUT_GONE.load(Ordering::Relaxed) {
+        return;
+    }
+    if let Err(e) = std::io::stdout().lock().write_fmt(args) {
+        STDOUT_GONE.store(true, Ordering::Relaxed);
+        if e.kind() != std::io::ErrorKind::BrokenPipe {
+            STDOUT_FAILED.store(true, Ordering::Relaxed);
+            eprintln!("fold-plan: cannot write to standard output ({e}); the rest of the output is dropped.");
+        }
+    }
+}
 
 use fold_plan::collision::{AllowedPairs, CollisionModel, EnvObject};
 use fold_plan::robot::{Robot, RobotFileSet, Srdf};

@@ -98,25 +98,28 @@ pub fn run(args: &RobotArgs) -> Result<(), CliError> {
                 "pairs": pairs.iter().map(|(a, b)| [a, b]).collect::<Vec<_>>(),
             },
         });
-        println!("{out}");
+        outln!("{out}");
     } else {
-        println!(
+        outln!(
             "frame {} in {} (metres, radians):",
             frame_name,
             robot.frame_name(fold_plan::robot::FrameId(0))
         );
-        println!("  position    [{:.6}, {:.6}, {:.6}]", p.x, p.y, p.z);
-        println!(
+        outln!("  position    [{:.6}, {:.6}, {:.6}]", p.x, p.y, p.z);
+        outln!(
             "  quaternion  [{:.6}, {:.6}, {:.6}, {:.6}]  (x, y, z, w)",
-            r.i, r.j, r.k, r.w
+            r.i,
+            r.j,
+            r.k,
+            r.w
         );
-        println!("  rpy         [{roll:.6}, {pitch:.6}, {yaw:.6}]");
+        outln!("  rpy         [{roll:.6}, {pitch:.6}, {yaw:.6}]");
         if pairs.is_empty() {
-            println!("collision: none");
+            outln!("collision: none");
         } else {
-            println!("collision: {} pair(s)", pairs.len());
+            outln!("collision: {} pair(s)", pairs.len());
             for (a, b) in &pairs {
-                println!("  {a} <-> {b}");
+                outln!("  {a} <-> {b}");
             }
         }
     }
@@ -184,7 +187,7 @@ fn summary(
             .iter()
             .map(|e| json!({"name": e.name, "parent_link": robot.frame_name(e.parent_link), "group": e.group, "parent_group": e.parent_group}))
             .collect();
-        println!(
+        outln!(
             "{}",
             json!({
                 "name": robot.name(),
@@ -206,22 +209,28 @@ fn summary(
         );
         return Ok(());
     }
-    println!(
+    outln!(
         "robot '{}': {} degrees of freedom, {} frames",
         robot.name(),
         robot.dof(),
         robot.links().len()
     );
-    println!("joints in plan order (rad or m, rad/s or m/s, rad/s^2 or m/s^2; - none given):");
-    println!(
+    outln!("joints in plan order (rad or m, rad/s or m/s, rad/s^2 or m/s^2; - none given):");
+    outln!(
         "  {:>2}  {:<20} {:<10} {:>9} {:>9} {:>9} {:>9}",
-        "#", "name", "type", "lower", "upper", "velocity", "accel"
+        "#",
+        "name",
+        "type",
+        "lower",
+        "upper",
+        "velocity",
+        "accel"
     );
     for (i, j) in robot.active_joints().enumerate() {
         let acc = j
             .acceleration
             .map_or_else(|| "-".to_string(), |a| format!("{a:.3}"));
-        println!(
+        outln!(
             "  {:>2}  {:<20} {:<10} {:>9.4} {:>9.4} {:>9.3} {:>9}",
             i,
             j.name,
@@ -233,19 +242,19 @@ fn summary(
         );
     }
     for (n, src, k, o) in &mimics {
-        println!("  mimic joint {n} = {k} * {src} + {o}");
+        outln!("  mimic joint {n} = {k} * {src} + {o}");
     }
-    println!("frames: {}", robot.frame_names().join(", "));
+    outln!("frames: {}", robot.frame_names().join(", "));
     if !meshes.is_empty() {
         let (v, h): (usize, usize) = meshes.iter().fold((0, 0), |(a, b), (_, m)| {
             (a + m.mesh_vertices, b + m.hull.len())
         });
-        println!(
+        outln!(
             "collision meshes: {} (convex hulls: {h} vertices of {v} mesh vertices)",
             meshes.len()
         );
     }
-    println!("SRDF: {}", srdf.origin);
+    outln!("SRDF: {}", srdf.origin);
     for g in &srdf.groups {
         let chain = g
             .chain
@@ -257,10 +266,10 @@ fn summary(
                 )
             })
             .unwrap_or_default();
-        println!("  group {}{chain}: {}", g.name, names(&g.joints).join(", "));
+        outln!("  group {}{chain}: {}", g.name, names(&g.joints).join(", "));
     }
     for e in &srdf.end_effectors {
-        println!(
+        outln!(
             "  end effector {} on {} (group {})",
             e.name,
             robot.frame_name(e.parent_link),
@@ -268,15 +277,15 @@ fn summary(
         );
     }
     if !srdf.group_states.is_empty() {
-        println!("  group states: {}", srdf.state_names().join(", "));
+        outln!("  group states: {}", srdf.state_names().join(", "));
     }
     if !srdf.passive_joints.is_empty() {
-        println!(
+        outln!(
             "  passive joints: {}",
             names(&srdf.passive_joints).join(", ")
         );
     }
-    println!(
+    outln!(
         "collision: {} body pairs tested for self-collision, {} link pair(s) allowed by the SRDF, environment: {}",
         model.self_pair_count(),
         extra_allowed,

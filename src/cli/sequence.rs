@@ -86,9 +86,9 @@ pub fn run(
         super::viewer::write_sequence(&planned, &line, html)?;
     }
     if !args.quiet {
-        print!("{}", summary(&planned, spec));
+        out!("{}", summary(&planned, spec));
         if let Some(p) = &args.out {
-            println!("plan written to {}", p.display());
+            outln!("plan written to {}", p.display());
         }
     }
     Ok(())

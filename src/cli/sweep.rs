@@ -291,7 +291,7 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
     let text = csv(&results, second, true);
     match &args.out {
         Some(p) => write_output("--out", p, text.as_bytes())?,
-        None => print!("{text}"),
+        None => out!("{text}"),
     }
     if let Some(svg) = &args.svg {
         super::sweep_picture::draw(&setup, &results, &x_f, second_values.as_deref(), svg)?;

@@ -183,7 +183,7 @@ pub fn run(args: &MergeArgs) -> Result<(), CliError> {
     }
     match &args.out {
         Some(p) => write_output("--out", p, text.as_bytes())?,
-        None => print!("{text}"),
+        None => out!("{text}"),
     }
     if let Some(svg) = &args.svg {
         let (robot, srdf, spec) = args.problem.load()?;

@@ -304,7 +304,7 @@ pub fn run(args: &VolumeArgs) -> Result<(), CliError> {
             )));
         }
         if let Some((i, n)) = shard {
-            println!(
+            outln!(
                 "shard {i}/{n}: planned {} of the {} points round {round} needs ({} known before, {:.1} s); give every shard's CSV to --resume and run again",
                 todo.len(),
                 needed.len(),
@@ -320,22 +320,22 @@ pub fn run(args: &VolumeArgs) -> Result<(), CliError> {
     }
     let volumes = setup.volumes(&known).expect("no point is needed");
     let text = summary(&bx, &volumes, &known, &rows, &cases);
-    print!("{text}");
-    println!(
+    out!("{text}");
+    outln!(
         "{planned} points planned in {round} rounds on {jobs} threads in {wall:.1} s ({resumed} resumed)"
     );
     if let Some(svg) = &args.svg {
         super::volume_picture::draw(&bx, &volumes, &known, svg)?;
-        println!("picture written to {}", svg.display());
+        outln!("picture written to {}", svg.display());
     }
     if let Some(html) = &args.html {
         let title = format!("fold-plan sweep volume: '{name}' on {}", setup.robot_name());
         let first = text.lines().next().unwrap_or_default();
         super::volume_picture::html(&bx, &volumes, &known, &title, first, html)?;
-        println!("3D view written to {}", html.display());
+        outln!("3D view written to {}", html.display());
     }
     if let Some(p) = &args.out {
-        println!("points written to {}", p.display());
+        outln!("points written to {}", p.display());
     }
     Ok(())
 }

@@ -59,7 +59,7 @@ pub fn run(args: &TaskArgs) -> Result<(), CliError> {
         task.sample_endpoint(Endpoint::FoldEnd, args.tries, seed.wrapping_add(1)),
     );
     if args.json {
-        println!(
+        outln!(
             "{}",
             json!({
                 "ambient_dim": task.ambient_dim(),
@@ -73,7 +73,7 @@ pub fn run(args: &TaskArgs) -> Result<(), CliError> {
         );
     } else {
         let spec = task.spec();
-        println!(
+        outln!(
             "fold task '{}': x_f = {} m, path {}, {} gripper(s), relaxations: azimuth {}, elevation {}, torso {}",
             spec.name,
             spec.fold.x_f,
@@ -83,13 +83,13 @@ pub fn run(args: &TaskArgs) -> Result<(), CliError> {
             spec.relax.elevation,
             spec.relax.torso
         );
-        println!(
+        outln!(
             "ambient dimension {}, {} closure equations, manifold dimension {}",
             task.ambient_dim(),
             task.codim(),
             task.manifold_dim()
         );
-        println!("coordinates: {}", task.coordinates().join(", "));
+        outln!("coordinates: {}", task.coordinates().join(", "));
         for s in task.steps() {
             let locked: Vec<String> = s
                 .locks
@@ -104,7 +104,7 @@ pub fn run(args: &TaskArgs) -> Result<(), CliError> {
                     )),
                 })
                 .collect();
-            println!(
+            outln!(
                 "step {:<8} {}; locked: {}",
                 s.kind.name(),
                 if s.closed {
@@ -130,7 +130,7 @@ pub fn run(args: &TaskArgs) -> Result<(), CliError> {
                 })
                 .collect();
             if !free.is_empty() {
-                println!("         free virtual joints: {}", free.join(", "));
+                outln!("         free virtual joints: {}", free.join(", "));
             }
         }
         for (what, r) in [
@@ -139,7 +139,7 @@ pub fn run(args: &TaskArgs) -> Result<(), CliError> {
         ] {
             let failures: Vec<String> =
                 r.failures.iter().map(|(k, v)| format!("{k} {v}")).collect();
-            println!(
+            outln!(
                 "{what}: {} valid of {} seeded samples; failures: {}",
                 r.valid,
                 r.tries,
@@ -160,14 +160,14 @@ pub fn run(args: &TaskArgs) -> Result<(), CliError> {
                     .join(", ")
             };
             if !r.collision_pairs.is_empty() {
-                println!("  colliding pairs: {}", top(&r.collision_pairs));
+                outln!("  colliding pairs: {}", top(&r.collision_pairs));
             }
             if !r.limit_offenders.is_empty() {
-                println!("  out of range: {}", top(&r.limit_offenders));
+                outln!("  out of range: {}", top(&r.limit_offenders));
             }
         }
         if let Some(why) = &unreachable {
-            println!("{why}");
+            outln!("{why}");
         }
     }
     if start.valid == 0 || goal.valid == 0 {

@@ -82,9 +82,9 @@ pub fn run(args: &VerifyArgs) -> Result<(), CliError> {
     if args.json {
         let mut doc = serde_json::to_value(&report).expect("report serialises");
         doc["limits_source"] = serde_json::json!(owned.source);
-        println!("{doc}");
+        outln!("{doc}");
     } else {
-        println!(
+        outln!(
             "{}: {} ({} states, {} segment checks at {} rad; max ||F|| {:.1e} at states, {:.1e} along segments; max joint step {:.4} rad)",
             args.plan.display(),
             if report.valid { "valid" } else { "INVALID" },
@@ -95,11 +95,14 @@ pub fn run(args: &VerifyArgs) -> Result<(), CliError> {
             report.max_segment_residual,
             report.max_joint_step
         );
-        println!("{}", limits_line(&opts, &owned, args.resolution.is_some()));
+        outln!("{}", limits_line(&opts, &owned, args.resolution.is_some()));
         for v in &report.violations {
-            println!(
+            outln!(
                 "  state {}: {}: {} (by {:.3e})",
-                v.state, v.what, v.detail, v.amount
+                v.state,
+                v.what,
+                v.detail,
+                v.amount
             );
         }
     }
@@ -156,20 +159,20 @@ fn run_sequence(
                 doc
             })
             .collect();
-        println!(
+        outln!(
             "{}",
             serde_json::json!({"valid": checked.iter().all(|c| c.report.valid), "folds": folds})
         );
     } else {
         let all = checked.iter().all(|c| c.report.valid);
-        println!(
+        outln!(
             "{}: {} (a fold sequence of {count} folds, each checked on its own)",
             args.plan.display(),
             if all { "valid" } else { "INVALID" }
         );
         for (k, c) in checked.iter().enumerate() {
             let r = &c.report;
-            println!(
+            outln!(
                 "fold {}: {} ({} states, {} segment checks; max ||F|| {:.1e} at states, {:.1e} along segments; max joint step {:.4} rad)",
                 k + 1,
                 if r.valid { "valid" } else { "INVALID" },
@@ -180,14 +183,17 @@ fn run_sequence(
                 r.max_joint_step
             );
             for v in &r.violations {
-                println!(
+                outln!(
                     "  state {}: {}: {} (by {:.3e})",
-                    v.state, v.what, v.detail, v.amount
+                    v.state,
+                    v.what,
+                    v.detail,
+                    v.amount
                 );
             }
         }
         if let Some(c) = checked.first() {
-            println!(
+            outln!(
                 "{}",
                 limits_line(&c.options, &c.owned, args.resolution.is_some())
             );
