@@ -44,6 +44,7 @@ fn json_is_one_object_with_the_documented_keys() {
         "max_ms",
         "median_charts",
         "median_nodes",
+        "per_run",
     ];
     want.sort();
     let mut got = keys.clone();
@@ -54,6 +55,26 @@ fn json_is_one_object_with_the_documented_keys() {
     assert_eq!(v["runs"], 3);
     assert_eq!(v["solved"], 3);
     assert!(v["min_ms"].as_f64().unwrap() <= v["median_ms"].as_f64().unwrap());
+    // One record per run, in seed order; the summary's figures are theirs.
+    let runs = v["per_run"].as_array().unwrap();
+    assert_eq!(runs.len(), 3);
+    let mut ms = Vec::new();
+    for (i, r) in runs.iter().enumerate() {
+        assert_eq!(r["seed"], 5 + i as u64);
+        assert_eq!(r["solved"], true);
+        assert_eq!(r["passed_check"], true);
+        assert!(r["nodes"].as_u64().unwrap() >= 2, "{r}");
+        assert!(r["projections"].as_u64().unwrap() > 0, "{r}");
+        assert!(r["path_length"].as_f64().unwrap() >= 2.0, "{r}"); // pole to pole
+        ms.push(r["ms"].as_f64().unwrap());
+    }
+    ms.sort_by(f64::total_cmp);
+    assert_eq!(ms[1], v["median_ms"].as_f64().unwrap());
+    assert_eq!(ms[0], v["min_ms"].as_f64().unwrap());
+    assert_eq!(ms[2], v["max_ms"].as_f64().unwrap());
+    let mut nodes: Vec<u64> = runs.iter().map(|r| r["nodes"].as_u64().unwrap()).collect();
+    nodes.sort();
+    assert_eq!(nodes[1] as f64, v["median_nodes"].as_f64().unwrap());
 }
 
 #[test]

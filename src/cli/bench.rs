@@ -23,7 +23,8 @@ pub struct BenchConstrainedArgs {
     /// Time limit per run in seconds.
     #[arg(long, default_value_t = 5.0)]
     pub time_limit: f64,
-    /// Print one JSON object instead of text.
+    /// Print one JSON object instead of text: the summary, and `per_run` with each
+    /// run's seed, time, counters, path length and check.
     #[arg(long)]
     pub json: bool,
 }
@@ -40,6 +41,26 @@ struct BenchRecord<'a> {
     max_ms: f64,
     median_charts: f64,
     median_nodes: f64,
+    /// One entry per run, in seed order.
+    per_run: Vec<RunRecord>,
+}
+
+/// One run of `--json`'s `per_run`: its counters are deterministic per seed, its time
+/// is not.
+#[derive(serde::Serialize)]
+struct RunRecord {
+    seed: u64,
+    solved: bool,
+    /// Wall milliseconds (the time limit for a run that failed).
+    ms: f64,
+    charts: usize,
+    nodes: usize,
+    iterations: usize,
+    projections: usize,
+    /// The path's length in the problem's metric (null if not solved).
+    path_length: Option<f64>,
+    /// The solved path passed the independent check.
+    passed_check: bool,
 }
 
 /// The median of `v` (sorted in place; NaN when empty).
@@ -89,10 +110,12 @@ pub fn run_constrained(args: &BenchConstrainedArgs) -> Result<(), CliError> {
     let (mut ms, mut charts, mut nodes, mut lengths) =
         (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     let (mut solved, mut checked) = (0, 0);
+    let mut per_run = Vec::with_capacity(args.runs);
     let cpu0 = cpu_seconds();
     for r in 0..args.runs {
+        let seed = args.seed + r as u64;
         let opts = PlannerOptions {
-            seed: args.seed + r as u64,
+            seed,
             budget: Budget {
                 seconds: args.time_limit,
                 ..Budget::default()
@@ -114,15 +137,39 @@ pub fn run_constrained(args: &BenchConstrainedArgs) -> Result<(), CliError> {
                     .map(|w| prob.space.segment_length(&w[0], &w[1]))
                     .sum();
                 lengths.push(len);
-                if check_path(&prob.space, &res.path, &check).ok() {
+                let passed = check_path(&prob.space, &res.path, &check).ok();
+                if passed {
                     checked += 1;
                 }
+                per_run.push(RunRecord {
+                    seed,
+                    solved: true,
+                    ms: elapsed,
+                    charts: res.stats.charts,
+                    nodes: res.stats.nodes,
+                    iterations: res.stats.iterations,
+                    projections: res.stats.projections,
+                    path_length: Some(len),
+                    passed_check: passed,
+                });
             }
             Err(fold_plan::planner::PlanError::BudgetExhausted { stats })
             | Err(fold_plan::planner::PlanError::ChartLimit { stats }) => {
-                ms.push(args.time_limit.max(elapsed / 1e3) * 1e3);
+                let at_limit = args.time_limit.max(elapsed / 1e3) * 1e3;
+                ms.push(at_limit);
                 charts.push(stats.charts as f64);
                 nodes.push(stats.nodes as f64);
+                per_run.push(RunRecord {
+                    seed,
+                    solved: false,
+                    ms: at_limit,
+                    charts: stats.charts,
+                    nodes: stats.nodes,
+                    iterations: stats.iterations,
+                    projections: stats.projections,
+                    path_length: None,
+                    passed_check: false,
+                });
             }
             Err(e) => return Err(CliError::NoResult(e.to_string())),
         }
@@ -147,6 +194,7 @@ pub fn run_constrained(args: &BenchConstrainedArgs) -> Result<(), CliError> {
             max_ms: max,
             median_charts: med_charts,
             median_nodes: med_nodes,
+            per_run,
         };
         let v = serde_json::to_string(&v).map_err(|e| CliError::Io(e.to_string()))?;
         outln!("{v}");

@@ -198,6 +198,17 @@ impl Chart {
         }
     }
 
+    /// x + Phi_c du, into `out` (n): a point moved in the chart's tangent directions.
+    pub fn moved(&self, x: &[f64], du: &[f64], out: &mut [f64]) {
+        let n = self.centre.len();
+        out[..n].copy_from_slice(&x[..n]);
+        for (col, &dj) in self.basis.as_slice().chunks_exact(n).zip(du) {
+            for (o, c) in out[..n].iter_mut().zip(col) {
+                *o += c * dj;
+            }
+        }
+    }
+
     /// psi_inverse(x) = Phi_c^T (x - x_c), into `u` (k).
     pub fn psi_inverse(&self, x: &[f64], u: &mut [f64]) {
         let n = self.centre.len();
@@ -229,9 +240,24 @@ impl Chart {
         opts: &ProjectOptions,
         s: &mut ChartScratch,
     ) -> ProjectOutcome {
+        self.phi(u, x);
+        self.psi_from(c, u, x, opts, s)
+    }
+
+    /// [`Chart::psi`] started from a point near the manifold whose tangent coordinates
+    /// are `u` (a point on the manifold moved by `Phi_c du`, for example): the same
+    /// system and root as from phi(u), with a smaller first residual. The start is read
+    /// from `x`, and the point is written there.
+    pub fn psi_from(
+        &self,
+        c: &dyn Constraint,
+        u: &[f64],
+        x: &mut [f64],
+        opts: &ProjectOptions,
+        s: &mut ChartScratch,
+    ) -> ProjectOutcome {
         let (n, m) = (s.n, s.m);
         let k = n - m;
-        self.phi(u, x);
         let mut iterations = 0;
         let mut chord = true;
         let mut last_rf = f64::INFINITY;
@@ -475,6 +501,57 @@ mod tests {
                 assert!((x[i] - want).abs() < 1e-10, "|u| = {r}: {x:?}");
             }
         }
+    }
+
+    /// psi_from, started at a manifold point moved by Phi_c du, lands on the closed
+    /// form of psi(u + du) as psi does, and at the 1e-4 tolerance of the planners it
+    /// takes fewer iterations: the start keeps the point's offset from the tangent
+    /// plane, so its first residual is several times smaller than phi(u + du)'s.
+    #[test]
+    fn psi_from_a_moved_manifold_point_lands_where_psi_does_in_fewer_steps() {
+        let xc = xyz([0.3, 0.5, -0.8]);
+        let chart = Chart::new(&Sphere, &xc, 1e-12).unwrap();
+        let mut s = ChartScratch::new(3, 1);
+        let b = chart.basis().clone();
+        let closed = |u: [f64; 2]| -> [f64; 3] {
+            let h = (1.0 - u[0] * u[0] - u[1] * u[1]).sqrt();
+            std::array::from_fn(|i| h * xc[i] + b[(i, 0)] * u[0] + b[(i, 1)] * u[1])
+        };
+        let (mut phi_steps, mut from_steps) = (0, 0);
+        for (r, a) in [(0.1, 0.3), (0.2, 1.9), (0.25, 4.0), (0.3, 2.2)] {
+            let u = [r * f64::cos(a), r * f64::sin(a)];
+            let du = [0.05 * f64::cos(a + 0.7), 0.05 * f64::sin(a + 0.7)];
+            let unew = [u[0] + du[0], u[1] + du[1]];
+            let x = closed(u);
+            for tolerance in [1e-12, 1e-4] {
+                let opts = ProjectOptions {
+                    tolerance,
+                    ..Default::default()
+                };
+                let mut z = [0.0; 3];
+                chart.moved(&x, &du, &mut z);
+                let warm = chart.psi_from(&Sphere, &unew, &mut z, &opts, &mut s);
+                let mut y = [0.0; 3];
+                let cold = chart.psi(&Sphere, &unew, &mut y, &opts, &mut s);
+                assert!(warm.converged() && cold.converged(), "{warm:?} {cold:?}");
+                let want = closed(unew);
+                for i in 0..3 {
+                    assert!(
+                        (z[i] - want[i]).abs() < 10.0 * tolerance,
+                        "{z:?} vs {want:?}"
+                    );
+                    assert!(
+                        (y[i] - want[i]).abs() < 10.0 * tolerance,
+                        "{y:?} vs {want:?}"
+                    );
+                }
+                if tolerance == 1e-4 {
+                    phi_steps += cold.iterations;
+                    from_steps += warm.iterations;
+                }
+            }
+        }
+        assert!(from_steps < phi_steps, "{from_steps} vs {phi_steps}");
     }
 
     #[test]

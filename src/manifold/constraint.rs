@@ -216,13 +216,22 @@ impl Constraint for WithLocks<'_> {
     fn codim(&self) -> usize {
         self.inner.codim() + self.locks.len()
     }
+    /// Without locks the wrapper is the inner constraint: its workspace is the inner
+    /// one, and `eval` and `jacobian` pass straight through.
     fn workspace(&self) -> Workspace {
+        if self.locks.is_empty() {
+            return self.inner.workspace();
+        }
         Workspace::with(LockedWork {
             inner: self.inner.workspace(),
             jac: DMatrix::zeros(self.inner.codim(), self.inner.ambient_dim()),
         })
     }
     fn eval(&self, x: &[f64], out: &mut [f64], ws: &mut Workspace) {
+        if self.locks.is_empty() {
+            self.inner.eval(x, out, ws);
+            return;
+        }
         let m = self.inner.codim();
         // The inner workspace only: the Jacobian buffer's shape is checked where it is used.
         let w = ws.get(|| LockedWork {
@@ -235,12 +244,12 @@ impl Constraint for WithLocks<'_> {
         }
     }
     fn jacobian(&self, x: &[f64], out: &mut DMatrix<f64>, ws: &mut Workspace) {
-        let m = self.inner.codim();
-        let w = self.work(ws);
         if self.locks.is_empty() {
-            self.inner.jacobian(x, out, &mut w.inner);
+            self.inner.jacobian(x, out, ws);
             return;
         }
+        let m = self.inner.codim();
+        let w = self.work(ws);
         self.inner.jacobian(x, &mut w.jac, &mut w.inner);
         out.fill(0.0);
         out.view_mut((0, 0), (m, x.len())).copy_from(&w.jac);

@@ -89,6 +89,8 @@ struct AtlasSteer<'a> {
     u: Vec<f64>,
     ut: Vec<f64>,
     unew: Vec<f64>,
+    /// The step unew - u.
+    du: Vec<f64>,
     x_prev: Vec<f64>,
     x_new: Vec<f64>,
     target: Vec<f64>,
@@ -251,6 +253,7 @@ impl<'a> AtlasSteer<'a> {
             u: vec![0.0; k],
             ut: vec![0.0; k],
             unew: vec![0.0; k],
+            du: vec![0.0; k],
             x_prev: vec![0.0; n],
             x_new: vec![0.0; n],
             target: vec![0.0; n],
@@ -332,10 +335,15 @@ impl Steer for AtlasSteer<'_> {
         let mut last = from;
         let mut advanced = false;
         let mut travelled = 0.0;
+        // The chart whose coordinates `ut` holds: the target's change with the chart only.
+        let mut ut_chart = usize::MAX;
         loop {
             let chart = self.atlas.chart(c);
             chart.psi_inverse(&self.x_prev, &mut self.u);
-            chart.psi_inverse(&self.target, &mut self.ut);
+            if ut_chart != c {
+                chart.psi_inverse(&self.target, &mut self.ut);
+                ut_chart = c;
+            }
             let mut nd = 0.0;
             for i in 0..self.u.len() {
                 nd += (self.ut[i] - self.u[i]).powi(2);
@@ -367,10 +375,14 @@ impl Steer for AtlasSteer<'_> {
             let final_step = nd <= delta;
             let s = if final_step { 1.0 } else { delta / nd };
             for i in 0..self.u.len() {
-                self.unew[i] = self.u[i] + s * (self.ut[i] - self.u[i]);
+                self.du[i] = s * (self.ut[i] - self.u[i]);
+                self.unew[i] = self.u[i] + self.du[i];
             }
             self.projections += 1;
-            let out = chart.psi(
+            // From the last state moved along the chart: it keeps that state's offset
+            // from the tangent plane, closer to the manifold than phi(unew).
+            chart.moved(&self.x_prev, &self.du, &mut self.x_new);
+            let out = chart.psi_from(
                 self.system,
                 &self.unew,
                 &mut self.x_new,
