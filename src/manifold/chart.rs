@@ -189,13 +189,7 @@ impl Chart {
 
     /// phi(u) = x_c + Phi_c u (the tangent-plane point), into `out` (n).
     pub fn phi(&self, u: &[f64], out: &mut [f64]) {
-        let n = self.centre.len();
-        out[..n].copy_from_slice(&self.centre);
-        for (col, &uj) in self.basis.as_slice().chunks_exact(n).zip(u) {
-            for (o, c) in out[..n].iter_mut().zip(col) {
-                *o += c * uj;
-            }
-        }
+        self.moved(&self.centre, u, out);
     }
 
     /// x + Phi_c du, into `out` (n): a point moved in the chart's tangent directions.
