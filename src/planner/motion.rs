@@ -108,8 +108,10 @@ impl SegmentWalk {
         self.along(a, delta, resolution, min_parts, true, check)
     }
 
-    /// The walk of the segment from `a` by `delta`, in order or coarse to fine.
-    fn along(
+    /// The walk of the segment from `a` by `delta`: in order
+    /// ([`SegmentWalk::interior_along`]) or, with `coarse_first`, coarse to fine
+    /// ([`SegmentWalk::interior_along_coarse_first`]).
+    pub(crate) fn along(
         &mut self,
         a: &[f64],
         delta: &[f64],

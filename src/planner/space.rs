@@ -619,14 +619,10 @@ impl Space {
             factor * super::motion::segment_parts(span, self.resolution, 2)
         };
         let (ws, wrapped) = (&mut s.validity, &mut s.wrapped);
-        let valid = |_, z: &[f64]| self.valid_with(z, ws, wrapped);
-        if coarse_first {
-            s.walk
-                .interior_along_coarse_first(a, &s.delta, self.resolution, parts, valid)
-        } else {
-            s.walk
-                .interior_along(a, &s.delta, self.resolution, parts, valid)
-        }
+        s.walk
+            .along(a, &s.delta, self.resolution, parts, coarse_first, |_, z| {
+                self.valid_with(z, ws, wrapped)
+            })
     }
 
     /// Distance between two states under the metric (allocates).
