@@ -137,6 +137,13 @@ pub fn plan_fold(
             }
             stats.starts_tried += 1;
             let fold = ahead.take();
+            // A fold followed ahead that failed ends its attempt here: joined with the
+            // next end's fold, it would leave one thread idle while the other follows;
+            // the next two ends' folds are then followed together instead.
+            if let Some(Err(why)) = fold {
+                accept(Err(why), Direction::Backward, &mut stats);
+                continue;
+            }
             let cancel = Arc::new(AtomicBool::new(false));
             let spec = ahead_options(opts, &cancel);
             let (attempt, next) = rayon::join(
