@@ -130,6 +130,25 @@ fn a_declared_tolerance_of_1_is_refused() {
     );
 }
 
+/// (b2) A planner key verify does not check by, made invalid (time_limit = 0; found by
+/// `fuzz_inputs::cli_verify_refuses_mutated_plans`): the plan's record of its problem is
+/// no problem, so the file is bad input (exit 2) naming the file and the key, with or
+/// without --problem, where it was judged valid before.
+#[test]
+fn an_invalid_planner_key_the_check_does_not_use_is_refused() {
+    let (_, v) = denim_plan();
+    let mut doc = v.clone();
+    doc["problem"]["planner"]["time_limit"] = json!(0.0);
+    for extra in [&[][..], &["--problem", "problems/denim-strip.toml"][..]] {
+        let (code, out, err) = verify("time-limit-0.json", &doc, extra);
+        assert_eq!(code, 2, "{extra:?}: {out}\n{err}");
+        assert!(
+            err.contains("time-limit-0.json") && err.contains("planner.time_limit"),
+            "{extra:?}: names the file and the key: {err}"
+        );
+    }
+}
+
 /// (c) Two robot joints swapped in `robot_joints` (the states untouched): a consumer that
 /// maps values by name would drive r1_joint_u with r1_joint_r's values. Exit 2 naming both.
 #[test]

@@ -289,6 +289,10 @@ pub fn check_plan_file(
     }
     let (owned, given) = owned_limits(problem);
     refuse_looser(name, &file.problem.planner, &owned).map_err(bad)?;
+    // The plan's record of its problem must be a problem, whatever of it is then used.
+    file.problem
+        .validate()
+        .map_err(|w| bad(format!("plan file {name}: problem: {w}")))?;
     let spec = match given {
         Some(spec) => spec,
         None => {
