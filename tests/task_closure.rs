@@ -253,58 +253,6 @@ fn towel_at_0_4_has_valid_start_and_goal_states() {
     assert_eq!(start.valid + start.failures.values().sum::<usize>(), 1500);
 }
 
-/// The overlapped sampler (work begun on the first valid state while the rest project)
-/// against the plain one: the same report, `first` given the first valid state, `after`
-/// the complete report; on one thread and on two, for batches whose first valid sample
-/// comes early, late or not at all.
-#[test]
-fn overlapped_endpoint_sampling_is_the_plain_sampling() {
-    let task = towel(PathKind::Circular);
-    let same = |a: &fold_plan::task::SampleReport, b: &fold_plan::task::SampleReport| {
-        assert_eq!(a.tries, b.tries);
-        assert_eq!(a.valid, b.valid);
-        assert_eq!(a.failures, b.failures);
-        assert_eq!(a.states, b.states);
-        assert_eq!(a.limit_offenders, b.limit_offenders);
-        assert_eq!(a.collision_pairs, b.collision_pairs);
-    };
-    let mut firsts_seen = 0;
-    for threads in [1, 2] {
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .unwrap();
-        for (which, tries, seed) in [
-            (Endpoint::FoldEnd, 20, 1),
-            (Endpoint::FoldEnd, 20, 7),
-            (Endpoint::FoldEnd, 3, 5),
-            (Endpoint::GraspStart, 12, 2),
-            (Endpoint::FoldEnd, 0, 1),
-        ] {
-            let plain = task.sample_endpoint(which, tries, seed);
-            let (report, first, after) = pool.install(|| {
-                task.sample_endpoint_overlapped(
-                    which,
-                    tries,
-                    seed,
-                    |x| x.to_vec(),
-                    |r| (r.valid, r.states.clone()),
-                )
-            });
-            same(&report, &plain);
-            assert_eq!(
-                first.as_ref(),
-                plain.states.first(),
-                "{which:?} {tries} {seed}"
-            );
-            assert_eq!(after, (plain.valid, plain.states.clone()));
-            firsts_seen += usize::from(first.is_some());
-        }
-    }
-    // Both kinds of batch were met: with a first valid state and without one.
-    assert!(firsts_seen > 0 && firsts_seen < 10, "{firsts_seen}");
-}
-
 #[test]
 fn fold_out_of_reach_is_reported_not_searched() {
     let robot = Arc::new(common::clopema());

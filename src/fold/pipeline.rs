@@ -22,6 +22,7 @@ use super::plan::Plan;
 use super::shorten::{shorten_step, ShortenOptions};
 use super::trajectory::{timed_plan, StepStates};
 use super::verify::VerifyReport;
+use crate::planner::geodesic::dist;
 use crate::planner::postprocess::{thin_indices, Scan};
 use crate::planner::{max_abs_diff, Budget, Deadline};
 use crate::task::{Endpoint, FoldTask, StepKind};
@@ -90,48 +91,21 @@ pub fn plan_fold(
         if cancelled() {
             return fail(FoldFailure::Cancelled, stats);
         }
-        // Backward: from seeded states at the end of the fold. The attempts in order, the
+        // Backward: from seeded states at the end of the fold, nearest the home
+        // configuration first ([`nearest_first`]). The attempts in that order, the
         // next one's fold followed on the other thread while one is completed (used only
         // if that one fails; given up once it succeeds, so that the rest of that attempt
-        // has both threads): the plan is the sequential order's. The first attempt begins
-        // as soon as the batch's first valid end is known, while the other thread projects
-        // the rest of the batch and then follows the next end's fold.
+        // has both threads): the plan is the sequential order's.
         let t = Instant::now();
         let end_seed = opts.seed.wrapping_mul(END_SEED_STRIDE).wrapping_add(batch);
         batch += 1;
-        let per_batch = opts.backward_per_batch;
-        let cancel = Arc::new(AtomicBool::new(false));
-        let spec = ahead_options(opts, &cancel);
-        let (ends, first, (sampled, mut ahead)) = task.sample_endpoint_overlapped(
-            Endpoint::FoldEnd,
-            opts.end_batch,
-            end_seed,
-            |end| {
-                (per_batch > 0 && !out_of_time()).then(|| attempt(task, end, None, &cancel, opts))
-            },
-            |ends| {
-                let sampled = t.elapsed().as_secs_f64();
-                let next = ends
-                    .states
-                    .get(1)
-                    .filter(|_| per_batch > 1 && !out_of_time());
-                (
-                    sampled,
-                    next.and_then(|next| follow_ahead(task, next, &cancel, &spec)),
-                )
-            },
-        );
-        stats.sampling_seconds += sampled;
+        let ends = task.sample_endpoint(Endpoint::FoldEnd, opts.end_batch, end_seed);
+        stats.sampling_seconds += t.elapsed().as_secs_f64();
         stats.end_samples += ends.tries;
         stats.end_valid += ends.valid;
-        let tried: Vec<&Vec<f64>> = ends.states.iter().take(per_batch).collect();
-        if let Some(Some(attempt)) = first {
-            stats.starts_tried += 1;
-            if let Some(done) = accept(attempt, Direction::Backward, &mut stats) {
-                return Ok(done);
-            }
-        }
-        for (k, end) in tried.iter().enumerate().skip(1) {
+        let tried = nearest_first(&ends.states, task.home(), opts.backward_per_batch);
+        let mut ahead = None;
+        for (k, end) in tried.iter().enumerate() {
             if out_of_time() {
                 break;
             }
@@ -216,6 +190,24 @@ pub fn plan_fold(
         }
     };
     fail(reason, stats)
+}
+
+/// The first `count` of `ends` by the Euclidean distance of their robot joints (the first
+/// `home.len()` coordinates) from `home`, nearest first (ties in the order given). Folds
+/// followed back from the ends nearer the task's home configuration succeed far more
+/// often: towel, x_f = 0.4, seeds 1-100, the 221 ends tried in the order drawn
+/// (2026-12-25): 91 % and 80 % of those in the nearer two quarters of that distance
+/// (2.87-3.27 rad) gave a fold, 15 % and 14 % of those in the farther two (3.29-5.71 rad:
+/// arm configurations far from home, such as a turned-over wrist, whose folds run the arms
+/// into each other near p = 0.05 or while the elevations are flattened).
+fn nearest_first<'a>(ends: &'a [Vec<f64>], home: &[f64], count: usize) -> Vec<&'a [f64]> {
+    let nr = home.len();
+    let mut order: Vec<(f64, &[f64])> = ends
+        .iter()
+        .map(|x| (dist(&x[..nr], home), x.as_slice()))
+        .collect();
+    order.sort_by(|a, b| a.0.total_cmp(&b.0));
+    order.into_iter().take(count).map(|(_, x)| x).collect()
 }
 
 /// One backward attempt from `end`: its fold (`fold`, if followed ahead, else followed
@@ -601,3 +593,27 @@ pub const KNOT_SPACING: f64 = 0.25;
 /// Largest ||F|| on the chord between two knots of a closed-chain step (m, rad): 1 cm,
 /// so that projecting the spline's samples moves them little.
 pub const KNOT_RESIDUAL: f64 = 1e-2;
+
+#[cfg(test)]
+mod tests {
+    use super::nearest_first;
+
+    /// Nearest home first by the robot joints alone (the last coordinate, a virtual one,
+    /// would reverse the order), ties in the order given, at most `count`.
+    #[test]
+    fn fold_ends_are_tried_nearest_home_first() {
+        let home = [0.0, 0.0];
+        let ends = vec![
+            vec![3.0, 0.0, 0.0],
+            vec![0.0, 1.0, 9.0],
+            vec![2.0, 0.0, 1.0],
+            vec![-1.0, 0.0, 5.0],
+            vec![0.0, 4.0, 2.0],
+        ];
+        let order = nearest_first(&ends, &home, 4);
+        let expect: Vec<&[f64]> = vec![&ends[1], &ends[3], &ends[2], &ends[0]];
+        assert_eq!(order, expect);
+        assert_eq!(nearest_first(&ends, &home, 9).len(), 5);
+        assert!(nearest_first(&[], &home, 4).is_empty());
+    }
+}
