@@ -2,6 +2,8 @@
 //! plan states sampled from it.
 
 use super::*;
+use crate::task::TaskScratch;
+use rayon::prelude::*;
 
 /// A step's smooth path, its grid and its timing.
 pub(super) struct Piece {
@@ -338,31 +340,49 @@ pub(super) fn build_piece<'a>(
         }
         grid.push(s[k + 1]);
     }
-    for &g in &grid {
-        let x = piece.state_at(task, g, sc);
-        piece.grid_states.push(x);
-    }
+    // Each grid state is its own projection (from the spline's point): on both threads,
+    // the same states as one at a time.
+    let n = piece.knot_states[0].len();
+    let states: Vec<Vec<f64>> = grid
+        .par_iter()
+        .with_min_len(GRID_CHUNK)
+        .map_init(|| Scratch::new(n), |sc, &g| piece.state_at(task, g, sc))
+        .collect();
+    piece.grid_states = states;
     // Where the chord between two grid states leaves the manifold by more than half the
     // segment tolerance at its quarter points (the path curves fast there), the interval
     // is halved, up to four times.
     if piece.closed {
-        let mut ts = task.scratch();
-        let mut mid = vec![0.0; piece.grid_states[0].len()];
-        let mut i = 0;
-        let mut depth = vec![0u8; grid.len()];
-        while i + 1 < grid.len() {
-            let (a, b) = (&piece.grid_states[i], &piece.grid_states[i + 1]);
-            let far = [0.25, 0.5, 0.75].iter().any(|&u| {
+        let far = |a: &[f64], b: &[f64], (ts, mid): &mut (TaskScratch, Vec<f64>)| {
+            [0.25, 0.5, 0.75].iter().any(|&u| {
                 for (m, (x, y)) in mid.iter_mut().zip(a.iter().zip(b)) {
                     *m = x + u * (y - x);
                 }
-                task.residual(&mid, &mut ts) > 0.5 * segment_tolerance
-            });
+                task.residual(mid, ts) > 0.5 * segment_tolerance
+            })
+        };
+        let buffers = || (task.scratch(), vec![0.0; n]);
+        // The first grid's intervals tested on both threads; an interval's test depends
+        // on its ends alone, so the halvings below are those of testing one at a time.
+        let gs = &piece.grid_states;
+        let mut known: Vec<Option<bool>> = (0..grid.len() - 1)
+            .into_par_iter()
+            .with_min_len(GRID_CHUNK)
+            .map_init(buffers, |b, i| Some(far(&gs[i], &gs[i + 1], b)))
+            .collect();
+        let mut b = buffers();
+        let mut i = 0;
+        let mut depth = vec![0u8; grid.len()];
+        while i + 1 < grid.len() {
+            let (a, c) = (&piece.grid_states[i], &piece.grid_states[i + 1]);
+            let far = known[i].unwrap_or_else(|| far(a, c, &mut b));
             if depth[i] < 4 && far {
                 let g = 0.5 * (grid[i] + grid[i + 1]);
                 let x = piece.state_at(task, g, sc);
                 grid.insert(i + 1, g);
                 piece.grid_states.insert(i + 1, x);
+                known[i] = None;
+                known.insert(i + 1, None);
                 depth[i] += 1;
                 let d = depth[i];
                 depth.insert(i + 1, d);
@@ -383,6 +403,10 @@ pub(super) fn build_piece<'a>(
     piece.grid = grid;
     Ok(piece)
 }
+
+/// Grid states a thread projects at least, in one go, when a piece's grid is projected on
+/// several threads (below that, the split costs more than it saves).
+const GRID_CHUNK: usize = 16;
 
 /// Times a piece from rest to rest: TOPP-RA under the joint limits and, while a gripper
 /// holds the garment, the tool-speed limit (sdot <= v_tool / |dp/ds| for every tool
