@@ -82,3 +82,48 @@ fn shortening_the_fold_keeps_every_check_and_moves_less() {
     assert!(shortcut < 0.9 * planned, "{shortcut} against {planned}");
     assert!(relaxed < shortcut, "{relaxed} against {shortcut}");
 }
+
+/// With a free end, `at_end` runs on the relaxed last state beside the last joins: it is
+/// given exactly the state the shortened fold ends at whenever that end moved, its result
+/// comes back with that state, and the shortened states are those of a no-op `at_end`.
+#[test]
+fn the_step_after_a_moved_end_starts_where_the_shortened_fold_ends() {
+    use fold_plan::fold::shorten::{shorten_step, ShortenOptions};
+    let t = towel();
+    let mut opts = FoldPlanOptions::from_task(&t).with_seed(2);
+    opts.max_batches = Some(10);
+    opts.time_limit = 600.0;
+    opts.shortcuts = 0;
+    opts.relax_sweeps = 0;
+    let (plan, _, _) = plan_fold(&t, &opts, None).expect("the towel plans");
+    let fold: Vec<Vec<f64>> = plan
+        .step_states(StepKind::Fold)
+        .map(|(_, s)| s.x.clone())
+        .collect();
+    let mut moved = 0;
+    for seed in 0..4 {
+        let o = ShortenOptions {
+            attempts: 50,
+            sweeps: 30,
+            free_end: true,
+            max_joint_step: opts.verify.max_joint_step,
+            seed,
+        };
+        let (plain, none) = shorten_step(&t, StepKind::Fold, fold.clone(), &o, &|| false, |_| ());
+        let (short, ahead) = shorten_step(&t, StepKind::Fold, fold.clone(), &o, &|| false, |e| {
+            e.to_vec()
+        });
+        assert_eq!(plain, short, "seed {seed}: at_end changes nothing");
+        assert_eq!(
+            none.map(|(e, ())| e),
+            ahead.as_ref().map(|(e, _)| e.clone())
+        );
+        let end = short.last().unwrap();
+        if end != fold.last().unwrap() {
+            moved += 1;
+            let (e, given) = ahead.expect("a moved end runs at_end");
+            assert_eq!((&e, &given), (end, end), "seed {seed}");
+        }
+    }
+    assert!(moved > 0, "the relaxation moved no end in four seeds");
+}

@@ -487,15 +487,19 @@ fn shorten_fold(
         max_joint_step: opts.verify.max_joint_step,
         seed: opts.seed,
     };
-    let short = shorten_step(task, StepKind::Fold, fold.to_vec(), &o, &|| {
-        abandon.load(Ordering::Relaxed) || opts.deadline.passed()
-    });
+    let release = |end: &[f64]| follow(task, task.step(StepKind::Release), end, &opts.follow);
+    // The release from a moved end is followed beside the relaxation's last joins.
+    let stop = || abandon.load(Ordering::Relaxed) || opts.deadline.passed();
+    let (short, ahead) = shorten_step(task, StepKind::Fold, fold.to_vec(), &o, &stop, release);
     let end = short.last().expect("a step has states");
     if Some(end) == fold.last() {
         return Some((short, None));
     }
-    let release = follow(task, task.step(StepKind::Release), end, &opts.follow).ok()?;
-    Some((short, Some(release)))
+    let release = match ahead {
+        Some((e, r)) if e == *end => r,
+        _ => release(end),
+    };
+    Some((short, Some(release.ok()?)))
 }
 
 /// The plan from its closed-chain parts, timed and verified: the approach from the task's

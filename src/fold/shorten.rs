@@ -409,31 +409,41 @@ impl<'a> Lines<'a> {
     }
 }
 
+/// What [`shorten_step`]'s `at_end` gave, with the moved last state it was given.
+pub type AtEnd<T> = Option<(Vec<f64>, T)>;
+
 /// The states of step `kind`, shortened by up to `opts.attempts` shortcuts and then
-/// `opts.sweeps` sweeps of the waypoint relaxation; the first and last state stay. Once
-/// `stop` says so (looked at before each shortcut and each sweep), the states as given.
-pub fn shorten_step(
+/// `opts.sweeps` sweeps of the waypoint relaxation; the first and last state stay (but
+/// for the last with `opts.free_end`). Once `stop` says so (looked at before each shortcut
+/// and each sweep), the states as given.
+///
+/// Where the relaxation moved the last state, `at_end` is run on it beside the joins of
+/// the waypoints (for the step that follows from there); returned with that state, which
+/// the states end at unless a join took it back. The states do not depend on `at_end`.
+pub fn shorten_step<T: Send>(
     task: &FoldTask,
     kind: StepKind,
     states: Vec<Vec<f64>>,
     opts: &ShortenOptions,
     stop: &dyn Fn() -> bool,
-) -> Vec<Vec<f64>> {
+    at_end: impl FnOnce(&[f64]) -> T + Send,
+) -> (Vec<Vec<f64>>, AtEnd<T>) {
     let step = task.step(kind);
     if !step.closed || states.len() < 3 {
-        return states;
+        return (states, None);
     }
     let mut lines = Lines::new(task, step, &states[0], opts.max_joint_step);
     let Some(path) = shortcut(&mut lines, states.clone(), opts, stop) else {
-        return states;
+        return (states, None);
     };
     if opts.sweeps == 0 {
-        return path;
+        return (path, None);
     }
-    match relax(&mut lines, &path, opts.sweeps, opts.free_end, stop) {
-        _ if stop() => states,
-        Some(relaxed) => relaxed,
-        None => path,
+    let (relaxed, ahead) = relax(&mut lines, &path, opts.sweeps, opts.free_end, stop, at_end);
+    match relaxed {
+        _ if stop() => (states, None),
+        Some(relaxed) => (relaxed, ahead),
+        None => (path, None),
     }
 }
 
@@ -591,13 +601,14 @@ fn relax_moves(
 /// (progress and locks held). Where two relaxed waypoints cannot be joined, both go back
 /// to where they were (and the path between unmoved neighbours is the path as it was), so
 /// the result is the relaxation of as many waypoints as keep every check.
-fn relax(
+fn relax<T: Send>(
     lines: &mut Lines,
     path: &[Vec<f64>],
     sweeps: usize,
     free_end: bool,
     cancelled: &dyn Fn() -> bool,
-) -> Option<Vec<Vec<f64>>> {
+    at_end: impl FnOnce(&[f64]) -> T + Send,
+) -> (Option<Vec<Vec<f64>>>, AtEnd<T>) {
     let nr = lines.nr;
     let task = lines.task;
     // Waypoints: from each, the last state within the spacing.
@@ -611,7 +622,7 @@ fn relax(
     }
     let n = at.len();
     if n < 3 {
-        return None;
+        return (None, None);
     }
     let mut w: Vec<Vec<f64>> = at.iter().map(|&i| path[i].clone()).collect();
     let mut moved = vec![false; n];
@@ -623,7 +634,7 @@ fn relax(
     let mut last_length = joint_length(&w, nr);
     for _ in 0..sweeps {
         if cancelled() {
-            return None;
+            return (None, None);
         }
         let mut any = false;
         // Red-black: the odd waypoints, then the even ones. Waypoints of one parity have
@@ -660,9 +671,10 @@ fn relax(
         last_length = length;
     }
     // Join the waypoints; a pair that cannot be joined goes back, and its neighbours'
-    // joins are made again.
+    // joins are made again. Beside them, `at_end` on a moved last waypoint.
     let mut joins: Vec<Option<Vec<Vec<f64>>>> = vec![None; n - 1];
-    loop {
+    let end = moved[n - 1].then(|| w[n - 1].clone());
+    let join_all = || loop {
         let mut back = false;
         for k in 0..n - 1 {
             if joins[k].is_some() {
@@ -691,11 +703,20 @@ fn relax(
         if !back {
             break;
         }
-    }
+    };
+    let ((), ahead) = rayon::join(join_all, || {
+        end.map(|e| {
+            let t = at_end(&e);
+            (e, t)
+        })
+    });
     let mut out = vec![w[0].clone()];
     for (k, join) in joins.into_iter().enumerate() {
         out.extend(join.expect("every pair joined"));
         out.push(w[k + 1].clone());
     }
-    (joint_length(&out, nr) < joint_length(path, nr)).then_some(out)
+    (
+        (joint_length(&out, nr) < joint_length(path, nr)).then_some(out),
+        ahead,
+    )
 }
