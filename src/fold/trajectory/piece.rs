@@ -405,7 +405,7 @@ pub(super) fn build_piece<'a>(
 }
 
 /// Grid states a thread projects at least, in one go, when a piece's grid is projected on
-/// several threads (below that, the split costs more than it saves).
+/// several threads (a choice to keep the splits few; not measured against other values).
 const GRID_CHUNK: usize = 16;
 
 /// Times a piece from rest to rest: TOPP-RA under the joint limits and, while a gripper
