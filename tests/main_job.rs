@@ -132,10 +132,12 @@ fn without_timing(mut v: serde_json::Value) -> String {
     serde_json::to_string(&v).unwrap()
 }
 
-/// The search works on several threads (end samples projected in parallel, the next
-/// backward attempt's fold followed while one is completed, the two halves of an attempt
-/// side by side): the plan must be the same on one thread as on three. Towel seed 2: its
-/// first backward attempt fails, so the attempt that succeeds is the one followed ahead.
+/// The search works on several threads (end samples projected in parallel, an attempt's
+/// release and the next backward attempt's fold followed while one is completed, the two
+/// halves of an attempt side by side): the plan must be the same on one thread as on
+/// three. Towel seed 3: its first backward attempt fails in its release and its second
+/// while flattening the elevations, so the attempt that succeeds is one followed ahead,
+/// and the failures recorded come from both threads.
 #[test]
 fn the_plan_does_not_depend_on_the_number_of_threads() {
     let plans: Vec<String> = ["1", "3"]
@@ -150,7 +152,7 @@ fn the_plan_does_not_depend_on_the_number_of_threads() {
                     "--fold",
                     "x_f=0.4",
                     "--seed",
-                    "2",
+                    "3",
                     "--time-limit",
                     "60",
                     "--quiet",

@@ -8,7 +8,7 @@
 
 use std::collections::BTreeMap;
 use std::sync::atomic::{AtomicBool, Ordering};
-use std::sync::Arc;
+use std::sync::{Arc, OnceLock};
 use std::time::Instant;
 
 use super::approach::free_motion;
@@ -92,10 +92,11 @@ pub fn plan_fold(
             return fail(FoldFailure::Cancelled, stats);
         }
         // Backward: from seeded states at the end of the fold, nearest the home
-        // configuration first ([`nearest_first`]). The attempts in that order, the
-        // next one's fold followed on the other thread while one is completed (used only
-        // if that one fails; given up once it succeeds, so that the rest of that attempt
-        // has both threads): the plan is the sequential order's.
+        // configuration first ([`nearest_first`]). The attempts in that order; on the
+        // other thread while one is completed, its release (which needs only its end) and
+        // then the next one's fold (used only if that one fails; given up once it
+        // succeeds, so that the rest of that attempt has both threads): the plan is the
+        // sequential order's.
         let t = Instant::now();
         let end_seed = opts.seed.wrapping_mul(END_SEED_STRIDE).wrapping_add(batch);
         batch += 1;
@@ -120,9 +121,13 @@ pub fn plan_fold(
             }
             let cancel = Arc::new(AtomicBool::new(false));
             let spec = ahead_options(opts, &cancel);
+            let release = OnceLock::new();
             let (attempt, next) = rayon::join(
-                || attempt(task, end, fold, &cancel, opts),
-                || follow_ahead(task, tried.get(k + 1)?, &cancel, &spec),
+                || attempt(task, end, fold, &release, &cancel, opts),
+                || {
+                    release.get_or_init(|| follow_release(task, end, opts));
+                    follow_ahead(task, tried.get(k + 1)?, &cancel, &spec)
+                },
             );
             if let Some(done) = accept(attempt, Direction::Backward, &mut stats) {
                 return Ok(done);
@@ -211,18 +216,26 @@ fn nearest_first<'a>(ends: &'a [Vec<f64>], home: &[f64], count: usize) -> Vec<&'
 }
 
 /// One backward attempt from `end`: its fold (`fold`, if followed ahead, else followed
-/// now), then [`complete_from_end`]. `cancel` is set once the fold is known to succeed,
-/// which stops the next end's fold followed ahead ([`follow_ahead`]).
+/// now), then [`complete_from_end`] with the release from `end` (`release`, where the
+/// other thread has followed it or is following it, else followed when needed).
+/// `cancel` is set once the fold is known to succeed, which stops the next end's fold
+/// followed ahead ([`follow_ahead`]).
 fn attempt(
     task: &Arc<FoldTask>,
     end: &[f64],
     fold: Option<Result<States, AttemptFailure>>,
+    release: &OnceLock<Result<States, AttemptFailure>>,
     cancel: &AtomicBool,
     opts: &FoldPlanOptions,
 ) -> Result<(Plan, VerifyReport), AttemptFailure> {
     let fold = fold.unwrap_or_else(|| fold_from_end(task, end, opts));
     cancel.store(fold.is_ok(), Ordering::Relaxed);
-    fold.and_then(|fold| complete_from_end(task, fold, opts))
+    let release = || {
+        release
+            .get_or_init(|| follow_release(task, end, opts))
+            .clone()
+    };
+    fold.and_then(|fold| complete_from_end(task, fold, release, opts))
 }
 
 /// The options of a fold followed ahead: its continuation stops once `cancel` is set.
@@ -296,11 +309,12 @@ fn fold_from_end(
 }
 
 /// The rest of an attempt backwards from the fold's end, once its fold is known
-/// ([`fold_from_end`]): the grasp followed back to d_f = 0, then the release forwards and
-/// the approach ([`complete`]).
+/// ([`fold_from_end`]): the grasp followed back to d_f = 0, then the release (`release`,
+/// from the fold's end) and the approach ([`complete`]).
 fn complete_from_end(
     task: &Arc<FoldTask>,
     fold: States,
+    release: impl FnOnce() -> Result<States, AttemptFailure> + Send,
     opts: &FoldPlanOptions,
 ) -> Result<(Plan, VerifyReport), AttemptFailure> {
     let grasp_end = fold[0].clone();
@@ -319,19 +333,19 @@ fn complete_from_end(
         grasp.reverse();
         Ok(grasp)
     };
-    complete(task, fold, None, opts, grasp)
+    complete(task, fold, |_: &[Vec<f64>]| release(), opts, grasp)
 }
 
 /// The rest of an attempt once its fold is known, on two threads: the grasp states
-/// (`grasp`, d_f = 0 first), the release (`release`, or followed from the fold's end)
-/// and the approach to the grasp on one; the fold's shortening on the other (it needs
-/// the release only where the shortened fold ends where the fold did). A failure on the
+/// (`grasp`, d_f = 0 first), the release (`release`, given the fold) and the approach to
+/// the grasp on one; the fold's shortening on the other (it needs the release only where
+/// the shortened fold ends where the fold did). A failure on the
 /// first side stops the shortening; the failures come in the sequential order: the
 /// grasp's, the release's, then the approach's. Then [`finish`].
 fn complete(
     task: &Arc<FoldTask>,
     fold: States,
-    release: Option<States>,
+    release: impl FnOnce(&[Vec<f64>]) -> Result<States, AttemptFailure> + Send,
     opts: &FoldPlanOptions,
     grasp: impl FnOnce() -> Result<States, AttemptFailure> + Send,
 ) -> Result<(Plan, VerifyReport), AttemptFailure> {
@@ -339,10 +353,7 @@ fn complete(
     let (front, shortened) = rayon::join(
         || {
             let grasp = abandoning(grasp(), abandon)?;
-            let release = match release {
-                Some(r) => r,
-                None => abandoning(release_from(task, &fold, opts), abandon)?,
-            };
+            let release = abandoning(release(&fold), abandon)?;
             let approach = abandoning(approach_to(task, &grasp[0], opts), abandon)?;
             Ok((grasp, release, approach))
         },
@@ -406,7 +417,8 @@ fn plan_from(
             })?,
         },
     };
-    complete(task, fold, None, opts, || Ok(grasp))
+    let release = |fold: &[Vec<f64>]| release_from(task, fold, opts);
+    complete(task, fold, release, opts, || Ok(grasp))
 }
 
 /// `r`, with `abandon` set if it is a failure (the other thread of the attempt then stops
@@ -443,14 +455,17 @@ fn release_from(
     fold: &[Vec<f64>],
     opts: &FoldPlanOptions,
 ) -> Result<Vec<Vec<f64>>, AttemptFailure> {
-    let release_start = fold.last().cloned().expect("follow returns the start");
-    follow(
-        task,
-        task.step(StepKind::Release),
-        &release_start,
-        &opts.follow,
-    )
-    .map_err(follow_failure(FollowPart::Release))
+    follow_release(task, fold.last().expect("follow returns the start"), opts)
+}
+
+/// The release followed from `end`, a state at the end of the fold.
+fn follow_release(
+    task: &FoldTask,
+    end: &[f64],
+    opts: &FoldPlanOptions,
+) -> Result<Vec<Vec<f64>>, AttemptFailure> {
+    follow(task, task.step(StepKind::Release), end, &opts.follow)
+        .map_err(follow_failure(FollowPart::Release))
 }
 
 /// The free-space approach from the task's home configuration to `grasp_start`.
@@ -515,7 +530,13 @@ pub fn assemble(
     release: Vec<Vec<f64>>,
     opts: &FoldPlanOptions,
 ) -> Result<(Plan, VerifyReport), AttemptFailure> {
-    complete(task, fold, Some(release), opts, || Ok(grasp))
+    complete(
+        task,
+        fold,
+        move |_: &[Vec<f64>]| Ok(release),
+        opts,
+        || Ok(grasp),
+    )
 }
 
 /// Times and verifies the parts: the shortened fold if it can be timed into a plan that
