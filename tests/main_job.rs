@@ -132,40 +132,73 @@ fn without_timing(mut v: serde_json::Value) -> String {
     serde_json::to_string(&v).unwrap()
 }
 
+/// The main job's plan file for the towel at x_f = 0.4, `seed`, on `threads` threads.
+fn towel_plan(seed: &str, threads: &str) -> serde_json::Value {
+    let out = tmp(&format!("towel-seed-{seed}-threads-{threads}.json"));
+    let status = bin()
+        .env("RAYON_NUM_THREADS", threads)
+        .args([
+            "--robot",
+            "robots/clopema.urdf",
+            "--fold",
+            "x_f=0.4",
+            "--seed",
+            seed,
+            "--time-limit",
+            "60",
+            "--quiet",
+            "--out",
+            out.to_str().unwrap(),
+        ])
+        .status()
+        .expect("fold-plan runs");
+    assert!(
+        status.success(),
+        "seed {seed}, {threads} thread(s): {status}"
+    );
+    serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap()
+}
+
 /// The search works on several threads (end samples projected in parallel, an attempt's
-/// release and the next backward attempt's fold followed while one is completed, the two
-/// halves of an attempt side by side): the plan must be the same on one thread as on
-/// three. Towel seed 3: its first backward attempt fails in its release and its second
-/// while flattening the elevations, so the attempt that succeeds is one followed ahead,
-/// and the failures recorded come from both threads.
+/// release and the next backward attempt's release and fold followed while one follows
+/// its fold, the two halves of an attempt side by side): the plan must be the same on one
+/// thread as on three. Towel seed 3: its first backward attempt fails in its release and
+/// its second while flattening the elevations, so the attempt that succeeds is one
+/// followed ahead, and the failures recorded come from both threads.
 #[test]
 fn the_plan_does_not_depend_on_the_number_of_threads() {
     let plans: Vec<String> = ["1", "3"]
         .iter()
-        .map(|threads| {
-            let out = tmp(&format!("towel-threads-{threads}.json"));
-            let status = bin()
-                .env("RAYON_NUM_THREADS", threads)
-                .args([
-                    "--robot",
-                    "robots/clopema.urdf",
-                    "--fold",
-                    "x_f=0.4",
-                    "--seed",
-                    "3",
-                    "--time-limit",
-                    "60",
-                    "--quiet",
-                    "--out",
-                    out.to_str().unwrap(),
-                ])
-                .status()
-                .expect("fold-plan runs");
-            assert!(status.success(), "{threads} thread(s): {status}");
-            without_timing(serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap())
-        })
+        .map(|threads| without_timing(towel_plan("3", threads)))
         .collect();
     assert!(plans[0] == plans[1], "the plans differ");
+}
+
+/// A backward attempt's release needs only its end, so it comes first: where it fails,
+/// the attempt is dropped for it, and the fold followed from the same end on the other
+/// thread meanwhile is stopped. Towel seed 27: the releases of its first three ends fail
+/// (their folds, followed to the end, ran the arms into each other near p = 0.04, which
+/// is what was recorded before); the reasons are the same on one thread as on three.
+#[test]
+fn an_attempt_whose_release_fails_is_dropped_for_its_release() {
+    let dropped: Vec<Vec<String>> = ["1", "3"]
+        .iter()
+        .map(|threads| {
+            let plan = towel_plan("27", threads);
+            let list = plan["planner"]["dropped"].as_array().unwrap();
+            list.iter()
+                .map(|d| d.as_str().unwrap().to_string())
+                .collect()
+        })
+        .collect();
+    assert_eq!(
+        dropped[0], dropped[1],
+        "the reasons differ with the threads"
+    );
+    assert_eq!(dropped[0].len(), 3, "{:?}", dropped[0]);
+    for why in &dropped[0] {
+        assert!(why.starts_with("release stopped"), "{why}");
+    }
 }
 
 #[test]

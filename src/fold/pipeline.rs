@@ -12,7 +12,7 @@ use std::sync::{Arc, OnceLock};
 use std::time::Instant;
 
 use super::approach::free_motion;
-use super::continuation::{follow, follow_coordinate, FollowFailure};
+use super::continuation::{follow, follow_coordinate, FollowFailure, FollowOptions};
 use super::failure::{
     AttemptFailure, BudgetStop, Direction, FoldFailure, FoldPlanFailure, FoldPlanStats, FollowPart,
 };
@@ -92,11 +92,11 @@ pub fn plan_fold(
             return fail(FoldFailure::Cancelled, stats);
         }
         // Backward: from seeded states at the end of the fold, nearest the home
-        // configuration first ([`nearest_first`]). The attempts in that order; on the
-        // other thread while one is completed, its release (which needs only its end) and
-        // then the next one's fold (used only if that one fails; given up once it
-        // succeeds, so that the rest of that attempt has both threads): the plan is the
-        // sequential order's.
+        // configuration first ([`nearest_first`]). The attempts in that order, each its
+        // release first (it needs only its end) and then its fold; on the other thread
+        // while one follows its fold, its release and then the next one's release and
+        // fold (used only if this attempt fails; given up once its fold succeeds, so that
+        // the rest of the attempt has both threads): the plan is the sequential order's.
         let t = Instant::now();
         let end_seed = opts.seed.wrapping_mul(END_SEED_STRIDE).wrapping_add(batch);
         batch += 1;
@@ -105,27 +105,38 @@ pub fn plan_fold(
         stats.end_samples += ends.tries;
         stats.end_valid += ends.valid;
         let tried = nearest_first(&ends.states, task.home(), opts.backward_per_batch);
-        let mut ahead = None;
+        let mut ahead: Option<Ahead> = None;
         for (k, end) in tried.iter().enumerate() {
             if out_of_time() {
                 break;
             }
             stats.starts_tried += 1;
-            let fold = ahead.take();
-            // A fold followed ahead that failed ends its attempt here: joined with the
-            // next end's fold, it would leave one thread idle while the other follows;
-            // the next two ends' folds are then followed together instead.
-            if let Some(Err(why)) = fold {
+            // A release or fold followed ahead that failed ends its attempt here: joined
+            // with the next end's fold, it would leave one thread idle while the other
+            // follows; the next two ends' folds are then followed together instead.
+            let known = ahead.take();
+            if let Some(Err(why)) = known.as_ref().map(Ahead::outcome) {
                 accept(Err(why), Direction::Backward, &mut stats);
                 continue;
             }
+            let release = OnceLock::new();
+            let fold = known.and_then(|a| {
+                let _ = release.set(a.release);
+                a.fold
+            });
             let cancel = Arc::new(AtomicBool::new(false));
             let spec = ahead_options(opts, &cancel);
-            let release = OnceLock::new();
+            let doomed = Arc::new(AtomicBool::new(false));
             let (attempt, next) = rayon::join(
-                || attempt(task, end, fold, &release, &cancel, opts),
+                || attempt(task, end, fold, &release, &doomed, &cancel, opts),
                 || {
-                    release.get_or_init(|| follow_release(task, end, opts));
+                    if release
+                        .get_or_init(|| follow_release(task, end, opts))
+                        .is_err()
+                    {
+                        doomed.store(true, Ordering::Relaxed);
+                        return None;
+                    }
                     follow_ahead(task, tried.get(k + 1)?, &cancel, &spec)
                 },
             );
@@ -215,27 +226,48 @@ fn nearest_first<'a>(ends: &'a [Vec<f64>], home: &[f64], count: usize) -> Vec<&'
     order.into_iter().take(count).map(|(_, x)| x).collect()
 }
 
-/// One backward attempt from `end`: its fold (`fold`, if followed ahead, else followed
-/// now), then [`complete_from_end`] with the release from `end` (`release`, where the
-/// other thread has followed it or is following it, else followed when needed).
-/// `cancel` is set once the fold is known to succeed, which stops the next end's fold
-/// followed ahead ([`follow_ahead`]).
+/// One backward attempt from `end`: its release from `end` (`release`, where the other
+/// thread has followed it or is following it, else followed here), which fails the
+/// attempt if it fails; its fold (`fold`, if followed ahead, else followed now; stopped
+/// once `doomed` is set, which the other thread does when the release fails), then
+/// [`complete_from_end`]. `cancel` is set once the fold is known to succeed, which stops
+/// the next end's fold followed ahead ([`follow_ahead`]).
 fn attempt(
     task: &Arc<FoldTask>,
     end: &[f64],
     fold: Option<Result<States, AttemptFailure>>,
     release: &OnceLock<Result<States, AttemptFailure>>,
+    doomed: &Arc<AtomicBool>,
     cancel: &AtomicBool,
     opts: &FoldPlanOptions,
 ) -> Result<(Plan, VerifyReport), AttemptFailure> {
-    let fold = fold.unwrap_or_else(|| fold_from_end(task, end, opts));
-    cancel.store(fold.is_ok(), Ordering::Relaxed);
-    let release = || {
-        release
-            .get_or_init(|| follow_release(task, end, opts))
-            .clone()
-    };
-    fold.and_then(|fold| complete_from_end(task, fold, release, opts))
+    let fold = fold.unwrap_or_else(|| fold_from_end(task, end, &ahead_options(opts, doomed)));
+    // The release's outcome first: a fold stopped because the release failed is never
+    // the reason, and the reason does not depend on which thread knew it first.
+    let release = release
+        .get_or_init(|| follow_release(task, end, opts))
+        .clone();
+    cancel.store(fold.is_ok() && release.is_ok(), Ordering::Relaxed);
+    let release = release?;
+    fold.and_then(|fold| complete_from_end(task, fold, || Ok(release), opts))
+}
+
+/// A backward attempt's release and fold, followed ahead ([`follow_ahead`]); no fold
+/// where the release failed.
+struct Ahead {
+    release: Result<States, AttemptFailure>,
+    fold: Option<Result<States, AttemptFailure>>,
+}
+
+impl Ahead {
+    /// Its failure, the release's first; Ok where both succeeded.
+    fn outcome(&self) -> Result<(), AttemptFailure> {
+        self.release.as_ref().map_err(Clone::clone)?;
+        match &self.fold {
+            Some(Err(why)) => Err(why.clone()),
+            _ => Ok(()),
+        }
+    }
 }
 
 /// The options of a fold followed ahead: its continuation stops once `cancel` is set.
@@ -245,20 +277,39 @@ fn ahead_options(opts: &FoldPlanOptions, cancel: &Arc<AtomicBool>) -> FoldPlanOp
     spec
 }
 
-/// The fold from `next` followed ahead, while the attempt before it runs on the other
-/// thread: not begun once that attempt has its fold (`cancel` set; a busy pool runs this
-/// late), and not kept if cancelled on the way.
+/// The release and then (if the release succeeds) the fold from `next` followed ahead,
+/// while the attempt before it runs on the other thread: not begun once that attempt has
+/// its fold (`cancel` set; a busy pool runs this late), and not kept if cancelled on the
+/// way.
 fn follow_ahead(
     task: &FoldTask,
     next: &[f64],
     cancel: &AtomicBool,
     spec: &FoldPlanOptions,
-) -> Option<Result<States, AttemptFailure>> {
+) -> Option<Ahead> {
     if cancel.load(Ordering::Relaxed) {
         return None;
     }
+    // The release is not cancelled (`spec` only stops the fold): it is the attempt's.
+    let opts = FoldPlanOptions {
+        follow: FollowOptions {
+            cancel: None,
+            ..spec.follow.clone()
+        },
+        ..spec.clone()
+    };
+    let release = follow_release(task, next, &opts);
+    if release.is_err() {
+        return Some(Ahead {
+            release,
+            fold: None,
+        });
+    }
     let fold = fold_from_end(task, next, spec);
-    (fold.is_ok() || !cancel.load(Ordering::Relaxed)).then_some(fold)
+    (fold.is_ok() || !cancel.load(Ordering::Relaxed)).then_some(Ahead {
+        release,
+        fold: Some(fold),
+    })
 }
 
 fn follow_failure(part: FollowPart) -> impl Fn(FollowFailure) -> AttemptFailure {
