@@ -12,7 +12,7 @@ use std::sync::{Arc, OnceLock};
 use std::time::Instant;
 
 use super::approach::free_motion;
-use super::continuation::{follow, follow_coordinate, FollowFailure, FollowOptions};
+use super::continuation::{follow, follow_coordinate, FollowFailure};
 use super::failure::{
     AttemptFailure, BudgetStop, Direction, FoldFailure, FoldPlanFailure, FoldPlanStats, FollowPart,
 };
@@ -125,7 +125,7 @@ pub fn plan_fold(
                 a.fold
             });
             let cancel = Arc::new(AtomicBool::new(false));
-            let spec = ahead_options(opts, &cancel);
+            let spec = stopped_by(opts, &cancel);
             let doomed = Arc::new(AtomicBool::new(false));
             let (attempt, next) = rayon::join(
                 || attempt(task, end, fold, &release, &doomed, &cancel, opts),
@@ -137,7 +137,7 @@ pub fn plan_fold(
                         doomed.store(true, Ordering::Relaxed);
                         return None;
                     }
-                    follow_ahead(task, tried.get(k + 1)?, &cancel, &spec)
+                    follow_ahead(task, tried.get(k + 1)?, &cancel, opts, &spec)
                 },
             );
             if let Some(done) = accept(attempt, Direction::Backward, &mut stats) {
@@ -230,8 +230,8 @@ fn nearest_first<'a>(ends: &'a [Vec<f64>], home: &[f64], count: usize) -> Vec<&'
 /// thread has followed it or is following it, else followed here), which fails the
 /// attempt if it fails; its fold (`fold`, if followed ahead, else followed now; stopped
 /// once `doomed` is set, which the other thread does when the release fails), then
-/// [`complete_from_end`]. `cancel` is set once the fold is known to succeed, which stops
-/// the next end's fold followed ahead ([`follow_ahead`]).
+/// [`complete_from_end`]. `cancel` is set once the release and the fold are known to
+/// succeed, which stops the next end's fold followed ahead ([`follow_ahead`]).
 fn attempt(
     task: &Arc<FoldTask>,
     end: &[f64],
@@ -241,7 +241,7 @@ fn attempt(
     cancel: &AtomicBool,
     opts: &FoldPlanOptions,
 ) -> Result<(Plan, VerifyReport), AttemptFailure> {
-    let fold = fold.unwrap_or_else(|| fold_from_end(task, end, &ahead_options(opts, doomed)));
+    let fold = fold.unwrap_or_else(|| fold_from_end(task, end, &stopped_by(opts, doomed)));
     // The release's outcome first: a fold stopped because the release failed is never
     // the reason, and the reason does not depend on which thread knew it first.
     let release = release
@@ -249,7 +249,7 @@ fn attempt(
         .clone();
     cancel.store(fold.is_ok() && release.is_ok(), Ordering::Relaxed);
     let release = release?;
-    fold.and_then(|fold| complete_from_end(task, fold, || Ok(release), opts))
+    fold.and_then(|fold| complete_from_end(task, fold, release, opts))
 }
 
 /// A backward attempt's release and fold, followed ahead ([`follow_ahead`]); no fold
@@ -270,35 +270,29 @@ impl Ahead {
     }
 }
 
-/// The options of a fold followed ahead: its continuation stops once `cancel` is set.
-fn ahead_options(opts: &FoldPlanOptions, cancel: &Arc<AtomicBool>) -> FoldPlanOptions {
+/// `opts` with continuations that stop once `cancel` is set (a fold followed ahead, whose
+/// attempt before it has its fold; an attempt's fold, whose release failed).
+fn stopped_by(opts: &FoldPlanOptions, cancel: &Arc<AtomicBool>) -> FoldPlanOptions {
     let mut spec = opts.clone();
     spec.follow.cancel = Some(cancel.clone());
     spec
 }
 
-/// The release and then (if the release succeeds) the fold from `next` followed ahead,
-/// while the attempt before it runs on the other thread: not begun once that attempt has
-/// its fold (`cancel` set; a busy pool runs this late), and not kept if cancelled on the
-/// way.
+/// The release (with `opts`) and then, if the release succeeds, the fold (with `spec`,
+/// which stops once `cancel` is set) from `next` followed ahead, while the attempt before
+/// it runs on the other thread: not begun once that attempt has its fold (`cancel` set; a
+/// busy pool runs this late), and not kept if its fold was cancelled on the way.
 fn follow_ahead(
     task: &FoldTask,
     next: &[f64],
     cancel: &AtomicBool,
+    opts: &FoldPlanOptions,
     spec: &FoldPlanOptions,
 ) -> Option<Ahead> {
     if cancel.load(Ordering::Relaxed) {
         return None;
     }
-    // The release is not cancelled (`spec` only stops the fold): it is the attempt's.
-    let opts = FoldPlanOptions {
-        follow: FollowOptions {
-            cancel: None,
-            ..spec.follow.clone()
-        },
-        ..spec.clone()
-    };
-    let release = follow_release(task, next, &opts);
+    let release = follow_release(task, next, opts);
     if release.is_err() {
         return Some(Ahead {
             release,
@@ -359,13 +353,13 @@ fn fold_from_end(
     Ok(flatten)
 }
 
-/// The rest of an attempt backwards from the fold's end, once its fold is known
-/// ([`fold_from_end`]): the grasp followed back to d_f = 0, then the release (`release`,
-/// from the fold's end) and the approach ([`complete`]).
+/// The rest of an attempt backwards from the fold's end, once its fold ([`fold_from_end`])
+/// and its release (`release`, from the fold's end) are known: the grasp followed back to
+/// d_f = 0, then the approach ([`complete`]).
 fn complete_from_end(
     task: &Arc<FoldTask>,
     fold: States,
-    release: impl FnOnce() -> Result<States, AttemptFailure> + Send,
+    release: States,
     opts: &FoldPlanOptions,
 ) -> Result<(Plan, VerifyReport), AttemptFailure> {
     let grasp_end = fold[0].clone();
@@ -384,15 +378,15 @@ fn complete_from_end(
         grasp.reverse();
         Ok(grasp)
     };
-    complete(task, fold, |_: &[Vec<f64>]| release(), opts, grasp)
+    complete(task, fold, move |_: &[Vec<f64>]| Ok(release), opts, grasp)
 }
 
 /// The rest of an attempt once its fold is known, on two threads: the grasp states
 /// (`grasp`, d_f = 0 first), the release (`release`, given the fold) and the approach to
 /// the grasp on one; the fold's shortening on the other (it needs the release only where
-/// the shortened fold ends where the fold did). A failure on the
-/// first side stops the shortening; the failures come in the sequential order: the
-/// grasp's, the release's, then the approach's. Then [`finish`].
+/// the shortened fold ends where the fold did). A failure on the first side stops the
+/// shortening; the failures come in the sequential order: the grasp's, the release's, then
+/// the approach's. Then [`finish`].
 fn complete(
     task: &Arc<FoldTask>,
     fold: States,
