@@ -107,6 +107,7 @@ fn the_step_after_a_moved_end_starts_where_the_shortened_fold_ends() {
             sweeps: 30,
             free_end: true,
             max_joint_step: opts.verify.max_joint_step,
+            tolerance: opts.follow.tolerance,
             seed,
         };
         let (plain, none) = shorten_step(&t, StepKind::Fold, fold.clone(), &o, &|| false, |_| ());

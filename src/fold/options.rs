@@ -148,6 +148,7 @@ impl FoldPlanOptions {
                 tool_speed: task.spec().garment.max_tool_speed,
                 rate: None,
                 refinements: TIMING_REFINEMENTS,
+                tolerance: p.tolerance * FOLLOW_TOLERANCE_FACTOR,
                 deadline: Deadline::NEVER,
             },
             verify: VerifyOptions {

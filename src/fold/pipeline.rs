@@ -545,6 +545,7 @@ fn shorten_fold(
         sweeps: opts.relax_sweeps,
         free_end: true,
         max_joint_step: opts.verify.max_joint_step,
+        tolerance: opts.follow.tolerance,
         seed: opts.seed,
     };
     let release = |end: &[f64]| follow(task, task.step(StepKind::Release), end, &opts.follow);

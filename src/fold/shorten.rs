@@ -53,6 +53,9 @@ pub struct ShortenOptions {
     /// The plan's joint step, rad: a projected line's samples are [`LINE_STEPS`] of it
     /// apart.
     pub max_joint_step: f64,
+    /// Closure tolerance of the projected states (the continuation's,
+    /// [`super::continuation::FollowOptions::tolerance`]).
+    pub tolerance: f64,
     /// Seed of the choice of the states joined.
     pub seed: u64,
 }
@@ -142,7 +145,7 @@ struct Projector<'a> {
 }
 
 impl<'a> Projector<'a> {
-    fn new(task: &'a FoldTask, step: &'a Step, start: &[f64]) -> Self {
+    fn new(task: &'a FoldTask, step: &'a Step, start: &[f64], tolerance: f64) -> Self {
         let mut held = step.lock_values(start);
         held.extend(step.progress.map(|p| (p, 0.0)));
         let c = Fixed::new(task, &held);
@@ -158,7 +161,7 @@ impl<'a> Projector<'a> {
             zr: Vec::new(),
             full: vec![0.0; task.coordinates().len()],
             popts: ProjectOptions {
-                tolerance: 1e-10,
+                tolerance,
                 ..ProjectOptions::default()
             },
         }
@@ -271,15 +274,15 @@ impl ChainEnd {
 }
 
 impl<'a> Lines<'a> {
-    fn new(task: &'a FoldTask, step: &'a Step, start: &[f64], max_joint_step: f64) -> Self {
+    fn new(task: &'a FoldTask, step: &'a Step, start: &[f64], opts: &ShortenOptions) -> Self {
         Lines {
             task,
             step,
-            front: Projector::new(task, step, start),
-            back: Projector::new(task, step, start),
+            front: Projector::new(task, step, start, opts.tolerance),
+            back: Projector::new(task, step, start, opts.tolerance),
             scratch: task.scratch(),
             other_scratch: task.scratch(),
-            max_joint_step,
+            max_joint_step: opts.max_joint_step,
             walk: SegmentWalk::new(task.coordinates().len()),
             resolution: task.spec().planner.check_resolution,
             nr: task.robot().dof(),
@@ -432,7 +435,7 @@ pub fn shorten_step<T: Send>(
     if !step.closed || states.len() < 3 {
         return (states, None);
     }
-    let mut lines = Lines::new(task, step, &states[0], opts.max_joint_step);
+    let mut lines = Lines::new(task, step, &states[0], opts);
     let Some(path) = shortcut(&mut lines, states.clone(), opts, stop) else {
         return (states, None);
     };

@@ -66,6 +66,9 @@ pub struct TimingOptions {
     pub rate: Option<f64>,
     /// Knot refinements allowed.
     pub refinements: usize,
+    /// Closure tolerance of the projections of the spline's samples onto their step's
+    /// manifold (the continuation's, [`crate::fold::continuation::FollowOptions::tolerance`]).
+    pub tolerance: f64,
     /// When to give up (the time limit of the search the timing is part of; not part of
     /// a plan file).
     #[serde(skip)]
@@ -154,7 +157,7 @@ pub fn timed_plan(
             .collect(),
         scheme: Scheme::Interpolation,
     };
-    let mut sc = Scratch::new(task.coordinates().len());
+    let mut sc = Scratch::new(task.coordinates().len(), timing.tolerance);
     let mut verify_seconds = 0.0;
     let accel: Vec<f64> = robot
         .acceleration_limits()
@@ -306,7 +309,7 @@ fn build_step(
     vopts: &VerifyOptions,
     (bounds, accel): (&JointBounds, &[f64]),
 ) -> Result<(Piece, bool), AttemptFailure> {
-    let mut sc = Scratch::new(task.coordinates().len());
+    let mut sc = Scratch::new(task.coordinates().len(), timing.tolerance);
     let mut fk = FkData::new(task.robot());
     let mut tries = 0;
     loop {

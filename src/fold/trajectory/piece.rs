@@ -38,16 +38,19 @@ pub(super) struct Scratch<'a> {
     pub(super) y: Vec<f64>,
     pub(super) d1: Vec<f64>,
     pub(super) d2: Vec<f64>,
+    /// Closure tolerance of the projections ([`TimingOptions::tolerance`]).
+    pub(super) tolerance: f64,
 }
 
 impl Scratch<'_> {
-    /// Empty buffers for `n` coordinates.
-    pub(super) fn new(n: usize) -> Self {
+    /// Empty buffers for `n` coordinates, projecting to `tolerance`.
+    pub(super) fn new(n: usize, tolerance: f64) -> Self {
         Scratch {
             fixed: None,
             y: vec![0.0; n],
             d1: vec![0.0; n],
             d2: vec![0.0; n],
+            tolerance,
         }
     }
 }
@@ -180,7 +183,7 @@ impl Piece {
         let start = c.reduce(&x);
         let mut xr = start.clone();
         let opts = ProjectOptions {
-            tolerance: 1e-10,
+            tolerance: sc.tolerance,
             ..ProjectOptions::default()
         };
         // Not converging leaves the sample off the manifold; verify finds it and the
@@ -194,7 +197,7 @@ impl Piece {
             // the ranges instead (the path runs along the bound there).
             let mut xr = start;
             let bopts = BoundedOptions {
-                tolerance: 1e-10,
+                tolerance: sc.tolerance,
                 ..BoundedOptions::default()
             };
             let (lo, hi) = (c.reduce(&step.lower), c.reduce(&step.upper));
@@ -346,7 +349,10 @@ pub(super) fn build_piece<'a>(
     let states: Vec<Vec<f64>> = grid
         .par_iter()
         .with_min_len(GRID_CHUNK)
-        .map_init(|| Scratch::new(n), |sc, &g| piece.state_at(task, g, sc))
+        .map_init(
+            || Scratch::new(n, timing.tolerance),
+            |sc, &g| piece.state_at(task, g, sc),
+        )
         .collect();
     piece.grid_states = states;
     // Where the chord between two grid states leaves the manifold by more than half the
