@@ -67,7 +67,8 @@ pub struct TimingOptions {
     /// Knot refinements allowed.
     pub refinements: usize,
     /// Closure tolerance of the projections of the spline's samples onto their step's
-    /// manifold (the continuation's, [`crate::fold::continuation::FollowOptions::tolerance`]).
+    /// manifold ([`crate::fold::FoldPlanOptions::from_task`] sets it as the continuation's:
+    /// the plan's tolerance times [`crate::fold::options::FOLLOW_TOLERANCE_FACTOR`]).
     pub tolerance: f64,
     /// When to give up (the time limit of the search the timing is part of; not part of
     /// a plan file).
