@@ -164,14 +164,26 @@ fn towel_plan(seed: &str, threads: &str) -> serde_json::Value {
 /// its fold, the two halves of an attempt side by side): the plan must be the same on one
 /// thread as on three. Towel seed 3: its first backward attempt fails in its release and
 /// its second while flattening the elevations, so the attempt that succeeds is one
-/// followed ahead, and the failures recorded come from both threads.
+/// followed ahead, and the failures recorded come from both threads. Seed 1 plans at its
+/// first end, whose fold is followed with the other thread helping: each increment
+/// checked beside the next one, which is dropped where the check refuses (its fold
+/// refuses dozens of increments), and the self-motion's gradients side by side.
 #[test]
 fn the_plan_does_not_depend_on_the_number_of_threads() {
-    let plans: Vec<String> = ["1", "3"]
-        .iter()
-        .map(|threads| without_timing(towel_plan("3", threads)))
-        .collect();
-    assert!(plans[0] == plans[1], "the plans differ");
+    for (seed, tried) in [("3", 3), ("1", 1)] {
+        let plans: Vec<serde_json::Value> = ["1", "2", "3"]
+            .iter()
+            .map(|threads| towel_plan(seed, threads))
+            .collect();
+        assert_eq!(plans[0]["planner"]["starts_tried"], tried, "seed {seed}");
+        let first = without_timing(plans[0].clone());
+        for (plan, threads) in plans[1..].iter().zip(["2", "3"]) {
+            assert!(
+                first == without_timing(plan.clone()),
+                "seed {seed}: the plans on 1 and {threads} threads differ"
+            );
+        }
+    }
 }
 
 /// A backward attempt's release needs only its end, so it comes first: where it fails,

@@ -106,8 +106,128 @@ pub struct FollowScratch {
     pub project: ProjectScratch,
     /// The task's queries.
     pub task: TaskScratch,
-    /// Buffers of the segment walks.
-    pub walk: SegmentWalk,
+    /// The task's queries of the self-motion's manipulability gradient, taken beside the
+    /// clearance's (on the other thread, where it is free).
+    pub helper: TaskScratch,
+}
+
+/// An increment of the continuation up to its checks: the progress value it goes to, the
+/// state it reached (projected, moved in the self-motion, pulled back into range, the
+/// locks set exactly), the joint motion the increment itself needed (before the
+/// self-motion), and why it was refused if it was before the checks.
+struct Proposal {
+    next: f64,
+    y: Vec<f64>,
+    followed: f64,
+    refusal: Option<StepRefusal>,
+}
+
+/// What every increment of one continuation shares.
+struct Increments<'a> {
+    task: &'a FoldTask,
+    step: &'a Step,
+    /// The coordinate followed, the value it goes to, and the direction (+1 or -1).
+    i: usize,
+    end: f64,
+    dir: f64,
+    /// The locks held (without the followed coordinate).
+    base: Vec<(usize, f64)>,
+    weights: Vec<f64>,
+    wopts: ProjectOptions,
+    copts: BoundedOptions,
+    opts: &'a FollowOptions,
+}
+
+impl Increments<'_> {
+    /// The increment of `h` from `x` up to its checks ([`Proposal`]).
+    fn propose(
+        &self,
+        x: &[f64],
+        h: f64,
+        scratch: &mut FollowScratch,
+        stop: &AtomicBool,
+    ) -> Proposal {
+        let (task, step, i, opts) = (self.task, self.step, self.i, self.opts);
+        let nr = task.robot().dof();
+        let next = if (self.end - x[i]) * self.dir <= h {
+            self.end
+        } else {
+            x[i] + self.dir * h
+        };
+        if stop.load(Ordering::Relaxed) {
+            // Not wanted (the increment before it was refused; one thread runs the check
+            // first): never used.
+            return Proposal {
+                next,
+                y: x.to_vec(),
+                followed: 0.0,
+                refusal: Some(StepRefusal::Cancelled),
+            };
+        }
+        let mut locks = self.base.clone();
+        locks.push((i, next));
+        let c = WithLocks::new(task, &locks);
+        let mut y = x.to_vec();
+        y[i] = next;
+        let out = project_weighted(&c, &mut y, &self.weights, &self.wopts, &mut scratch.project);
+        let mut refusal = (!out.converged()).then_some(StepRefusal::NoProjection(out.reason));
+        // The joint motion the increment itself needs (before the self-motion, which keeps
+        // within SELF_MOTION_REACH joint steps of x on its own).
+        let followed = max_abs_diff(&x[..nr], &y[..nr]);
+        if refusal.is_none() && opts.clearance_margin > 0.0 {
+            improve(task, step, &locks, x, &mut y, opts, scratch, stop);
+        }
+        if stop.load(Ordering::Relaxed) {
+            // Not wanted any more: whatever it holds is never used.
+            refusal = Some(StepRefusal::Cancelled);
+        }
+        if refusal.is_none() {
+            if let Some(why) = range_refusal(task, step, &y, cannot_pull_back) {
+                // Out of range: pull back inside through the null space.
+                let (mut lo, mut hi) = (step.lower.clone(), step.upper.clone());
+                for &(j, v) in &locks {
+                    lo[j] = v;
+                    hi[j] = v;
+                }
+                if !project_centred(&c, &mut y, &lo, &hi, &self.copts).converged() {
+                    refusal = Some(why);
+                }
+            }
+        }
+        if refusal.is_none() {
+            // Locked values exactly (Newton leaves them within rounding, e.g. -1e-21).
+            for &(j, v) in &locks {
+                y[j] = v;
+            }
+        }
+        Proposal {
+            next,
+            y,
+            followed,
+            refusal,
+        }
+    }
+
+    /// The increment after `p` from `x` with `h`, if `p` is accepted: grown by
+    /// [`STEP_GROWTH`] up to [`MAX_PROGRESS_STEP`], and kept within [`JOINT_STEP_SHARE`]
+    /// of the joint step at the rate of joint motion per progress `p` needed.
+    fn grown(&self, x: &[f64], h: f64, p: &Proposal) -> f64 {
+        let moved = (p.next - x[self.i]).abs();
+        let mut h = (h * STEP_GROWTH).min(MAX_PROGRESS_STEP);
+        if p.followed > 0.0 {
+            // At the rate of joint motion per progress just seen, an increment of h would
+            // need followed * h / moved; keep it within a share of the joint step instead
+            // of finding out by a refusal.
+            let fits = JOINT_STEP_SHARE * self.opts.max_joint_step * moved / p.followed;
+            h = h.min(fits.max(self.opts.min_step));
+        }
+        h
+    }
+
+    /// Whether the continuation has reached its end at `x`.
+    fn done(&self, x: &[f64]) -> bool {
+        (self.end - x[self.i]) * self.dir <= 1e-12
+    }
 }
 
 /// Why the smallest increment was refused.
@@ -344,77 +464,79 @@ pub fn follow_counted(
     let mut scratch = FollowScratch {
         project: ProjectScratch::new(task.ambient_dim(), task.codim() + base.len() + 1),
         task: task.scratch(),
-        walk: SegmentWalk::new(task.ambient_dim()),
+        helper: task.scratch(),
     };
-    while (end - x[i]) * dir > 1e-12 {
+    // The checks' own buffers: they run beside the next increment.
+    let mut checks = (task.scratch(), SegmentWalk::new(task.ambient_dim()));
+    let inc = Increments {
+        task,
+        step,
+        i,
+        end,
+        dir,
+        base,
+        weights,
+        wopts,
+        copts,
+        opts,
+    };
+    let cancelled = || {
+        opts.cancel
+            .as_ref()
+            .is_some_and(|c| c.load(Ordering::Relaxed))
+    };
+    // The next increment from the last state taken, proposed while that state's checks ran
+    // (on the other thread where it is free): each increment is proposed from the state
+    // and step the one before leaves if it is accepted, and dropped if it is refused, so
+    // the states are those of one increment at a time.
+    let mut ahead: Option<Proposal> = None;
+    while !inc.done(&x) {
         if opts.deadline.passed() {
             return Err(FollowFailure {
                 progress: x[i],
                 reason: StepRefusal::TimeLimit,
             });
         }
-        if opts
-            .cancel
-            .as_ref()
-            .is_some_and(|c| c.load(Ordering::Relaxed))
-        {
+        if cancelled() {
             return Err(FollowFailure {
                 progress: x[i],
                 reason: StepRefusal::Cancelled,
             });
         }
-        let next = if (end - x[i]) * dir <= h {
-            end
-        } else {
-            x[i] + dir * h
+        let p = match ahead.take() {
+            Some(p) => p,
+            None => inc.propose(&x, h, &mut scratch, &AtomicBool::new(false)),
         };
-        let mut locks = base.clone();
-        locks.push((i, next));
-        let c = WithLocks::new(task, &locks);
-        let mut y = x.clone();
-        y[i] = next;
-        let out = project_weighted(&c, &mut y, &weights, &wopts, &mut scratch.project);
-        let mut refusal = (!out.converged()).then_some(StepRefusal::NoProjection(out.reason));
-        // The joint motion the increment itself needs (before the self-motion, which keeps
-        // within SELF_MOTION_REACH joint steps of x on its own).
-        let followed = max_abs_diff(&x[..nr], &y[..nr]);
-        if refusal.is_none() && opts.clearance_margin > 0.0 {
-            improve(task, step, &locks, &x, &mut y, opts, &mut scratch);
-        }
-        if refusal.is_none() {
-            if let Some(why) = range_refusal(task, step, &y, cannot_pull_back) {
-                // Out of range: pull back inside through the null space.
-                let (mut lo, mut hi) = (step.lower.clone(), step.upper.clone());
-                for &(j, v) in &locks {
-                    lo[j] = v;
-                    hi[j] = v;
+        let grown = inc.grown(&x, h, &p);
+        let refusal = match p.refusal {
+            Some(why) => Some(why),
+            None => {
+                let (s, w) = (&mut checks.0, &mut checks.1);
+                // A refusal stops the next increment at its next stage.
+                let refused = AtomicBool::new(false);
+                let (refusal, next) = rayon::join(
+                    || {
+                        let r = check_increment(task, step, &x, &p.y, opts, nr, chord_limit, s, w);
+                        refused.store(r.is_some(), Ordering::Relaxed);
+                        r
+                    },
+                    || {
+                        (!inc.done(&p.y) && !opts.deadline.passed() && !cancelled())
+                            .then(|| inc.propose(&p.y, grown, &mut scratch, &refused))
+                    },
+                );
+                if refusal.is_none() {
+                    ahead = next;
                 }
-                if !project_centred(&c, &mut y, &lo, &hi, &copts).converged() {
-                    refusal = Some(why);
-                }
+                refusal
             }
-        }
-        if refusal.is_none() {
-            // Locked values exactly (Newton leaves them within rounding, e.g. -1e-21).
-            for &(j, v) in &locks {
-                y[j] = v;
-            }
-            refusal = check_increment(task, step, &x, &y, opts, nr, chord_limit, &mut scratch);
-        }
+        };
         match refusal {
             None => {
                 counts.accepted += 1;
-                let moved = (next - x[i]).abs();
-                path.push(y.clone());
-                x = y;
-                h = (h * STEP_GROWTH).min(MAX_PROGRESS_STEP);
-                if followed > 0.0 {
-                    // At the rate of joint motion per progress just seen, an increment
-                    // of h would need followed * h / moved; keep it within a share of
-                    // the joint step instead of finding out by a refusal.
-                    let fits = JOINT_STEP_SHARE * opts.max_joint_step * moved / followed;
-                    h = h.min(fits.max(opts.min_step));
-                }
+                path.push(p.y.clone());
+                x = p.y;
+                h = grown;
             }
             Some(reason) => {
                 match reason {
@@ -446,9 +568,9 @@ fn check_increment(
     opts: &FollowOptions,
     nr: usize,
     chord_limit: f64,
-    fs: &mut FollowScratch,
+    s: &mut TaskScratch,
+    w: &mut SegmentWalk,
 ) -> Option<StepRefusal> {
-    let (s, w) = (&mut fs.task, &mut fs.walk);
     if let Some(why) = range_refusal(task, step, y, out_of_range) {
         return Some(why);
     }

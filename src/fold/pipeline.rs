@@ -94,9 +94,10 @@ pub fn plan_fold(
         // Backward: from seeded states at the end of the fold, nearest the home
         // configuration first ([`nearest_first`]). The attempts in that order, each its
         // release first (it needs only its end) and then its fold; on the other thread
-        // while one follows its fold, its release and then the next one's release and
-        // fold (used only if this attempt fails; given up once its fold succeeds, so that
-        // the rest of the attempt has both threads): the plan is the sequential order's.
+        // while one follows its fold, its release and then, once an attempt has failed,
+        // the next one's release and fold (used only if this attempt fails; given up once
+        // its fold succeeds, so that the rest of the attempt has both threads): the plan
+        // is the sequential order's.
         let t = Instant::now();
         let end_seed = opts.seed.wrapping_mul(END_SEED_STRIDE).wrapping_add(batch);
         batch += 1;
@@ -127,6 +128,11 @@ pub fn plan_fold(
             let cancel = Arc::new(AtomicBool::new(false));
             let spec = stopped_by(opts, &cancel);
             let doomed = Arc::new(AtomicBool::new(false));
+            // The next end's fold is followed ahead only once an attempt of this plan has
+            // failed; until then the other thread helps this attempt's fold (its
+            // increments' checks and its self-motion's gradients run beside the rest), as
+            // the first end tried is most often the one planned.
+            let ahead_wanted = !stats.dropped.is_empty();
             let (attempt, next) = rayon::join(
                 || attempt(task, end, fold, &release, &doomed, &cancel, opts),
                 || {
@@ -135,6 +141,9 @@ pub fn plan_fold(
                         .is_err()
                     {
                         doomed.store(true, Ordering::Relaxed);
+                        return None;
+                    }
+                    if !ahead_wanted {
                         return None;
                     }
                     follow_ahead(task, tried.get(k + 1)?, &cancel, opts, &spec)

@@ -3,6 +3,8 @@
 //! the robot part away from singular configurations and keep coordinates off the ends of
 //! their ranges (gradient ascent on [`objective`]).
 
+use std::sync::atomic::{AtomicBool, Ordering};
+
 use nalgebra::{DMatrix, DVector};
 
 use super::continuation::{FollowOptions, FollowScratch};
@@ -66,19 +68,24 @@ pub fn objective(
     margin: f64,
     grad: &mut [f64],
     grad_m: &mut [f64],
-    s: &mut TaskScratch,
+    (s, helper): (&mut TaskScratch, &mut TaskScratch),
 ) -> f64 {
-    let d = task.clearance_gradient(x, margin, grad, s);
+    // The clearance's and the manipulability's gradients side by side, each with its own
+    // buffers.
+    let (d, m) = rayon::join(
+        || task.clearance_gradient(x, margin, grad, s),
+        || {
+            grad_m.fill(0.0);
+            task.manipulability_gradient(x, grad_m, helper)
+        },
+    );
     if d < margin {
         grad.iter_mut().for_each(|v| *v /= margin);
     } else {
         grad.fill(0.0);
     }
     let pen = range_penalty(step, x, Some((grad, -RANGE_WEIGHT)));
-    grad_m.fill(0.0);
-    let m = task
-        .manipulability_gradient(x, grad_m, s)
-        .unwrap_or(SINGULAR_MANIPULABILITY);
+    let m = m.unwrap_or(SINGULAR_MANIPULABILITY);
     d / margin + MANIPULABILITY_WEIGHT * m - RANGE_WEIGHT * pen
 }
 
@@ -158,7 +165,13 @@ pub const QR_RANK_THRESHOLD: f64 = 1e-5;
 /// ([`FoldTask::manipulability_gradient`]), each taken along the null-space basis.
 /// Re-projects after every move and keeps within [`SELF_MOTION_REACH`] joint steps of
 /// `prev`; a move that does not improve the objective, does not re-project or reaches too
-/// far is not taken.
+/// far is not taken. Once `stop` is set (the increment is no longer wanted), returns at
+/// its next move with y as it then is.
+///
+/// The null space and the objective at y, and the objective's clearance and
+/// manipulability gradients, are computed side by side (rayon joins, with
+/// `scratch.helper` for the second of each pair): the same values as one after the other.
+#[allow(clippy::too_many_arguments)]
 pub fn improve(
     task: &FoldTask,
     step: &Step,
@@ -167,7 +180,11 @@ pub fn improve(
     y: &mut Vec<f64>,
     opts: &FollowOptions,
     scratch: &mut FollowScratch,
+    stop: &AtomicBool,
 ) {
+    if stop.load(Ordering::Relaxed) {
+        return;
+    }
     let ts = &mut scratch.task;
     let margin = opts.clearance_margin;
     let c = WithLocks::new(task, locks);
@@ -183,17 +200,24 @@ pub fn improve(
     for (r, &(i, _)) in locks.iter().enumerate() {
         jc[(mt + r, i)] = 1.0;
     }
-    let basis = null_space(&jc);
-    if basis.is_empty() {
-        return;
-    }
     let nr = task.robot().dof();
     let mut g = vec![0.0; n];
     let mut g1 = vec![0.0; n];
     let mut grad = DVector::zeros(n);
     let (mut gm, mut gm1) = (vec![0.0; nr], vec![0.0; nr]);
-    let mut f0 = objective(task, step, y, margin, &mut g, &mut gm, ts);
+    // The null space and the objective at y side by side.
+    let hs = &mut scratch.helper;
+    let (basis, mut f0) = rayon::join(
+        || null_space(&jc),
+        || objective(task, step, y, margin, &mut g, &mut gm, (ts, hs)),
+    );
+    if basis.is_empty() {
+        return;
+    }
     for _ in 0..SELF_MOTION_STEPS {
+        if stop.load(Ordering::Relaxed) {
+            return;
+        }
         grad.fill(0.0);
         for t in &basis {
             let dm = t.iter().zip(&gm).map(|(a, b)| a * b).sum::<f64>();
@@ -220,7 +244,15 @@ pub fn improve(
         if jump > SELF_MOTION_REACH * opts.max_joint_step {
             return;
         }
-        let f1 = objective(task, step, &z, margin, &mut g1, &mut gm1, ts);
+        let f1 = objective(
+            task,
+            step,
+            &z,
+            margin,
+            &mut g1,
+            &mut gm1,
+            (ts, &mut scratch.helper),
+        );
         if f1 <= f0 {
             return;
         }
