@@ -128,11 +128,15 @@ pub fn plan_fold(
             let cancel = Arc::new(AtomicBool::new(false));
             let spec = stopped_by(opts, &cancel);
             let doomed = Arc::new(AtomicBool::new(false));
-            // The next end's fold is followed ahead only once an attempt of this plan has
-            // failed; until then the other thread helps this attempt's fold (its
-            // increments' checks and its self-motion's gradients run beside the rest), as
-            // the first end tried is most often the one planned.
-            let ahead_wanted = !stats.dropped.is_empty();
+            // The next end's fold is followed ahead, which pays where this attempt fails,
+            // once an attempt of this plan has failed, or in a plan's first attempt where
+            // more than a third of this task's first attempts failed after their release.
+            // Otherwise the other thread helps this attempt's fold (its increments' checks
+            // and its self-motion's gradients run beside the rest): the towel's first end
+            // is the one planned about four times in five, the denim strip's about half
+            // the time (docs/benchmarks.md). Either way the plan is the same.
+            let first = stats.starts_tried == 1;
+            let ahead_wanted = !first || task.first_attempts().often_fail();
             let (attempt, next) = rayon::join(
                 || attempt(task, end, fold, &release, &doomed, &cancel, opts),
                 || {
@@ -149,7 +153,12 @@ pub fn plan_fold(
                     follow_ahead(task, tried.get(k + 1)?, &cancel, opts, &spec)
                 },
             );
-            if let Some(done) = accept(attempt, Direction::Backward, &mut stats) {
+            let released = matches!(release.get(), Some(Ok(_)));
+            let done = accept(attempt, Direction::Backward, &mut stats);
+            if first && released {
+                task.first_attempts().record(done.is_none());
+            }
+            if let Some(done) = done {
                 return Ok(done);
             }
             ahead = next;

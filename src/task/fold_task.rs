@@ -6,6 +6,7 @@ use std::sync::Arc;
 
 use nalgebra::{Cholesky, DMatrix, Matrix3, Rotation3, UnitQuaternion, Vector3};
 
+use super::attempts::FirstAttempts;
 use super::chain::{GripperChain, TaskGeometry};
 use super::queries::TaskScratch;
 use super::spec::{Corner, FoldSpec, PathKind};
@@ -185,6 +186,8 @@ pub struct FoldTask {
     given: (Arc<Robot>, Srdf),
     /// Unique per task: a scratch made for another task is rebuilt, never misread.
     id: u64,
+    /// How the first backward attempts of this task's plans went.
+    first_attempts: FirstAttempts,
 }
 
 impl std::fmt::Debug for FoldTask {
@@ -397,6 +400,7 @@ impl FoldTask {
             held,
             given: (given_robot, srdf.clone()),
             id: NEXT_TASK_ID.fetch_add(1, Ordering::Relaxed),
+            first_attempts: FirstAttempts::default(),
         };
         task.steps = task.build_steps();
         Ok(task)
@@ -489,6 +493,11 @@ impl FoldTask {
     /// home state).
     pub fn home(&self) -> &[f64] {
         &self.home
+    }
+
+    /// How the first backward attempts of this task's plans went ([`FirstAttempts`]).
+    pub fn first_attempts(&self) -> &FirstAttempts {
+        &self.first_attempts
     }
 
     /// The robot as the task was given it (without the tool frames its grippers' `tcp`

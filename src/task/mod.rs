@@ -9,6 +9,7 @@
 //! the sweeps or the CLI (the task says what a fold is, not how to search for one), and
 //! it parses no command-line text.
 
+mod attempts;
 mod chain;
 mod error;
 mod fold_task;
@@ -20,6 +21,7 @@ pub mod validate;
 
 use std::sync::Arc;
 
+pub use attempts::FirstAttempts;
 pub use chain::{TaskGeometry, TaskPose};
 pub use error::TaskError;
 pub use fold_task::{home_configuration, FoldTask, FINGER_BELOW_TOP};
