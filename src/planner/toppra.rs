@@ -22,6 +22,8 @@
 
 use std::fmt;
 
+use rayon::prelude::*;
+
 /// A path sampled on a grid: s increasing, and per grid point the derivatives q'(s) and
 /// q''(s) (one value per joint).
 #[derive(Debug, Clone, PartialEq)]
@@ -211,35 +213,89 @@ fn point_constraints(path: &PathGrid, lim: &JointBounds, i: usize, out: &mut Vec
 /// when every lower bound of u lies below every upper bound, one linear inequality in x
 /// per pair. Exact, and quadratic in the number of half-planes.
 fn x_range(hs: &[Half]) -> Option<(f64, f64)> {
-    let (mut lo, mut hi) = (f64::NEG_INFINITY, f64::INFINITY);
-    // alpha x <= beta, with a relative slack for rounding.
-    let mut bound = |alpha: f64, beta: f64, size: f64| {
+    XRange::of(hs).get()
+}
+
+/// The bounds on x that half-planes give, gathered one inequality alpha x <= beta at a
+/// time ([`x_range`]). Each bound is a min or a max, exact in any order, so the bounds of
+/// a set of half-planes can be gathered in parts.
+#[derive(Debug, Clone, Copy)]
+struct XRange {
+    lo: f64,
+    hi: f64,
+}
+
+impl XRange {
+    /// The bounds of `hs` on their own.
+    fn of(hs: &[Half]) -> XRange {
+        let mut r = XRange {
+            lo: f64::NEG_INFINITY,
+            hi: f64::INFINITY,
+        };
+        for h in hs.iter().filter(|h| h.a == 0.0) {
+            r.bound(h.b, h.c, 1.0 + h.c.abs());
+        }
+        for l in hs.iter().filter(|h| h.a < 0.0) {
+            for u in hs.iter().filter(|h| h.a > 0.0) {
+                r.pair(l, u);
+            }
+        }
+        r
+    }
+
+    /// alpha x <= beta, with a relative slack for rounding.
+    fn bound(&mut self, alpha: f64, beta: f64, size: f64) {
         let beta = beta + SLACK * size;
         if alpha > 0.0 {
-            hi = hi.min(beta / alpha);
+            self.hi = self.hi.min(beta / alpha);
         } else if alpha < 0.0 {
-            lo = lo.max(beta / alpha);
+            self.lo = self.lo.max(beta / alpha);
         } else if beta < 0.0 {
-            hi = f64::NEG_INFINITY;
-        }
-    };
-    for h in hs.iter().filter(|h| h.a == 0.0) {
-        bound(h.b, h.c, 1.0 + h.c.abs());
-    }
-    for l in hs.iter().filter(|h| h.a < 0.0) {
-        // u >= (c_l - b_l x) / a_l.
-        for u in hs.iter().filter(|h| h.a > 0.0) {
-            // u <= (c_u - b_u x) / a_u, so (c_l - b_l x) / a_l <= (c_u - b_u x) / a_u;
-            // multiplied by a_u (-a_l) > 0:
-            // -a_u c_l + a_u b_l x <= -a_l c_u + a_l b_u x.
-            let alpha = u.a * l.b - l.a * u.b;
-            let beta = l.a * (-u.c) + u.a * l.c;
-            let size = 1.0 + (u.a * l.c).abs() + (l.a * u.c).abs();
-            bound(alpha, beta, size);
+            self.hi = f64::NEG_INFINITY;
         }
     }
-    (lo <= hi).then_some((lo, hi))
+
+    /// The bound of a lower bound of u (`l`, a < 0) against an upper one (`u`, a > 0).
+    fn pair(&mut self, l: &Half, u: &Half) {
+        // u >= (c_l - b_l x) / a_l and u <= (c_u - b_u x) / a_u, so
+        // (c_l - b_l x) / a_l <= (c_u - b_u x) / a_u; multiplied by a_u (-a_l) > 0:
+        // -a_u c_l + a_u b_l x <= -a_l c_u + a_l b_u x.
+        let alpha = u.a * l.b - l.a * u.b;
+        let beta = l.a * (-u.c) + u.a * l.c;
+        let size = 1.0 + (u.a * l.c).abs() + (l.a * u.c).abs();
+        self.bound(alpha, beta, size);
+    }
+
+    /// [`XRange::of`] the half-planes `hs` and `extra` together, from the bounds of `hs`
+    /// alone (`self`): the pairs that involve `extra` added.
+    fn with(mut self, hs: &[Half], extra: &[Half]) -> XRange {
+        for h in extra.iter().filter(|h| h.a == 0.0) {
+            self.bound(h.b, h.c, 1.0 + h.c.abs());
+        }
+        for e in extra {
+            if e.a < 0.0 {
+                for u in hs.iter().chain(extra).filter(|h| h.a > 0.0) {
+                    self.pair(e, u);
+                }
+            } else if e.a > 0.0 {
+                for l in hs.iter().filter(|h| h.a < 0.0) {
+                    self.pair(l, e);
+                }
+            }
+        }
+        self
+    }
+
+    /// [lo, hi], or None if empty.
+    fn get(self) -> Option<(f64, f64)> {
+        (self.lo <= self.hi).then_some((self.lo, self.hi))
+    }
 }
+
+/// Grid points a thread takes at least when the stages' own bounds are gathered on
+/// several threads ([`controllable_sets`]; a choice to keep the splits few, not measured
+/// against other values).
+const STAGE_CHUNK: usize = 64;
 
 /// Checks the start and end speeds: finite and >= 0 (shared with [`super::convex_topp`]).
 pub(super) fn check_speeds(sd_start: f64, sd_end: f64) -> Result<(), ToppError> {
@@ -325,22 +381,35 @@ pub fn controllable_sets(
         return Err(ToppError::NotControllable { at: n - 1 });
     }
     k[n - 1] = (x_end, x_end);
+    // The bounds each grid point's own limits give do not depend on K_{i+1}: gathered
+    // for every point first, on both threads; the backward pass adds the pairs with the
+    // two half-planes of the transition (the same bounds as all pairs at once).
+    let own: Vec<XRange> = (0..n - 1)
+        .into_par_iter()
+        .with_min_len(STAGE_CHUNK)
+        .map_init(Vec::new, |hs, i| {
+            point_constraints(path, lim, i, hs);
+            XRange::of(hs)
+        })
+        .collect();
     for i in (0..n - 1).rev() {
         let d2 = 2.0 * (path.s[i + 1] - path.s[i]);
         point_constraints(path, lim, i, &mut hs);
         let (lo, hi) = k[i + 1];
         // lo <= x + d2 u <= hi.
-        hs.push(Half {
-            a: d2,
-            b: 1.0,
-            c: hi,
-        });
-        hs.push(Half {
-            a: -d2,
-            b: -1.0,
-            c: -lo,
-        });
-        match x_range(&hs) {
+        let transition = [
+            Half {
+                a: d2,
+                b: 1.0,
+                c: hi,
+            },
+            Half {
+                a: -d2,
+                b: -1.0,
+                c: -lo,
+            },
+        ];
+        match own[i].with(&hs, &transition).get() {
             Some((a, b)) => k[i] = (a.max(0.0), b),
             None => return Err(ToppError::NotControllable { at: i }),
         }
@@ -426,6 +495,38 @@ pub fn parametrise(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use proptest::prelude::*;
+
+    fn half() -> impl Strategy<Value = Half> {
+        // Some a = 0 (bounds on x alone), zeros among b and c, and the rest of all sizes.
+        let value = prop_oneof![Just(0.0), -10.0..10.0f64, -1e4..1e4f64];
+        (value.clone(), value.clone(), value).prop_map(|(a, b, c)| Half { a, b, c })
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 2000, failure_persistence: None, ..ProptestConfig::default() })]
+
+        /// A stage's own bounds gathered first, then those that pair with the transition's
+        /// two half-planes (the backward pass of `controllable_sets`): bit for bit the
+        /// bounds of all the half-planes at once.
+        #[test]
+        fn bounds_gathered_in_parts_are_those_of_all_at_once(
+            own in prop::collection::vec(half(), 0..30),
+            d2 in 1e-4..1.0f64,
+            lo in prop_oneof![Just(0.0), 0.0..10.0f64],
+            width in prop_oneof![Just(0.0), 0.0..10.0f64],
+        ) {
+            let transition = [
+                Half { a: d2, b: 1.0, c: lo + width },
+                Half { a: -d2, b: -1.0, c: -lo },
+            ];
+            let all: Vec<Half> = own.iter().chain(&transition).copied().collect();
+            let whole = XRange::of(&all);
+            let parts = XRange::of(&own).with(&own, &transition);
+            prop_assert_eq!(whole.lo.to_bits(), parts.lo.to_bits());
+            prop_assert_eq!(whole.hi.to_bits(), parts.hi.to_bits());
+        }
+    }
 
     /// A straight joint-space line q(s) = s d, s in [0, len], on `n` grid intervals.
     fn line(d: &[f64], len: f64, n: usize) -> PathGrid {
